@@ -1,0 +1,85 @@
+//! Triangle meshes: loading OBJ (with MTL) through tobj, normals, bounds.
+
+use std::sync::Arc;
+
+use glam::{Vec2, Vec3};
+
+use crate::texture::Texture;
+
+/// A triangulated mesh with a single index per vertex (positions, normals and
+/// UVs share one index, as the rasterizer wants them).
+///
+/// # Guarantees
+/// - `normals.len() == positions.len()`; `uvs` is empty or as long as `positions`.
+/// - `indices.len()` is a multiple of 3 and every index is `< positions.len()`.
+/// - every position, normal and UV is finite.
+/// - `parts` cover `0..triangle_count()` in order without overlap.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Mesh {
+    /// Object-space vertex positions.
+    pub positions: Vec<Vec3>,
+    /// Unit vertex normals.
+    pub normals: Vec<Vec3>,
+    /// Texture coordinates, OBJ convention (v = 0 at the bottom of the image).
+    pub uvs: Vec<Vec2>,
+    /// Three indices per triangle, counter-clockwise seen from the front.
+    pub indices: Vec<u32>,
+    /// Named runs of triangles (OBJ objects and groups) with their material.
+    pub parts: Vec<Part>,
+    /// Materials referenced by `parts`.
+    pub materials: Vec<Material>,
+}
+
+/// A named, contiguous run of triangles sharing one material.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Part {
+    /// The OBJ object or group name.
+    pub name: String,
+    /// First triangle (not index) of the run.
+    pub first_triangle: u32,
+    /// Number of triangles in the run.
+    pub triangle_count: u32,
+    /// Index into [`Mesh::materials`], if the part has one.
+    pub material: Option<usize>,
+}
+
+/// A surface material, the subset of MTL that gimbal shades with. Colors are linear RGB.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Material {
+    /// The MTL name.
+    pub name: String,
+    /// `Kd`.
+    pub diffuse: Vec3,
+    /// `Ka`.
+    pub ambient: Vec3,
+    /// `Ks`.
+    pub specular: Vec3,
+    /// `Ns`, the Blinn-Phong exponent.
+    pub shininess: f32,
+    /// `d`, 1 opaque.
+    pub opacity: f32,
+    /// `map_Kd`, decoded.
+    pub diffuse_texture: Option<Arc<Texture>>,
+}
+
+impl Default for Material {
+    /// A light grey plastic.
+    fn default() -> Self {
+        Self {
+            name: String::new(),
+            diffuse: Vec3::splat(0.6),
+            ambient: Vec3::splat(0.6),
+            specular: Vec3::splat(0.25),
+            shininess: 32.0,
+            opacity: 1.0,
+            diffuse_texture: None,
+        }
+    }
+}
+
+impl Mesh {
+    /// Number of triangles.
+    pub fn triangle_count(&self) -> usize {
+        self.indices.len() / 3
+    }
+}

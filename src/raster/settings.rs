@@ -1,0 +1,91 @@
+//! Per-frame settings of the rasterizer.
+
+use crate::color::LinearRgba;
+
+/// How a surface is shaded.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Shading {
+    /// The material color, no lighting.
+    Unlit,
+    /// Lambert + Blinn-Phong with the face normal.
+    Flat,
+    /// Lighting at the vertices, colors interpolated.
+    Gouraud,
+    /// Normals interpolated, lighting per sample (Blinn-Phong specular).
+    #[default]
+    Phong,
+    /// The world-space normal as a color, `(n + 1) / 2`.
+    Normals,
+}
+
+/// Which triangles are discarded by winding.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Cull {
+    /// Discard triangles that are clockwise on screen (seen from behind).
+    #[default]
+    Back,
+    /// Discard counter-clockwise (front-facing) triangles.
+    Front,
+    /// Keep both.
+    None,
+}
+
+/// Samples per pixel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Ssaa {
+    /// One sample at the pixel centre.
+    X1,
+    /// A 2×2 grid.
+    #[default]
+    X4,
+    /// A 4×4 grid.
+    X16,
+}
+
+impl Ssaa {
+    /// Samples along each axis of a pixel: 1, 2 or 4.
+    pub fn per_axis(self) -> u32 {
+        match self {
+            Ssaa::X1 => 1,
+            Ssaa::X4 => 2,
+            Ssaa::X16 => 4,
+        }
+    }
+}
+
+/// What is behind the geometry.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Background {
+    /// Alpha 0.
+    #[default]
+    Transparent,
+    /// A color (linear RGB, straight alpha).
+    Color(LinearRgba),
+}
+
+/// Image size, samples, background and culling.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settings {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// Supersampling.
+    pub ssaa: Ssaa,
+    /// Behind the geometry.
+    pub background: Background,
+    /// Face culling.
+    pub cull: Cull,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            width: 960,
+            height: 540,
+            ssaa: Ssaa::X4,
+            background: Background::Transparent,
+            cull: Cull::Back,
+        }
+    }
+}
