@@ -147,9 +147,8 @@ pub fn reflection_through_plane(normal: Vec3, d: f32) -> Result<Mat4, TransformE
 ///
 /// ```
 /// use gimbal::transform::atomic::rotation_x;
-/// use approx::assert_abs_diff_eq;
 /// use glam::Mat4;
-/// assert_abs_diff_eq!(rotation_x(0.5), Mat4::from_rotation_x(0.5), epsilon = 1e-6);
+/// assert!(rotation_x(0.5).abs_diff_eq(Mat4::from_rotation_x(0.5), 1e-6));
 /// ```
 pub fn rotation_x(angle: f32) -> Mat4 {
     let (s, c) = trig::sin_cos(angle);
