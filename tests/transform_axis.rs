@@ -21,7 +21,15 @@ fn axis_strategy() -> impl Strategy<Value = Vec3> {
             .prop_map(|(x, y, z)| Vec3::new(x, y, z)),
         // Exactly along a coordinate axis, either way: the cases where the
         // yz projection vanishes (x) or step 3 is a quarter turn.
-        prop::sample::select(vec![Vec3::X, -Vec3::X, Vec3::Y, -Vec3::Y, Vec3::Z, -Vec3::Z, Vec3::new(3.0, 0.0, 0.0)]),
+        prop::sample::select(vec![
+            Vec3::X,
+            -Vec3::X,
+            Vec3::Y,
+            -Vec3::Y,
+            Vec3::Z,
+            -Vec3::Z,
+            Vec3::new(3.0, 0.0, 0.0)
+        ]),
     ]
 }
 
@@ -104,16 +112,25 @@ fn partial_counts_steps_and_stops_at_seven() {
 fn bad_arguments_are_errors() {
     assert_eq!(rodrigues(Vec3::ZERO, 1.0), Err(TransformError::ZeroVector { what: "rotation axis" }));
     assert!(matches!(rodrigues(Vec3::new(f32::NAN, 0.0, 1.0), 1.0), Err(TransformError::NotFinite { .. })));
-    assert!(matches!(rodrigues(Vec3::new(f32::INFINITY, 0.0, 1.0), 1.0), Err(TransformError::NotFinite { .. })));
+    assert!(matches!(
+        rodrigues(Vec3::new(f32::INFINITY, 0.0, 1.0), 1.0),
+        Err(TransformError::NotFinite { .. })
+    ));
     assert!(matches!(rodrigues(Vec3::X, f32::NAN), Err(TransformError::NotFinite { .. })));
-    assert!(matches!(rotation_about_line(Vec3::ZERO, 1.0, Vec3::ZERO), Err(TransformError::ZeroVector { .. })));
+    assert!(matches!(
+        rotation_about_line(Vec3::ZERO, 1.0, Vec3::ZERO),
+        Err(TransformError::ZeroVector { .. })
+    ));
     assert!(matches!(
         rotation_about_line(Vec3::X, 1.0, Vec3::new(0.0, f32::NAN, 0.0)),
         Err(TransformError::NotFinite { .. })
     ));
     assert!(matches!(seven_steps(Vec3::ZERO, 1.0, Vec3::ZERO), Err(TransformError::ZeroVector { .. })));
     assert!(matches!(seven_steps(Vec3::Y, f32::INFINITY, Vec3::ZERO), Err(TransformError::NotFinite { .. })));
-    assert!(matches!(seven_steps(Vec3::Y, 1.0, Vec3::splat(f32::NAN)), Err(TransformError::NotFinite { .. })));
+    assert!(matches!(
+        seven_steps(Vec3::Y, 1.0, Vec3::splat(f32::NAN)),
+        Err(TransformError::NotFinite { .. })
+    ));
 }
 
 #[test]

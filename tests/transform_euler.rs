@@ -62,7 +62,8 @@ fn angle_difference(a: f32, b: f32) -> f32 {
 fn elemental_rotations_are_the_lecture_matrices() {
     let (s, c) = (0.6f32, 0.8f32); // an angle with sin 0.6, cos 0.8
     let angle = s.atan2(c);
-    let close = |m: Mat3, rows: [[f32; 3]; 3]| m.abs_diff_eq(Mat3::from_cols_array_2d(&rows).transpose(), 1e-6);
+    let close =
+        |m: Mat3, rows: [[f32; 3]; 3]| m.abs_diff_eq(Mat3::from_cols_array_2d(&rows).transpose(), 1e-6);
     assert!(close(Axis::X.rotation(angle), [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]]));
     assert!(close(Axis::Y.rotation(angle), [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]]));
     assert!(close(Axis::Z.rotation(angle), [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]));
@@ -162,10 +163,16 @@ fn non_finite_angles_and_non_rotations_are_errors() {
         Err(TransformError::OutOfDomain(_))
     ));
     let scaled = Mat3::from_rotation_y(0.3) * 1.5;
-    assert!(matches!(Euler::from_matrix(scaled, Order::Zyx, Frame::Extrinsic), Err(TransformError::OutOfDomain(_))));
+    assert!(matches!(
+        Euler::from_matrix(scaled, Order::Zyx, Frame::Extrinsic),
+        Err(TransformError::OutOfDomain(_))
+    ));
     let mut nan = Mat3::IDENTITY;
     nan.z_axis.z = f32::NAN;
-    assert!(matches!(Euler::from_matrix(nan, Order::Zxz, Frame::Intrinsic), Err(TransformError::NotFinite { .. })));
+    assert!(matches!(
+        Euler::from_matrix(nan, Order::Zxz, Frame::Intrinsic),
+        Err(TransformError::NotFinite { .. })
+    ));
 }
 
 /// The middle angles at which each kind of order locks.
@@ -194,10 +201,14 @@ fn gimbal_lock_is_reported_and_the_angles_rebuild_the_matrix() {
                     assert_eq!(lock.sum_or_difference, d.euler.angles[kept], "{context}");
                     assert!(angle_difference(lock.middle_angle, middle).abs() < 1e-5, "{context}");
                     let rebuilt = d.euler.to_mat3();
-                    assert!(rebuilt.abs_diff_eq(original, MATRIX_TOLERANCE), "{context}: {rebuilt} vs {original}");
+                    assert!(
+                        rebuilt.abs_diff_eq(original, MATRIX_TOLERANCE),
+                        "{context}: {rebuilt} vs {original}"
+                    );
                     // The combined angle is the sum or the difference the
                     // convention names (of the original kept and lost angles).
-                    let (kept_original, lost_original) = if kept == 0 { (first, third) } else { (third, first) };
+                    let (kept_original, lost_original) =
+                        if kept == 0 { (first, third) } else { (third, first) };
                     let expected = if lock.convention.contains("sum") {
                         kept_original + lost_original
                     } else {
@@ -219,7 +230,7 @@ fn gimbal_lock_is_reported_and_the_angles_rebuild_the_matrix() {
 #[test]
 fn near_but_outside_the_lock_there_is_no_lock() {
     // 0.01 rad from the lock, |cos| or |sin| of the middle ≈ 0.01 ≫ the tolerance.
-    assert!(GIMBAL_LOCK_TOLERANCE < 1e-3);
+    const { assert!(GIMBAL_LOCK_TOLERANCE < 1e-3) };
     for order in Order::ALL {
         for frame in FRAMES {
             let middle = if order.is_proper() { 0.01 } else { FRAC_PI_2 - 0.01 };
@@ -241,7 +252,8 @@ fn identity_is_a_lock_for_proper_orders_only() {
 }
 
 fn tait_bryan_angles() -> impl Strategy<Value = [f32; 3]> {
-    (-PI + 0.01..PI - 0.01, -FRAC_PI_2 + 0.1..FRAC_PI_2 - 0.1, -PI + 0.01..PI - 0.01).prop_map(|(a, b, c)| [a, b, c])
+    (-PI + 0.01..PI - 0.01, -FRAC_PI_2 + 0.1..FRAC_PI_2 - 0.1, -PI + 0.01..PI - 0.01)
+        .prop_map(|(a, b, c)| [a, b, c])
 }
 
 fn proper_angles() -> impl Strategy<Value = [f32; 3]> {

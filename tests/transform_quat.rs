@@ -114,7 +114,10 @@ fn bad_quaternions_and_axes_are_errors() {
         Quaternion::from_axis_angle(Vec3::new(f32::NAN, 1.0, 0.0), 1.0),
         Err(TransformError::NotFinite { .. })
     ));
-    assert!(matches!(Quaternion::from_axis_angle(Vec3::X, f32::INFINITY), Err(TransformError::NotFinite { .. })));
+    assert!(matches!(
+        Quaternion::from_axis_angle(Vec3::X, f32::INFINITY),
+        Err(TransformError::NotFinite { .. })
+    ));
     assert!(matches!(Quaternion::IDENTITY.try_rotate(Vec3::NAN), Err(TransformError::NotFinite { .. })));
 }
 
@@ -223,7 +226,8 @@ fn slerp_moves_in_equal_angle_steps_and_lerp_does_not() {
     let samples = |f: fn(Quaternion, Quaternion, f32) -> Result<Quaternion, TransformError>| {
         (0..=steps).map(|n| f(p, q, n as f32 / steps as f32).unwrap()).collect::<Vec<_>>()
     };
-    let step_angles = |qs: &[Quaternion]| qs.windows(2).map(|w| angle_between(w[0], w[1])).collect::<Vec<_>>();
+    let step_angles =
+        |qs: &[Quaternion]| qs.windows(2).map(|w| angle_between(w[0], w[1])).collect::<Vec<_>>();
 
     let slerped = samples(slerp);
     for s in &slerped {
@@ -243,7 +247,10 @@ fn slerp_moves_in_equal_angle_steps_and_lerp_does_not() {
     let predicted_gap = (predicted_middle - predicted_first) as f32;
     assert!(predicted_gap > 5f32.to_radians(), "the prediction itself: {predicted_gap}");
     let measured_gap = lerp_steps[4] - lerp_steps[0];
-    assert!((measured_gap - predicted_gap).abs() < 1e-4, "LERP gap {measured_gap}, predicted {predicted_gap}");
+    assert!(
+        (measured_gap - predicted_gap).abs() < 1e-4,
+        "LERP gap {measured_gap}, predicted {predicted_gap}"
+    );
     assert!(measured_gap > predicted_gap / 2.0);
 }
 
