@@ -6,6 +6,7 @@ use std::f32::consts::{FRAC_PI_2, PI};
 
 use gimbal::transform::TransformError;
 use gimbal::transform::euler::{Axis, Euler, Frame, GIMBAL_LOCK_TOLERANCE, Order, yaw_pitch_roll};
+use gimbal::transform::quaternion::Quaternion;
 use glam::{EulerRot, Mat3, Vec3};
 use proptest::prelude::*;
 
@@ -239,6 +240,41 @@ fn near_but_outside_the_lock_there_is_no_lock() {
             assert!(d.gimbal_lock.is_none(), "{order} {frame}");
             assert!(d.euler.to_mat3().abs_diff_eq(original, MATRIX_TOLERANCE), "{order} {frame}");
         }
+    }
+}
+
+#[test]
+fn just_inside_the_tolerance_the_lock_is_reported_and_rebuilds_within_its_bound() {
+    // Half the tolerance away from the lock: |cos| or |sin| of the middle ≈ 5e-6.
+    let offset = GIMBAL_LOCK_TOLERANCE / 2.0;
+    for order in Order::ALL {
+        for frame in FRAMES {
+            let middle = if order.is_proper() { PI - offset } else { -FRAC_PI_2 + offset };
+            let original = euler(order, frame, [1.3, middle, -0.6]).to_mat3();
+            let d = Euler::from_matrix(original, order, frame).unwrap();
+            assert!(d.gimbal_lock.is_some(), "{order} {frame}");
+            let bound = 2.0 * GIMBAL_LOCK_TOLERANCE + MATRIX_TOLERANCE;
+            assert!(d.euler.to_mat3().abs_diff_eq(original, bound), "{order} {frame}");
+        }
+    }
+}
+
+#[test]
+fn euler_matrices_equal_products_of_elemental_quaternions() {
+    let angles = [0.9f32, -0.35, 2.2];
+    let elemental = |axis: Axis, angle: f32| match axis {
+        Axis::X => Quaternion::from_rotation_x(angle),
+        Axis::Y => Quaternion::from_rotation_y(angle),
+        Axis::Z => Quaternion::from_rotation_z(angle),
+    };
+    for order in Order::ALL {
+        let axes = order.axes();
+        let [q1, q2, q3] = [0, 1, 2].map(|n| elemental(axes[n], angles[n]));
+        // Extrinsic: first angle applied first, so q3 q2 q1 (the lecture's concatenation).
+        let extrinsic = Quaternion::concatenate(&[q1, q2, q3]).to_mat3();
+        assert!(euler(order, Frame::Extrinsic, angles).to_mat3().abs_diff_eq(extrinsic, MATRIX_TOLERANCE));
+        let intrinsic = (q1 * q2 * q3).to_mat3();
+        assert!(euler(order, Frame::Intrinsic, angles).to_mat3().abs_diff_eq(intrinsic, MATRIX_TOLERANCE));
     }
 }
 

@@ -48,8 +48,9 @@ use super::{TransformError, trig};
 ///
 /// Why this value: an exact lock built in `f32` (e.g. `radians(90)`) leaves
 /// about `1e-7` of rounding there, so it is detected with a hundredfold
-/// margin; in lock the returned angles rebuild the matrix to within about
-/// this tolerance. Outside it the general formulas are accurate.
+/// margin. In lock the returned angles rebuild the matrix to within twice
+/// this tolerance (the outer axes are then at most that far from parallel);
+/// outside it the general formulas are accurate.
 pub const GIMBAL_LOCK_TOLERANCE: f32 = 1e-5;
 
 /// A coordinate axis.

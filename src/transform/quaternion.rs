@@ -496,7 +496,8 @@ pub fn nlerp(p: Quaternion, q: Quaternion, t: f32) -> Result<Quaternion, Transfo
 ///
 /// θ, the angle between `p` and `q` on the unit sphere (half the rotation
 /// angle between them), is computed as `2 atan2(|q − p|, |q + p|)`, which
-/// unlike `acos(p · q)` is accurate for nearby rotations too.
+/// unlike `acos(p · q)` is accurate for nearby rotations too. `t` outside
+/// `0..=1` extrapolates along the same arc.
 ///
 /// # Errors
 /// As [`lerp`] (the chord case cannot occur).
