@@ -530,7 +530,8 @@ impl<'a> Words<'a> {
         if (norm - 1.0).abs() > QUAT_UNIT_TOLERANCE {
             return Err(self.error(format!(
                 "the quaternion ({x}, {y}, {z}, {w}) has norm {norm}, but a rotation needs a unit \
-                 quaternion (norm 1 within {QUAT_UNIT_TOLERANCE}); divide each component by {norm}"
+                 quaternion (norm 1 within {QUAT_UNIT_TOLERANCE}){}",
+                if norm > 0.0 { format!("; divide each component by {norm}") } else { String::new() }
             )));
         }
         Ok(Op::Quat(q))
