@@ -6,8 +6,10 @@ use std::f32::consts::{FRAC_PI_2, FRAC_PI_3, PI};
 
 use gimbal::transform::atomic::{self, Plane, Shear};
 use gimbal::transform::basis::Basis3;
-use gimbal::transform::op::{OP_NAMES, Op, OpError, compose, usage};
-use gimbal::transform::{projection, trig};
+use gimbal::transform::euler::{Euler, Frame, Order};
+use gimbal::transform::op::{OP_NAMES, Op, OpError, ShearAxes, compose, usage};
+use gimbal::transform::quaternion::Quaternion;
+use gimbal::transform::{Axis, projection, trig};
 use glam::{EulerRot, Mat4, Quat, Vec3, Vec4};
 use proptest::prelude::*;
 
@@ -374,5 +376,54 @@ proptest! {
             Ok(op) => prop_assert!(op.matrix().unwrap().is_finite(), "{}", text),
             Err(e) => prop_assert!(e.to_string().starts_with(&format!("in `{text}`: ")), "{}", e),
         }
+    }
+}
+
+// ---- printing ----
+
+#[test]
+fn every_example_prints_to_a_string_that_parses_back_equal() {
+    for name in OP_NAMES {
+        let op: Op = example(name).unwrap().parse().unwrap();
+        let printed = op.to_string();
+        assert!(printed.starts_with(name), "{printed}");
+        assert_eq!(printed.parse::<Op>().unwrap(), op, "{printed}");
+    }
+    assert_eq!("scale 2".parse::<Op>().unwrap().to_string(), "scale 2");
+    assert_eq!("translate 1 -2 0.5".parse::<Op>().unwrap().to_string(), "translate 1 -2 0.5");
+    assert_eq!("axis 0 0 1 1rad".parse::<Op>().unwrap().to_string(), "axis 0 0 1 1rad");
+}
+
+fn printable_op() -> impl Strategy<Value = Op> {
+    let v = || prop::array::uniform3(-1.0e4f32..1.0e4).prop_map(Vec3::from_array);
+    let angle = || -10.0f32..10.0;
+    prop_oneof![
+        v().prop_map(Op::Translate),
+        v().prop_map(Op::Scale),
+        (0usize..6, -5.0f32..5.0).prop_map(|(i, factor)| Op::Shear { axes: ShearAxes::ALL[i].1, factor }),
+        (0usize..3, angle())
+            .prop_map(|(i, angle)| Op::Rotate { axis: [Axis::X, Axis::Y, Axis::Z][i], angle }),
+        (0usize..12, prop::bool::ANY, prop::array::uniform3(angle())).prop_map(|(i, intrinsic, angles)| {
+            let frame = if intrinsic { Frame::Intrinsic } else { Frame::Extrinsic };
+            Op::Euler(Euler::new(Order::ALL[i], frame, angles).unwrap())
+        }),
+        (v(), angle(), v())
+            .prop_filter("nonzero axis", |(a, _, _)| a.length() > 1e-3)
+            .prop_map(|(axis, angle, through)| Op::AxisAngle { axis, angle, through }),
+        prop::array::uniform4(-1.0f32..1.0)
+            .prop_filter("nonzero", |q| q.iter().any(|c| c.abs() > 0.1))
+            .prop_map(|[x, y, z, w]| {
+                let n = (x * x + y * y + z * z + w * w).sqrt();
+                Op::Quat(Quaternion::new(x / n, y / n, z / n, w / n))
+            }),
+        prop::array::uniform16(-1.0e4f32..1.0e4).prop_map(|m| Op::Matrix(Mat4::from_cols_array(&m))),
+    ]
+}
+
+proptest! {
+    #[test]
+    fn printing_then_parsing_is_the_identity(op in printable_op()) {
+        let printed = op.to_string();
+        prop_assert_eq!(printed.parse::<Op>().unwrap(), op, "{}", printed);
     }
 }

@@ -40,6 +40,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+use std::fmt;
 use std::str::FromStr;
 
 use glam::{Mat4, Vec3};
@@ -120,6 +121,28 @@ pub enum ShearAxes {
 }
 
 impl ShearAxes {
+    /// All six, as the `shear` op spells them.
+    pub const ALL: [(&'static str, ShearAxes); 6] = [
+        ("xy", ShearAxes::Xy),
+        ("xz", ShearAxes::Xz),
+        ("yx", ShearAxes::Yx),
+        ("yz", ShearAxes::Yz),
+        ("zx", ShearAxes::Zx),
+        ("zy", ShearAxes::Zy),
+    ];
+
+    /// The op word for this pair: `xy`, `xz`, ...
+    pub fn keyword(self) -> &'static str {
+        match self {
+            ShearAxes::Xy => "xy",
+            ShearAxes::Xz => "xz",
+            ShearAxes::Yx => "yx",
+            ShearAxes::Yz => "yz",
+            ShearAxes::Zx => "zx",
+            ShearAxes::Zy => "zy",
+        }
+    }
+
     /// The [`Shear`] with only this factor set.
     pub fn with_factor(self, factor: f32) -> Shear {
         let zero = Shear::default();
@@ -265,6 +288,65 @@ impl Op {
             }
         };
         finite_matrix("the op's matrix", m)
+    }
+}
+
+/// The canonical op string: parsing it gives back an equal [`Op`]. Angles
+/// are written in radians and numbers with the shortest digits that read
+/// back to the same `f32`, so the round trip is exact.
+///
+/// ```
+/// use gimbal::transform::op::Op;
+/// let op: Op = "rotate-x 90deg".parse()?;
+/// assert_eq!(op.to_string(), "rotate-x 1.5707964rad");
+/// assert_eq!(op.to_string().parse::<Op>()?, op);
+/// # Ok::<(), gimbal::transform::op::OpError>(())
+/// ```
+impl fmt::Display for Op {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let name = self.name();
+        match self {
+            Op::Translate(t) => write!(f, "{name} {} {} {}", t.x, t.y, t.z),
+            Op::Scale(s) if s.x == s.y && s.y == s.z => write!(f, "{name} {}", s.x),
+            Op::Scale(s) => write!(f, "{name} {} {} {}", s.x, s.y, s.z),
+            Op::Shear { axes, factor } => write!(f, "{name} {} {factor}", axes.keyword()),
+            Op::Reflect(plane) => write!(f, "{name} {}", plane_keyword(*plane)),
+            Op::Rotate { angle, .. } => write!(f, "{name} {angle}rad"),
+            Op::Euler(e) => {
+                let [a, b, c] = e.angles;
+                write!(f, "{name} {} {a}rad {b}rad {c}rad {}", e.order, e.frame)
+            }
+            Op::AxisAngle { axis, angle, through } => {
+                write!(f, "{name} {} {} {} {angle}rad", axis.x, axis.y, axis.z)?;
+                if *through != Vec3::ZERO {
+                    write!(f, " through {} {} {}", through.x, through.y, through.z)?;
+                }
+                Ok(())
+            }
+            Op::Quat(q) => write!(f, "{name} {} {} {} {}", q.x, q.y, q.z, q.w),
+            Op::Matrix(m) => {
+                f.write_str(name)?;
+                for r in 0..4 {
+                    for entry in m.row(r).to_array() {
+                        write!(f, " {entry}")?;
+                    }
+                }
+                Ok(())
+            }
+            Op::Perspective { fovy, aspect, near, far } => {
+                write!(f, "{name} {fovy}rad {aspect} {near} {far}")
+            }
+            Op::Ortho { left, right, bottom, top, near, far } => {
+                write!(f, "{name} {left} {right} {bottom} {top} {near} {far}")
+            }
+            Op::Basis(b) => {
+                f.write_str(name)?;
+                for v in [b.u, b.v, b.w, b.origin] {
+                    write!(f, " {} {} {}", v.x, v.y, v.z)?;
+                }
+                Ok(())
+            }
+        }
     }
 }
 
@@ -438,8 +520,7 @@ impl<'a> Words<'a> {
             "shear" => self.parse_shear(),
             "reflect" => {
                 self.expect_count(&[1])?;
-                let planes = [("xy", Plane::Xy), ("xz", Plane::Xz), ("yz", Plane::Yz)];
-                Ok(Op::Reflect(self.keyword(0, "a coordinate plane", &planes)?))
+                Ok(Op::Reflect(self.keyword(0, "a coordinate plane", &PLANES)?))
             }
             "rotate-x" => self.parse_rotate(Axis::X),
             "rotate-y" => self.parse_rotate(Axis::Y),
@@ -471,14 +552,7 @@ impl<'a> Words<'a> {
 
     fn parse_shear(&self) -> Result<Op, OpError> {
         self.expect_count(&[2])?;
-        let pairs = [
-            ("xy", ShearAxes::Xy),
-            ("xz", ShearAxes::Xz),
-            ("yx", ShearAxes::Yx),
-            ("yz", ShearAxes::Yz),
-            ("zx", ShearAxes::Zx),
-            ("zy", ShearAxes::Zy),
-        ];
+        let pairs = ShearAxes::ALL;
         let axes = self.keyword(0, "a shear pair", &pairs)?;
         Ok(Op::Shear { axes, factor: self.number(1, "the factor S")? })
     }
@@ -575,6 +649,17 @@ impl<'a> Words<'a> {
         let w = self.vec3(6, ["WX", "WY", "WZ"])?;
         let origin = if self.values.len() == 12 { self.vec3(9, ["EX", "EY", "EZ"])? } else { Vec3::ZERO };
         Ok(Op::Basis(Basis3 { u, v, w, origin }))
+    }
+}
+
+/// The coordinate planes as the `reflect` op spells them.
+const PLANES: [(&str, Plane); 3] = [("xy", Plane::Xy), ("xz", Plane::Xz), ("yz", Plane::Yz)];
+
+fn plane_keyword(plane: Plane) -> &'static str {
+    match plane {
+        Plane::Xy => "xy",
+        Plane::Xz => "xz",
+        Plane::Yz => "yz",
     }
 }
 
