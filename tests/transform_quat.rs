@@ -122,6 +122,31 @@ fn bad_quaternions_and_axes_are_errors() {
 }
 
 #[test]
+fn extreme_magnitudes_normalize_invert_and_rotate() {
+    let unit = Quaternion::new(0.0, 0.6, 0.0, 0.8);
+    for k in [1e-30f32, 1e-20, 1e20, 1e30] {
+        let q = Quaternion::new(0.0, 0.6 * k, 0.0, 0.8 * k);
+        assert!(q_close(q.normalize().unwrap(), unit, 1e-6), "k = {k}");
+        let inverse = q.inverse().unwrap();
+        let product = q * inverse;
+        assert!(q_close(product, Quaternion::IDENTITY, 1e-5), "k = {k}: {product:?}");
+        assert!(q.rotate(Vec3::Z).abs_diff_eq(unit.rotate(Vec3::Z), 1e-5), "k = {k}");
+    }
+    // Inverses that do not fit in f32 are errors, not infinities.
+    let subnormal = Quaternion::new(0.0, 0.0, 0.0, 1e-40);
+    assert!(q_close(subnormal.normalize().unwrap(), Quaternion::IDENTITY, 0.0));
+    assert!(matches!(subnormal.inverse(), Err(TransformError::OutOfDomain(_))));
+    assert!(subnormal.rotate(Vec3::X).is_nan());
+    let huge = Quaternion::new(f32::MAX, f32::MAX, f32::MAX, f32::MAX);
+    assert!(q_close(huge.normalize().unwrap(), Quaternion::new(0.5, 0.5, 0.5, 0.5), 1e-7));
+    assert!(matches!(huge.inverse(), Err(TransformError::OutOfDomain(_))));
+    assert_eq!(
+        slerp(Quaternion::IDENTITY, huge, 0.5),
+        Err(TransformError::NonUnitQuaternion { norm: f32::INFINITY })
+    );
+}
+
+#[test]
 fn from_mat3_handles_half_turns_and_the_identity() {
     assert_eq!(Quaternion::from_mat3(Mat3::IDENTITY).unwrap(), Quaternion::IDENTITY);
     // Half turns: trace −1, w = 0; Shepperd's method picks the largest diagonal.

@@ -155,20 +155,27 @@ impl Quaternion {
 
     /// `q / |q|`, the lecture's `normalize(q)`.
     ///
+    /// Any non-zero finite quaternion normalizes: when `|q|²` would
+    /// underflow or overflow `f32` (components beyond about `1e±19`), `q` is
+    /// first divided by its largest component.
+    ///
     /// # Errors
-    /// [`TransformError::ZeroQuaternion`] for the zero quaternion (or one so
-    /// small its squared norm underflows), [`TransformError::NotFinite`] for
-    /// NaN or infinite components.
+    /// [`TransformError::ZeroQuaternion`] for the zero quaternion,
+    /// [`TransformError::NotFinite`] for NaN or infinite components.
     ///
     /// ```
     /// use gimbal::transform::quaternion::Quaternion;
     /// let q = Quaternion::new(0.0, 3.0, 0.0, 4.0).normalize().unwrap();
     /// assert_eq!(q, Quaternion::new(0.0, 0.6, 0.0, 0.8));
+    /// let tiny = Quaternion::new(0.0, 3e-30, 0.0, 4e-30).normalize().unwrap();
+    /// assert!((tiny.y - 0.6).abs() < 1e-7 && (tiny.w - 0.8).abs() < 1e-7);
     /// assert!(Quaternion::new(0.0, 0.0, 0.0, 0.0).normalize().is_err());
     /// ```
     pub fn normalize(self) -> Result<Self, TransformError> {
-        let norm = self.checked_norm()?;
-        Ok(self.scaled(1.0 / norm))
+        let largest = self.largest_component()?;
+        // Why: with the largest component ±1 the squared norm lies in 1..=4.
+        let base = if self.dot(self).is_normal() { self } else { self.divided(largest) };
+        Ok(base.divided(base.norm()))
     }
 
     /// The conjugate `q̄ = (r, −v)`.
@@ -186,7 +193,9 @@ impl Quaternion {
     ///
     /// # Errors
     /// [`TransformError::ZeroQuaternion`] for the zero quaternion,
-    /// [`TransformError::NotFinite`] for NaN or infinite components.
+    /// [`TransformError::NotFinite`] for NaN or infinite components,
+    /// [`TransformError::OutOfDomain`] when the inverse does not fit in
+    /// `f32` (norm below about `1e-38` or above about `3e38`).
     ///
     /// ```
     /// use gimbal::transform::quaternion::Quaternion;
@@ -194,16 +203,31 @@ impl Quaternion {
     /// assert_eq!(q.inverse().unwrap(), Quaternion::new(0.0, 0.0, 0.0, 0.5));
     /// ```
     pub fn inverse(self) -> Result<Self, TransformError> {
-        let norm = self.checked_norm()?;
-        Ok(self.conjugate().scaled(1.0 / (norm * norm)))
+        let largest = self.largest_component()?;
+        let squared_norm = self.dot(self);
+        if squared_norm.is_normal() {
+            return Ok(self.conjugate().scaled(1.0 / squared_norm));
+        }
+        // |q|² under- or overflows: q⁻¹ = (q̄/|q|)/|q| with |q| computed
+        // from q divided by its largest component.
+        let norm = largest * self.divided(largest).norm();
+        let inverse = self.normalize()?.conjugate().divided(norm);
+        if norm.is_finite() && inverse.is_finite() {
+            Ok(inverse)
+        } else {
+            Err(TransformError::OutOfDomain(format!(
+                "the quaternion's norm {norm:e} is out of range: its inverse does not fit in f32"
+            )))
+        }
     }
 
     /// Rotates `v`, computed literally as the lecture writes it:
     /// `v' = q v_q q⁻¹` with `v_q = (0, v)`, keeping the vector part.
     ///
     /// Because `q⁻¹ = q̄/|q|²`, any non-zero `q` rotates without scaling
-    /// (`kq` and `q` rotate alike). The zero quaternion has no inverse: it
-    /// gives NaN components; [`Quaternion::try_rotate`] reports it instead.
+    /// (`kq` and `q` rotate alike). A quaternion without an inverse (zero,
+    /// or see [`Quaternion::inverse`]) gives NaN components;
+    /// [`Quaternion::try_rotate`] reports why instead.
     ///
     /// ```
     /// use gimbal::transform::quaternion::Quaternion;
@@ -212,8 +236,10 @@ impl Quaternion {
     /// assert!(q.rotate(Vec3::X).abs_diff_eq(Vec3::Y, 1e-6));
     /// ```
     pub fn rotate(self, v: Vec3) -> Vec3 {
-        let inverse = self.conjugate().scaled(1.0 / self.dot(self));
-        (self * Quaternion::from_scalar_vector(0.0, v) * inverse).vector()
+        match self.inverse() {
+            Ok(inverse) => (self * Quaternion::from_scalar_vector(0.0, v) * inverse).vector(),
+            Err(_) => Vec3::NAN,
+        }
     }
 
     /// [`Quaternion::rotate`], with an error instead of NaN for a quaternion
@@ -386,23 +412,32 @@ impl Quaternion {
         )
     }
 
-    /// The norm, or why it cannot be divided by.
-    fn checked_norm(self) -> Result<f32, TransformError> {
-        if ![self.x, self.y, self.z, self.w].iter().all(|c| c.is_finite()) {
+    /// Every component divided by `k`.
+    fn divided(self, k: f32) -> Self {
+        Quaternion::new(self.x / k, self.y / k, self.z / k, self.w / k)
+    }
+
+    /// True when no component is NaN or infinite.
+    fn is_finite(self) -> bool {
+        [self.x, self.y, self.z, self.w].iter().all(|c| c.is_finite())
+    }
+
+    /// The largest absolute component, or why `q` cannot be divided by.
+    fn largest_component(self) -> Result<f32, TransformError> {
+        if !self.is_finite() {
             return Err(TransformError::NotFinite { what: "quaternion" });
         }
-        let norm = self.norm();
-        if norm == 0.0 || !norm.is_finite() {
-            // A zero norm here also covers components so small that their
-            // squares underflow: such a quaternion has no usable direction.
+        let largest = [self.x, self.y, self.z, self.w].iter().fold(0.0f32, |m, c| m.max(c.abs()));
+        if largest == 0.0 {
             return Err(TransformError::ZeroQuaternion);
         }
-        Ok(norm)
+        Ok(largest)
     }
 
     /// The quaternion itself if it is unit within [`UNIT_TOLERANCE`].
     fn checked_unit(self) -> Result<Self, TransformError> {
-        let norm = self.checked_norm()?;
+        let largest = self.largest_component()?;
+        let norm = largest * self.divided(largest).norm();
         if (norm - 1.0).abs() > UNIT_TOLERANCE {
             return Err(TransformError::NonUnitQuaternion { norm });
         }
