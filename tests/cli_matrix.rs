@@ -156,3 +156,19 @@ fn bad_apply_and_missing_ops_are_usage_errors() {
     assert!(!output.status.success());
     assert!(String::from_utf8_lossy(&output.stderr).contains("<OP>"));
 }
+
+#[test]
+fn an_overflowing_product_is_an_error() {
+    let stderr = matrix_err(&["scale 1e30", "scale 1e30"]);
+    assert!(stderr.contains("composing the ops") && stderr.contains("overflows"), "{stderr}");
+}
+
+#[test]
+fn help_lists_every_op() {
+    let output = gimbal(&["matrix", "--help"]);
+    assert!(output.status.success());
+    let help = String::from_utf8(output.stdout).expect("utf-8 help");
+    for name in gimbal::transform::op::OP_NAMES {
+        assert!(help.contains(name), "`{name}` missing from help:\n{help}");
+    }
+}

@@ -11,12 +11,18 @@ use glam::{Mat4, Vec3};
 
 /// Arguments of `gimbal matrix`.
 #[derive(Debug, clap::Args)]
-#[command(after_help = "Ops, one quoted argument each: translate X Y Z | scale S | scale X Y Z | \
-    shear xy|xz|yx|yz|zx|zy S | reflect xy|xz|yz | rotate-x|rotate-y|rotate-z A | \
-    euler ORDER A1 A2 A3 [extrinsic|intrinsic] | axis X Y Z A [through PX PY PZ] | quat X Y Z W | \
-    matrix M00 ... M33 | perspective FOVY ASPECT NEAR FAR | ortho L R B T N F | \
-    basis UX UY UZ VX VY VZ WX WY WZ [EX EY EZ]. Angles carry a unit: 30deg or 0.5rad.\n\n\
-    Example: gimbal matrix --apply 1,0,0 \"rotate-z 90deg\" \"translate 1 0 0\"")]
+#[command(after_help = "\
+Ops (one quoted argument each; angles carry a unit, 30deg or 0.5rad):
+  translate X Y Z                scale S | scale X Y Z
+  shear xy|xz|yx|yz|zx|zy S      reflect xy|xz|yz
+  rotate-x|rotate-y|rotate-z A   euler ORDER A1 A2 A3 [extrinsic|intrinsic]
+  axis X Y Z A [through PX PY PZ]
+  quat X Y Z W                   matrix M00 M01 ... M33 (row by row)
+  perspective FOVY ASPECT NEAR FAR
+  ortho LEFT RIGHT BOTTOM TOP NEAR FAR
+  basis UX UY UZ VX VY VZ WX WY WZ [EX EY EZ]
+
+Example: gimbal matrix --apply 1,0,0 \"rotate-z 90deg\" \"translate 1 0 0\"")]
 pub struct MatrixArgs {
     /// Print a LaTeX `bmatrix` instead of plain rows.
     #[arg(long)]

@@ -369,7 +369,12 @@ fn unit_quaternion_matrix(q: Quaternion) -> Result<Mat4, TransformError> {
 /// Errors: the first op whose matrix fails, or a product that overflows.
 pub fn compose(ops: &[Op]) -> Result<Mat4, TransformError> {
     let m = ops.iter().try_fold(Mat4::IDENTITY, |m, op| Ok::<_, TransformError>(op.matrix()? * m))?;
-    finite_matrix("the composed matrix", m)
+    if !m.is_finite() {
+        return Err(TransformError::OutOfDomain(
+            "the composed matrix overflows f32 (an entry became infinite or NaN)".to_string(),
+        ));
+    }
+    Ok(m)
 }
 
 impl FromStr for Op {
