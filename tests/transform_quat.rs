@@ -351,6 +351,14 @@ proptest! {
     }
 
     #[test]
+    fn matrix_round_trip_near_half_turns(axis in axis_strategy(), shortfall in 0.0f32..1e-2) {
+        // Near π the trace is near −1 and w near 0: the case Shepperd's choice exists for.
+        let q = Quaternion::from_axis_angle(axis, PI - shortfall).unwrap();
+        let back = Quaternion::from_mat3(q.to_mat3()).unwrap();
+        prop_assert!(same_rotation(back, q, 1e-5), "{back:?} vs {q:?}");
+    }
+
+    #[test]
     fn from_mat3_matches_glam_from_mat3(q in unit_quaternion()) {
         let m = q.to_mat3();
         let glams = Quaternion::from_glam(Quat::from_mat3(&m));
