@@ -316,3 +316,22 @@ proptest! {
         assert_near!(image, 2.0 * p - q, 1e-4);
     }
 }
+
+proptest! {
+    #[test]
+    fn line_reflection_is_an_involution_with_determinant_minus_one(
+        point in prop::array::uniform2(-5.0f32..5.0),
+        direction in prop::array::uniform2(-5.0f32..5.0),
+        q in prop::array::uniform2(-5.0f32..5.0),
+    ) {
+        let (point, direction, q) = (Vec2::from_array(point), Vec2::from_array(direction), Vec2::from_array(q));
+        prop_assume!(direction.length() > 0.1);
+        let m = planar::reflection_across_line(point, direction).unwrap();
+        prop_assert!((m.determinant() + 1.0).abs() < 1e-4);
+        assert_near!(m * m, Mat3::IDENTITY, 1e-4);
+        // Points on the line stay put; the midpoint of q and its image lies on the line.
+        assert_near!(m.transform_point2(point + 0.7 * direction), point + 0.7 * direction, 1e-4);
+        let midpoint = (q + m.transform_point2(q)) / 2.0;
+        prop_assert!((midpoint - point).perp_dot(direction.normalize()).abs() < 1e-3);
+    }
+}

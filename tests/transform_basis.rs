@@ -208,3 +208,28 @@ fn look_at_rejects_degenerate_cameras() {
     assert!(matches!(look_at(eye, Vec3::ZERO, Vec3::ZERO), Err(TransformError::ZeroVector { .. })));
     assert!(matches!(look_at(Vec3::NAN, Vec3::ZERO, Vec3::Y), Err(TransformError::NotFinite { .. })));
 }
+
+proptest! {
+    #[test]
+    fn planar_parent_to_child_after_child_to_parent_is_identity(
+        u in prop::array::uniform2(-10.0f32..10.0),
+        v in prop::array::uniform2(-10.0f32..10.0),
+        e in prop::array::uniform2(-10.0f32..10.0),
+    ) {
+        let (u, v) = (Vec2::from_array(u), Vec2::from_array(v));
+        prop_assume!(u.perp_dot(v).abs() > 0.2 * u.length() * v.length() && u.length() > 0.5 && v.length() > 0.5);
+        let basis = Basis2 { u, v, origin: Vec2::from_array(e) };
+        assert_near!(basis.parent_to_child().unwrap() * basis.child_to_parent(), Mat3::IDENTITY, 1e-4);
+    }
+
+    #[test]
+    fn planar_rotated_frames_are_inverted_by_their_rows(angle in -6.0f32..6.0, e in prop::array::uniform2(-10.0f32..10.0)) {
+        let r = glam::Mat2::from_angle(angle);
+        let basis = Basis2 { u: r.x_axis, v: r.y_axis, origin: Vec2::from_array(e) };
+        prop_assert!(basis.is_orthonormal(1e-5));
+        let m = basis.parent_to_child().unwrap();
+        assert_near!(m.row(0).truncate(), r.x_axis, 1e-7);
+        assert_near!(m.row(1).truncate(), r.y_axis, 1e-7);
+        assert_near!(m * basis.child_to_parent(), Mat3::IDENTITY, 1e-4);
+    }
+}
