@@ -4,7 +4,7 @@
 use std::f32::consts::{FRAC_PI_2, PI};
 
 use gimbal::transform::TransformError;
-use gimbal::transform::axis_angle::{rodrigues, rodrigues_mat3, rotation_about_line, seven_steps, unit_axis};
+use gimbal::transform::axis_angle::{rodrigues, rodrigues_mat3, rotation_about_line, seven_steps};
 use glam::{Mat3, Mat4, Vec3, Vec4};
 use proptest::prelude::*;
 
@@ -134,13 +134,15 @@ fn bad_arguments_are_errors() {
 }
 
 #[test]
-fn unit_axis_survives_extreme_lengths() {
-    assert_eq!(unit_axis(Vec3::new(0.0, 1e-30, 0.0), "a").unwrap(), Vec3::Y);
-    assert_eq!(unit_axis(Vec3::new(0.0, 0.0, -1e30), "a").unwrap(), -Vec3::Z);
-    let tiny = unit_axis(Vec3::new(1e-40, 1e-40, 0.0), "a").unwrap();
-    assert!(tiny.abs_diff_eq(Vec3::new(1.0, 1.0, 0.0).normalize(), 1e-6));
-    let huge = unit_axis(Vec3::splat(f32::MAX), "a").unwrap();
-    assert!(huge.abs_diff_eq(Vec3::ONE.normalize(), 1e-6));
+fn axes_of_extreme_length_keep_their_direction() {
+    // Squared lengths that under- or overflow f32 must not lose the direction.
+    let angle = 0.9;
+    let z = rodrigues(Vec3::Z, angle).unwrap();
+    assert_eq!(rodrigues(Vec3::new(0.0, 0.0, 1e-30), angle).unwrap(), z);
+    assert_eq!(rodrigues(Vec3::new(0.0, 0.0, 1e30), angle).unwrap(), z);
+    let diagonal = rodrigues(Vec3::new(1.0, 1.0, 0.0), angle).unwrap();
+    assert!(rodrigues(Vec3::new(1e-40, 1e-40, 0.0), angle).unwrap().abs_diff_eq(diagonal, 1e-6));
+    assert!(rodrigues(Vec3::new(f32::MAX, f32::MAX, 0.0), angle).unwrap().abs_diff_eq(diagonal, 1e-6));
 }
 
 proptest! {

@@ -5,7 +5,10 @@
 use std::f32::consts::{FRAC_PI_2, PI};
 
 use gimbal::transform::TransformError;
-use gimbal::transform::euler::{Axis, Euler, Frame, GIMBAL_LOCK_TOLERANCE, Order, yaw_pitch_roll};
+use gimbal::transform::atomic;
+use gimbal::transform::euler::{
+    Axis, Euler, Frame, GIMBAL_LOCK_TOLERANCE, Order, elemental_rotation, yaw_pitch_roll,
+};
 use gimbal::transform::quaternion::Quaternion;
 use glam::{EulerRot, Mat3, Vec3};
 use proptest::prelude::*;
@@ -65,17 +68,29 @@ fn elemental_rotations_are_the_lecture_matrices() {
     let angle = s.atan2(c);
     let close =
         |m: Mat3, rows: [[f32; 3]; 3]| m.abs_diff_eq(Mat3::from_cols_array_2d(&rows).transpose(), 1e-6);
-    assert!(close(Axis::X.rotation(angle), [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]]));
-    assert!(close(Axis::Y.rotation(angle), [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]]));
-    assert!(close(Axis::Z.rotation(angle), [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]));
+    assert!(close(elemental_rotation(Axis::X, angle), [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]]));
+    assert!(close(elemental_rotation(Axis::Y, angle), [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]]));
+    assert!(close(elemental_rotation(Axis::Z, angle), [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]));
+}
+
+#[test]
+fn a_single_nonzero_angle_is_the_atomic_rotation_bit_for_bit() {
+    // `euler xyz a 0 0` and `rotate-x a` must render identically.
+    for angle in [-2.0f32, 0.3, 1.0] {
+        for frame in FRAMES {
+            assert_eq!(euler(Order::Xyz, frame, [angle, 0.0, 0.0]).to_matrix(), atomic::rotation_x(angle));
+            assert_eq!(euler(Order::Zyz, frame, [0.0, angle, 0.0]).to_matrix(), atomic::rotation_y(angle));
+            assert_eq!(euler(Order::Xyz, frame, [0.0, 0.0, angle]).to_matrix(), atomic::rotation_z(angle));
+        }
+    }
 }
 
 #[test]
 fn the_issue_s_zyx_example_in_both_frames() {
     let (a, b, c) = (0.3f32, -0.7, 1.1);
-    let rx = Axis::X.rotation(c);
-    let ry = Axis::Y.rotation(b);
-    let rz = Axis::Z.rotation(a);
+    let rx = elemental_rotation(Axis::X, c);
+    let ry = elemental_rotation(Axis::Y, b);
+    let rz = elemental_rotation(Axis::Z, a);
     assert_eq!(euler(Order::Zyx, Frame::Extrinsic, [a, b, c]).to_mat3(), rx * ry * rz);
     assert_eq!(euler(Order::Zyx, Frame::Intrinsic, [a, b, c]).to_mat3(), rz * ry * rx);
     assert_eq!(Frame::default(), Frame::Extrinsic);

@@ -16,37 +16,10 @@
 //! block, the translation column `T` is `p0 − R p0`, the `P` row is zero and
 //! `O` is 1.
 
-use glam::{Mat3, Mat4, Vec3, Vec4};
+use glam::{Mat3, Mat4, Vec3};
 
-use super::{TransformError, trig};
-
-/// Checks that `axis` is finite and non-zero and returns it with unit length.
-///
-/// The axis is first divided by its largest absolute component, so even an
-/// axis as short as `1e-30` (whose squared length underflows `f32`) or as
-/// long as `1e30` (whose squared length overflows) normalizes exactly as its
-/// direction says. `what` names the argument in the error.
-///
-/// ```
-/// use gimbal::transform::axis_angle::unit_axis;
-/// use glam::Vec3;
-///
-/// assert_eq!(unit_axis(Vec3::new(0.0, 0.0, 1e-30), "axis").unwrap(), Vec3::Z);
-/// assert!(unit_axis(Vec3::ZERO, "axis").is_err());
-/// ```
-pub fn unit_axis(axis: Vec3, what: &'static str) -> Result<Vec3, TransformError> {
-    if !axis.is_finite() {
-        return Err(TransformError::NotFinite { what });
-    }
-    let largest = axis.abs().max_element();
-    if largest == 0.0 {
-        return Err(TransformError::ZeroVector { what });
-    }
-    // Why: after this division the largest component is ±1, so the squared
-    // length lies in 1..=3 and neither underflows nor overflows.
-    let scaled = axis / largest;
-    Ok(scaled / scaled.length())
-}
+use super::general::{GeneralForm, mat3_from_rows};
+use super::{TransformError, atomic, trig, unit};
 
 /// The lecture's closed-form ("matrix form") rotation by `angle` radians
 /// about the axis through the origin with direction `axis`.
@@ -59,8 +32,10 @@ pub fn unit_axis(axis: Vec3, what: &'static str) -> Result<Vec3, TransformError>
 /// └ uz ux(1−c) − uy s  uz uy(1−c) + ux s  c + uz²(1−c)     ┘
 /// ```
 ///
-/// The axis is normalized first ([`unit_axis`]); a positive angle turns
-/// counter-clockwise when the axis points at the viewer (right-hand rule).
+/// The axis is normalized first (divided by its largest component, then by
+/// its length, so any finite non-zero axis has a direction); a positive
+/// angle turns counter-clockwise when the axis points at the viewer
+/// (right-hand rule).
 ///
 /// # Errors
 /// [`TransformError::ZeroVector`] for a zero axis,
@@ -75,7 +50,7 @@ pub fn unit_axis(axis: Vec3, what: &'static str) -> Result<Vec3, TransformError>
 /// assert!((m * Vec4::X).abs_diff_eq(Vec4::Y, 1e-6));
 /// ```
 pub fn rodrigues(axis: Vec3, angle: f32) -> Result<Mat4, TransformError> {
-    Ok(Mat4::from_mat3(rodrigues_mat3(axis, angle)?))
+    Ok(GeneralForm::from_linear(rodrigues_mat3(axis, angle)?).to_matrix())
 }
 
 /// The 3×3 block of [`rodrigues`] (the `L` block alone).
@@ -91,13 +66,13 @@ pub fn rodrigues(axis: Vec3, angle: f32) -> Result<Mat4, TransformError> {
 /// assert_eq!(m * Vec3::X, Vec3::X);
 /// ```
 pub fn rodrigues_mat3(axis: Vec3, angle: f32) -> Result<Mat3, TransformError> {
-    let u = unit_axis(axis, "rotation axis")?;
+    let u = unit("rotation axis", axis)?;
     if !angle.is_finite() {
         return Err(TransformError::NotFinite { what: "rotation angle" });
     }
     let (s, c) = trig::sin_cos(angle);
     let t = 1.0 - c;
-    Ok(rows3([
+    Ok(mat3_from_rows([
         [c + u.x * u.x * t, u.x * u.y * t - u.z * s, u.x * u.z * t + u.y * s],
         [u.y * u.x * t + u.z * s, c + u.y * u.y * t, u.y * u.z * t - u.x * s],
         [u.z * u.x * t - u.y * s, u.z * u.y * t + u.x * s, c + u.z * u.z * t],
@@ -125,10 +100,7 @@ pub fn rodrigues_mat3(axis: Vec3, angle: f32) -> Result<Mat3, TransformError> {
 pub fn rotation_about_line(axis: Vec3, angle: f32, through: Vec3) -> Result<Mat4, TransformError> {
     let r = rodrigues_mat3(axis, angle)?;
     let p0 = finite_point(through)?;
-    let t = p0 - r * p0;
-    let mut m = Mat4::from_mat3(r);
-    m.w_axis = Vec4::new(t.x, t.y, t.z, 1.0);
-    Ok(m)
+    Ok(GeneralForm { linear: r, translation: p0 - r * p0, ..GeneralForm::IDENTITY }.to_matrix())
 }
 
 /// One step of the lecture's seven-step rotation about an arbitrary axis.
@@ -199,7 +171,8 @@ impl SevenSteps {
 /// 7. `T(p0)`: undo the translation.
 ///
 /// Steps 2, 3, 5 and 6 take their sines and cosines straight from the axis
-/// components, so no angle is computed (nor any NaN at `d = 0`).
+/// components, so no angle is computed (nor any NaN at `d = 0`); step 4 is
+/// [`atomic::rotation_z`], the lecture's R_OZ.
 ///
 /// # Errors
 /// As [`rotation_about_line`].
@@ -215,7 +188,7 @@ impl SevenSteps {
 /// assert!(axis.abs_diff_eq(Vec3::Z, 1e-6));
 /// ```
 pub fn seven_steps(axis: Vec3, angle: f32, through: Vec3) -> Result<SevenSteps, TransformError> {
-    let u = unit_axis(axis, "rotation axis")?;
+    let u = unit("rotation axis", axis)?;
     if !angle.is_finite() {
         return Err(TransformError::NotFinite { what: "rotation angle" });
     }
@@ -226,19 +199,18 @@ pub fn seven_steps(axis: Vec3, angle: f32, through: Vec3) -> Result<SevenSteps, 
     let (cos_alpha, sin_alpha) = if d > 0.0 { (u.z / d, u.y / d) } else { (1.0, 0.0) };
     // (cos β, sin β): (a, 0, d) turned onto +z about y.
     let (cos_beta, sin_beta) = (d, -u.x);
-    let (sin_angle, cos_angle) = trig::sin_cos(angle);
     let rx = rotation_x_from(cos_alpha, sin_alpha);
     let ry = rotation_y_from(cos_beta, sin_beta);
     let step = |name, matrix| Step { name, matrix };
     Ok(SevenSteps {
         steps: [
-            step("translate p0 to the origin", Mat4::from_translation(-p0)),
-            step("rotate about x into the xz plane", Mat4::from_mat3(rx)),
-            step("rotate about y onto the z axis", Mat4::from_mat3(ry)),
-            step("rotate about z by the angle", Mat4::from_mat3(rotation_z_from(cos_angle, sin_angle))),
-            step("undo the rotation about y", Mat4::from_mat3(ry.transpose())),
-            step("undo the rotation about x", Mat4::from_mat3(rx.transpose())),
-            step("translate the origin back to p0", Mat4::from_translation(p0)),
+            step("translate p0 to the origin", atomic::translation(-p0)),
+            step("rotate about x into the xz plane", linear(rx)),
+            step("rotate about y onto the z axis", linear(ry)),
+            step("rotate about z by the angle", atomic::rotation_z(angle)),
+            step("undo the rotation about y", linear(ry.transpose())),
+            step("undo the rotation about x", linear(rx.transpose())),
+            step("translate the origin back to p0", atomic::translation(p0)),
         ],
     })
 }
@@ -250,20 +222,15 @@ fn finite_point(p: Vec3) -> Result<Vec3, TransformError> {
 
 /// The lecture's R_OX with its cosine and sine given.
 fn rotation_x_from(c: f32, s: f32) -> Mat3 {
-    rows3([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+    mat3_from_rows([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
 }
 
 /// The lecture's R_OY with its cosine and sine given.
 fn rotation_y_from(c: f32, s: f32) -> Mat3 {
-    rows3([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+    mat3_from_rows([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
 }
 
-/// The lecture's R_OZ with its cosine and sine given.
-fn rotation_z_from(c: f32, s: f32) -> Mat3 {
-    rows3([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-}
-
-/// A 3×3 matrix from its rows, as the lecture writes it (glam stores columns).
-pub(crate) fn rows3(rows: [[f32; 3]; 3]) -> Mat3 {
-    Mat3::from_cols_array_2d(&rows).transpose()
+/// A rotation in the general 4×4 form: `L` only.
+fn linear(l: Mat3) -> Mat4 {
+    GeneralForm::from_linear(l).to_matrix()
 }

@@ -35,11 +35,11 @@ use std::f32::consts::PI;
 use std::fmt;
 use std::str::FromStr;
 
-use glam::{Mat3, Mat4, Vec3};
+use glam::{Mat3, Mat4};
 
-use super::axis_angle::rows3;
+use super::general::GeneralForm;
 use super::quaternion::check_rotation;
-use super::{TransformError, trig};
+use super::{TransformError, atomic, trig};
 
 /// How close to gimbal lock a matrix must be for [`Euler::from_matrix`] to
 /// report it: `|cos(middle)|` (Tait–Bryan) or `|sin(middle)|` (proper),
@@ -53,61 +53,37 @@ use super::{TransformError, trig};
 /// outside it the general formulas are accurate.
 pub const GIMBAL_LOCK_TOLERANCE: f32 = 1e-5;
 
-/// A coordinate axis.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Axis {
-    /// The x axis.
-    X,
-    /// The y axis (up in gimbal's world).
-    Y,
-    /// The z axis (towards the viewer; the camera looks down −z).
-    Z,
+pub use super::Axis;
+
+/// The elemental rotation by `angle` radians about `axis`: the lecture's
+/// R_OX, R_OY or R_OZ, as [`atomic::rotation_about`] builds it (3×3 block),
+/// so `euler xyz a 0 0` and `rotate-x a` give the same bits.
+///
+/// ```
+/// use gimbal::transform::euler::{elemental_rotation, Axis};
+/// use glam::Vec3;
+/// let m = elemental_rotation(Axis::Z, std::f32::consts::FRAC_PI_2);
+/// assert!((m * Vec3::X).abs_diff_eq(Vec3::Y, 1e-6));
+/// ```
+pub fn elemental_rotation(axis: Axis, angle: f32) -> Mat3 {
+    Mat3::from_mat4(atomic::rotation_about(axis, angle))
 }
 
-impl Axis {
-    /// 0, 1 or 2.
-    pub fn index(self) -> usize {
-        match self {
-            Axis::X => 0,
-            Axis::Y => 1,
-            Axis::Z => 2,
-        }
+/// 0, 1 or 2 for x, y, z.
+fn axis_index(axis: Axis) -> usize {
+    match axis {
+        Axis::X => 0,
+        Axis::Y => 1,
+        Axis::Z => 2,
     }
+}
 
-    /// The unit vector along the axis.
-    pub fn unit(self) -> Vec3 {
-        match self {
-            Axis::X => Vec3::X,
-            Axis::Y => Vec3::Y,
-            Axis::Z => Vec3::Z,
-        }
-    }
-
-    /// The elemental rotation by `angle` radians about this axis: the
-    /// lecture's R_OX, R_OY or R_OZ (3×3 block).
-    ///
-    /// ```
-    /// use gimbal::transform::euler::Axis;
-    /// use glam::Vec3;
-    /// let m = Axis::Z.rotation(std::f32::consts::FRAC_PI_2);
-    /// assert!((m * Vec3::X).abs_diff_eq(Vec3::Y, 1e-6));
-    /// ```
-    pub fn rotation(self, angle: f32) -> Mat3 {
-        let (s, c) = trig::sin_cos(angle);
-        match self {
-            Axis::X => rows3([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]]),
-            Axis::Y => rows3([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]]),
-            Axis::Z => rows3([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]),
-        }
-    }
-
-    /// The letter, lowercase.
-    fn letter(self) -> char {
-        match self {
-            Axis::X => 'x',
-            Axis::Y => 'y',
-            Axis::Z => 'z',
-        }
+/// The axis's letter, lowercase.
+fn axis_letter(axis: Axis) -> char {
+    match axis {
+        Axis::X => 'x',
+        Axis::Y => 'y',
+        Axis::Z => 'z',
     }
 }
 
@@ -211,7 +187,7 @@ impl fmt::Display for Order {
     /// Lowercase, as in op strings: `zyx`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let [a, b, c] = self.axes();
-        write!(f, "{}{}{}", a.letter(), b.letter(), c.letter())
+        write!(f, "{}{}{}", axis_letter(a), axis_letter(b), axis_letter(c))
     }
 }
 
@@ -317,10 +293,10 @@ impl Euler {
     /// [`Euler::new`] rejects them) give a non-finite matrix.
     ///
     /// ```
-    /// use gimbal::transform::euler::{Axis, Euler, Frame, Order};
+    /// use gimbal::transform::euler::{elemental_rotation as r, Axis, Euler, Frame, Order};
     /// let (a, b, c) = (0.1, 0.2, 0.3);
     /// let e = Euler::new(Order::Zyx, Frame::Extrinsic, [a, b, c]).unwrap();
-    /// let expected = Axis::X.rotation(c) * Axis::Y.rotation(b) * Axis::Z.rotation(a);
+    /// let expected = r(Axis::X, c) * r(Axis::Y, b) * r(Axis::Z, a);
     /// assert_eq!(e.to_mat3(), expected);
     /// ```
     pub fn to_mat3(&self) -> Mat3 {
@@ -339,7 +315,7 @@ impl Euler {
     /// assert_eq!(e.to_matrix(), glam::Mat4::IDENTITY);
     /// ```
     pub fn to_matrix(&self) -> Mat4 {
-        Mat4::from_mat3(self.to_mat3())
+        GeneralForm::from_linear(self.to_mat3()).to_matrix()
     }
 
     /// The same rotation as Euler angles of another order and frame
@@ -411,7 +387,7 @@ impl Euler {
     /// The three elemental rotations, in the order of `angles`.
     fn elementals(&self) -> [Mat3; 3] {
         let axes = self.order.axes();
-        [0, 1, 2].map(|n| axes[n].rotation(self.angles[n]))
+        [0, 1, 2].map(|n| elemental_rotation(axes[n], self.angles[n]))
     }
 }
 
@@ -438,9 +414,9 @@ impl Euler {
 /// [`TransformError::NotFinite`] if an angle is NaN or infinite.
 ///
 /// ```
-/// use gimbal::transform::euler::{yaw_pitch_roll, Axis};
+/// use gimbal::transform::euler::{elemental_rotation as r, yaw_pitch_roll, Axis};
 /// let e = yaw_pitch_roll(0.5, 0.25, 0.125).unwrap();
-/// let expected = Axis::Y.rotation(0.5) * Axis::X.rotation(0.25) * Axis::Z.rotation(0.125);
+/// let expected = r(Axis::Y, 0.5) * r(Axis::X, 0.25) * r(Axis::Z, 0.125);
 /// assert_eq!(e.to_mat3(), expected);
 /// ```
 pub fn yaw_pitch_roll(yaw: f32, pitch: f32, roll: f32) -> Result<Euler, TransformError> {
@@ -500,7 +476,7 @@ impl GimbalLock {
 /// `[i, j, k]`. Returns the angles, and at gimbal lock `Some(sign)` with
 /// `R_j(b) e_k = sign · e_i`.
 fn decompose_intrinsic(m: Mat3, axes: [Axis; 3]) -> ([f32; 3], Option<f32>) {
-    let (i, j) = (axes[0].index(), axes[1].index());
+    let (i, j) = (axis_index(axes[0]), axis_index(axes[1]));
     let proper = axes[0] == axes[2];
     let third = 3 - i - j;
     // Relabel the axes (i, j, third) as (x, y, z): m' = P m Pᵀ with
@@ -521,11 +497,11 @@ fn decompose_intrinsic(m: Mat3, axes: [Axis; 3]) -> ([f32; 3], Option<f32>) {
     }
     // Lock: R_j(b) R_k(c) = R_i(±c) R_j(b), so m = R_i(a ± c) R_j(b).
     // Set c = 0 and read a from m R_j(b)ᵀ, a rotation about axis i.
-    let middle = axes[1].rotation(angles[1]);
+    let middle = elemental_rotation(axes[1], angles[1]);
     let about_i = m * middle.transpose();
     let (i1, i2) = ((i + 1) % 3, (i + 2) % 3);
     let first = trig::atan2(about_i.col(i1)[i2], about_i.col(i1)[i1]);
-    let lock_sign = middle.col(axes[2].index())[i];
+    let lock_sign = middle.col(axis_index(axes[2]))[i];
     ([first, angles[1], 0.0], Some(if lock_sign >= 0.0 { 1.0 } else { -1.0 }))
 }
 

@@ -16,8 +16,8 @@ use std::ops::{Mul, Neg};
 
 use glam::{Mat3, Mat4, Vec3};
 
-use super::axis_angle::unit_axis;
-use super::{TransformError, trig};
+use super::general::{GeneralForm, mat3_from_rows};
+use super::{TransformError, trig, unit};
 
 /// How far from 1 a norm may be for the quaternion to count as unit.
 ///
@@ -87,7 +87,7 @@ impl Quaternion {
     /// assert!(Quaternion::from_axis_angle(Vec3::ZERO, 1.0).is_err());
     /// ```
     pub fn from_axis_angle(axis: Vec3, angle: f32) -> Result<Self, TransformError> {
-        let u = unit_axis(axis, "rotation axis")?;
+        let u = unit("rotation axis", axis)?;
         if !angle.is_finite() {
             return Err(TransformError::NotFinite { what: "rotation angle" });
         }
@@ -281,7 +281,7 @@ impl Quaternion {
     /// ```
     pub fn to_mat3(self) -> Mat3 {
         let Quaternion { x, y, z, w } = self;
-        super::axis_angle::rows3([
+        mat3_from_rows([
             [1.0 - 2.0 * y * y - 2.0 * z * z, 2.0 * x * y - 2.0 * z * w, 2.0 * x * z + 2.0 * y * w],
             [2.0 * x * y + 2.0 * z * w, 1.0 - 2.0 * x * x - 2.0 * z * z, 2.0 * y * z - 2.0 * x * w],
             [2.0 * x * z - 2.0 * y * w, 2.0 * y * z + 2.0 * x * w, 1.0 - 2.0 * x * x - 2.0 * y * y],
@@ -296,7 +296,7 @@ impl Quaternion {
     /// assert_eq!(Quaternion::IDENTITY.to_mat4(), glam::Mat4::IDENTITY);
     /// ```
     pub fn to_mat4(self) -> Mat4 {
-        Mat4::from_mat3(self.to_mat3())
+        GeneralForm::from_linear(self.to_mat3()).to_matrix()
     }
 
     /// The unit quaternion of a rotation matrix, by Shepperd's method.
