@@ -92,6 +92,22 @@ fn orthonormal_3d_basis_uses_the_rows() {
 }
 
 #[test]
+fn general_bases_of_any_scale_invert() {
+    // Long axes: the length products overflow f32, the inverse does not.
+    let long =
+        Basis3 { u: Vec3::X * 1e20, v: Vec3::new(1e20, 1e20, 0.0), w: Vec3::Z * 1e20, origin: Vec3::ONE };
+    let m = long.parent_to_child().unwrap();
+    assert_near!(
+        m.transform_point3(long.child_to_parent().transform_point3(Vec3::new(1.0, 2.0, 3.0))),
+        Vec3::new(1.0, 2.0, 3.0),
+        1e-5
+    );
+    let short = Basis2 { u: Vec2::new(1e-20, 0.0), v: Vec2::new(1e-20, 2e-20), origin: Vec2::ZERO };
+    let m = short.parent_to_child().unwrap();
+    assert_near!(m.transform_point2(Vec2::new(2e-20, 2e-20)), Vec2::new(1.0, 1.0), 1e-5);
+}
+
+#[test]
 fn singular_bases_are_errors() {
     let flat = Basis3 { u: Vec3::X, v: Vec3::Y, w: Vec3::new(1.0, 1.0, 0.0), origin: Vec3::ZERO };
     assert_eq!(flat.parent_to_child(), Err(TransformError::Singular { what: "the basis (u, v, w)" }));

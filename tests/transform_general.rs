@@ -290,6 +290,11 @@ fn dependence_is_judged_relative_to_length() {
     // Short but perpendicular vectors are independent.
     let m = linear_map_2d(Vec2::new(1e-3, 0.0), Vec2::new(0.0, 1e-3), Vec2::X, Vec2::Y).unwrap();
     assert_near!(m, Mat3::from_scale(Vec2::splat(1000.0)), 1e-2);
+    // Long vectors whose length product overflows f32 are still independent.
+    let m = linear_map_2d(Vec2::new(1e20, 0.0), Vec2::new(0.0, 1e20), Vec2::X, Vec2::Y).unwrap();
+    assert_near!(m, Mat3::from_scale(Vec2::splat(1e-20)), 1e-26);
+    let m = linear_map_3d(Vec3::X * 1e15, Vec3::Y * 1e15, Vec3::Z * 1e15, Vec3::X, Vec3::Y, Vec3::Z).unwrap();
+    assert_near!(m, Mat4::from_scale(Vec3::splat(1e-15)), 1e-21);
 }
 
 fn vec3() -> impl Strategy<Value = Vec3> {

@@ -20,7 +20,7 @@
 use glam::{Mat2, Mat3, Mat4, Vec2, Vec3};
 
 use super::general::GeneralForm;
-use super::linear_map::DEPENDENCE_TOLERANCE;
+use super::linear_map::{inverse_of_columns_2d, inverse_of_columns_3d};
 use super::{TransformError, ensure_finite};
 
 /// The tolerance [`Basis2::parent_to_child`] and [`Basis3::parent_to_child`]
@@ -84,13 +84,8 @@ impl Basis2 {
         let linear = if self.is_orthonormal(ORTHONORMAL_TOLERANCE) {
             Mat2::from_cols(self.u, self.v).transpose()
         } else {
-            let columns = Mat2::from_cols(self.u, self.v);
-            let scale = self.u.length() * self.v.length();
-            let regular = columns.determinant().abs() > DEPENDENCE_TOLERANCE * scale;
-            if !regular {
-                return Err(TransformError::Singular { what: "the basis (u, v)" });
-            }
-            columns.inverse()
+            inverse_of_columns_2d(self.u, self.v)
+                .ok_or(TransformError::Singular { what: "the basis (u, v)" })?
         };
         // p_C = L⁻¹ (p_P − e): the translation is −L⁻¹ e.
         let translation = -(linear * self.origin);
@@ -157,12 +152,8 @@ impl Basis3 {
         let linear = if self.is_orthonormal(ORTHONORMAL_TOLERANCE) {
             columns.transpose()
         } else {
-            let scale = self.u.length() * self.v.length() * self.w.length();
-            let regular = columns.determinant().abs() > DEPENDENCE_TOLERANCE * scale;
-            if !regular {
-                return Err(TransformError::Singular { what: "the basis (u, v, w)" });
-            }
-            columns.inverse()
+            inverse_of_columns_3d(self.u, self.v, self.w)
+                .ok_or(TransformError::Singular { what: "the basis (u, v, w)" })?
         };
         let form = GeneralForm { linear, translation: -(linear * self.origin), ..GeneralForm::IDENTITY };
         super::finite_matrix("the parent-to-child matrix", form.to_matrix())
