@@ -37,6 +37,7 @@ use std::str::FromStr;
 
 use glam::{Mat3, Mat4};
 
+pub use super::Axis;
 use super::general::GeneralForm;
 use super::quaternion::check_rotation;
 use super::{TransformError, atomic, trig};
@@ -47,13 +48,11 @@ use super::{TransformError, atomic, trig};
 /// ±90° (Tait–Bryan) or of 0°/180° (proper).
 ///
 /// Why this value: an exact lock built in `f32` (e.g. `radians(90)`) leaves
-/// about `1e-7` of rounding there, so it is detected with a hundredfold
-/// margin. In lock the returned angles rebuild the matrix to within twice
+/// rounding of about `1e-7` there (at most `1.5e-7` measured over all 24
+/// order/frame choices), so it is detected with a margin above fiftyfold. In lock the returned angles rebuild the matrix to within twice
 /// this tolerance (the outer axes are then at most that far from parallel);
 /// outside it the general formulas are accurate.
 pub const GIMBAL_LOCK_TOLERANCE: f32 = 1e-5;
-
-pub use super::Axis;
 
 /// The elemental rotation by `angle` radians about `axis`: the lecture's
 /// R_OX, R_OY or R_OZ, as [`atomic::rotation_about`] builds it (3×3 block),
