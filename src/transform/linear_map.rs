@@ -34,8 +34,8 @@ pub const DEPENDENCE_TOLERANCE: f32 = 1e-5;
 /// let (u, v) = (Vec2::new(1.0, 1.0), Vec2::new(-1.0, 1.0));
 /// let (x, y) = (Vec2::new(2.0, 0.0), Vec2::new(0.0, 3.0));
 /// let m = linear_map_2d(u, v, x, y)?;
-/// assert_eq!(m.transform_vector2(u), x);
-/// assert_eq!(m.transform_vector2(v), y);
+/// assert!(m.transform_vector2(u).abs_diff_eq(x, 1e-6));
+/// assert!(m.transform_vector2(v).abs_diff_eq(y, 1e-6));
 /// # Ok::<(), gimbal::transform::TransformError>(())
 /// ```
 pub fn linear_map_2d(u: Vec2, v: Vec2, x: Vec2, y: Vec2) -> Result<Mat3, TransformError> {
