@@ -249,3 +249,13 @@ proptest! {
         assert_near!(m * basis.child_to_parent(), Mat3::IDENTITY, 1e-4);
     }
 }
+
+#[test]
+fn look_at_tolerates_an_up_vector_slightly_off_the_view_direction() {
+    let eye = Vec3::new(0.0, 5.0, 0.0);
+    // sin(angle) ≈ 1e-5 < PARALLEL_TOLERANCE: refused.
+    assert!(look_at(eye, Vec3::ZERO, Vec3::new(1e-5, 1.0, 0.0)).is_err());
+    // sin(angle) ≈ 1e-3: accepted, and still agrees with glam.
+    let up = Vec3::new(1e-3, 1.0, 0.0);
+    assert_near!(look_at(eye, Vec3::ZERO, up).unwrap(), look_at_mat4(eye, Vec3::ZERO, up.normalize()), 1e-4);
+}

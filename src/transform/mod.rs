@@ -29,6 +29,16 @@
 //! | [`frame`] | General case for constructing coordinate system; look-at |
 //! | [`op`] | the text vocabulary of `gimbal matrix` and scene files |
 //!
+//! # Bad arguments
+//!
+//! Constructors whose arguments have a domain (a nonzero normal, independent
+//! vectors, `0 < near < far`, ...) return `Result<_, TransformError>` and
+//! never hand out a NaN or infinite matrix. The total ones (translation,
+//! scaling, shearing, the axis rotations, the 2D forms without a domain)
+//! return the matrix directly: finite arguments give a finite matrix, and a
+//! NaN argument shows up as NaN entries, so callers taking user input
+//! validate it first, as [`op`] does for every op string.
+//!
 //! ```
 //! use gimbal::transform::{atomic, general};
 //! use glam::Vec3;
