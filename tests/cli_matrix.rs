@@ -35,23 +35,29 @@ fn numbers(stdout: &str) -> Vec<Vec<f32>> {
 }
 
 #[test]
-fn translation_prints_four_aligned_rows() {
+fn translation_prints_four_rows_with_columns_aligned() {
     let out = matrix_ok(&["translate 1 -2 3.5"]);
+    // Each column is right-aligned to its own widest entry; two spaces apart.
     let expected = "\
-1.0000   0.0000  0.0000   1.0000
-0.0000   1.0000  0.0000  -2.0000
-0.0000   0.0000  1.0000   3.5000
-0.0000   0.0000  0.0000   1.0000
+1.0000  0.0000  0.0000   1.0000
+0.0000  1.0000  0.0000  -2.0000
+0.0000  0.0000  1.0000   3.5000
+0.0000  0.0000  0.0000   1.0000
 ";
-    // Every column is right-aligned to the widest entry (7 characters).
-    let aligned: String = expected
-        .lines()
-        .map(|line| {
-            let cells: Vec<String> = line.split_whitespace().map(|c| format!("{c:>7}")).collect();
-            cells.join("  ") + "\n"
-        })
-        .collect();
-    assert_eq!(out, aligned);
+    assert_eq!(out, expected);
+}
+
+#[test]
+fn the_applied_point_aligns_with_the_first_three_columns() {
+    let out = matrix_ok(&["--apply", "1,2,3", "translate 1000 -1000 0"]);
+    let expected = "\
+   1.0000     0.0000  0.0000   1000.0000
+   0.0000     1.0000  0.0000  -1000.0000
+   0.0000     0.0000  1.0000      0.0000
+   0.0000     0.0000  0.0000      1.0000
+1001.0000  -998.0000  3.0000
+";
+    assert_eq!(out, expected);
 }
 
 #[test]

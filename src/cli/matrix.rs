@@ -95,16 +95,24 @@ fn compact(x: f32) -> String {
     text.trim_end_matches('0').trim_end_matches('.').to_string()
 }
 
-/// The matrix row by row, columns right-aligned to the widest entry, then
-/// the applied point on one more line.
+/// The matrix row by row, each column right-aligned to its widest entry,
+/// then the applied point on one more line, aligned with the first three
+/// columns.
 fn plain(matrix: &Mat4, point: Option<Vec3>) -> String {
-    let rows: Vec<[String; 4]> = (0..4).map(|r| matrix.row(r).to_array().map(fixed)).collect();
-    let point_entries = point.map(|p| p.to_array().map(fixed));
-    let width =
-        rows.iter().flatten().chain(point_entries.iter().flatten()).map(String::len).max().unwrap_or(1);
+    let mut lines: Vec<Vec<String>> = (0..4).map(|r| matrix.row(r).to_array().map(fixed).to_vec()).collect();
+    if let Some(p) = point {
+        lines.push(p.to_array().map(fixed).to_vec());
+    }
+    let mut widths = [0usize; 4];
+    for line in &lines {
+        for (width, cell) in widths.iter_mut().zip(line) {
+            *width = (*width).max(cell.len());
+        }
+    }
     let mut out = String::new();
-    for row in rows.iter().map(|r| r.as_slice()).chain(point_entries.as_ref().map(|p| p.as_slice())) {
-        let cells: Vec<String> = row.iter().map(|cell| format!("{cell:>width$}")).collect();
+    for line in &lines {
+        let cells: Vec<String> =
+            line.iter().zip(widths).map(|(cell, width)| format!("{cell:>width$}")).collect();
         let _ = writeln!(out, "{}", cells.join("  "));
     }
     out
