@@ -50,13 +50,13 @@ fn translation_prints_four_rows_with_columns_aligned() {
 #[test]
 fn the_applied_point_aligns_with_the_first_three_columns() {
     let out = matrix_ok(&["--apply", "1,2,3", "translate 1000 -1000 0"]);
-    let expected = "\
-   1.0000     0.0000  0.0000   1000.0000
-   0.0000     1.0000  0.0000  -1000.0000
-   0.0000     0.0000  1.0000      0.0000
-   0.0000     0.0000  0.0000      1.0000
-1001.0000  -998.0000  3.0000
-";
+    let expected = concat!(
+        "   1.0000     0.0000  0.0000   1000.0000\n",
+        "   0.0000     1.0000  0.0000  -1000.0000\n",
+        "   0.0000     0.0000  1.0000      0.0000\n",
+        "   0.0000     0.0000  0.0000      1.0000\n",
+        "1001.0000  -998.0000  3.0000\n",
+    );
     assert_eq!(out, expected);
 }
 
