@@ -1,5 +1,12 @@
 //! `gimbal matrix [--latex] [--apply X,Y,Z] OP...`: compose transform ops
 //! and print the 4×4 matrix row by row, as the lecture writes matrices.
+//!
+//! Plain output: four lines of four numbers with four decimals, each column
+//! right-aligned to its widest entry, `-0.0000` printed as `0.0000`; with
+//! `--apply`, a fifth line with the transformed point (after the homogeneous
+//! divide). `--latex` prints the same numbers without trailing zeros in a
+//! `bmatrix`, and the point as a column `bmatrix`. Errors name the op (by
+//! position and text) and the offending word; the exit code is then 1.
 
 use std::fmt::Write as _;
 use std::process::ExitCode;
