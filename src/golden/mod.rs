@@ -1,0 +1,60 @@
+//! Golden-image regression: compare images, draw diff images, write a
+//! browsable report, and bless goldens only when asked.
+//!
+//! # What is compared
+//!
+//! Images are compared as **straight (not premultiplied) RGBA8**, exactly as
+//! a PNG stores them after decoding. Any PNG color type or bit depth is
+//! converted to RGBA8 by the `image` crate first (16-bit channels are rounded
+//! to 8 bits, so two 16-bit PNGs that differ only below 8-bit precision
+//! compare equal). A tiny-skia [`Pixmap`](tiny_skia::Pixmap) is premultiplied;
+//! [`straight_rgba_from_pixmap`] demultiplies it exactly as
+//! `Pixmap::encode_png` does, so comparing a pixmap in memory gives the same
+//! answer as writing it to PNG and comparing the file.
+//!
+//! * A pixel **differs** when any of its four channels differs by more than
+//!   the per-channel threshold `T` ([`Tolerance::threshold`], default 0).
+//! * A pixel whose alpha is 0 in **both** images is equal, whatever its color
+//!   bytes: those bytes are invisible and encoders disagree about them.
+//! * With [`Tolerance::ignore_anti_aliasing`], a differing pixel that is an
+//!   anti-aliased edge in both images (pixelmatch's neighbourhood test, see
+//!   [`aa`]) is ignored.
+//! * An image passes when the count of differing pixels stays within
+//!   [`Tolerance::limit`] (default: zero pixels).
+//!
+//! ```
+//! use gimbal::golden::{compare, Tolerance};
+//! use image::{Rgba, RgbaImage};
+//!
+//! let expected = RgbaImage::from_pixel(4, 4, Rgba([10, 20, 30, 255]));
+//! let mut actual = expected.clone();
+//! actual.put_pixel(1, 2, Rgba([10, 20, 33, 255]));
+//!
+//! let exact = compare(&expected, &actual, &Tolerance::exact()).unwrap();
+//! assert_eq!(exact.differing_pixels, 1);
+//! assert!(!exact.pass);
+//!
+//! let loose = Tolerance { threshold: 3, ..Tolerance::exact() };
+//! assert!(compare(&expected, &actual, &loose).unwrap().pass);
+//! ```
+
+pub mod aa;
+pub mod bless;
+pub mod diff;
+pub mod diff_image;
+pub mod dirs;
+pub mod image_io;
+pub mod name;
+pub mod report;
+pub mod suite;
+pub mod tolerance;
+
+pub use bless::{BlessError, BlessMode, bless, write_new_golden};
+pub use diff::{DiffStats, SizeMismatch, compare};
+pub use diff_image::diff_image;
+pub use dirs::{DirError, DirPairing, PairedFile, pair_dirs};
+pub use image_io::{ImageError, encode_png, load_png, straight_rgba_from_pixmap};
+pub use name::{CaseName, NameError};
+pub use report::{CaseStatus, Report, ReportCase, ReportError};
+pub use suite::{CaseOutcome, GoldenSuite, Summary, SuiteFailure};
+pub use tolerance::{Limit, Tolerance, ToleranceError};
