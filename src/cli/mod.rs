@@ -1,5 +1,7 @@
 //! Argument parsing and dispatch. Each subcommand lives in its own file.
 
+mod diff;
+mod golden;
 mod matrix;
 
 use std::process::ExitCode;
@@ -18,6 +20,10 @@ struct Cli {
 enum Command {
     /// Compose transform ops and print the 4×4 matrix, row by row.
     Matrix(matrix::MatrixArgs),
+    /// Compare two PNGs: differing pixels, PSNR; exit 0 same, 1 different, 2 trouble.
+    Diff(diff::DiffArgs),
+    /// Check a folder of images against goldens, or bless reviewed images.
+    Golden(golden::GoldenArgs),
 }
 
 /// Parses the command line and runs the subcommand.
@@ -25,5 +31,7 @@ pub fn run() -> anyhow::Result<ExitCode> {
     let cli = Cli::parse();
     match cli.command {
         Command::Matrix(args) => matrix::run(args),
+        Command::Diff(args) => diff::run(args),
+        Command::Golden(args) => golden::run(args),
     }
 }

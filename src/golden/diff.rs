@@ -45,6 +45,25 @@ pub struct DiffStats {
     pub pass: bool,
 }
 
+impl DiffStats {
+    /// One line for a person, e.g. `3 differing pixels (0.0120 %), max channel
+    /// delta 40, mean 0.0100, PSNR 51.20 dB` (`PSNR inf dB` when equal).
+    pub fn summary_line(&self) -> String {
+        let psnr = self.psnr.map_or("inf".to_string(), |p| format!("{p:.2}"));
+        let mut line = format!(
+            "{} differing pixels ({:.4} %), max channel delta {}, mean {:.4}, PSNR {psnr} dB",
+            self.differing_pixels,
+            self.ratio * 100.0,
+            self.max_delta,
+            self.mean_delta
+        );
+        if self.anti_aliased_pixels > 0 {
+            line.push_str(&format!(", {} anti-aliased pixels ignored", self.anti_aliased_pixels));
+        }
+        line
+    }
+}
+
 /// Compares `expected` with `actual` under `tolerance`.
 ///
 /// Deterministic: the counts and sums are integers, so the row-parallel

@@ -299,8 +299,8 @@ impl GoldenSuite {
 /// The report's status and one line for a person.
 fn describe(outcome: &CaseOutcome) -> (CaseStatus, String) {
     match outcome {
-        CaseOutcome::Passed(stats) => (CaseStatus::Passed, stats_line(stats)),
-        CaseOutcome::Failed(stats) => (CaseStatus::Failed, stats_line(stats)),
+        CaseOutcome::Passed(stats) => (CaseStatus::Passed, stats.summary_line()),
+        CaseOutcome::Failed(stats) => (CaseStatus::Failed, stats.summary_line()),
         CaseOutcome::SizeMismatch { expected, actual } => (
             CaseStatus::Failed,
             format!("size mismatch: golden is {}×{}, rendered is {}×{}", expected.0, expected.1, actual.0, actual.1),
@@ -312,20 +312,4 @@ fn describe(outcome: &CaseOutcome) -> (CaseStatus, String) {
         CaseOutcome::Blessed { golden } => (CaseStatus::Blessed, format!("blessed: wrote {}", golden.display())),
         CaseOutcome::Trouble(what) => (CaseStatus::Trouble, what.clone()),
     }
-}
-
-/// "3 differing pixels (0.0120 %), max channel delta 40, PSNR 51.2 dB".
-pub(crate) fn stats_line(stats: &DiffStats) -> String {
-    let psnr = stats.psnr.map_or("inf".to_string(), |p| format!("{p:.2}"));
-    let mut line = format!(
-        "{} differing pixels ({:.4} %), max channel delta {}, mean {:.4}, PSNR {psnr} dB",
-        stats.differing_pixels,
-        stats.ratio * 100.0,
-        stats.max_delta,
-        stats.mean_delta
-    );
-    if stats.anti_aliased_pixels > 0 {
-        line.push_str(&format!(", {} anti-aliased pixels ignored", stats.anti_aliased_pixels));
-    }
-    line
 }

@@ -1,0 +1,153 @@
+//! `gimbal diff`: compare two PNGs, exit as `cmp` does (0 same, 1 different, 2 trouble).
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use gimbal::golden::{DiffStats, Limit, Tolerance, compare, diff_image, image_io::write_png, load_png};
+
+/// Exit code for "different", as `cmp` and `diff` use it.
+pub const DIFFERENT: u8 = 1;
+/// Exit code for trouble (a missing or unreadable file, a size mismatch), as `cmp` uses it.
+pub const TROUBLE: u8 = 2;
+
+/// Arguments of `gimbal diff`.
+#[derive(Debug, clap::Args)]
+#[command(after_help = "Images are compared as straight RGBA8, as the PNG stores them (16-bit PNGs are \
+rounded to 8 bits first). Pixels with alpha 0 in both images are equal whatever their color bytes.\n\
+Exit status: 0 within tolerance, 1 different, 2 trouble.\n\
+With --json, `psnr` is null when the images are equal (PSNR is infinite).")]
+pub struct DiffArgs {
+    /// The expected (reference) image.
+    #[arg(value_name = "EXPECTED.png")]
+    pub expected: PathBuf,
+    /// The image to check.
+    #[arg(value_name = "ACTUAL.png")]
+    pub actual: PathBuf,
+    /// Write a diff image: differing pixels red over a faded grey copy of EXPECTED.
+    #[arg(long, value_name = "DIFF.png")]
+    pub out: Option<PathBuf>,
+    /// Print one JSON object: differing_pixels, ratio, max_delta, mean_delta, psnr, pass.
+    #[arg(long)]
+    pub json: bool,
+    #[command(flatten)]
+    pub tolerance: ToleranceArgs,
+}
+
+/// The tolerance flags shared by `gimbal diff` and `gimbal golden check`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ToleranceArgs {
+    /// A pixel differs when any RGBA channel differs by more than T (0..=255).
+    #[arg(long, value_name = "T", default_value_t = 0)]
+    pub threshold: u8,
+    /// Pass with at most N differing pixels [default: 0].
+    #[arg(long, value_name = "N", conflicts_with = "max_diff_ratio")]
+    pub max_diff_pixels: Option<u64>,
+    /// Pass with at most this fraction (0..=1) of differing pixels.
+    #[arg(long, value_name = "R", value_parser = parse_ratio)]
+    pub max_diff_ratio: Option<f64>,
+    /// Ignore pixels that are anti-aliased edges in both images (pixelmatch's test).
+    #[arg(long)]
+    pub aa: bool,
+}
+
+impl ToleranceArgs {
+    /// The library tolerance these flags ask for.
+    pub fn tolerance(&self) -> Tolerance {
+        let limit = match (self.max_diff_pixels, self.max_diff_ratio) {
+            (_, Some(ratio)) => Limit::MaxRatio(ratio),
+            (Some(pixels), None) => Limit::MaxPixels(pixels),
+            (None, None) => Limit::MaxPixels(0),
+        };
+        Tolerance { threshold: self.threshold, limit, ignore_anti_aliasing: self.aa }
+    }
+}
+
+fn parse_ratio(text: &str) -> Result<f64, String> {
+    let ratio: f64 = text.parse().map_err(|_| format!("expected a number in 0..=1, got `{text}`"))?;
+    Limit::max_ratio(ratio).map(|_| ratio).map_err(|error| error.to_string())
+}
+
+/// The `--json` object: exactly these keys. `psnr` is `null` for identical images.
+#[derive(Debug, serde::Serialize)]
+struct JsonReport {
+    differing_pixels: u64,
+    ratio: f64,
+    max_delta: u8,
+    mean_delta: f64,
+    psnr: Option<f64>,
+    pass: bool,
+}
+
+/// Prints `error: …` and returns the trouble exit code (main maps `Err` to 1, which means "different").
+pub fn trouble(message: impl std::fmt::Display) -> ExitCode {
+    eprintln!("error: {message}");
+    ExitCode::from(TROUBLE)
+}
+
+/// Runs `gimbal diff`.
+pub fn run(args: DiffArgs) -> anyhow::Result<ExitCode> {
+    let tolerance = args.tolerance.tolerance();
+    let expected = match load_png(&args.expected) {
+        Ok(image) => image,
+        Err(error) => return Ok(trouble(format_args!("expected image: {error}"))),
+    };
+    let actual = match load_png(&args.actual) {
+        Ok(image) => image,
+        Err(error) => return Ok(trouble(format_args!("actual image: {error}"))),
+    };
+    let stats = match compare(&expected, &actual, &tolerance) {
+        Ok(stats) => stats,
+        Err(mismatch) => {
+            return Ok(trouble(format_args!(
+                "size mismatch: {} is {}×{}, {} is {}×{}",
+                args.expected.display(),
+                mismatch.expected.0,
+                mismatch.expected.1,
+                args.actual.display(),
+                mismatch.actual.0,
+                mismatch.actual.1
+            )));
+        }
+    };
+    if let Some(out) = &args.out {
+        // The sizes match (compare succeeded), so the diff image can be drawn.
+        let written = diff_image(&expected, &actual, &tolerance)
+            .map_err(|e| e.to_string())
+            .and_then(|image| write_png(out, &image).map_err(|e| e.to_string()));
+        if let Err(error) = written {
+            return Ok(trouble(format_args!("diff image: {error}")));
+        }
+    }
+    if args.json {
+        println!("{}", serde_json::to_string(&json_report(&stats))?);
+    } else {
+        print_text(&stats, &tolerance);
+    }
+    Ok(if stats.pass { ExitCode::SUCCESS } else { ExitCode::from(DIFFERENT) })
+}
+
+fn json_report(stats: &DiffStats) -> JsonReport {
+    JsonReport {
+        differing_pixels: stats.differing_pixels,
+        ratio: stats.ratio,
+        max_delta: stats.max_delta,
+        mean_delta: stats.mean_delta,
+        psnr: stats.psnr,
+        pass: stats.pass,
+    }
+}
+
+fn print_text(stats: &DiffStats, tolerance: &Tolerance) {
+    let total = u64::from(stats.width) * u64::from(stats.height);
+    println!("differing pixels: {} of {total} ({:.6} %)", stats.differing_pixels, stats.ratio * 100.0);
+    if tolerance.ignore_anti_aliasing {
+        println!("anti-aliased pixels ignored: {}", stats.anti_aliased_pixels);
+    }
+    println!("max channel delta: {}", stats.max_delta);
+    println!("mean channel delta: {:.6}", stats.mean_delta);
+    match stats.psnr {
+        Some(psnr) => println!("PSNR: {psnr:.4} dB"),
+        None => println!("PSNR: inf"),
+    }
+    println!("result: {} ({tolerance})", if stats.pass { "pass" } else { "FAIL" });
+}
