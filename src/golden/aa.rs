@@ -53,12 +53,14 @@ pub fn anti_aliased_in_both(a: &RgbaImage, b: &RgbaImage, x: u32, y: u32) -> boo
 /// The caller guarantees `(x, y)` is inside both images of equal size.
 fn anti_aliased(image: &RgbaImage, other: &RgbaImage, x: u32, y: u32) -> bool {
     let centre = image.get_pixel(x, y).0;
+    let centre_luma = luma_over_white(centre);
     let mut equal = usize::from(on_border(image, x, y));
     let mut darkest: Option<(f64, u32, u32)> = None;
     let mut brightest: Option<(f64, u32, u32)> = None;
     for (nx, ny) in neighbours(image, x, y) {
         // Positive when the neighbour is darker than the centre.
-        let delta = brightness_delta(centre, image.get_pixel(nx, ny).0);
+        let neighbour = image.get_pixel(nx, ny).0;
+        let delta = if neighbour == centre { 0.0 } else { centre_luma - luma_over_white(neighbour) };
         if delta == 0.0 {
             equal += 1;
             if equal > 2 {
@@ -107,6 +109,8 @@ fn neighbours(image: &RgbaImage, x: u32, y: u32) -> impl Iterator<Item = (u32, u
 
 /// pixelmatch's `colorDelta(…, yOnly = true)`: the difference of YIQ luma,
 /// each color first blended over white by its alpha. Exactly 0 for equal bytes.
+/// (`anti_aliased` inlines it to blend the centre only once.)
+#[cfg(test)]
 fn brightness_delta(p: [u8; 4], q: [u8; 4]) -> f64 {
     if p == q {
         return 0.0;

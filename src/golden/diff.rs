@@ -177,10 +177,14 @@ fn tally_images(expected: &RgbaImage, actual: &RgbaImage, tolerance: &Tolerance)
         .reduce(Tally::default, Tally::merge)
 }
 
+/// Pixels per block in the row scan: equal blocks are skipped with one slice compare.
+const BLOCK_PIXELS: usize = 16;
+
 /// The hot loop over one row.
 ///
 /// Invariants: both rows hold `width · 4` bytes of the same row `y`; no
-/// allocation; equal pixels (the common case) cost one 4-byte compare.
+/// allocation; an equal row costs one memcmp, an equal block of
+/// `BLOCK_PIXELS` one short compare, an equal pixel one 4-byte compare.
 fn tally_row(
     expected: &RgbaImage,
     actual: &RgbaImage,
@@ -191,30 +195,52 @@ fn tally_row(
 ) -> Tally {
     let mut tally = Tally::default();
     if expected_row == actual_row {
-        return tally; // whole-row fast path: one memcmp
+        return tally; // whole-row fast path
     }
-    for (x, (e, a)) in expected_row.chunks_exact(4).zip(actual_row.chunks_exact(4)).enumerate() {
-        if pixel_word(e) == pixel_word(a) {
-            continue; // equal pixel fast path
+    let block_bytes = BLOCK_PIXELS * 4;
+    let blocks = expected_row.chunks(block_bytes).zip(actual_row.chunks(block_bytes));
+    for (block, (expected_block, actual_block)) in blocks.enumerate() {
+        if expected_block == actual_block {
+            continue; // equal block fast path
         }
-        if e[3] == 0 && a[3] == 0 {
-            continue; // transparent in both: the color bytes are invisible
-        }
-        let mut max_here = 0u8;
-        for (&ce, &ca) in e.iter().zip(a) {
-            let delta = ce.abs_diff(ca);
-            max_here = max_here.max(delta);
-            tally.sum_abs += u64::from(delta);
-            tally.sum_squared += u64::from(delta) * u64::from(delta);
-        }
-        tally.max = tally.max.max(max_here);
-        match classify(expected, actual, (x as u32, y), max_here, tolerance) {
-            PixelClass::Equal => {}
-            PixelClass::AntiAliased => tally.anti_aliased += 1,
-            PixelClass::Differs => tally.differing += 1,
+        let first_x = block * BLOCK_PIXELS;
+        let pixels = expected_block.chunks_exact(4).zip(actual_block.chunks_exact(4));
+        for (offset, (e, a)) in pixels.enumerate() {
+            if pixel_word(e) != pixel_word(a) {
+                tally_pixel(&mut tally, expected, actual, ((first_x + offset) as u32, y), e, a, tolerance);
+            }
         }
     }
     tally
+}
+
+/// Adds one pixel whose bytes differ to the tally.
+#[inline]
+fn tally_pixel(
+    tally: &mut Tally,
+    expected: &RgbaImage,
+    actual: &RgbaImage,
+    at: (u32, u32),
+    e: &[u8],
+    a: &[u8],
+    tolerance: &Tolerance,
+) {
+    if e[3] == 0 && a[3] == 0 {
+        return; // transparent in both: the color bytes are invisible
+    }
+    let mut max_here = 0u8;
+    for (&ce, &ca) in e.iter().zip(a) {
+        let delta = ce.abs_diff(ca);
+        max_here = max_here.max(delta);
+        tally.sum_abs += u64::from(delta);
+        tally.sum_squared += u64::from(delta) * u64::from(delta);
+    }
+    tally.max = tally.max.max(max_here);
+    match classify(expected, actual, at, max_here, tolerance) {
+        PixelClass::Equal => {}
+        PixelClass::AntiAliased => tally.anti_aliased += 1,
+        PixelClass::Differs => tally.differing += 1,
+    }
 }
 
 /// The pixel's four bytes as one word, so an equal pixel is one compare.

@@ -242,7 +242,7 @@ fn render_entry(html: &mut String, entry: &Entry) {
         if (expected.width, expected.height) == (actual.width, actual.height) {
             let _ = writeln!(
                 html,
-                "<figure class=\"flip\"><figcaption>expected ◀ slide ▶ actual</figcaption>\
+                "<figure class=\"flip\"><figcaption>slide: expected left of the line, actual right of it</figcaption>\
                  <div class=\"stack\">{}{}</div>\
                  <input type=\"range\" min=\"0\" max=\"100\" value=\"50\" aria-label=\"expected or actual\"></figure>",
                 img_tag(expected, ""),
