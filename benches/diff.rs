@@ -31,7 +31,7 @@ fn one_percent_changed(image: &RgbaImage) -> RgbaImage {
 fn bench_compare(c: &mut Criterion) {
     let mut group = c.benchmark_group("compare");
     group.sample_size(20);
-    for (width, height) in [(3840u32, 2160u32)] {
+    for (width, height) in [(1920u32, 1080u32), (3840, 2160)] {
         let expected = noise(width, height);
         let same = expected.clone();
         let changed = one_percent_changed(&expected);

@@ -155,7 +155,11 @@ fn an_unreadable_image_exits_2_naming_it() {
     std::fs::write(&junk, b"not a png at all").unwrap();
     let out = gimbal(&["diff", junk.to_str().unwrap(), &p.actual]);
     assert_eq!(code(&out), 2);
-    assert!(stderr(&out).contains(&format!("{} is not a readable PNG image", junk.display())), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains(&format!("{} is not a readable PNG image", junk.display())),
+        "{}",
+        stderr(&out)
+    );
 }
 
 #[test]
@@ -171,7 +175,10 @@ fn bad_flags_are_usage_errors_with_exit_2() {
 
 #[test]
 fn transparent_pixels_with_different_color_bytes_are_equal() {
-    let p = pair(&RgbaImage::from_pixel(4, 4, Rgba([9, 9, 9, 0])), &RgbaImage::from_pixel(4, 4, Rgba([200, 0, 50, 0])));
+    let p = pair(
+        &RgbaImage::from_pixel(4, 4, Rgba([9, 9, 9, 0])),
+        &RgbaImage::from_pixel(4, 4, Rgba([200, 0, 50, 0])),
+    );
     assert_eq!(code(&gimbal(&["diff", &p.expected, &p.actual])), 0);
 }
 
@@ -259,13 +266,25 @@ fn check_lists_missing_and_extra_and_reports_failures() {
     assert_eq!(code(&out), 1);
     let text = stdout(&out);
     assert!(text.contains("FAILED moved: 2 differing pixels"), "{text}");
-    assert!(text.contains(&format!("missing (in {}, not in {}): lost", d.golden.display(), d.actual.display())), "{text}");
-    assert!(text.contains(&format!("extra (in {}, not in {}): new one", d.actual.display(), d.golden.display())), "{text}");
+    assert!(
+        text.contains(&format!("missing (in {}, not in {}): lost", d.golden.display(), d.actual.display())),
+        "{text}"
+    );
+    assert!(
+        text.contains(&format!("extra (in {}, not in {}): new one", d.actual.display(), d.golden.display())),
+        "{text}"
+    );
     assert!(text.contains(&format!("report: {}", d.report.join("index.html").display())), "{text}");
 
     let html = std::fs::read_to_string(d.report.join("index.html")).unwrap();
     let sources: Vec<&str> = html.split("src=\"").skip(1).filter_map(|r| r.split('"').next()).collect();
-    for needed in ["expected/moved.png", "actual/moved.png", "diff/moved.png", "expected/lost.png", "actual/new%20one.png"] {
+    for needed in [
+        "expected/moved.png",
+        "actual/moved.png",
+        "diff/moved.png",
+        "expected/lost.png",
+        "actual/new%20one.png",
+    ] {
         assert!(sources.contains(&needed), "{needed} not in {sources:?}");
     }
     for source in &sources {
@@ -298,7 +317,11 @@ fn check_of_a_folder_that_does_not_exist_exits_2() {
     let nowhere = d.actual.join("nowhere");
     let out = gimbal(&["golden", "check", nowhere.to_str().unwrap(), d.golden.to_str().unwrap()]);
     assert_eq!(code(&out), 2);
-    assert!(stderr(&out).contains(&format!("error: {} is not a directory", nowhere.display())), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains(&format!("error: {} is not a directory", nowhere.display())),
+        "{}",
+        stderr(&out)
+    );
 }
 
 #[test]

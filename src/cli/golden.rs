@@ -10,8 +10,8 @@ use std::process::ExitCode;
 use gimbal::atomic_write::write_atomically;
 use gimbal::golden::bless::ci_is_set;
 use gimbal::golden::{
-    CaseName, CaseStatus, DirPairing, ImageError, Report, ReportCase, Tolerance, compare, diff_image, load_png,
-    pair_dirs,
+    CaseName, CaseStatus, DirPairing, ImageError, Report, ReportCase, Tolerance, compare, diff_image,
+    load_png, pair_dirs,
 };
 use image::RgbaImage;
 
@@ -119,7 +119,9 @@ fn add_compared(
         };
         let (status, detail, diff) = match compare(&golden, &actual, tolerance) {
             Ok(stats) if stats.pass => (CaseStatus::Passed, stats.summary_line(), None),
-            Ok(stats) => (CaseStatus::Failed, stats.summary_line(), diff_image(&golden, &actual, tolerance).ok()),
+            Ok(stats) => {
+                (CaseStatus::Failed, stats.summary_line(), diff_image(&golden, &actual, tolerance).ok())
+            }
             Err(mismatch) => (CaseStatus::Failed, mismatch.to_string(), None),
         };
         if status != CaseStatus::Passed {

@@ -149,9 +149,12 @@ pub fn bless(golden_dir: &Path, name: &CaseName, image: &RgbaImage) -> Result<Pa
 /// assert_eq!(path, dir.path().join("translate.new.png"));
 /// assert!(!dir.path().join("translate.png").exists());
 /// ```
-pub fn write_new_golden(golden_dir: &Path, name: &CaseName, image: &RgbaImage) -> Result<PathBuf, BlessError> {
+pub fn write_new_golden(
+    golden_dir: &Path,
+    name: &CaseName,
+    image: &RgbaImage,
+) -> Result<PathBuf, BlessError> {
     let path = golden_dir.join(name.new_file_name());
     write_png(&path, image)?;
     Ok(path)
 }
-

@@ -77,7 +77,11 @@ impl DiffStats {
 /// assert_eq!((stats.differing_pixels, stats.max_delta, stats.psnr), (0, 0, None));
 /// assert!(compare(&a, &RgbaImage::new(3, 4), &Tolerance::exact()).is_err());
 /// ```
-pub fn compare(expected: &RgbaImage, actual: &RgbaImage, tolerance: &Tolerance) -> Result<DiffStats, SizeMismatch> {
+pub fn compare(
+    expected: &RgbaImage,
+    actual: &RgbaImage,
+    tolerance: &Tolerance,
+) -> Result<DiffStats, SizeMismatch> {
     if expected.dimensions() != actual.dimensions() {
         return Err(SizeMismatch { expected: expected.dimensions(), actual: actual.dimensions() });
     }

@@ -111,7 +111,11 @@ fn list_pngs(
         }
         if let Some(first) = found.get(&stem) {
             let first: &PathBuf = first;
-            skipped.push(format!("{}: the name `{stem}` is already taken by {}", path.display(), first.display()));
+            skipped.push(format!(
+                "{}: the name `{stem}` is already taken by {}",
+                path.display(),
+                first.display()
+            ));
             continue;
         }
         found.insert(stem, path);

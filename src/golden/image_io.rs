@@ -115,9 +115,11 @@ pub enum WritePngError {
 /// assert!(path.exists());
 /// ```
 pub fn write_png(path: &Path, image: &RgbaImage) -> Result<(), WritePngError> {
-    let bytes = encode_png(image).map_err(|source| WritePngError::Encode { path: path.to_path_buf(), source })?;
+    let bytes =
+        encode_png(image).map_err(|source| WritePngError::Encode { path: path.to_path_buf(), source })?;
     if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
-        std::fs::create_dir_all(parent).map_err(|source| WriteError { path: parent.to_path_buf(), source })?;
+        std::fs::create_dir_all(parent)
+            .map_err(|source| WriteError { path: parent.to_path_buf(), source })?;
     }
     write_atomically(path, &bytes)?;
     Ok(())

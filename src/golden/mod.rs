@@ -56,5 +56,5 @@ pub use dirs::{DirError, DirPairing, PairedFile, pair_dirs};
 pub use image_io::{ImageError, encode_png, load_png, straight_rgba_from_pixmap};
 pub use name::{CaseName, NameError};
 pub use report::{CaseStatus, Report, ReportCase, ReportError};
-pub use suite::{CaseOutcome, GoldenSuite, Summary, SuiteFailure};
+pub use suite::{CaseOutcome, GoldenSuite, SuiteFailure, Summary};
 pub use tolerance::{Limit, Tolerance, ToleranceError};

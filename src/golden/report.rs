@@ -178,14 +178,17 @@ impl Report {
         let Some(image) = image else { return Ok(None) };
         let relative = format!("{folder}/{name}.png");
         write_png(&self.dir.join(&relative), image)?;
-        Ok(Some(Linked { href: percent_encode_path(&relative), width: image.width(), height: image.height() }))
+        Ok(Some(Linked {
+            href: percent_encode_path(&relative),
+            width: image.width(),
+            height: image.height(),
+        }))
     }
 
     /// Writes `index.html` (atomically) and returns its path.
     pub fn write_index(&self, title: &str) -> Result<PathBuf, ReportError> {
         let path = self.index_path();
-        std::fs::create_dir_all(&self.dir)
-            .map_err(|source| WriteError { path: self.dir.clone(), source })?;
+        std::fs::create_dir_all(&self.dir).map_err(|source| WriteError { path: self.dir.clone(), source })?;
         write_atomically(&path, self.render_html(title).as_bytes())?;
         Ok(path)
     }
@@ -195,7 +198,10 @@ impl Report {
         let mut html = String::new();
         let title = escape(title);
         let _ = write!(html, "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
-        let _ = write!(html, "<title>{title}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n<h1>{title}</h1>\n");
+        let _ = write!(
+            html,
+            "<title>{title}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n<h1>{title}</h1>\n"
+        );
         let _ = writeln!(html, "<p class=\"summary\">{}</p>", escape(&self.summary_line()));
         for entry in self.entries.iter().filter(|e| e.status != CaseStatus::Passed) {
             render_entry(&mut html, entry);
@@ -204,7 +210,12 @@ impl Report {
         if !passed.is_empty() {
             let _ = writeln!(html, "<h2>Passed ({})</h2>\n<ul class=\"passed\">", passed.len());
             for entry in passed {
-                let _ = writeln!(html, "<li>{} <small>{}</small></li>", escape(&entry.name), escape(&entry.detail));
+                let _ = writeln!(
+                    html,
+                    "<li>{} <small>{}</small></li>",
+                    escape(&entry.name),
+                    escape(&entry.detail)
+                );
             }
             html.push_str("</ul>\n");
         }
@@ -223,7 +234,11 @@ impl Report {
         }
         counts.sort();
         let parts: Vec<String> = counts.iter().map(|(s, n)| format!("{n} {}", s.label())).collect();
-        format!("{} cases: {}", self.entries.len(), if parts.is_empty() { "none".into() } else { parts.join(", ") })
+        format!(
+            "{} cases: {}",
+            self.entries.len(),
+            if parts.is_empty() { "none".into() } else { parts.join(", ") }
+        )
     }
 }
 
@@ -233,22 +248,25 @@ fn render_entry(html: &mut String, entry: &Entry) {
     let _ = writeln!(html, "<section class=\"case {}\">", status.to_ascii_lowercase());
     let _ = writeln!(html, "<h2>{} <span class=\"status\">{status}</span></h2>", escape(&entry.name));
     let _ = writeln!(html, "<p>{}</p>\n<div class=\"row\">", escape(&entry.detail));
-    for (caption, image) in [("expected", &entry.expected), ("actual", &entry.actual), ("diff", &entry.diff)] {
+    for (caption, image) in [("expected", &entry.expected), ("actual", &entry.actual), ("diff", &entry.diff)]
+    {
         if let Some(image) = image {
-            let _ = writeln!(html, "<figure><figcaption>{caption}</figcaption>{}</figure>", img_tag(image, ""));
+            let _ =
+                writeln!(html, "<figure><figcaption>{caption}</figcaption>{}</figure>", img_tag(image, ""));
         }
     }
-    if let (Some(expected), Some(actual)) = (&entry.expected, &entry.actual) {
-        if (expected.width, expected.height) == (actual.width, actual.height) {
-            let _ = writeln!(
-                html,
-                "<figure class=\"flip\"><figcaption>slide: expected left of the line, actual right of it</figcaption>\
-                 <div class=\"stack\">{}{}</div>\
-                 <input type=\"range\" min=\"0\" max=\"100\" value=\"50\" aria-label=\"expected or actual\"></figure>",
-                img_tag(expected, ""),
-                img_tag(actual, "top"),
-            );
-        }
+    let same_size = |e: &Linked, a: &Linked| (e.width, e.height) == (a.width, a.height);
+    if let (Some(expected), Some(actual)) = (&entry.expected, &entry.actual)
+        && same_size(expected, actual)
+    {
+        let _ = writeln!(
+            html,
+            "<figure class=\"flip\"><figcaption>slide: expected left of the line, actual right of it</figcaption>\
+             <div class=\"stack\">{}{}</div>\
+             <input type=\"range\" min=\"0\" max=\"100\" value=\"50\" aria-label=\"expected or actual\"></figure>",
+            img_tag(expected, ""),
+            img_tag(actual, "top"),
+        );
     }
     html.push_str("</div>\n</section>\n");
 }
@@ -346,7 +364,8 @@ mod tests {
     fn summary_counts_each_status() {
         let mut report = Report::new("unused");
         for (name, status) in [("a", CaseStatus::Passed), ("b", CaseStatus::Passed)] {
-            let case = ReportCase { name, status, detail: String::new(), expected: None, actual: None, diff: None };
+            let case =
+                ReportCase { name, status, detail: String::new(), expected: None, actual: None, diff: None };
             report.add(&case).unwrap();
         }
         assert_eq!(report.summary_line(), "2 cases: 2 passed");

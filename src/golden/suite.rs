@@ -139,7 +139,10 @@ impl GoldenSuite {
     }
 
     /// A suite whose bless mode comes from `GIMBAL_BLESS`; refuses to bless in CI.
-    pub fn from_env(golden_dir: impl Into<PathBuf>, report_dir: impl Into<PathBuf>) -> Result<Self, BlessError> {
+    pub fn from_env(
+        golden_dir: impl Into<PathBuf>,
+        report_dir: impl Into<PathBuf>,
+    ) -> Result<Self, BlessError> {
         Ok(Self::new(golden_dir, report_dir, BlessMode::from_env()?))
     }
 
@@ -168,7 +171,9 @@ impl GoldenSuite {
     ) -> CaseOutcome {
         match render(name) {
             Ok(pixmap) => self.check_pixmap(name, &pixmap, tolerance),
-            Err(error) => self.record(name, CaseOutcome::Trouble(format!("render failed: {error}")), None, None),
+            Err(error) => {
+                self.record(name, CaseOutcome::Trouble(format!("render failed: {error}")), None, None)
+            }
         }
     }
 
@@ -185,13 +190,17 @@ impl GoldenSuite {
             Err(ImageError::Missing { .. }) if wants_bless => return self.bless_case(&case, actual, None),
             Err(ImageError::Missing { .. }) => return self.missing(&case, actual),
             Err(_) if wants_bless => return self.bless_case(&case, actual, None),
-            Err(error) => return self.record(name, CaseOutcome::Trouble(error.to_string()), None, Some(actual)),
+            Err(error) => {
+                return self.record(name, CaseOutcome::Trouble(error.to_string()), None, Some(actual));
+            }
         };
         let outcome = match compare(&expected, actual, tolerance) {
             Ok(stats) if stats.pass => CaseOutcome::Passed(stats),
             _ if wants_bless => return self.bless_case(&case, actual, Some(&expected)),
             Ok(stats) => CaseOutcome::Failed(stats),
-            Err(mismatch) => CaseOutcome::SizeMismatch { expected: mismatch.expected, actual: mismatch.actual },
+            Err(mismatch) => {
+                CaseOutcome::SizeMismatch { expected: mismatch.expected, actual: mismatch.actual }
+            }
         };
         // Passing cases put no images in the report, so draw no diff for them.
         let diff = if outcome.passed() { None } else { diff_image(&expected, actual, tolerance).ok() };
@@ -208,7 +217,12 @@ impl GoldenSuite {
     }
 
     /// Writes the golden; the report keeps the previous golden for comparison.
-    fn bless_case(&mut self, case: &CaseName, actual: &RgbaImage, previous: Option<&RgbaImage>) -> CaseOutcome {
+    fn bless_case(
+        &mut self,
+        case: &CaseName,
+        actual: &RgbaImage,
+        previous: Option<&RgbaImage>,
+    ) -> CaseOutcome {
         let outcome = match bless(&self.golden_dir, case, actual) {
             Ok(golden) => CaseOutcome::Blessed { golden },
             Err(error) => CaseOutcome::Trouble(format!("cannot bless: {error}")),
@@ -303,13 +317,18 @@ fn describe(outcome: &CaseOutcome) -> (CaseStatus, String) {
         CaseOutcome::Failed(stats) => (CaseStatus::Failed, stats.summary_line()),
         CaseOutcome::SizeMismatch { expected, actual } => (
             CaseStatus::Failed,
-            format!("size mismatch: golden is {}×{}, rendered is {}×{}", expected.0, expected.1, actual.0, actual.1),
+            format!(
+                "size mismatch: golden is {}×{}, rendered is {}×{}",
+                expected.0, expected.1, actual.0, actual.1
+            ),
         ),
         CaseOutcome::Missing { new_golden: Some(path) } => {
             (CaseStatus::Missing, format!("no golden; wrote {} for review", path.display()))
         }
         CaseOutcome::Missing { new_golden: None } => (CaseStatus::Missing, "no golden".to_string()),
-        CaseOutcome::Blessed { golden } => (CaseStatus::Blessed, format!("blessed: wrote {}", golden.display())),
+        CaseOutcome::Blessed { golden } => {
+            (CaseStatus::Blessed, format!("blessed: wrote {}", golden.display()))
+        }
         CaseOutcome::Trouble(what) => (CaseStatus::Trouble, what.clone()),
     }
 }
