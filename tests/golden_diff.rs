@@ -456,3 +456,15 @@ fn the_report_shows_each_failing_case_with_images_that_exist() {
     // No external resources.
     assert!(!html.contains("http://") && !html.contains("https://"));
 }
+
+#[test]
+fn a_name_checked_twice_is_trouble() {
+    let goldens = tempfile::tempdir().unwrap();
+    let report = tempfile::tempdir().unwrap();
+    write_golden(goldens.path(), "twice", &solid(3));
+    let mut suite = GoldenSuite::new(goldens.path(), report.path(), BlessMode::Never);
+    assert!(suite.check("twice", &solid(3), &Tolerance::exact()).passed());
+    let again = suite.check("twice", &solid(3), &Tolerance::exact());
+    assert_eq!(again, CaseOutcome::Trouble("golden `twice` is checked more than once".into()));
+    assert!(suite.finish().is_err());
+}

@@ -89,6 +89,9 @@ fn check(args: &CheckArgs) -> ExitCode {
     for warning in &pairing.skipped {
         eprintln!("warning: skipped {warning}");
     }
+    if pairing.compared.is_empty() {
+        eprintln!("warning: no PNG name is in both folders, so nothing was compared");
+    }
     let added = add_compared(&mut report, &pairing, &tolerance)
         .and_then(|()| add_unpaired(&mut report, args, &pairing));
     let index = match added.and_then(|()| report.write_index("gimbal golden check")) {

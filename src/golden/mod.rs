@@ -22,6 +22,25 @@
 //! * An image passes when the count of differing pixels stays within
 //!   [`Tolerance::limit`] (default: zero pixels).
 //!
+//! # Guarding your own renderer
+//!
+//! None of this needs gimbal's renderer. Render your images into a folder,
+//! keep reviewed goldens in another, and run
+//!
+//! ```text
+//! gimbal golden check out/ golden/ [--threshold T] [--max-diff-pixels N | --max-diff-ratio R] [--aa]
+//!                                  [--report golden-report]
+//! ```
+//!
+//! It pairs the PNGs by file name, exits 0 when every golden matches and none
+//! is missing, 1 otherwise (2 when a folder does not exist), lists missing and
+//! extra files, and writes `golden-report/index.html`. After reviewing a
+//! change, `gimbal golden bless --from golden-report/actual --to golden NAME…`
+//! copies the new images in. `gimbal diff A.png B.png [--json]` compares one pair.
+//!
+//! From Rust, [`GoldenSuite`] does the same for images rendered in a test,
+//! with `GIMBAL_BLESS` to write goldens (see [`BlessMode::from_env`]).
+//!
 //! ```
 //! use gimbal::golden::{compare, Tolerance};
 //! use image::{Rgba, RgbaImage};

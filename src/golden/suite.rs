@@ -116,7 +116,32 @@ impl Display for SuiteFailure {
 
 impl std::error::Error for SuiteFailure {}
 
+/// Where the golden test suite writes its report, relative to the crate root.
+pub const DEFAULT_REPORT_DIR: &str = "target/golden-report";
+
 /// A run of golden checks against the goldens in one folder.
+///
+/// Check each case with [`GoldenSuite::check`] (straight RGBA),
+/// [`GoldenSuite::check_pixmap`] or [`GoldenSuite::check_rendered`], then call
+/// [`GoldenSuite::finish`] once: it writes the report and fails the run when
+/// anything needs a look. A typical `tests/golden.rs` uses
+/// [`GoldenSuite::from_env`] so `GIMBAL_BLESS` works; this example fixes the mode:
+///
+/// ```
+/// use gimbal::golden::{BlessMode, GoldenSuite, Tolerance};
+/// # let root = tempfile::tempdir().unwrap();
+/// # let root = root.path(); // a real suite: Path::new(env!("CARGO_MANIFEST_DIR"))
+/// # std::fs::create_dir_all(root.join("golden")).unwrap();
+/// # let blank = tiny_skia::Pixmap::new(8, 8).unwrap().encode_png().unwrap();
+/// # std::fs::write(root.join("golden/translate.png"), blank).unwrap();
+/// let mut suite = GoldenSuite::new(root.join("golden"), root.join("target/golden-report"), BlessMode::Never);
+/// for name in ["translate"] {
+///     suite.check_rendered(name, &Tolerance::exact(), |name| {
+///         tiny_skia::Pixmap::new(8, 8).ok_or(format!("cannot render {name}"))
+///     });
+/// }
+/// suite.finish_or_panic(); // panics naming every failing golden and the report
+/// ```
 #[derive(Debug)]
 pub struct GoldenSuite {
     golden_dir: PathBuf,
@@ -183,6 +208,11 @@ impl GoldenSuite {
             Ok(case) => case,
             Err(error) => return self.record(name, CaseOutcome::Trouble(error.to_string()), None, None),
         };
+        if self.outcomes.iter().any(|(seen, _)| seen == name) {
+            // Two cases writing one golden would hide one of them.
+            let trouble = CaseOutcome::Trouble(format!("golden `{name}` is checked more than once"));
+            return self.record(name, trouble, None, None);
+        }
         let path = self.golden_dir.join(case.file_name());
         let wants_bless = self.bless.selects(case.as_str());
         let expected = match load_png(&path) {
