@@ -48,28 +48,75 @@ pub fn anti_aliased_in_both(a: &RgbaImage, b: &RgbaImage, x: u32, y: u32) -> boo
     anti_aliased(a, b, x, y) && anti_aliased(b, a, x, y)
 }
 
+/// Borrowed RGBA8 pixels with their width, read by index: this runs for
+/// every differing pixel, so it avoids per-access bounds juggling.
+#[derive(Clone, Copy)]
+struct View<'a> {
+    bytes: &'a [u8],
+    width: usize,
+    height: usize,
+}
+
+impl<'a> View<'a> {
+    fn new(image: &'a RgbaImage) -> Self {
+        Self { bytes: image.as_raw(), width: image.width() as usize, height: image.height() as usize }
+    }
+
+    /// The pixel's bytes; `(x, y)` is inside the image.
+    #[inline]
+    fn pixel(&self, x: usize, y: usize) -> [u8; 4] {
+        let i = (y * self.width + x) * 4;
+        [self.bytes[i], self.bytes[i + 1], self.bytes[i + 2], self.bytes[i + 3]]
+    }
+
+    fn on_border(&self, x: usize, y: usize) -> bool {
+        x == 0 || y == 0 || x + 1 == self.width || y + 1 == self.height
+    }
+
+    /// The inclusive neighbourhood ranges of `(x, y)`, clipped to the image.
+    fn around(
+        &self,
+        x: usize,
+        y: usize,
+    ) -> (std::ops::RangeInclusive<usize>, std::ops::RangeInclusive<usize>) {
+        (
+            x.saturating_sub(1)..=(x + 1).min(self.width - 1),
+            y.saturating_sub(1)..=(y + 1).min(self.height - 1),
+        )
+    }
+}
+
 /// pixelmatch's `antialiased(img, x, y, …, img2)`: is `(x, y)` an
 /// anti-aliased edge pixel in `image`, with `other` confirming the siblings?
 /// The caller guarantees `(x, y)` is inside both images of equal size.
 fn anti_aliased(image: &RgbaImage, other: &RgbaImage, x: u32, y: u32) -> bool {
-    let centre = image.get_pixel(x, y).0;
+    let (image, other) = (View::new(image), View::new(other));
+    let (x, y) = (x as usize, y as usize);
+    let centre = image.pixel(x, y);
     let centre_luma = luma_over_white(centre);
-    let mut equal = usize::from(on_border(image, x, y));
-    let mut darkest: Option<(f64, u32, u32)> = None;
-    let mut brightest: Option<(f64, u32, u32)> = None;
-    for (nx, ny) in neighbours(image, x, y) {
-        // Positive when the neighbour is darker than the centre.
-        let neighbour = image.get_pixel(nx, ny).0;
-        let delta = if neighbour == centre { 0.0 } else { centre_luma - luma_over_white(neighbour) };
-        if delta == 0.0 {
-            equal += 1;
-            if equal > 2 {
-                return false; // a flat area, not an edge
+    let mut equal = usize::from(image.on_border(x, y));
+    let mut darkest: Option<(f64, usize, usize)> = None;
+    let mut brightest: Option<(f64, usize, usize)> = None;
+    let (xs, ys) = image.around(x, y);
+    // Columns outside, rows inside: pixelmatch's visiting order, which decides ties.
+    for nx in xs {
+        for ny in ys.clone() {
+            if (nx, ny) == (x, y) {
+                continue;
             }
-        } else if delta < darkest.map_or(0.0, |d| d.0) {
-            darkest = Some((delta, nx, ny));
-        } else if delta > brightest.map_or(0.0, |b| b.0) {
-            brightest = Some((delta, nx, ny));
+            let neighbour = image.pixel(nx, ny);
+            // Positive when the neighbour is darker than the centre.
+            let delta = if neighbour == centre { 0.0 } else { centre_luma - luma_over_white(neighbour) };
+            if delta == 0.0 {
+                equal += 1;
+                if equal > 2 {
+                    return false; // a flat area, not an edge
+                }
+            } else if delta < darkest.map_or(0.0, |d| d.0) {
+                darkest = Some((delta, nx, ny));
+            } else if delta > brightest.map_or(0.0, |b| b.0) {
+                brightest = Some((delta, nx, ny));
+            }
         }
     }
     // pixelmatch names these by the sign of `centre − neighbour`; what
@@ -83,28 +130,21 @@ fn anti_aliased(image: &RgbaImage, other: &RgbaImage, x: u32, y: u32) -> bool {
 
 /// Whether `(x, y)` has three or more neighbours with exactly its RGBA bytes
 /// (a border pixel starts the count at one, as in pixelmatch).
-fn has_many_siblings(image: &RgbaImage, x: u32, y: u32) -> bool {
-    let centre = image.get_pixel(x, y).0;
-    let mut equal = usize::from(on_border(image, x, y));
-    for (nx, ny) in neighbours(image, x, y) {
-        equal += usize::from(image.get_pixel(nx, ny).0 == centre);
-        if equal > 2 {
-            return true;
+fn has_many_siblings(image: View<'_>, x: usize, y: usize) -> bool {
+    let centre = image.pixel(x, y);
+    let mut equal = usize::from(image.on_border(x, y));
+    let (xs, ys) = image.around(x, y);
+    for nx in xs {
+        for ny in ys.clone() {
+            if (nx, ny) != (x, y) && image.pixel(nx, ny) == centre {
+                equal += 1;
+                if equal > 2 {
+                    return true;
+                }
+            }
         }
     }
     false
-}
-
-fn on_border(image: &RgbaImage, x: u32, y: u32) -> bool {
-    x == 0 || y == 0 || x + 1 == image.width() || y + 1 == image.height()
-}
-
-/// The up-to-8 in-bounds neighbours of `(x, y)`, column by column as pixelmatch visits them.
-fn neighbours(image: &RgbaImage, x: u32, y: u32) -> impl Iterator<Item = (u32, u32)> {
-    let (x_last, y_last) = (image.width() - 1, image.height() - 1);
-    let xs = x.saturating_sub(1)..=(x + 1).min(x_last);
-    xs.flat_map(move |nx| (y.saturating_sub(1)..=(y + 1).min(y_last)).map(move |ny| (nx, ny)))
-        .filter(move |&(nx, ny)| (nx, ny) != (x, y))
 }
 
 /// pixelmatch's `colorDelta(…, yOnly = true)`: the difference of YIQ luma,
@@ -119,9 +159,14 @@ fn brightness_delta(p: [u8; 4], q: [u8; 4]) -> f64 {
 }
 
 fn luma_over_white([r, g, b, a]: [u8; 4]) -> f64 {
+    let luma = |r: f64, g: f64, b: f64| r * 0.29889531 + g * 0.58662247 + b * 0.11448223;
+    if a == 255 {
+        // Opaque: blending is the identity (pixelmatch skips it too), and this is the common case.
+        return luma(f64::from(r), f64::from(g), f64::from(b));
+    }
     let alpha = f64::from(a) / 255.0;
     let blend = |c: u8| 255.0 + (f64::from(c) - 255.0) * alpha;
-    blend(r) * 0.29889531 + blend(g) * 0.58662247 + blend(b) * 0.11448223
+    luma(blend(r), blend(g), blend(b))
 }
 
 #[cfg(test)]
