@@ -294,7 +294,7 @@ fn without_bless_a_missing_golden_becomes_name_new_png_and_fails() {
     assert!(suite.check("kept", &solid(10), &Tolerance::exact()).passed());
     let outcome = suite.check("rot/new_case", &solid(99), &Tolerance::exact());
     let new_path = goldens.path().join("rot/new_case.new.png");
-    assert_eq!(outcome, CaseOutcome::Missing { new_golden: Some(new_path.clone()) });
+    assert_eq!(outcome, CaseOutcome::Missing { new_golden: new_path.clone() });
     let failure = suite.finish().unwrap_err();
     assert_eq!(failure.failing.len(), 1);
     assert_eq!(failure.failing[0].0, "rot/new_case");

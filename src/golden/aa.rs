@@ -233,6 +233,29 @@ mod tests {
     }
 
     #[test]
+    fn an_edge_in_one_image_only_is_not_ignored() {
+        // `a` has a soft edge at column 3; `b` is flat white there (the shape is gone).
+        let mut a = flat(8, 5, 255);
+        for y in 0..5 {
+            a.put_pixel(3, y, Rgba([128, 128, 128, 255]));
+            for x in 4..8 {
+                a.put_pixel(x, y, Rgba([0, 0, 0, 255]));
+            }
+        }
+        let mut b = a.clone();
+        for y in 0..5 {
+            for x in 3..8 {
+                b.put_pixel(x, y, Rgba([255, 255, 255, 255]));
+            }
+        }
+        // pixelmatch alone (either image) would call it anti-aliasing...
+        assert!(anti_aliased(&a, &b, 3, 2));
+        // ...gimbal asks for both, and `b` is flat there.
+        assert!(!anti_aliased(&b, &a, 3, 2));
+        assert!(!anti_aliased_in_both(&a, &b, 3, 2));
+    }
+
+    #[test]
     fn mismatched_sizes_or_outside_points_are_never_anti_aliased() {
         let a = flat(4, 4, 0);
         let b = flat(5, 4, 0);

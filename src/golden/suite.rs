@@ -47,8 +47,8 @@ pub enum CaseOutcome {
     },
     /// There was no golden; the image was written as `NAME.new.png` for review.
     Missing {
-        /// The `NAME.new.png` written (`None` if writing it failed; see the detail in the report).
-        new_golden: Option<PathBuf>,
+        /// The `NAME.new.png` written. (When it cannot be written the case is [`CaseOutcome::Trouble`].)
+        new_golden: PathBuf,
     },
     /// The golden was written (blessed) in this run.
     Blessed {
@@ -240,7 +240,7 @@ impl GoldenSuite {
     /// No golden and no permission to write one: write `NAME.new.png` and fail.
     fn missing(&mut self, case: &CaseName, actual: &RgbaImage) -> CaseOutcome {
         let outcome = match write_new_golden(&self.golden_dir, case, actual) {
-            Ok(path) => CaseOutcome::Missing { new_golden: Some(path) },
+            Ok(path) => CaseOutcome::Missing { new_golden: path },
             Err(error) => CaseOutcome::Trouble(format!("no golden, and {error}")),
         };
         self.record(case.as_str(), outcome, None, Some(actual))
@@ -352,10 +352,9 @@ fn describe(outcome: &CaseOutcome) -> (CaseStatus, String) {
                 expected.0, expected.1, actual.0, actual.1
             ),
         ),
-        CaseOutcome::Missing { new_golden: Some(path) } => {
-            (CaseStatus::Missing, format!("no golden; wrote {} for review", path.display()))
+        CaseOutcome::Missing { new_golden } => {
+            (CaseStatus::Missing, format!("no golden; wrote {} for review", new_golden.display()))
         }
-        CaseOutcome::Missing { new_golden: None } => (CaseStatus::Missing, "no golden".to_string()),
         CaseOutcome::Blessed { golden } => {
             (CaseStatus::Blessed, format!("blessed: wrote {}", golden.display()))
         }
