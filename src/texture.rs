@@ -25,3 +25,86 @@ pub struct Texture {
     /// Addressing outside 0..1.
     pub wrap: Wrap,
 }
+
+/// A texture could not be made from its pixels or file.
+#[derive(Debug, thiserror::Error)]
+pub enum TextureError {
+    /// The image file is missing, unreadable or not a decodable image.
+    #[error("cannot load texture {}: {source}", path.display())]
+    Load {
+        /// The file that was being read.
+        path: std::path::PathBuf,
+        /// What the decoder or the operating system said.
+        #[source]
+        source: image::ImageError,
+    },
+    /// The pixel buffer does not hold `width × height × 4` bytes, or a side is zero.
+    #[error("a {width}×{height} RGBA8 texture needs {expected} bytes, got {actual}")]
+    BadSize {
+        /// Requested width in texels.
+        width: u32,
+        /// Requested height in texels.
+        height: u32,
+        /// `width * height * 4`, or 0 when a side is zero.
+        expected: u64,
+        /// Bytes given.
+        actual: usize,
+    },
+}
+
+impl Texture {
+    /// Decodes 8-bit sRGB RGBA pixels (straight alpha, row 0 at the top) into linear RGB.
+    ///
+    /// Color channels go through [`crate::color::srgb8_to_linear`]; alpha is linear
+    /// already and becomes `a / 255`. Both sides must be at least 1.
+    ///
+    /// ```
+    /// use gimbal::texture::{Texture, Wrap};
+    /// let texture = Texture::from_rgba8(2, 1, &[255, 0, 0, 255, 0, 0, 0, 0], Wrap::Clamp).unwrap();
+    /// assert_eq!(texture.texels[0], glam::Vec4::new(1.0, 0.0, 0.0, 1.0));
+    /// assert_eq!(texture.texels[1].w, 0.0);
+    /// assert!(Texture::from_rgba8(2, 2, &[0; 4], Wrap::Repeat).is_err());
+    /// ```
+    pub fn from_rgba8(width: u32, height: u32, rgba: &[u8], wrap: Wrap) -> Result<Texture, TextureError> {
+        let expected = u64::from(width) * u64::from(height) * 4;
+        if expected == 0 || expected != rgba.len() as u64 {
+            return Err(TextureError::BadSize { width, height, expected, actual: rgba.len() });
+        }
+        let texels = srgb8_texels(rgba);
+        Ok(Texture { width, height, texels, wrap })
+    }
+
+    /// Loads an image file (PNG, JPEG or GIF) as a texture with [`Wrap::Repeat`], the OBJ default.
+    ///
+    /// The image is taken as 8-bit sRGB with straight alpha (deeper images are reduced to
+    /// 8 bits first) and decoded to linear RGB as [`Texture::from_rgba8`] does.
+    ///
+    /// ```
+    /// let missing = gimbal::texture::Texture::load(std::path::Path::new("no/such/file.png"));
+    /// assert!(missing.unwrap_err().to_string().contains("no/such/file.png"));
+    /// ```
+    pub fn load(path: &std::path::Path) -> Result<Texture, TextureError> {
+        let error = |source| TextureError::Load { path: path.to_path_buf(), source };
+        let image = image::ImageReader::open(path)
+            .map_err(|e| error(image::ImageError::IoError(e)))?
+            .with_guessed_format()
+            .map_err(|e| error(image::ImageError::IoError(e)))?
+            .decode()
+            .map_err(error)?
+            .to_rgba8();
+        Texture::from_rgba8(image.width(), image.height(), image.as_raw(), Wrap::Repeat)
+    }
+}
+
+/// Decodes 8-bit sRGB RGBA pixels (straight alpha) to linear texels, four bytes each;
+/// a trailing partial pixel is ignored.
+pub(crate) fn srgb8_texels(rgba: &[u8]) -> Vec<Vec4> {
+    // One table lookup per channel instead of a powf per texel.
+    let to_linear: [f32; 256] = std::array::from_fn(|code| crate::color::srgb8_to_linear(code as u8));
+    rgba.chunks_exact(4)
+        .map(|px| {
+            let channel = |i: usize| to_linear[usize::from(px[i])];
+            Vec4::new(channel(0), channel(1), channel(2), f32::from(px[3]) / 255.0)
+        })
+        .collect()
+}

@@ -1,4 +1,31 @@
-//! Triangle meshes: loading OBJ (with MTL) through tobj, normals, bounds.
+//! Triangle meshes: loading OBJ (with MTL) through tobj, normals, bounds, primitives.
+//!
+//! ```
+//! use gimbal::mesh::{Mesh, primitives};
+//! let dir = tempfile::tempdir().unwrap();
+//! let path = dir.path().join("sphere.obj");
+//! let sphere = primitives::uv_sphere(24, 12).unwrap();
+//! sphere.write_obj(&path).unwrap();
+//! let loaded = Mesh::load_obj(&path).unwrap();
+//! assert_eq!(loaded, sphere);
+//! assert_eq!(loaded.bounds().unwrap().size(), glam::Vec3::splat(2.0));
+//! ```
+
+mod bounds;
+mod error;
+mod load;
+mod normals;
+pub mod primitives;
+mod scan;
+mod validate;
+mod write;
+
+pub use bounds::Bounds;
+pub use error::{LineProblem, MeshError};
+pub use load::{LoadOptions, LoadReport, NormalMode};
+pub use normals::{FALLBACK_NORMAL, face_cross, unit_or_fallback};
+pub use validate::{InvalidMesh, UNIT_TOLERANCE};
+pub use write::{MeshWriteError, WriteOptions};
 
 use std::sync::Arc;
 

@@ -1,0 +1,317 @@
+//! Loading Wavefront OBJ (with MTL materials) through tobj.
+//!
+//! The file is checked line by line first ([`super::scan`]) so that every error names
+//! its line; tobj then parses it with `triangulate` (polygons fan from their first
+//! vertex) and `single_index` (one index per distinct `v/vt/vn` triple).
+//!
+//! Decisions, so users know what to expect:
+//! - Each run of faces under one `o`/`g` name and one `usemtl` becomes a [`Part`], in
+//!   file order. Parts do not share vertices.
+//! - Indices must name elements defined *before* their line (the OBJ rule; negative
+//!   indices count back from the last one). Every face vertex of a file carries a `vt`
+//!   index, or none does; the same for `vn`.
+//! - `l` (polyline) and `p` (point) statements are ignored; vertex colors are ignored.
+//! - `\` line continuations are not supported (tobj does not join lines): an error.
+//! - A missing or unreadable `.mtl` file, a `usemtl` naming no loaded material and a
+//!   `map_Kd` image that cannot be decoded are *tolerated*: the part falls back to
+//!   [`Material::default`] (or the material loses its texture) and the loader returns a
+//!   warning in [`LoadReport::warnings`], naming the file and line. A *malformed* MTL
+//!   line is an error, like a malformed OBJ line.
+//! - MTL colors (`Kd`, `Ka`, `Ks`) are taken as linear RGB, as renderers conventionally
+//!   treat them; `map_Kd` images are sRGB and decoded to linear.
+//! - Degenerate (zero-area) triangles are kept, since the rasterizer drops them, and
+//!   counted in [`LoadReport::degenerate_triangles`].
+
+use std::cell::RefCell;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use glam::{Vec2, Vec3};
+
+use super::error::MeshError;
+use super::scan;
+use super::{Material, Mesh, Part};
+use crate::texture::Texture;
+
+/// Where vertex normals come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum NormalMode {
+    /// The file's `vn` normals when its faces have them (normalized when not unit
+    /// already), otherwise area-weighted smooth normals.
+    #[default]
+    FromFileOrSmooth,
+    /// Always area-weighted smooth normals ([`Mesh::compute_smooth_normals`]).
+    Smooth,
+    /// Faceted: vertices are split so each triangle carries its own face normal
+    /// ([`Mesh::to_flat_shaded`]).
+    Flat,
+}
+
+/// How to load an OBJ file.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct LoadOptions {
+    /// Where normals come from.
+    pub normals: NormalMode,
+}
+
+/// What the loader tolerated or noticed in a file that loaded.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct LoadReport {
+    /// Problems that did not stop loading (missing MTL or texture, unknown material,
+    /// zero-length file normals), each naming its file and line.
+    pub warnings: Vec<String>,
+    /// Triangles of zero area, kept in the mesh.
+    pub degenerate_triangles: usize,
+}
+
+/// Materials gathered while tobj calls back for each `mtllib`.
+#[derive(Default)]
+struct MaterialState {
+    materials: Vec<Material>,
+    warnings: Vec<String>,
+    error: Option<MeshError>,
+}
+
+impl Mesh {
+    /// Loads an OBJ file with default options, discarding warnings.
+    ///
+    /// ```
+    /// let dir = tempfile::tempdir().unwrap();
+    /// let path = dir.path().join("triangle.obj");
+    /// std::fs::write(&path, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    /// let mesh = gimbal::mesh::Mesh::load_obj(&path).unwrap();
+    /// assert_eq!(mesh.triangle_count(), 1);
+    /// assert_eq!(mesh.normals[0], glam::Vec3::Z); // computed: the face is counter-clockwise seen from +Z
+    ///
+    /// std::fs::write(&path, "v 0 0 0\nf 1 2 3\n").unwrap();
+    /// let error = gimbal::mesh::Mesh::load_obj(&path).unwrap_err().to_string();
+    /// assert!(error.ends_with("triangle.obj:2: vertex index 2 is out of range: the file defines 1 before this line"));
+    /// ```
+    pub fn load_obj(path: &Path) -> Result<Mesh, MeshError> {
+        Ok(Self::load_obj_with(path, &LoadOptions::default())?.0)
+    }
+
+    /// Loads an OBJ file, returning the mesh and what was tolerated on the way.
+    ///
+    /// ```
+    /// use gimbal::mesh::{LoadOptions, Mesh, NormalMode};
+    /// let dir = tempfile::tempdir().unwrap();
+    /// let path = dir.path().join("quad.obj");
+    /// std::fs::write(&path, "mtllib gone.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n").unwrap();
+    /// let options = LoadOptions { normals: NormalMode::Flat };
+    /// let (mesh, report) = Mesh::load_obj_with(&path, &options).unwrap();
+    /// assert_eq!((mesh.triangle_count(), mesh.positions.len()), (2, 6));
+    /// assert!(report.warnings[0].contains("quad.obj:1"));
+    /// ```
+    pub fn load_obj_with(path: &Path, options: &LoadOptions) -> Result<(Mesh, LoadReport), MeshError> {
+        let bytes = std::fs::read(path).map_err(|source| MeshError::Io { path: path.to_path_buf(), source })?;
+        let line_error = |(line, problem)| MeshError::Line { path: path.to_path_buf(), line, problem };
+        let text = scan::utf8(&bytes).map_err(line_error)?;
+        let scan = scan::scan_obj(text).map_err(line_error)?;
+        if scan.triangles == 0 {
+            return Err(MeshError::Empty { path: path.to_path_buf() });
+        }
+        let (models, state) = parse_with_tobj(path, text, &scan)?;
+        let mut report = LoadReport { warnings: state.warnings, degenerate_triangles: 0 };
+        warn_unknown_materials(path, &scan, &state.materials, &mut report.warnings);
+        let mut mesh = assemble(path, models, state.materials, &mut report.warnings)?;
+        apply_normal_mode(&mut mesh, options.normals, path, &mut report.warnings);
+        report.degenerate_triangles = mesh.degenerate_triangle_count();
+        Ok((mesh, report))
+    }
+}
+
+/// Runs tobj over the checked text, loading MTL libraries through our own callback.
+fn parse_with_tobj(
+    path: &Path,
+    text: &str,
+    scan: &scan::ObjScan,
+) -> Result<(Vec<tobj::Model>, MaterialState), MeshError> {
+    let folder = path.parent().unwrap_or(Path::new("")).to_path_buf();
+    let state = RefCell::new(MaterialState::default());
+    let options = tobj::LoadOptions {
+        triangulate: true,
+        single_index: true,
+        ignore_points: true,
+        ignore_lines: true,
+        ..Default::default()
+    };
+    let tobj_text = scan::text_for_tobj(text);
+    let result = tobj::load_obj_buf(&mut tobj_text.as_bytes(), &options, |library| {
+        let line = scan.mtllibs.iter().find(|(_, name)| Path::new(name) == library).map_or(0, |(line, _)| *line);
+        load_library(path, line, &folder.join(library), &mut state.borrow_mut())
+    });
+    let mut state = state.into_inner();
+    if let Some(error) = state.error.take() {
+        return Err(error);
+    }
+    let (models, _) = result.map_err(|source| MeshError::Tobj { path: path.to_path_buf(), source })?;
+    Ok((models, state))
+}
+
+/// tobj's `mtllib` callback: reads, checks and converts one library. The tobj
+/// materials it returns line up one-to-one with those appended to `state.materials`.
+fn load_library(obj: &Path, line: usize, library: &Path, state: &mut MaterialState) -> tobj::MTLLoadResult {
+    let nothing = || Ok((Vec::new(), Default::default()));
+    if state.error.is_some() {
+        return nothing();
+    }
+    let bytes = match std::fs::read(library) {
+        Ok(bytes) => bytes,
+        Err(error) => {
+            state.warnings.push(format!(
+                "{}:{line}: material library {} cannot be read ({error}); its parts use the default material",
+                obj.display(),
+                library.display()
+            ));
+            return nothing();
+        }
+    };
+    let checked = scan::utf8(&bytes).and_then(|text| scan::scan_mtl(text).map(|()| text));
+    let text = match checked {
+        Ok(text) => text,
+        Err((line, problem)) => {
+            state.error = Some(MeshError::Line { path: library.to_path_buf(), line, problem });
+            return nothing();
+        }
+    };
+    match tobj::load_mtl_buf(&mut text.as_bytes()) {
+        Ok((materials, names)) => {
+            let folder = library.parent().unwrap_or(Path::new(""));
+            for material in &materials {
+                let converted = convert_material(material, folder, library, &mut state.warnings);
+                state.materials.push(converted);
+            }
+            Ok((materials, names))
+        }
+        Err(source) => {
+            state.error = Some(MeshError::Tobj { path: library.to_path_buf(), source });
+            nothing()
+        }
+    }
+}
+
+/// tobj's material to ours; absent values take [`Material::default`]'s.
+fn convert_material(material: &tobj::Material, folder: &Path, library: &Path, warnings: &mut Vec<String>) -> Material {
+    let fallback = Material::default();
+    let color = |value: Option<[f32; 3]>, default: Vec3| value.map_or(default, Vec3::from_array);
+    Material {
+        name: material.name.clone(),
+        diffuse: color(material.diffuse, fallback.diffuse),
+        ambient: color(material.ambient, fallback.ambient),
+        specular: color(material.specular, fallback.specular),
+        shininess: material.shininess.unwrap_or(fallback.shininess),
+        opacity: material.dissolve.unwrap_or(fallback.opacity),
+        diffuse_texture: material.diffuse_texture.as_deref().and_then(|name| {
+            load_texture(name, folder, library, &material.name, warnings).map(Arc::new)
+        }),
+    }
+}
+
+/// Decodes a `map_Kd` image relative to the MTL's folder; failure is a warning.
+fn load_texture(
+    name: &str,
+    folder: &Path,
+    library: &Path,
+    material: &str,
+    warnings: &mut Vec<String>,
+) -> Option<Texture> {
+    // `map_Kd -o 1 1 tex.png`: options are not supported; the file name comes last.
+    let file = if name.starts_with('-') {
+        warnings.push(format!(
+            "{}: map_Kd options of material `{material}` are ignored",
+            library.display()
+        ));
+        name.split_whitespace().last().unwrap_or(name)
+    } else {
+        name
+    };
+    let texture_path: PathBuf = folder.join(file);
+    match Texture::load(&texture_path) {
+        Ok(texture) => Some(texture),
+        Err(error) => {
+            warnings.push(format!(
+                "{}: material `{material}` is drawn without its map_Kd: {error}",
+                library.display()
+            ));
+            None
+        }
+    }
+}
+
+/// Warns about each `usemtl` that names no loaded material (tobj gives the part none).
+fn warn_unknown_materials(path: &Path, scan: &scan::ObjScan, materials: &[Material], warnings: &mut Vec<String>) {
+    for (line, name) in &scan.usemtls {
+        if !materials.iter().any(|material| &material.name == name) {
+            warnings.push(format!(
+                "{}:{line}: usemtl `{name}` names no material in the loaded libraries; the part uses the default material",
+                path.display()
+            ));
+        }
+    }
+}
+
+/// Concatenates tobj's models (each with its own vertices) into one mesh with parts.
+fn assemble(
+    path: &Path,
+    models: Vec<tobj::Model>,
+    materials: Vec<Material>,
+    warnings: &mut Vec<String>,
+) -> Result<Mesh, MeshError> {
+    let models: Vec<tobj::Model> = models.into_iter().filter(|model| !model.mesh.indices.is_empty()).collect();
+    let all_have = |per_vertex: usize, data: fn(&tobj::Mesh) -> &Vec<f32>| {
+        models.iter().all(|model| data(&model.mesh).len() * 3 == model.mesh.positions.len() * per_vertex)
+    };
+    let has_uvs = all_have(2, |mesh| &mesh.texcoords);
+    let has_normals = all_have(3, |mesh| &mesh.normals);
+    let mut mesh = Mesh { materials, ..Mesh::default() };
+    for model in models {
+        let offset = u32::try_from(mesh.positions.len()).map_err(|_| too_many(path))?;
+        let first_triangle = u32::try_from(mesh.triangle_count()).map_err(|_| too_many(path))?;
+        let source = &model.mesh;
+        mesh.positions.extend(source.positions.chunks_exact(3).map(Vec3::from_slice));
+        if has_uvs {
+            mesh.uvs.extend(source.texcoords.chunks_exact(2).map(Vec2::from_slice));
+        }
+        if has_normals {
+            mesh.normals.extend(source.normals.chunks_exact(3).map(Vec3::from_slice));
+        }
+        for &index in &source.indices {
+            mesh.indices.push(index.checked_add(offset).ok_or_else(|| too_many(path))?);
+        }
+        let material = source.material_id.filter(|&id| id < mesh.materials.len());
+        let triangle_count = u32::try_from(source.indices.len() / 3).map_err(|_| too_many(path))?;
+        mesh.parts.push(Part { name: model.name, first_triangle, triangle_count, material });
+    }
+    u32::try_from(mesh.positions.len()).map_err(|_| too_many(path))?;
+    if mesh.triangle_count() == 0 {
+        return Err(MeshError::Empty { path: path.to_path_buf() });
+    }
+    if !mesh.uvs.is_empty() && mesh.uvs.len() != mesh.positions.len() {
+        mesh.uvs.clear();
+        warnings.push(format!("{}: texture coordinates are incomplete and were dropped", path.display()));
+    }
+    Ok(mesh)
+}
+
+fn too_many(path: &Path) -> MeshError {
+    MeshError::TooManyVertices { path: path.to_path_buf() }
+}
+
+/// Fills `mesh.normals` as `mode` asks.
+fn apply_normal_mode(mesh: &mut Mesh, mode: NormalMode, path: &Path, warnings: &mut Vec<String>) {
+    let from_file = mode == NormalMode::FromFileOrSmooth && mesh.normals.len() == mesh.positions.len();
+    match mode {
+        _ if from_file => {
+            let zero = mesh.normalize_file_normals();
+            if zero > 0 {
+                warnings.push(format!(
+                    "{}: {zero} `vn` normals have zero length and were replaced by computed smooth normals",
+                    path.display()
+                ));
+            }
+        }
+        NormalMode::Flat => *mesh = mesh.to_flat_shaded(),
+        NormalMode::Smooth | NormalMode::FromFileOrSmooth => mesh.compute_smooth_normals(),
+    }
+}
