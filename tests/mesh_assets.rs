@@ -1,0 +1,77 @@
+//! The shipped assets are exactly what their generator (examples/gen_assets.rs) makes:
+//! loading each OBJ gives the primitive bit for bit, textures included.
+
+use std::path::PathBuf;
+
+use gimbal::mesh::{LoadOptions, Mesh, primitives};
+use gimbal::texture::Texture;
+
+fn asset(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets").join(name)
+}
+
+#[test]
+fn every_mesh_asset_loads_as_its_primitive() {
+    let expected: [(&str, Mesh); 8] = [
+        ("cube", primitives::cube()),
+        ("uv_sphere", primitives::uv_sphere(32, 16).unwrap()),
+        ("icosphere", primitives::icosphere(3).unwrap()),
+        ("torus", primitives::torus(1.0, 0.35, 48, 24).unwrap()),
+        ("airplane", primitives::airplane()),
+        ("arrow", primitives::arrow()),
+        ("letter_f", primitives::letter_f()),
+        ("textured_cube", primitives::textured_cube()),
+    ];
+    for (name, primitive) in expected {
+        let path = asset(&format!("meshes/{name}.obj"));
+        let (loaded, report) = Mesh::load_obj_with(&path, &LoadOptions::default())
+            .unwrap_or_else(|e| panic!("{name}: {e} (rerun `cargo run --example gen_assets`?)"));
+        assert!(report.warnings.is_empty(), "{name}: {:?}", report.warnings);
+        assert_eq!(report.degenerate_triangles, 0);
+        assert!(loaded == primitive, "{name}.obj drifted from its generator: rerun `cargo run --example gen_assets`");
+    }
+}
+
+#[test]
+fn checker_png_is_the_generated_checkerboard() {
+    let loaded = Texture::load(&asset("textures/checker.png")).unwrap();
+    assert_eq!(loaded, primitives::checker_texture());
+    let decoded = image::open(asset("textures/checker.png")).unwrap().to_rgba8();
+    assert_eq!(decoded.as_raw(), &primitives::checker_rgba8());
+}
+
+#[test]
+fn a_written_textured_mesh_loads_back_identical() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("plane.obj");
+    let plane = primitives::checker_plane(3).unwrap();
+    plane.write_obj(&path).unwrap();
+    assert!(dir.path().join("plane.mtl").exists() && dir.path().join("checker.png").exists());
+    assert_eq!(Mesh::load_obj(&path).unwrap(), plane);
+}
+
+#[test]
+fn writing_refuses_names_that_would_not_survive() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut mesh = primitives::cube();
+    mesh.parts[0].name = "two\nlines".to_string();
+    let error = mesh.write_obj(&dir.path().join("bad.obj")).unwrap_err();
+    assert!(error.to_string().contains("part name `two\nlines`"), "{error}");
+    mesh.parts[0].name = "ok".into();
+    mesh.indices[0] = 99;
+    assert!(mesh.write_obj(&dir.path().join("bad.obj")).unwrap_err().to_string().contains("index 99"));
+    assert!(!dir.path().join("bad.obj").exists());
+}
+
+#[test]
+fn a_partly_painted_mesh_gets_an_explicit_default_material() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("mixed.obj");
+    let mut plane = primitives::airplane();
+    plane.parts[1].material = None;
+    plane.write_obj(&path).unwrap();
+    let loaded = Mesh::load_obj(&path).unwrap();
+    let material = &loaded.materials[loaded.parts[1].material.unwrap()];
+    assert_eq!(material.name, "gimbal_default");
+    assert_eq!(loaded.parts[2].material, plane.parts[2].material, "later parts keep their own");
+}
