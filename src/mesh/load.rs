@@ -10,6 +10,8 @@
 //! - Indices must name elements defined *before* their line (the OBJ rule; negative
 //!   indices count back from the last one). Every face vertex of a file carries a `vt`
 //!   index, or none does; the same for `vn`.
+//! - `#` starts a comment anywhere on a line (tobj alone would read `v 1 2 3 # note`
+//!   as a vertex with too many values). A leading byte-order mark is skipped.
 //! - `l` (polyline) and `p` (point) statements are ignored; vertex colors are ignored.
 //! - `\` line continuations are not supported (tobj does not join lines): an error.
 //! - A missing or unreadable `.mtl` file, a `usemtl` naming no loaded material and a
@@ -107,6 +109,7 @@ impl Mesh {
         let bytes = std::fs::read(path).map_err(|source| MeshError::Io { path: path.to_path_buf(), source })?;
         let line_error = |(line, problem)| MeshError::Line { path: path.to_path_buf(), line, problem };
         let text = scan::utf8(&bytes).map_err(line_error)?;
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let scan = scan::scan_obj(text).map_err(line_error)?;
         if scan.triangles == 0 {
             return Err(MeshError::Empty { path: path.to_path_buf() });
@@ -167,7 +170,9 @@ fn load_library(obj: &Path, line: usize, library: &Path, state: &mut MaterialSta
             return nothing();
         }
     };
-    let checked = scan::utf8(&bytes).and_then(|text| scan::scan_mtl(text).map(|()| text));
+    let checked = scan::utf8(&bytes)
+        .map(|text| text.strip_prefix('\u{feff}').unwrap_or(text))
+        .and_then(|text| scan::scan_mtl(text).map(|()| text));
     let text = match checked {
         Ok(text) => text,
         Err((line, problem)) => {
@@ -175,7 +180,7 @@ fn load_library(obj: &Path, line: usize, library: &Path, state: &mut MaterialSta
             return nothing();
         }
     };
-    match tobj::load_mtl_buf(&mut text.as_bytes()) {
+    match tobj::load_mtl_buf(&mut scan::mtl_for_tobj(text).as_bytes()) {
         Ok((materials, names)) => {
             let folder = library.parent().unwrap_or(Path::new(""));
             for material in &materials {

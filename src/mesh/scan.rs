@@ -10,6 +10,7 @@
 
 use std::borrow::Cow;
 
+
 use super::error::LineProblem;
 
 /// A problem and the 1-based line it is on.
@@ -69,6 +70,7 @@ pub(crate) fn scan_obj(text: &str) -> Result<ObjScan, LineError> {
 }
 
 fn scan_obj_line(number: usize, line: &str, scan: &mut ObjScan, counts: &mut ObjCounts) -> Result<(), LineProblem> {
+    let line = without_comment(line);
     let mut words = line.split_whitespace();
     let Some(keyword) = words.next() else { return Ok(()) };
     let values: Vec<&str> = words.collect();
@@ -199,32 +201,50 @@ fn check_index(
     }
 }
 
-/// The text tobj should parse: without a byte-order mark, with `l` (polyline) lines
-/// blanked (tobj would otherwise fan a 3-point polyline into a triangle), and `v`
-/// colors dropped (gimbal does not use them, and a file where only some vertices have
-/// one makes tobj fail). Line numbers are preserved.
+/// `line` up to its first `#`: OBJ and MTL comments run to the end of the line.
+pub(crate) fn without_comment(line: &str) -> &str {
+    line.split_once('#').map_or(line, |(before, _)| before)
+}
+
+/// Whether the line has a comment after a statement (`v 1 2 3 # note`), which tobj would
+/// read as more values.
+fn has_inline_comment(line: &str) -> bool {
+    line.find('#').is_some_and(|at| !line[..at].trim().is_empty())
+}
+
+/// The text tobj should parse: inline comments cut off, `l` (polyline) lines blanked
+/// (tobj would otherwise fan a 3-point polyline into a triangle), and `v` colors
+/// dropped (gimbal does not use them, and a file where only some vertices have one
+/// makes tobj fail). Line numbers are preserved. Expects the byte-order mark removed.
 pub(crate) fn text_for_tobj(text: &str) -> Cow<'_, str> {
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let needs_rewrite = |line: &str| {
-        let mut words = line.split_whitespace();
-        match words.next() {
-            Some("l") => true,
-            Some("v") => words.count() == 6,
-            _ => false,
+    let rewritten = |line: &str| -> Option<String> {
+        let statement = without_comment(line);
+        let words: Vec<&str> = statement.split_whitespace().collect();
+        match words.first() {
+            Some(&"l") => Some(String::new()),
+            Some(&"v") if words.len() == 7 => Some(words[..4].join(" ")),
+            _ if has_inline_comment(line) => Some(statement.to_string()),
+            _ => None,
         }
     };
-    if !numbered_lines(text).any(|(_, line)| needs_rewrite(line)) {
+    rewrite_lines(text, rewritten)
+}
+
+/// MTL text for tobj: inline comments cut off, line numbers preserved.
+pub(crate) fn mtl_for_tobj(text: &str) -> Cow<'_, str> {
+    rewrite_lines(text, |line| has_inline_comment(line).then(|| without_comment(line).to_string()))
+}
+
+/// Rewrites the lines `rewrite` returns a replacement for, copying only if there is one.
+fn rewrite_lines<'a>(text: &'a str, rewrite: impl Fn(&str) -> Option<String>) -> Cow<'a, str> {
+    if !numbered_lines(text).any(|(_, line)| rewrite(line).is_some()) {
         return Cow::Borrowed(text);
     }
     let mut out = String::with_capacity(text.len());
     for (_, line) in numbered_lines(text) {
-        if needs_rewrite(line) {
-            let words: Vec<&str> = line.split_whitespace().collect();
-            if words[0] == "v" {
-                out.push_str(&words[..4].join(" "));
-            }
-        } else {
-            out.push_str(line);
+        match rewrite(line) {
+            Some(replacement) => out.push_str(&replacement),
+            None => out.push_str(line),
         }
         out.push('\n');
     }
@@ -240,7 +260,7 @@ pub(crate) fn scan_mtl(text: &str) -> Result<(), LineError> {
 }
 
 fn scan_mtl_line(line: &str) -> Result<(), LineProblem> {
-    let trimmed = line.trim();
+    let trimmed = without_comment(line).trim();
     let mut words = trimmed.split_whitespace();
     let Some(keyword) = words.next() else { return Ok(()) };
     let values: Vec<&str> = words.collect();
