@@ -28,7 +28,10 @@ fn every_mesh_asset_loads_as_its_primitive() {
             .unwrap_or_else(|e| panic!("{name}: {e} (rerun `cargo run --example gen_assets`?)"));
         assert!(report.warnings.is_empty(), "{name}: {:?}", report.warnings);
         assert_eq!(report.degenerate_triangles, 0);
-        assert!(loaded == primitive, "{name}.obj drifted from its generator: rerun `cargo run --example gen_assets`");
+        assert!(
+            loaded == primitive,
+            "{name}.obj drifted from its generator: rerun `cargo run --example gen_assets`"
+        );
     }
 }
 

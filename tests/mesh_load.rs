@@ -95,14 +95,23 @@ fn bad_face_indices_name_their_line_and_element() {
     let out_of_range = |element, index, defined| LineProblem::IndexOutOfRange { element, index, defined };
     assert_eq!(line_problem(&format!("{TRIANGLE}f 1 2 4\n"), 4), out_of_range("vertex", 4, 3));
     assert_eq!(line_problem(&format!("{TRIANGLE}f -1 -2 -4\n"), 4), out_of_range("vertex", -4, 3));
-    assert_eq!(line_problem(&format!("{TRIANGLE}f 0 1 2\n"), 4), LineProblem::ZeroIndex { element: "vertex" });
+    assert_eq!(
+        line_problem(&format!("{TRIANGLE}f 0 1 2\n"), 4),
+        LineProblem::ZeroIndex { element: "vertex" }
+    );
     // tobj would silently read a vt index of 0 as "no texture coordinate".
     assert_eq!(
         line_problem(&format!("{TRIANGLE}vt 0 0\nf 1/0 2/1 3/1\n"), 5),
         LineProblem::ZeroIndex { element: "texture coordinate" }
     );
-    assert_eq!(line_problem(&format!("{TRIANGLE}f 1/1 2/1 3/1\n"), 4), out_of_range("texture coordinate", 1, 0));
-    assert_eq!(line_problem(&format!("{TRIANGLE}vn 0 0 1\nf 1//1 2//9 3//1\n"), 5), out_of_range("normal", 9, 1));
+    assert_eq!(
+        line_problem(&format!("{TRIANGLE}f 1/1 2/1 3/1\n"), 4),
+        out_of_range("texture coordinate", 1, 0)
+    );
+    assert_eq!(
+        line_problem(&format!("{TRIANGLE}vn 0 0 1\nf 1//1 2//9 3//1\n"), 5),
+        out_of_range("normal", 9, 1)
+    );
     // A reference to a vertex defined later is out of range where it stands.
     assert_eq!(line_problem("v 0 0 0\nf 1 2 3\nv 1 0 0\nv 0 1 0\n", 2), out_of_range("vertex", 2, 1));
     // Huge indices must not overflow anything (tobj would multiply them).
@@ -119,7 +128,10 @@ fn malformed_faces_name_their_line() {
     assert_eq!(line_problem(&format!("{TRIANGLE}f 1/a 2 3\n"), 4), bad("1/a"));
     assert_eq!(line_problem(&format!("{TRIANGLE}f 1/1/1/1 2 3\n"), 4), bad("1/1/1/1"));
     assert_eq!(line_problem(&format!("{TRIANGLE}f /1 2 3\n"), 4), bad("/1"));
-    assert_eq!(line_problem(&format!("{TRIANGLE}f 1 2 99999999999999999999\n"), 4), bad("99999999999999999999"));
+    assert_eq!(
+        line_problem(&format!("{TRIANGLE}f 1 2 99999999999999999999\n"), 4),
+        bad("99999999999999999999")
+    );
     assert_eq!(
         line_problem(&format!("{TRIANGLE}vt 0 0\nf 1/1 2/1 3/1\nf 1 2 3\n"), 6),
         LineProblem::MixedAttributes { element: "texture coordinate", first_line: 5 }
@@ -164,11 +176,14 @@ fn crlf_comments_polygons_and_every_face_form_load() {
     assert_eq!(mesh.indices, [0, 1, 2, 0, 2, 3, 0, 3, 4]);
     assert!(mesh.uvs.is_empty());
 
-    let (with_uvs, _) = load_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3\n").unwrap();
+    let (with_uvs, _) =
+        load_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3\n").unwrap();
     assert_eq!(with_uvs.uvs, [Vec2::ZERO, Vec2::X, Vec2::Y]);
     let (with_normals, _) = load_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 2\nf 1//1 2//1 3//1\n").unwrap();
     assert_eq!(with_normals.normals, [Vec3::Z; 3], "file normals are normalized");
-    let (negative, _) = load_text("v 9 9 9\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf -3/-1/-1 -2/-1/-1 -1/1/1\n").unwrap();
+    let (negative, _) =
+        load_text("v 9 9 9\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf -3/-1/-1 -2/-1/-1 -1/1/1\n")
+            .unwrap();
     assert_eq!(negative.positions, [Vec3::ZERO, Vec3::X, Vec3::Y]);
 }
 
@@ -210,7 +225,8 @@ fn mtl_values_and_map_kd_load_relative_to_the_mtl() {
         "lib/paint.mtl",
         "newmtl red\nKd 0.5 0.25 0.125\nKa 0.1 0.2 0.3\nKs 1 1 1\nNs 64\nd 0.5\nmap_Kd tex/two.png\n\nnewmtl plain # a comment\nKd 0 1 0 # green\n",
     );
-    let obj = format!("mtllib lib/paint.mtl\n{TRIANGLE}v 1 1 0\nusemtl red\nf 1 2 3\nusemtl plain\nf 2 4 3\n");
+    let obj =
+        format!("mtllib lib/paint.mtl\n{TRIANGLE}v 1 1 0\nusemtl red\nf 1 2 3\nusemtl plain\nf 2 4 3\n");
     let path = write(dir.path(), "painted.obj", obj);
     let (mesh, report) = Mesh::load_obj_with(&path, &LoadOptions::default()).unwrap();
     assert!(report.warnings.is_empty(), "{:?}", report.warnings);
@@ -324,21 +340,43 @@ fn smooth_normals_of_a_sphere_approximate_its_positions() {
     }
     // Area weighting leans toward the larger (equatorward) band beside a vertex, most near
     // the poles; within a quarter of the ring step (π/16) of radial, measured 0.034 rad.
-    let worst = mesh.positions.iter().zip(&mesh.normals).map(|(p, n)| n.angle_between(p.normalize())).fold(0.0, f32::max);
+    let worst = mesh
+        .positions
+        .iter()
+        .zip(&mesh.normals)
+        .map(|(p, n)| n.angle_between(p.normalize()))
+        .fold(0.0, f32::max);
     assert!(worst < std::f32::consts::PI / 16.0 / 4.0, "{worst}");
 }
 
 #[test]
 fn zero_file_normals_fall_back_to_smooth_with_a_warning() {
-    let (mesh, report) = load_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 0\nvn 0 1 0\nf 1//1 2//2 3//2\n").unwrap();
+    let (mesh, report) =
+        load_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 0\nvn 0 1 0\nf 1//1 2//2 3//2\n").unwrap();
     assert_eq!(mesh.normals[0], Vec3::Z);
     assert_eq!(mesh.normals[1], Vec3::Y);
     assert!(report.warnings[0].contains("1 `vn` normals have zero length"));
 }
 
 /// Tokens that stress a parser: boundaries, signs, specials, separators.
-const NASTY: [&str; 16] =
-    ["0", "-1", "-99", "4294967296", "nan", "inf", "1e39", "/", "//", "\\", "\r", "\n", "f", "v", "#", "\u{0}"];
+const NASTY: [&str; 16] = [
+    "0",
+    "-1",
+    "-99",
+    "4294967296",
+    "nan",
+    "inf",
+    "1e39",
+    "/",
+    "//",
+    "\\",
+    "\r",
+    "\n",
+    "f",
+    "v",
+    "#",
+    "\u{0}",
+];
 
 fn check_never_panics(bytes: &[u8]) {
     let dir = tempfile::tempdir().unwrap();

@@ -154,8 +154,13 @@ fn spheres_lie_on_the_unit_sphere_with_radial_normals() {
     }
     assert_eq!(primitives::icosphere(2).unwrap().positions.len(), 10 * 16 + 2);
     let sphere = primitives::uv_sphere(8, 4).unwrap();
-    let poles: Vec<(Vec3, Vec2)> =
-        sphere.positions.iter().zip(&sphere.uvs).filter(|(p, _)| p.y.abs() == 1.0).map(|(p, uv)| (*p, *uv)).collect();
+    let poles: Vec<(Vec3, Vec2)> = sphere
+        .positions
+        .iter()
+        .zip(&sphere.uvs)
+        .filter(|(p, _)| p.y.abs() == 1.0)
+        .map(|(p, uv)| (*p, *uv))
+        .collect();
     assert_eq!(poles.len(), 2 * 8, "one pole vertex per slice at each pole");
     assert!(poles.iter().all(|(p, uv)| p.x == 0.0 && p.z == 0.0 && uv.y == (p.y + 1.0) / 2.0));
 }
@@ -227,7 +232,10 @@ fn arrow_runs_from_the_origin_to_the_tip_on_positive_z() {
 #[test]
 fn grid_and_fan_place_their_vertices_where_documented() {
     let grid = primitives::grid_quad(4).unwrap();
-    assert_eq!(grid.bounds(), Some(Bounds { min: Vec3::new(-1.0, -1.0, 0.0), max: Vec3::new(1.0, 1.0, 0.0) }));
+    assert_eq!(
+        grid.bounds(),
+        Some(Bounds { min: Vec3::new(-1.0, -1.0, 0.0), max: Vec3::new(1.0, 1.0, 0.0) })
+    );
     assert!(grid.positions.contains(&Vec3::new(-0.5, 0.5, 0.0)));
     let fan = primitives::fan(64).unwrap();
     let centre_uses = fan.indices.iter().filter(|&&i| fan.positions[i as usize] == Vec3::ZERO).count();
@@ -251,7 +259,10 @@ fn out_of_range_parameters_are_errors_naming_them() {
     ];
     assert_eq!(errors[0].to_string(), "uv_sphere: segments is 2, expected 3..=2048");
     assert_eq!(errors[1].parameter, "rings");
-    assert_eq!(errors[4].to_string(), "torus: radii (major, minor) is (1, 1), expected finite with 0 < minor < major");
+    assert_eq!(
+        errors[4].to_string(),
+        "torus: radii (major, minor) is (1, 1), expected finite with 0 < minor < major"
+    );
     assert_eq!(errors[6].parameter, "segments");
 }
 

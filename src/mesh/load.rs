@@ -106,7 +106,8 @@ impl Mesh {
     /// assert!(report.warnings[0].contains("quad.obj:1"));
     /// ```
     pub fn load_obj_with(path: &Path, options: &LoadOptions) -> Result<(Mesh, LoadReport), MeshError> {
-        let bytes = std::fs::read(path).map_err(|source| MeshError::Io { path: path.to_path_buf(), source })?;
+        let bytes =
+            std::fs::read(path).map_err(|source| MeshError::Io { path: path.to_path_buf(), source })?;
         let line_error = |(line, problem)| MeshError::Line { path: path.to_path_buf(), line, problem };
         let text = scan::utf8(&bytes).map_err(line_error)?;
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
@@ -137,11 +138,11 @@ fn parse_with_tobj(
         single_index: true,
         ignore_points: true,
         ignore_lines: true,
-        ..Default::default()
     };
     let tobj_text = scan::text_for_tobj(text);
     let result = tobj::load_obj_buf(&mut tobj_text.as_bytes(), &options, |library| {
-        let line = scan.mtllibs.iter().find(|(_, name)| Path::new(name) == library).map_or(0, |(line, _)| *line);
+        let line =
+            scan.mtllibs.iter().find(|(_, name)| Path::new(name) == library).map_or(0, |(line, _)| *line);
         load_library(path, line, &folder.join(library), &mut state.borrow_mut())
     });
     let mut state = state.into_inner();
@@ -197,7 +198,12 @@ fn load_library(obj: &Path, line: usize, library: &Path, state: &mut MaterialSta
 }
 
 /// tobj's material to ours; absent values take [`Material::default`]'s.
-fn convert_material(material: &tobj::Material, folder: &Path, library: &Path, warnings: &mut Vec<String>) -> Material {
+fn convert_material(
+    material: &tobj::Material,
+    folder: &Path,
+    library: &Path,
+    warnings: &mut Vec<String>,
+) -> Material {
     let fallback = Material::default();
     let color = |value: Option<[f32; 3]>, default: Vec3| value.map_or(default, Vec3::from_array);
     Material {
@@ -207,9 +213,10 @@ fn convert_material(material: &tobj::Material, folder: &Path, library: &Path, wa
         specular: color(material.specular, fallback.specular),
         shininess: material.shininess.unwrap_or(fallback.shininess),
         opacity: material.dissolve.unwrap_or(fallback.opacity),
-        diffuse_texture: material.diffuse_texture.as_deref().and_then(|name| {
-            load_texture(name, folder, library, &material.name, warnings).map(Arc::new)
-        }),
+        diffuse_texture: material
+            .diffuse_texture
+            .as_deref()
+            .and_then(|name| load_texture(name, folder, library, &material.name, warnings).map(Arc::new)),
     }
 }
 
@@ -223,10 +230,7 @@ fn load_texture(
 ) -> Option<Texture> {
     // `map_Kd -o 1 1 tex.png`: options are not supported; the file name comes last.
     let file = if name.starts_with('-') {
-        warnings.push(format!(
-            "{}: map_Kd options of material `{material}` are ignored",
-            library.display()
-        ));
+        warnings.push(format!("{}: map_Kd options of material `{material}` are ignored", library.display()));
         name.split_whitespace().last().unwrap_or(name)
     } else {
         name
@@ -245,7 +249,12 @@ fn load_texture(
 }
 
 /// Warns about each `usemtl` that names no loaded material (tobj gives the part none).
-fn warn_unknown_materials(path: &Path, scan: &scan::ObjScan, materials: &[Material], warnings: &mut Vec<String>) {
+fn warn_unknown_materials(
+    path: &Path,
+    scan: &scan::ObjScan,
+    materials: &[Material],
+    warnings: &mut Vec<String>,
+) {
     for (line, name) in &scan.usemtls {
         if !materials.iter().any(|material| &material.name == name) {
             warnings.push(format!(
@@ -263,7 +272,8 @@ fn assemble(
     materials: Vec<Material>,
     warnings: &mut Vec<String>,
 ) -> Result<Mesh, MeshError> {
-    let models: Vec<tobj::Model> = models.into_iter().filter(|model| !model.mesh.indices.is_empty()).collect();
+    let models: Vec<tobj::Model> =
+        models.into_iter().filter(|model| !model.mesh.indices.is_empty()).collect();
     let all_have = |per_vertex: usize, data: fn(&tobj::Mesh) -> &Vec<f32>| {
         models.iter().all(|model| data(&model.mesh).len() * 3 == model.mesh.positions.len() * per_vertex)
     };

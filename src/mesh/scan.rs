@@ -10,7 +10,6 @@
 
 use std::borrow::Cow;
 
-
 use super::error::LineProblem;
 
 /// A problem and the 1-based line it is on.
@@ -69,7 +68,12 @@ pub(crate) fn scan_obj(text: &str) -> Result<ObjScan, LineError> {
     Ok(scan)
 }
 
-fn scan_obj_line(number: usize, line: &str, scan: &mut ObjScan, counts: &mut ObjCounts) -> Result<(), LineProblem> {
+fn scan_obj_line(
+    number: usize,
+    line: &str,
+    scan: &mut ObjScan,
+    counts: &mut ObjCounts,
+) -> Result<(), LineProblem> {
     let line = without_comment(line);
     let mut words = line.split_whitespace();
     let Some(keyword) = words.next() else { return Ok(()) };
@@ -113,7 +117,10 @@ fn check_position(values: &[&str]) -> Result<(), LineProblem> {
         }
         for (value, text) in [(x / w, values[0]), (y / w, values[1]), (z / w, values[2])] {
             if !value.is_finite() {
-                return Err(LineProblem::NotFinite { keyword: "v".into(), text: format!("{text} / {}", values[3]) });
+                return Err(LineProblem::NotFinite {
+                    keyword: "v".into(),
+                    text: format!("{text} / {}", values[3]),
+                });
             }
         }
     }
@@ -265,11 +272,15 @@ fn scan_mtl_line(line: &str) -> Result<(), LineProblem> {
     let Some(keyword) = words.next() else { return Ok(()) };
     let values: Vec<&str> = words.collect();
     let named = |keyword: &str| {
-        if values.is_empty() { Err(LineProblem::MissingName { keyword: keyword.to_string() }) } else { Ok(()) }
+        if values.is_empty() {
+            Err(LineProblem::MissingName { keyword: keyword.to_string() })
+        } else {
+            Ok(())
+        }
     };
     match keyword {
-        "newmtl" | "map_Ka" | "map_Kd" | "map_Ks" | "map_Bump" | "map_bump" | "map_Ns" | "map_ns" | "map_NS"
-        | "bump" | "map_d" => named(keyword)?,
+        "newmtl" | "map_Ka" | "map_Kd" | "map_Ks" | "map_Bump" | "map_bump" | "map_Ns" | "map_ns"
+        | "map_NS" | "bump" | "map_d" => named(keyword)?,
         "Ka" | "Kd" | "Ks" | "Ke" => {
             for value in check_floats(keyword, &values, &[3], "3")? {
                 at_least_zero(keyword, value)?;

@@ -10,6 +10,11 @@ pub struct InvalidMesh(pub String);
 /// How far from 1 a normal's length may be and still count as unit.
 pub const UNIT_TOLERANCE: f32 = 1e-5;
 
+/// Unit within [`UNIT_TOLERANCE`]; false for NaN.
+fn is_unit(n: glam::Vec3) -> bool {
+    (n.length() - 1.0).abs() <= UNIT_TOLERANCE
+}
+
 impl Mesh {
     /// Checks every guarantee of [`Mesh`], and that normals are unit (within
     /// [`UNIT_TOLERANCE`]) and part materials exist. Loaders and primitives always pass;
@@ -30,7 +35,7 @@ impl Mesh {
         if !self.uvs.is_empty() && self.uvs.len() != vertices {
             return fail(format!("{} uvs for {vertices} positions", self.uvs.len()));
         }
-        if self.indices.len() % 3 != 0 {
+        if !self.indices.len().is_multiple_of(3) {
             return fail(format!("{} indices is not a multiple of 3", self.indices.len()));
         }
         if let Some((at, index)) = self.indices.iter().enumerate().find(|&(_, &i)| i as usize >= vertices) {
@@ -42,7 +47,7 @@ impl Mesh {
         if let Some(i) = self.uvs.iter().position(|uv| !uv.is_finite()) {
             return fail(format!("uv {i} is not finite"));
         }
-        if let Some(i) = self.normals.iter().position(|n| !((n.length() - 1.0).abs() <= UNIT_TOLERANCE)) {
+        if let Some(i) = self.normals.iter().position(|n| !is_unit(*n)) {
             return fail(format!("normal {i} = {} is not unit", self.normals[i]));
         }
         self.validate_parts()
@@ -52,7 +57,10 @@ impl Mesh {
         let mut next = 0u64;
         for (i, part) in self.parts.iter().enumerate() {
             if u64::from(part.first_triangle) != next {
-                return Err(InvalidMesh(format!("part {i} starts at triangle {}, not {next}", part.first_triangle)));
+                return Err(InvalidMesh(format!(
+                    "part {i} starts at triangle {}, not {next}",
+                    part.first_triangle
+                )));
             }
             next += u64::from(part.triangle_count);
             if part.material.is_some_and(|m| m >= self.materials.len()) {

@@ -14,7 +14,9 @@ pub enum MeshWriteError {
     #[error(transparent)]
     Invalid(#[from] InvalidMesh),
     /// A part or material name would not survive a round trip through OBJ.
-    #[error("{what} name `{name}` cannot be written: names must be non-empty, on one line, without surrounding spaces")]
+    #[error(
+        "{what} name `{name}` cannot be written: names must be non-empty, on one line, without surrounding spaces"
+    )]
     BadName {
         /// "part" or "material".
         what: &'static str,
@@ -108,7 +110,12 @@ impl Mesh {
 
     fn obj_text(&self, library: &str) -> String {
         let mut out = String::with_capacity(self.positions.len() * 96 + self.indices.len() * 12);
-        let _ = writeln!(out, "# gimbal mesh: {} vertices, {} triangles", self.positions.len(), self.triangle_count());
+        let _ = writeln!(
+            out,
+            "# gimbal mesh: {} vertices, {} triangles",
+            self.positions.len(),
+            self.triangle_count()
+        );
         if !self.materials.is_empty() {
             let _ = writeln!(out, "mtllib {library}");
         }

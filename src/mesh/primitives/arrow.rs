@@ -45,7 +45,10 @@ fn revolve_band(b: &mut Builder, low: (f32, f32), high: (f32, f32)) {
     let normal = |j: u32| ring(flat_normal.x, 0.0, j) + Vec3::Z * flat_normal.y;
     let mut ids = Vec::with_capacity(2 * (SEGMENTS as usize + 1));
     for j in 0..=SEGMENTS {
-        ids.push((b.vertex(ring(low.0, low.1, j), normal(j), None), b.vertex(ring(high.0, high.1, j), normal(j), None)));
+        ids.push((
+            b.vertex(ring(low.0, low.1, j), normal(j), None),
+            b.vertex(ring(high.0, high.1, j), normal(j), None),
+        ));
     }
     for j in 0..SEGMENTS as usize {
         let ((low_left, high_left), (low_right, high_right)) = (ids[j], ids[j + 1]);

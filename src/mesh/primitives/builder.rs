@@ -104,7 +104,11 @@ impl Builder {
         Mesh {
             positions: order.iter().map(|&old| self.positions[old]).collect(),
             normals: order.iter().map(|&old| self.normals[old]).collect(),
-            uvs: if all_uvs { order.iter().map(|&old| self.uvs[old].unwrap_or_default()).collect() } else { vec![] },
+            uvs: if all_uvs {
+                order.iter().map(|&old| self.uvs[old].unwrap_or_default()).collect()
+            } else {
+                vec![]
+            },
             indices,
             parts: self.parts,
             materials: self.materials,

@@ -41,7 +41,7 @@ pub fn checker_rgba8() -> Vec<u8> {
         for x in 0..CHECKER_SIZE {
             let in_mark = (MARK_INSET..square - MARK_INSET).contains(&x)
                 && (MARK_INSET..square - MARK_INSET).contains(&from_bottom);
-            let light = (x / square + from_bottom / square) % 2 == 0;
+            let light = (x / square + from_bottom / square).is_multiple_of(2);
             rgba.extend_from_slice(if in_mark {
                 &MARK
             } else if light {
@@ -87,7 +87,12 @@ pub fn checker_plane(repeats: u32) -> Result<Mesh, PrimitiveError> {
     let corner = |b: &mut Builder, x: f32, y: f32| {
         b.vertex(Vec3::new(x, y, 0.0), Vec3::Z, Some(Vec2::new((x + 1.0) * 0.5 * k, (y + 1.0) * 0.5 * k)))
     };
-    let ids = [corner(&mut b, -1.0, -1.0), corner(&mut b, 1.0, -1.0), corner(&mut b, 1.0, 1.0), corner(&mut b, -1.0, 1.0)];
+    let ids = [
+        corner(&mut b, -1.0, -1.0),
+        corner(&mut b, 1.0, -1.0),
+        corner(&mut b, 1.0, 1.0),
+        corner(&mut b, -1.0, 1.0),
+    ];
     b.quad(ids[0], ids[1], ids[2], ids[3]);
     let checker = b.material(checker_material());
     b.end_part("checker_plane", Some(checker));

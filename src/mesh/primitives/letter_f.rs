@@ -49,7 +49,8 @@ const CENTRE: Vec2 = Vec2::new(0.45, 0.7);
 /// assert_eq!(f.triangle_count(), 2 * 6 * 2 + 2 * 14);
 /// ```
 pub fn letter_f() -> Mesh {
-    let front: Vec<Vec3> = OUTLINE.iter().map(|&[x, y]| (Vec2::new(x, y) - CENTRE).extend(HALF_DEPTH)).collect();
+    let front: Vec<Vec3> =
+        OUTLINE.iter().map(|&[x, y]| (Vec2::new(x, y) - CENTRE).extend(HALF_DEPTH)).collect();
     let back: Vec<Vec3> = front.iter().map(|p| Vec3::new(p.x, p.y, -HALF_DEPTH)).collect();
     let mut b = Builder::default();
     for [p, q, r, s] in FRONT {

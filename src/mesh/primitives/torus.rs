@@ -2,8 +2,8 @@
 
 use glam::{Vec2, Vec3};
 
-use super::builder::{Builder, around_y, turn_fraction};
 use super::PrimitiveError;
+use super::builder::{Builder, around_y, turn_fraction};
 use crate::mesh::Mesh;
 use crate::transform::trig;
 
