@@ -133,12 +133,8 @@ fn parse_with_tobj(
 ) -> Result<(Vec<tobj::Model>, MaterialState), MeshError> {
     let folder = path.parent().unwrap_or(Path::new("")).to_path_buf();
     let state = RefCell::new(MaterialState::default());
-    let options = tobj::LoadOptions {
-        triangulate: true,
-        single_index: true,
-        ignore_points: true,
-        ignore_lines: true,
-    };
+    let options =
+        tobj::LoadOptions { triangulate: true, single_index: true, ignore_points: true, ignore_lines: true };
     let tobj_text = scan::text_for_tobj(text);
     let result = tobj::load_obj_buf(&mut tobj_text.as_bytes(), &options, |library| {
         let line =

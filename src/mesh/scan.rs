@@ -77,21 +77,20 @@ fn scan_obj_line(
     let line = without_comment(line);
     let mut words = line.split_whitespace();
     let Some(keyword) = words.next() else { return Ok(()) };
-    let values: Vec<&str> = words.collect();
     match keyword {
         "v" => {
-            check_position(&values)?;
+            check_position(&Values::gather(words))?;
             counts.positions += 1;
         }
         "vt" => {
-            check_floats(keyword, &values, &[2, 3], "2 or 3")?;
+            check_floats(keyword, &Values::gather(words), &[2, 3], "2 or 3")?;
             counts.uvs += 1;
         }
         "vn" => {
-            check_floats(keyword, &values, &[3], "3")?;
+            check_floats(keyword, &Values::gather(words), &[3], "3")?;
             counts.normals += 1;
         }
-        "f" => scan.triangles += check_face(number, &values, counts)?,
+        "f" => scan.triangles += check_face(number, words, counts)?,
         "mtllib" => scan.mtllibs.push((number, tobj_rest_of_line(line, keyword)?)),
         "usemtl" => scan.usemtls.push((number, tobj_rest_of_line(line, keyword)?)),
         _ => {}
@@ -108,18 +107,48 @@ fn tobj_rest_of_line(line: &str, keyword: &str) -> Result<String, LineProblem> {
     Ok(name.to_string())
 }
 
+/// The first [`Values::CAPACITY`] values of a statement and how many it has in all,
+/// gathered without allocating (this runs once per line of files with millions of lines).
+pub(crate) struct Values<'a> {
+    items: [&'a str; Values::CAPACITY],
+    total: usize,
+}
+
+impl<'a> Values<'a> {
+    /// More than any statement checked here takes.
+    const CAPACITY: usize = 8;
+
+    /// Gathers the words after a keyword.
+    pub fn gather(words: impl Iterator<Item = &'a str>) -> Self {
+        let mut values = Values { items: [""; Values::CAPACITY], total: 0 };
+        for word in words {
+            if let Some(slot) = values.items.get_mut(values.total) {
+                *slot = word;
+            }
+            values.total += 1;
+        }
+        values
+    }
+
+    /// The values kept (all of them when there are at most [`Values::CAPACITY`]).
+    pub fn kept(&self) -> &[&'a str] {
+        &self.items[..self.total.min(Values::CAPACITY)]
+    }
+}
+
 /// `v x y z`, `v x y z w` (w ≠ 0; tobj divides by it) or `v x y z r g b` (colors ignored).
-fn check_position(values: &[&str]) -> Result<(), LineProblem> {
+fn check_position(values: &Values<'_>) -> Result<(), LineProblem> {
     let numbers = check_floats("v", values, &[3, 4, 6], "3, 4 (with w) or 6 (with a color)")?;
-    if let [x, y, z, w] = numbers[..] {
+    if values.total == 4 {
+        let (text, w) = (values.kept(), numbers[3]);
         if w == 0.0 {
             return Err(LineProblem::ZeroW);
         }
-        for (value, text) in [(x / w, values[0]), (y / w, values[1]), (z / w, values[2])] {
-            if !value.is_finite() {
+        for k in 0..3 {
+            if !(numbers[k] / w).is_finite() {
                 return Err(LineProblem::NotFinite {
                     keyword: "v".into(),
-                    text: format!("{text} / {}", values[3]),
+                    text: format!("{} / {}", text[k], text[3]),
                 });
             }
         }
@@ -127,20 +156,26 @@ fn check_position(values: &[&str]) -> Result<(), LineProblem> {
     Ok(())
 }
 
-/// Parses every value as a finite `f32`, with one of the allowed counts.
+/// Parses every value as a finite `f32`, with one of the allowed counts (each at most
+/// [`Values::CAPACITY`]). Returns them in the first slots of an array.
 pub(crate) fn check_floats(
     keyword: &str,
-    values: &[&str],
+    values: &Values<'_>,
     counts: &[usize],
     expected: &'static str,
-) -> Result<Vec<f32>, LineProblem> {
-    if values.last().is_some_and(|text| text.ends_with('\\')) {
+) -> Result<[f32; Values::CAPACITY], LineProblem> {
+    let kept = values.kept();
+    if values.total == kept.len() && kept.last().is_some_and(|text| text.ends_with('\\')) {
         return Err(LineProblem::LineContinuation);
     }
-    if !counts.contains(&values.len()) {
-        return Err(LineProblem::WrongCount { keyword: keyword.to_string(), expected, found: values.len() });
+    if !counts.contains(&values.total) {
+        return Err(LineProblem::WrongCount { keyword: keyword.to_string(), expected, found: values.total });
     }
-    values.iter().map(|text| finite_float(keyword, text)).collect()
+    let mut numbers = [0.0; Values::CAPACITY];
+    for (number, text) in numbers.iter_mut().zip(kept) {
+        *number = finite_float(keyword, text)?;
+    }
+    Ok(numbers)
 }
 
 /// One finite `f32`, parsed exactly as tobj parses it (`f32::from_str`).
@@ -155,27 +190,34 @@ pub(crate) fn finite_float(keyword: &str, text: &str) -> Result<f32, LineProblem
 }
 
 /// Checks an `f` line and returns how many triangles it fans into.
-fn check_face(number: usize, values: &[&str], counts: &mut ObjCounts) -> Result<usize, LineProblem> {
-    if values.last().is_some_and(|text| text.ends_with('\\')) {
-        return Err(LineProblem::LineContinuation);
-    }
-    if values.len() < 3 {
-        return Err(LineProblem::TooFewFaceVertices { found: values.len() });
-    }
-    for text in values {
+fn check_face<'a>(
+    number: usize,
+    words: impl Iterator<Item = &'a str>,
+    counts: &mut ObjCounts,
+) -> Result<usize, LineProblem> {
+    let mut found = 0;
+    for text in words {
+        if text.ends_with('\\') {
+            return Err(LineProblem::LineContinuation);
+        }
         check_face_vertex(number, text, counts)?;
+        found += 1;
     }
-    Ok(values.len() - 2)
+    if found < 3 {
+        return Err(LineProblem::TooFewFaceVertices { found });
+    }
+    Ok(found - 2)
 }
 
 /// Checks one `v`, `v/vt`, `v//vn` or `v/vt/vn` against the elements defined so far.
 fn check_face_vertex(number: usize, text: &str, counts: &mut ObjCounts) -> Result<(), LineProblem> {
     let bad = || LineProblem::BadFaceVertex { text: text.to_string() };
-    let parts: Vec<&str> = text.split('/').collect();
-    if parts.len() > 3 || parts[0].is_empty() {
+    let mut parts = text.split('/');
+    let slots = [parts.next(), parts.next(), parts.next()];
+    if parts.next().is_some() || slots[0].is_none_or(str::is_empty) {
         return Err(bad());
     }
-    let slot = |i: usize| parts.get(i).copied().filter(|part| !part.is_empty());
+    let slot = |i: usize| slots[i].filter(|part| !part.is_empty());
     check_index(slot(0), "vertex", counts.positions, &bad)?;
     check_index(slot(1), "texture coordinate", counts.uvs, &bad)?;
     check_index(slot(2), "normal", counts.normals, &bad)?;
@@ -226,10 +268,12 @@ fn has_inline_comment(line: &str) -> bool {
 pub(crate) fn text_for_tobj(text: &str) -> Cow<'_, str> {
     let rewritten = |line: &str| -> Option<String> {
         let statement = without_comment(line);
-        let words: Vec<&str> = statement.split_whitespace().collect();
-        match words.first() {
-            Some(&"l") => Some(String::new()),
-            Some(&"v") if words.len() == 7 => Some(words[..4].join(" ")),
+        let mut words = statement.split_whitespace();
+        match words.next() {
+            Some("l") => Some(String::new()),
+            Some("v") if words.clone().count() == 6 => {
+                Some(format!("v {}", words.take(3).collect::<Vec<_>>().join(" ")))
+            }
             _ if has_inline_comment(line) => Some(statement.to_string()),
             _ => None,
         }
@@ -270,9 +314,9 @@ fn scan_mtl_line(line: &str) -> Result<(), LineProblem> {
     let trimmed = without_comment(line).trim();
     let mut words = trimmed.split_whitespace();
     let Some(keyword) = words.next() else { return Ok(()) };
-    let values: Vec<&str> = words.collect();
+    let values = Values::gather(words);
     let named = |keyword: &str| {
-        if values.is_empty() {
+        if values.total == 0 {
             Err(LineProblem::MissingName { keyword: keyword.to_string() })
         } else {
             Ok(())
@@ -282,7 +326,7 @@ fn scan_mtl_line(line: &str) -> Result<(), LineProblem> {
         "newmtl" | "map_Ka" | "map_Kd" | "map_Ks" | "map_Bump" | "map_bump" | "map_Ns" | "map_ns"
         | "map_NS" | "bump" | "map_d" => named(keyword)?,
         "Ka" | "Kd" | "Ks" | "Ke" => {
-            for value in check_floats(keyword, &values, &[3], "3")? {
+            for &value in &check_floats(keyword, &values, &[3], "3")?[..3] {
                 at_least_zero(keyword, value)?;
             }
         }
@@ -295,7 +339,7 @@ fn scan_mtl_line(line: &str) -> Result<(), LineProblem> {
             }
         }
         "illum" => {
-            let text = values.first().copied().unwrap_or_default();
+            let text = values.kept().first().copied().unwrap_or_default();
             if text.parse::<u8>().is_err() {
                 return Err(LineProblem::NotANumber { keyword: keyword.into(), text: text.into() });
             }
@@ -305,7 +349,7 @@ fn scan_mtl_line(line: &str) -> Result<(), LineProblem> {
     Ok(())
 }
 
-fn single_float(keyword: &str, values: &[&str]) -> Result<f32, LineProblem> {
+fn single_float(keyword: &str, values: &Values<'_>) -> Result<f32, LineProblem> {
     Ok(check_floats(keyword, values, &[1], "1")?[0])
 }
 
