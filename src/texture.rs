@@ -45,7 +45,7 @@ pub enum TextureError {
         width: u32,
         /// Requested height in texels.
         height: u32,
-        /// `width * height * 4`, or 0 when a side is zero.
+        /// `width * height * 4` (saturating), 0 when a side is zero.
         expected: u64,
         /// Bytes given.
         actual: usize,
@@ -66,7 +66,8 @@ impl Texture {
     /// assert!(Texture::from_rgba8(2, 2, &[0; 4], Wrap::Repeat).is_err());
     /// ```
     pub fn from_rgba8(width: u32, height: u32, rgba: &[u8], wrap: Wrap) -> Result<Texture, TextureError> {
-        let expected = u64::from(width) * u64::from(height) * 4;
+        // (2³² − 1)² fits in u64; times 4 may not, and saturating still mismatches any slice.
+        let expected = (u64::from(width) * u64::from(height)).saturating_mul(4);
         if expected == 0 || expected != rgba.len() as u64 {
             return Err(TextureError::BadSize { width, height, expected, actual: rgba.len() });
         }
@@ -107,4 +108,56 @@ pub(crate) fn srgb8_texels(rgba: &[u8]) -> Vec<Vec4> {
             Vec4::new(channel(0), channel(1), channel(2), f32::from(px[3]) / 255.0)
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decoding_is_srgb_to_linear_with_straight_alpha() {
+        let texture = Texture::from_rgba8(1, 2, &[128, 0, 255, 51, 10, 20, 30, 0], Wrap::Clamp).unwrap();
+        let expected_top = Vec4::new(crate::color::srgb8_to_linear(128), 0.0, 1.0, 0.2);
+        assert_eq!(
+            texture.texels,
+            [
+                expected_top,
+                Vec4::new(
+                    crate::color::srgb8_to_linear(10),
+                    crate::color::srgb8_to_linear(20),
+                    crate::color::srgb8_to_linear(30),
+                    0.0
+                )
+            ]
+        );
+        // Straight alpha: a transparent texel keeps its color.
+        assert!(texture.texels[1].x > 0.0);
+        // sRGB 128 is about 21.6% linear, not 50%.
+        assert!((texture.texels[0].x - 0.2158605).abs() < 1e-6);
+    }
+
+    #[test]
+    fn wrong_sizes_are_errors_not_panics() {
+        for (w, h, len) in [(0, 1, 0), (1, 0, 0), (2, 2, 15), (2, 2, 17), (u32::MAX, u32::MAX, 4)] {
+            let error = Texture::from_rgba8(w, h, &vec![0; len], Wrap::Repeat).unwrap_err();
+            assert!(matches!(error, TextureError::BadSize { actual, .. } if actual == len));
+        }
+        let message = Texture::from_rgba8(2, 2, &[0; 3], Wrap::Repeat).unwrap_err().to_string();
+        assert_eq!(message, "a 2×2 RGBA8 texture needs 16 bytes, got 3");
+    }
+
+    #[test]
+    fn loading_names_the_file_on_failure_and_decodes_png() {
+        let dir = tempfile::tempdir().unwrap();
+        let not_image = dir.path().join("notes.png");
+        std::fs::write(&not_image, b"not a png").unwrap();
+        let error = Texture::load(&not_image).unwrap_err().to_string();
+        assert!(error.starts_with(&format!("cannot load texture {}: ", not_image.display())), "{error}");
+
+        let path = dir.path().join("gray.png");
+        image::GrayImage::from_raw(1, 1, vec![255]).unwrap().save(&path).unwrap();
+        let texture = Texture::load(&path).unwrap();
+        assert_eq!((texture.width, texture.height, texture.wrap), (1, 1, Wrap::Repeat));
+        assert_eq!(texture.texels, [Vec4::ONE], "grey is expanded to opaque RGBA");
+    }
 }

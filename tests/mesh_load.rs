@@ -280,6 +280,26 @@ fn malformed_mtl_lines_are_errors_naming_the_mtl() {
 }
 
 #[test]
+fn only_some_vertices_with_colors_still_load() {
+    // tobj alone fails on this (FaceColorOutOfBounds); colors are not used anyway.
+    let (mesh, _) = load_text("v 0 0 0\nv 1 0 0 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    assert_eq!(mesh.positions, [Vec3::ZERO, Vec3::X, Vec3::Y]);
+}
+
+#[test]
+fn usemtl_within_an_object_splits_it_into_parts() {
+    let dir = tempfile::tempdir().unwrap();
+    write(dir.path(), "two.mtl", "newmtl a\nKd 1 0 0\nnewmtl b\nKd 0 0 1\n");
+    let obj = format!("mtllib two.mtl\n{TRIANGLE}o thing\nusemtl a\nf 1 2 3\nusemtl b\nf 1 2 3\nf 3 2 1\n");
+    let (mesh, report) =
+        Mesh::load_obj_with(&write(dir.path(), "m.obj", obj), &LoadOptions::default()).unwrap();
+    assert!(report.warnings.is_empty());
+    let parts: Vec<(&str, u32, Option<usize>)> =
+        mesh.parts.iter().map(|p| (p.name.as_str(), p.triangle_count, p.material)).collect();
+    assert_eq!(parts, [("thing", 1, Some(0)), ("thing", 2, Some(1))]);
+}
+
+#[test]
 fn degenerate_triangles_are_kept_and_counted() {
     let (mesh, report) = load_text(&format!("{TRIANGLE}v 2 0 0\nf 1 2 3\nf 1 2 4\nf 1 1 2\n")).unwrap();
     assert_eq!((mesh.triangle_count(), report.degenerate_triangles), (3, 2));
@@ -387,8 +407,31 @@ fn check_never_panics(bytes: &[u8]) {
     }
 }
 
+/// MTL statements, valid and not, for building random libraries.
+const MTL_WORDS: [&str; 24] = [
+    "newmtl", "Kd", "Ka", "Ks", "Ke", "Ns", "Ni", "d", "illum", "map_Kd", "map_Bump", "bump", "map_d", "Tr",
+    "1", "0.5", "-1", "nan", "300", "m", "tex.png", "-o", "#", "\\",
+];
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    #[test]
+    fn random_mtl_libraries_never_panic(
+        lines in proptest::collection::vec(proptest::collection::vec(0..MTL_WORDS.len(), 0..5), 0..8),
+    ) {
+        let dir = tempfile::tempdir().unwrap();
+        let mtl: String = lines
+            .iter()
+            .map(|words| words.iter().map(|&w| MTL_WORDS[w]).collect::<Vec<_>>().join(" ") + "\n")
+            .collect();
+        write(dir.path(), "fuzz.mtl", &mtl);
+        let path = write(dir.path(), "m.obj", format!("mtllib fuzz.mtl\n{TRIANGLE}usemtl m\nf 1 2 3\n"));
+        match Mesh::load_obj_with(&path, &LoadOptions::default()) {
+            Ok((mesh, _)) => mesh.validate().unwrap(),
+            Err(error) => prop_assert!(matches!(error, MeshError::Line { .. }), "{error}"),
+        }
+    }
 
     #[test]
     fn random_bytes_never_panic(bytes in proptest::collection::vec(any::<u8>(), 0..400)) {
