@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use gimbal::mesh::{LoadOptions, Mesh, primitives};
+use gimbal::mesh::{LoadOptions, Mesh, MeshWriteError, primitives};
 use gimbal::texture::Texture;
 
 fn asset(name: &str) -> PathBuf {
@@ -60,6 +60,11 @@ fn writing_refuses_names_that_would_not_survive() {
     mesh.parts[0].name = "two\nlines".to_string();
     let error = mesh.write_obj(&dir.path().join("bad.obj")).unwrap_err();
     assert!(error.to_string().contains("part name `two\nlines`"), "{error}");
+    mesh.parts[0].name = "tag#1".into();
+    assert!(matches!(
+        mesh.write_obj(&dir.path().join("bad.obj")),
+        Err(MeshWriteError::BadName { what: "part", .. })
+    ));
     mesh.parts[0].name = "ok".into();
     mesh.indices[0] = 99;
     assert!(mesh.write_obj(&dir.path().join("bad.obj")).unwrap_err().to_string().contains("index 99"));
@@ -77,4 +82,15 @@ fn a_partly_painted_mesh_gets_an_explicit_default_material() {
     let material = &loaded.materials[loaded.parts[1].material.unwrap()];
     assert_eq!(material.name, "gimbal_default");
     assert_eq!(loaded.parts[2].material, plane.parts[2].material, "later parts keep their own");
+}
+
+#[test]
+fn texture_file_names_cannot_escape_their_folder() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut cube = primitives::textured_cube();
+    cube.materials[0].name = "../up and/away".to_string();
+    cube.write_obj(&dir.path().join("cube.obj")).unwrap();
+    assert!(dir.path().join("___up_and_away.png").exists());
+    let loaded = Mesh::load_obj(&dir.path().join("cube.obj")).unwrap();
+    assert_eq!(loaded.materials[0].diffuse_texture, cube.materials[0].diffuse_texture);
 }

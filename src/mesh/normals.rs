@@ -60,6 +60,7 @@ impl Mesh {
     pub fn compute_smooth_normals(&mut self) {
         let (slot_of_vertex, slots) = self.weld_slots();
         let mut sums = vec![Vec3::ZERO; slots];
+        // Invariant: every index < positions.len() (a Mesh guarantee) and every slot < slots.
         for t in 0..self.triangle_count() {
             let [a, b, c] = self.triangle_positions(t);
             let cross = face_cross(a, b, c);
@@ -105,6 +106,7 @@ impl Mesh {
             parts: self.parts.clone(),
             materials: self.materials.clone(),
         };
+        // Invariant: the vectors were reserved for exactly 3 · triangle_count() corners.
         for t in 0..self.triangle_count() {
             let [a, b, c] = self.triangle_positions(t);
             let normal = unit_or_fallback(face_cross(a, b, c));

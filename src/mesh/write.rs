@@ -47,7 +47,8 @@ pub enum MeshWriteError {
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct WriteOptions {
     /// Folder for texture PNGs, relative to the OBJ's folder (`""` beside it). Each
-    /// textured material's image is written there as `<material name>.png`.
+    /// textured material's image is written there as `<material name>.png` (characters
+    /// other than ASCII letters, digits, `-` and `_` become `_`). The folder must exist.
     pub texture_folder: String,
 }
 
@@ -158,7 +159,7 @@ impl Mesh {
             let _ = writeln!(out, "Ns {}", material.shininess);
             let _ = writeln!(out, "d {}", material.opacity);
             if let Some(texture) = &material.diffuse_texture {
-                let relative = Path::new(&options.texture_folder).join(format!("{}.png", material.name));
+                let relative = Path::new(&options.texture_folder).join(texture_file_name(&material.name));
                 write_png(&folder.join(&relative), texture)?;
                 let _ = writeln!(out, "map_Kd {}", relative.to_string_lossy().replace('\\', "/"));
             }
@@ -169,10 +170,21 @@ impl Mesh {
 }
 
 fn check_name(what: &'static str, name: &str) -> Result<(), MeshWriteError> {
-    if name.is_empty() || name.trim() != name || name.contains(['\n', '\r']) || name.starts_with('#') {
+    // `#` would start a comment when read back; surrounding spaces are trimmed by readers.
+    if name.is_empty() || name.trim() != name || name.contains(['\n', '\r', '#']) {
         return Err(MeshWriteError::BadName { what, name: name.to_string() });
     }
     Ok(())
+}
+
+/// `<material>.png` with every character but ASCII letters, digits, `-` and `_`
+/// replaced by `_`, so a material name can never point outside the texture folder.
+fn texture_file_name(material: &str) -> String {
+    let safe: String = material
+        .chars()
+        .map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' })
+        .collect();
+    format!("{safe}.png")
 }
 
 /// Encodes a linear texture as 8-bit sRGB PNG with straight alpha.
