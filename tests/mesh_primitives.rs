@@ -163,6 +163,16 @@ fn spheres_lie_on_the_unit_sphere_with_radial_normals() {
         .collect();
     assert_eq!(poles.len(), 2 * 8, "one pole vertex per slice at each pole");
     assert!(poles.iter().all(|(p, uv)| p.x == 0.0 && p.z == 0.0 && uv.y == (p.y + 1.0) / 2.0));
+    // Each pole vertex sits at the middle u of the one slice it closes.
+    for t in sphere.indices.chunks_exact(3) {
+        let corners: Vec<(Vec3, Vec2)> =
+            t.iter().map(|&i| (sphere.positions[i as usize], sphere.uvs[i as usize])).collect();
+        if let Some((_, pole_uv)) = corners.iter().find(|(p, _)| p.y.abs() == 1.0) {
+            let others: Vec<f32> =
+                corners.iter().filter(|(p, _)| p.y.abs() != 1.0).map(|(_, uv)| uv.x).collect();
+            assert_eq!(pole_uv.x, (others[0] + others[1]) / 2.0);
+        }
+    }
 }
 
 #[test]

@@ -10,7 +10,7 @@ use crate::transform::trig;
 /// The unit sphere (radius 1) in `rings` latitude bands from the +Y pole down and
 /// `segments` longitude slices, with smooth normals (the normalized position) and UVs:
 /// u runs 0..1 around from +Z toward +X, v from 1 at the north pole to 0 at the south
-/// (OBJ convention). Each pole has one vertex per slice (for its UV); the polar bands
+/// (OBJ convention). Each pole has one vertex per slice, its u the slice's middle; the polar bands
 /// have one triangle per slice, the others two: `2 · segments · (rings − 1)` triangles.
 /// `segments` in 3..=2048, `rings` in 2..=2048.
 ///
@@ -28,7 +28,7 @@ pub fn uv_sphere(segments: u32, rings: u32) -> Result<Mesh, PrimitiveError> {
     for i in 0..=rings {
         for j in 0..=segments {
             let position = ring_point(i, rings, j, segments);
-            let uv = Vec2::new(j as f32 / segments as f32, 1.0 - i as f32 / rings as f32);
+            let uv = Vec2::new(column_u(i, rings, j, segments), 1.0 - i as f32 / rings as f32);
             b.vertex(position, position, Some(uv));
         }
     }
@@ -47,6 +47,18 @@ pub fn uv_sphere(segments: u32, rings: u32) -> Result<Mesh, PrimitiveError> {
     }
     b.end_part("uv_sphere", None);
     Ok(b.finish())
+}
+
+/// The texture u of column `j`. A pole vertex serves one slice, so it takes the u of
+/// that slice's middle: at the north pole column `j` closes slice `j − 1`, at the south
+/// pole slice `j` (the one unused pole column at each end is dropped).
+fn column_u(i: u32, rings: u32, j: u32, segments: u32) -> f32 {
+    let middle_offset = match i {
+        0 => -0.5,
+        _ if i == rings => 0.5,
+        _ => 0.0,
+    };
+    (j as f32 + middle_offset) / segments as f32
 }
 
 /// The point of ring `i` (0 at +Y) and column `j`; the poles are set exactly.
