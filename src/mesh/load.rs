@@ -4,25 +4,7 @@
 //! its line; tobj then parses it with `triangulate` (polygons fan from their first
 //! vertex) and `single_index` (one index per distinct `v/vt/vn` triple).
 //!
-//! Decisions, so users know what to expect:
-//! - Each run of faces under one `o`/`g` name and one `usemtl` becomes a [`Part`], in
-//!   file order. Parts do not share vertices.
-//! - Indices must name elements defined *before* their line (the OBJ rule; negative
-//!   indices count back from the last one). Every face vertex of a file carries a `vt`
-//!   index, or none does; the same for `vn`.
-//! - `#` starts a comment anywhere on a line (tobj alone would read `v 1 2 3 # note`
-//!   as a vertex with too many values). A leading byte-order mark is skipped.
-//! - `l` (polyline) and `p` (point) statements are ignored; vertex colors are ignored.
-//! - `\` line continuations are not supported (tobj does not join lines): an error.
-//! - A missing or unreadable `.mtl` file, a `usemtl` naming no loaded material and a
-//!   `map_Kd` image that cannot be decoded are *tolerated*: the part falls back to
-//!   [`Material::default`] (or the material loses its texture) and the loader returns a
-//!   warning in [`LoadReport::warnings`], naming the file and line. A *malformed* MTL
-//!   line is an error, like a malformed OBJ line.
-//! - MTL colors (`Kd`, `Ka`, `Ks`) are taken as linear RGB, as renderers conventionally
-//!   treat them; `map_Kd` images are sRGB and decoded to linear.
-//! - Degenerate (zero-area) triangles are kept, since the rasterizer drops them, and
-//!   counted in [`LoadReport::degenerate_triangles`].
+//! The rules it follows are documented on the [`crate::mesh`] module.
 
 use std::cell::RefCell;
 use std::path::{Path, PathBuf};

@@ -1,5 +1,35 @@
 //! Triangle meshes: loading OBJ (with MTL) through tobj, normals, bounds, primitives.
 //!
+//! # Loading OBJ
+//!
+//! [`Mesh::load_obj`] checks the file line by line first, so every error names its file
+//! and line, then parses it with tobj (`triangulate`: polygons fan from their first
+//! vertex; `single_index`: one vertex per distinct `v/vt/vn` triple). The rules:
+//! - Each run of faces under one `o`/`g` name and one `usemtl` becomes a [`Part`], in
+//!   file order. Parts do not share vertices.
+//! - Indices must name elements defined *before* their line (the OBJ rule; negative
+//!   indices count back from the last one). Every face vertex of a file carries a `vt`
+//!   index, or none does; the same for `vn`.
+//! - `#` starts a comment anywhere on a line (tobj alone would read `v 1 2 3 # note`
+//!   as a vertex with too many values). A leading byte-order mark is skipped.
+//! - `l` (polyline) and `p` (point) statements are ignored; vertex colors are ignored.
+//! - `\` line continuations are not supported (tobj does not join lines): an error.
+//! - A missing or unreadable `.mtl` file, a `usemtl` naming no loaded material and a
+//!   `map_Kd` image that cannot be decoded are *tolerated*: the part falls back to
+//!   [`Material::default`] (or the material loses its texture) and the loader returns a
+//!   warning in [`LoadReport::warnings`], naming the file and line. A *malformed* MTL
+//!   line is an error, like a malformed OBJ line.
+//! - MTL colors (`Kd`, `Ka`, `Ks`) are taken as linear RGB, as renderers conventionally
+//!   treat them; `map_Kd` images are sRGB and decoded to linear.
+//! - Degenerate (zero-area) triangles are kept, since the rasterizer drops them, and
+//!   counted in [`LoadReport::degenerate_triangles`].
+//!
+//! # Conventions
+//!
+//! Faces are counter-clockwise seen from the front; normals are unit; UVs follow OBJ
+//! (v = 0 at the bottom of the image, see [`crate::texture::Texture`]); the primitives
+//! fit −1..1 with +Y up (see [`primitives`]).
+//!
 //! ```
 //! use gimbal::mesh::{Mesh, primitives};
 //! let dir = tempfile::tempdir().unwrap();
