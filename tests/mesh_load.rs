@@ -290,13 +290,28 @@ fn only_some_vertices_with_colors_still_load() {
 fn usemtl_within_an_object_splits_it_into_parts() {
     let dir = tempfile::tempdir().unwrap();
     write(dir.path(), "two.mtl", "newmtl a\nKd 1 0 0\nnewmtl b\nKd 0 0 1\n");
-    let obj = format!("mtllib two.mtl\n{TRIANGLE}o thing\nusemtl a\nf 1 2 3\nusemtl b\nf 1 2 3\nf 3 2 1\n");
+    // Tabs and indentation around names, as some exporters write them.
+    let obj =
+        format!("mtllib\ttwo.mtl\n{TRIANGLE}o\tthing \n  usemtl a\nf 1 2 3\nusemtl\tb\nf 1 2 3\nf 3 2 1\n");
     let (mesh, report) =
         Mesh::load_obj_with(&write(dir.path(), "m.obj", obj), &LoadOptions::default()).unwrap();
     assert!(report.warnings.is_empty());
     let parts: Vec<(&str, u32, Option<usize>)> =
         mesh.parts.iter().map(|p| (p.name.as_str(), p.triangle_count, p.material)).collect();
     assert_eq!(parts, [("thing", 1, Some(0)), ("thing", 2, Some(1))]);
+}
+
+#[test]
+fn one_mtllib_line_can_name_several_libraries() {
+    let dir = tempfile::tempdir().unwrap();
+    write(dir.path(), "a.mtl", "newmtl a\nKd 1 0 0\n");
+    write(dir.path(), "b.mtl", "newmtl b\nKd 0 0 1\n");
+    let obj = format!("mtllib a.mtl b.mtl\n{TRIANGLE}usemtl b\nf 1 2 3\nusemtl a\nf 1 2 3\n");
+    let (mesh, report) =
+        Mesh::load_obj_with(&write(dir.path(), "m.obj", obj), &LoadOptions::default()).unwrap();
+    assert!(report.warnings.is_empty(), "{:?}", report.warnings);
+    let diffuse: Vec<Vec3> = mesh.parts.iter().map(|p| mesh.materials[p.material.unwrap()].diffuse).collect();
+    assert_eq!(diffuse, [Vec3::Z, Vec3::X]);
 }
 
 #[test]

@@ -121,7 +121,16 @@ fn parse_with_tobj(
     let result = tobj::load_obj_buf(&mut tobj_text.as_bytes(), &options, |library| {
         let line =
             scan.mtllibs.iter().find(|(_, name)| Path::new(name) == library).map_or(0, |(line, _)| *line);
-        load_library(path, line, &folder.join(library), &mut state.borrow_mut())
+        let whole = folder.join(library);
+        // `mtllib a.mtl b.mtl` names two libraries; tobj passes the whole text as one name.
+        let several =
+            library.to_str().filter(|names| names.split_whitespace().nth(1).is_some() && !whole.is_file());
+        match several {
+            Some(names) => names.split_whitespace().fold(Ok(Default::default()), |merged, name| {
+                concatenate(merged, load_library(path, line, &folder.join(name), &mut state.borrow_mut()))
+            }),
+            None => load_library(path, line, &whole, &mut state.borrow_mut()),
+        }
     });
     let mut state = state.into_inner();
     if let Some(error) = state.error.take() {
@@ -129,6 +138,18 @@ fn parse_with_tobj(
     }
     let (models, _) = result.map_err(|source| MeshError::Tobj { path: path.to_path_buf(), source })?;
     Ok((models, state))
+}
+
+/// Appends library `next` to `merged`, as tobj itself merges successive `mtllib` lines.
+fn concatenate(merged: tobj::MTLLoadResult, next: tobj::MTLLoadResult) -> tobj::MTLLoadResult {
+    let (mut materials, mut names) = merged?;
+    let (more, more_names) = next?;
+    let offset = materials.len();
+    materials.extend(more);
+    for (name, index) in more_names {
+        names.insert(name, index + offset);
+    }
+    Ok((materials, names))
 }
 
 /// tobj's `mtllib` callback: reads, checks and converts one library. The tobj

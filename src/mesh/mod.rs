@@ -14,6 +14,8 @@
 //!   as a vertex with too many values). A leading byte-order mark is skipped.
 //! - `l` (polyline) and `p` (point) statements are ignored; vertex colors are ignored.
 //! - `\` line continuations are not supported (tobj does not join lines): an error.
+//! - `mtllib` may name several libraries, separated by spaces (a single file whose name
+//!   contains spaces is preferred when it exists).
 //! - A missing or unreadable `.mtl` file, a `usemtl` naming no loaded material and a
 //!   `map_Kd` image that cannot be decoded are *tolerated*: the part falls back to
 //!   [`Material::default`] (or the material loses its texture) and the loader returns a

@@ -91,16 +91,22 @@ fn scan_obj_line(
             counts.normals += 1;
         }
         "f" => scan.triangles += check_face(number, words, counts)?,
-        "mtllib" => scan.mtllibs.push((number, tobj_rest_of_line(line, keyword)?)),
-        "usemtl" => scan.usemtls.push((number, tobj_rest_of_line(line, keyword)?)),
+        "mtllib" => scan.mtllibs.push((number, required_name(line, keyword)?)),
+        "usemtl" => scan.usemtls.push((number, required_name(line, keyword)?)),
         _ => {}
     }
     Ok(())
 }
 
-/// The text after the first space, trimmed: how tobj reads `mtllib` and `usemtl` names.
-fn tobj_rest_of_line(line: &str, keyword: &str) -> Result<String, LineProblem> {
-    let name = line.split_once(' ').map(|(_, rest)| rest.trim()).unwrap_or_default();
+/// The name after a `mtllib`, `usemtl`, `o` or `g` keyword: the rest of the statement,
+/// trimmed, spaces inside kept (file and material names may contain them).
+fn name_after<'a>(statement: &'a str, keyword: &str) -> &'a str {
+    statement.trim_start().get(keyword.len()..).unwrap_or_default().trim()
+}
+
+/// [`name_after`], which must not be empty.
+fn required_name(statement: &str, keyword: &str) -> Result<String, LineProblem> {
+    let name = name_after(statement, keyword);
     if name.is_empty() {
         return Err(LineProblem::MissingName { keyword: keyword.to_string() });
     }
@@ -261,7 +267,8 @@ fn has_inline_comment(line: &str) -> bool {
     line.find('#').is_some_and(|at| !line[..at].trim().is_empty())
 }
 
-/// The text tobj should parse: inline comments cut off, `l` (polyline) lines blanked
+/// The text tobj should parse: inline comments cut off, names after `mtllib`, `usemtl`,
+/// `o` and `g` written as `keyword name`, `l` (polyline) lines blanked
 /// (tobj would otherwise fan a 3-point polyline into a triangle), and `v` colors
 /// dropped (gimbal does not use them, and a file where only some vertices have one
 /// makes tobj fail). Line numbers are preserved. Expects the byte-order mark removed.
@@ -273,6 +280,12 @@ pub(crate) fn text_for_tobj(text: &str) -> Cow<'_, str> {
             Some("l") => Some(String::new()),
             Some("v") if words.clone().count() == 6 => {
                 Some(format!("v {}", words.take(3).collect::<Vec<_>>().join(" ")))
+            }
+            // tobj takes these names from after the line's first *space* and would
+            // misread `\tusemtl red` or `usemtl\tred`: give it `keyword name`.
+            Some(keyword @ ("mtllib" | "usemtl" | "o" | "g")) => {
+                let canonical = format!("{keyword} {}", name_after(statement, keyword));
+                (canonical != line).then_some(canonical)
             }
             _ if has_inline_comment(line) => Some(statement.to_string()),
             _ => None,
