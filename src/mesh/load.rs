@@ -126,7 +126,7 @@ fn parse_with_tobj(
         let several =
             library.to_str().filter(|names| names.split_whitespace().nth(1).is_some() && !whole.is_file());
         match several {
-            Some(names) => names.split_whitespace().fold(Ok(Default::default()), |merged, name| {
+            Some(names) => names.split_whitespace().try_fold(Default::default(), |merged, name| {
                 concatenate(merged, load_library(path, line, &folder.join(name), &mut state.borrow_mut()))
             }),
             None => load_library(path, line, &whole, &mut state.borrow_mut()),
@@ -140,9 +140,11 @@ fn parse_with_tobj(
     Ok((models, state))
 }
 
+/// A loaded library as tobj returns it: materials and its own name-to-index map.
+type Library = <tobj::MTLLoadResult as IntoIterator>::Item;
+
 /// Appends library `next` to `merged`, as tobj itself merges successive `mtllib` lines.
-fn concatenate(merged: tobj::MTLLoadResult, next: tobj::MTLLoadResult) -> tobj::MTLLoadResult {
-    let (mut materials, mut names) = merged?;
+fn concatenate((mut materials, mut names): Library, next: tobj::MTLLoadResult) -> tobj::MTLLoadResult {
     let (more, more_names) = next?;
     let offset = materials.len();
     materials.extend(more);
