@@ -6,7 +6,8 @@
 //! and line, then parses it with tobj (`triangulate`: polygons fan from their first
 //! vertex; `single_index`: one vertex per distinct `v/vt/vn` triple). The rules:
 //! - Each run of faces under one `o`/`g` name and one `usemtl` becomes a [`Part`], in
-//!   file order. Parts do not share vertices.
+//!   file order (faces before any `o`/`g` form the part `unnamed_object`). Parts do not
+//!   share vertices.
 //! - Indices must name elements defined *before* their line (the OBJ rule; negative
 //!   indices count back from the last one). Every face vertex of a file carries a `vt`
 //!   index, or none does; the same for `vn`.
