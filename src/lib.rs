@@ -28,5 +28,6 @@ pub mod light;
 pub mod mesh;
 pub mod overlay;
 pub mod raster;
+pub mod scene;
 pub mod texture;
 pub mod transform;

@@ -1,0 +1,273 @@
+//! Keyframe animation: translation, scale and rotation tracks sampled at whole
+//! frames. Between two keys the local parameter `u` runs from 0 to 1 (reshaped
+//! by the track's timing); rotations then move by SLERP, NLERP, the lecture's
+//! LERP, or per-angle Euler interpolation, so the constant-speed, LERP-speed
+//! and gimbal-lock effects can all be shown. Before the first key a track holds
+//! the first key's value, after the last key the last one's.
+
+use glam::{Mat4, Vec3};
+
+use super::deps::{self, Quat};
+use crate::transform::TransformError;
+
+/// How a rotation moves between two keys.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Interpolation {
+    /// Spherical linear interpolation: equal angles in equal times.
+    #[default]
+    Slerp,
+    /// Normalized LERP along the shorter arc.
+    Nlerp,
+    /// The lecture's normalized LERP (no shortest-arc flip): fast in the middle.
+    Lerp,
+    /// Each Euler angle interpolated linearly; both keys must be Euler triples
+    /// of the same order and frame.
+    Euler,
+}
+
+/// How time runs between two keys.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Timing {
+    /// `u` unchanged.
+    #[default]
+    Linear,
+    /// Smoothstep `u²(3 − 2u)`: zero speed at both keys, symmetric about `u = ½`.
+    EaseInOut,
+}
+
+impl Timing {
+    /// Reshapes the local parameter `u ∈ [0, 1]`; 0 and 1 map to themselves exactly.
+    ///
+    /// ```
+    /// use gimbal::scene::animation::Timing;
+    /// assert_eq!(Timing::EaseInOut.apply(0.5), 0.5);
+    /// assert_eq!(Timing::EaseInOut.apply(1.0), 1.0);
+    /// assert!(Timing::EaseInOut.apply(0.1) < 0.1);
+    /// ```
+    pub fn apply(self, u: f32) -> f32 {
+        match self {
+            Timing::Linear => u,
+            Timing::EaseInOut => u * u * (3.0 - 2.0 * u),
+        }
+    }
+}
+
+/// Euler angles as a rotation key: the `euler` op's order, frame and angles.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EulerKey {
+    /// One of the twelve orders, as `"zyx"`.
+    pub order: String,
+    /// Moving axes (`true`) or fixed axes.
+    pub intrinsic: bool,
+    /// Radians, `angles[0]` about the order's first axis.
+    pub angles: [f32; 3],
+}
+
+impl EulerKey {
+    /// The rotation matrix, exactly as the `euler` op builds it.
+    pub fn matrix(&self) -> Result<Mat4, TransformError> {
+        deps::euler_matrix(&self.order, self.intrinsic, self.angles)
+    }
+}
+
+/// One rotation key value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RotationKey {
+    /// A unit quaternion (from `quat` or from `axis` + `angle`).
+    Quaternion(Quat),
+    /// Euler angles, with the matrix they build cached as a quaternion.
+    Euler(EulerKey, Quat),
+}
+
+impl RotationKey {
+    /// The key as a unit quaternion.
+    pub fn quaternion(&self) -> Quat {
+        match self {
+            RotationKey::Quaternion(q) | RotationKey::Euler(_, q) => *q,
+        }
+    }
+}
+
+/// A value at a frame.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Key<T> {
+    /// The frame it sits on.
+    pub frame: u32,
+    /// The value there.
+    pub value: T,
+}
+
+/// The keys of one property.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Channel {
+    /// Translations, interpolated linearly.
+    Translation(Vec<Key<Vec3>>),
+    /// Per-axis scales, interpolated linearly.
+    Scale(Vec<Key<Vec3>>),
+    /// Rotations, interpolated as the track says.
+    Rotation(Vec<Key<RotationKey>>, Interpolation),
+}
+
+/// What a track animates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Target {
+    /// The object with this index in the scene.
+    Object(usize),
+    /// The camera.
+    Camera,
+}
+
+/// The keys of one property of one target.
+///
+/// # Guarantees
+/// At least one key; key frames strictly increase; Euler interpolation only
+/// between Euler keys of one order and frame.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Track {
+    /// What it animates.
+    pub target: Target,
+    /// The keys.
+    pub channel: Channel,
+    /// How time runs between keys.
+    pub timing: Timing,
+}
+
+/// A target's animated properties at one frame; `None` where no track sets them.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Pose {
+    /// Translation.
+    pub translation: Option<Vec3>,
+    /// Rotation matrix.
+    pub rotation: Option<Mat4>,
+    /// Per-axis scale.
+    pub scale: Option<Vec3>,
+}
+
+impl Pose {
+    /// `T · R · S`: scale first, then rotate, then translate.
+    pub fn matrix(&self) -> Mat4 {
+        let t = self.translation.map_or(Mat4::IDENTITY, Mat4::from_translation);
+        let r = self.rotation.unwrap_or(Mat4::IDENTITY);
+        let s = self.scale.map_or(Mat4::IDENTITY, Mat4::from_scale);
+        t * r * s
+    }
+
+    /// Whether any property is animated.
+    pub fn is_animated(&self) -> bool {
+        self.translation.is_some() || self.rotation.is_some() || self.scale.is_some()
+    }
+}
+
+/// A validated `[animation]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Animation {
+    /// Frame count; frames are numbered `0..frames`.
+    pub frames: u32,
+    /// Frames per second.
+    pub fps: f32,
+    /// The tracks; at most one per target and property.
+    pub tracks: Vec<Track>,
+}
+
+impl Animation {
+    /// The pose of `target` at `frame`.
+    pub fn pose(&self, target: Target, frame: u32) -> Result<Pose, TransformError> {
+        let mut pose = Pose::default();
+        for track in self.tracks.iter().filter(|t| t.target == target) {
+            match &track.channel {
+                Channel::Translation(keys) => pose.translation = Some(sample_vec3(keys, frame, track.timing)),
+                Channel::Scale(keys) => pose.scale = Some(sample_vec3(keys, frame, track.timing)),
+                Channel::Rotation(keys, interpolation) => {
+                    pose.rotation = Some(sample_rotation(keys, frame, *interpolation, track.timing)?);
+                }
+            }
+        }
+        Ok(pose)
+    }
+}
+
+/// The keys around `frame` and the (timed) parameter between them.
+/// `keys` is non-empty with increasing frames.
+fn segment<T>(keys: &[Key<T>], frame: u32, timing: Timing) -> (&T, &T, f32) {
+    let after = keys.partition_point(|k| k.frame <= frame);
+    if after == 0 {
+        return (&keys[0].value, &keys[0].value, 0.0);
+    }
+    let before = &keys[after - 1];
+    let Some(next) = keys.get(after) else {
+        return (&before.value, &before.value, 0.0);
+    };
+    // before.frame <= frame < next.frame, so the span is at least 1.
+    let u = (frame - before.frame) as f32 / (next.frame - before.frame) as f32;
+    (&before.value, &next.value, timing.apply(u))
+}
+
+/// A translation or scale at `frame`: `(1 − u)·a + u·b`, exactly `a` and `b` at the keys.
+pub fn sample_vec3(keys: &[Key<Vec3>], frame: u32, timing: Timing) -> Vec3 {
+    let (a, b, u) = segment(keys, frame, timing);
+    *a * (1.0 - u) + *b * u
+}
+
+/// A rotation at `frame`.
+pub fn sample_rotation(
+    keys: &[Key<RotationKey>],
+    frame: u32,
+    interpolation: Interpolation,
+    timing: Timing,
+) -> Result<Mat4, TransformError> {
+    let (a, b, u) = segment(keys, frame, timing);
+    if let (Interpolation::Euler, RotationKey::Euler(ea, _), RotationKey::Euler(eb, _)) = (interpolation, a, b) {
+        let angle = |i: usize| ea.angles[i] * (1.0 - u) + eb.angles[i] * u;
+        let between = EulerKey { order: ea.order.clone(), intrinsic: ea.intrinsic, angles: [angle(0), angle(1), angle(2)] };
+        return between.matrix();
+    }
+    let (p, q) = (a.quaternion(), b.quaternion());
+    let between = match interpolation {
+        Interpolation::Slerp | Interpolation::Euler => deps::slerp(p, q, u),
+        Interpolation::Nlerp => deps::nlerp(p, q, u),
+        Interpolation::Lerp => deps::lerp(p, q, u),
+    };
+    Ok(deps::quat_matrix(between))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn keys(values: &[(u32, f32)]) -> Vec<Key<Vec3>> {
+        values.iter().map(|&(frame, x)| Key { frame, value: Vec3::splat(x) }).collect()
+    }
+
+    #[test]
+    fn holds_before_the_first_and_after_the_last_key() {
+        let k = keys(&[(4, 1.0), (8, 3.0)]);
+        assert_eq!(sample_vec3(&k, 0, Timing::Linear), Vec3::splat(1.0));
+        assert_eq!(sample_vec3(&k, 8, Timing::Linear), Vec3::splat(3.0));
+        assert_eq!(sample_vec3(&k, 100, Timing::Linear), Vec3::splat(3.0));
+        assert_eq!(sample_vec3(&k, 6, Timing::Linear), Vec3::splat(2.0));
+        assert_eq!(sample_vec3(&k, 5, Timing::Linear), Vec3::splat(1.5));
+    }
+
+    #[test]
+    fn a_single_key_is_constant() {
+        let k = keys(&[(3, 7.0)]);
+        for frame in [0, 3, 9] {
+            assert_eq!(sample_vec3(&k, frame, Timing::EaseInOut), Vec3::splat(7.0));
+        }
+    }
+
+    #[test]
+    fn ease_in_out_has_exact_endpoints_and_is_symmetric() {
+        assert_eq!(Timing::EaseInOut.apply(0.0), 0.0);
+        assert_eq!(Timing::EaseInOut.apply(1.0), 1.0);
+        assert_eq!(Timing::EaseInOut.apply(0.5), 0.5);
+        for i in 0..=64 {
+            let u = i as f32 / 64.0;
+            let sum = Timing::EaseInOut.apply(u) + Timing::EaseInOut.apply(1.0 - u);
+            assert!((sum - 1.0).abs() <= 2.0 * f32::EPSILON, "u = {u}: e(u) + e(1-u) = {sum}");
+        }
+        // Slower than linear near the keys, faster in the middle.
+        assert!(Timing::EaseInOut.apply(0.1) < 0.1);
+        assert!(Timing::EaseInOut.apply(0.6) - Timing::EaseInOut.apply(0.4) > 0.2);
+    }
+}

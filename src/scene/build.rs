@@ -1,0 +1,81 @@
+//! A validated scene at one frame → the rasterizer's [`Frame`].
+
+use glam::Mat4;
+
+use super::animation::Target;
+use super::camera::Camera;
+use super::error::{Location, SceneError};
+use super::hierarchy::world_matrices;
+use super::Scene;
+use crate::raster::{DrawItem, Frame};
+
+/// Every object's world matrix at `frame`: its animated pose applied after its
+/// transform ops (`T·R·S·ops`), then carried up the hierarchy.
+pub(super) fn world(scene: &Scene, frame: u32) -> Result<Vec<Mat4>, SceneError> {
+    let locals = scene
+        .objects
+        .iter()
+        .enumerate()
+        .map(|(i, object)| Ok(pose_matrix(scene, Target::Object(i), frame)? * object.local))
+        .collect::<Result<Vec<_>, SceneError>>()?;
+    let parents: Vec<Option<usize>> = scene.objects.iter().map(|o| o.parent).collect();
+    Ok(world_matrices(&parents, &scene.order, &locals))
+}
+
+fn pose_matrix(scene: &Scene, target: Target, frame: u32) -> Result<Mat4, SceneError> {
+    let Some(animation) = &scene.animation else { return Ok(Mat4::IDENTITY) };
+    let pose = animation.pose(target, frame).map_err(|e| frame_error(scene, frame, e.to_string()))?;
+    Ok(pose.matrix())
+}
+
+fn frame_error(scene: &Scene, frame: u32, message: String) -> SceneError {
+    SceneError::invalid(Location::file(&scene.path), format!("frame {frame}: {message}"))
+}
+
+/// The camera at `frame`: a translation track moves the eye, a rotation track
+/// orbits the eye (and turns the up vector) about the target.
+pub(super) fn camera(scene: &Scene, frame: u32) -> Result<Camera, SceneError> {
+    let mut camera = scene.camera;
+    let Some(animation) = &scene.animation else { return Ok(camera) };
+    let pose = animation.pose(Target::Camera, frame).map_err(|e| frame_error(scene, frame, e.to_string()))?;
+    if let Some(eye) = pose.translation {
+        camera.eye = eye;
+    }
+    if let Some(rotation) = pose.rotation {
+        camera.eye = camera.target + rotation.transform_vector3(camera.eye - camera.target);
+        camera.up = rotation.transform_vector3(camera.up);
+    }
+    if camera.eye == camera.target || camera.up.cross(camera.target - camera.eye).length_squared() == 0.0 {
+        let message = "the animated camera reaches its target or looks along its up vector".to_string();
+        return Err(frame_error(scene, frame, message));
+    }
+    Ok(camera)
+}
+
+/// The frame the rasterizer draws at index `frame`.
+pub(super) fn frame(scene: &Scene, frame: u32) -> Result<Frame<'_>, SceneError> {
+    let count = scene.frame_count();
+    if frame >= count {
+        return Err(SceneError::FrameOutOfRange { frame, count });
+    }
+    let world = world(scene, frame)?;
+    let camera = camera(scene, frame)?;
+    let items = scene
+        .objects
+        .iter()
+        .zip(&world)
+        .filter_map(|(object, &model)| {
+            let mesh = &scene.meshes[object.mesh?];
+            Some(DrawItem { mesh, model, shading: object.shading, color: object.color })
+        })
+        .collect();
+    let settings = scene.settings;
+    let aspect = settings.width as f32 / settings.height as f32;
+    Ok(Frame {
+        items,
+        view: camera.view(),
+        projection: camera.projection(aspect),
+        lighting: scene.lighting.clone(),
+        settings,
+    })
+}

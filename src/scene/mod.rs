@@ -1,0 +1,159 @@
+//! Scene files: output, camera, lights and objects in TOML, object
+//! hierarchies, and keyframe animation.
+//!
+//! The format is documented key by key in docs/scene-format.md. Transforms are
+//! the same op strings `gimbal matrix` takes, applied in the listed order.
+//!
+//! ```
+//! use gimbal::scene::Scene;
+//! let dir = tempfile::tempdir().unwrap();
+//! let path = dir.path().join("tiny.toml");
+//! std::fs::write(&path, r#"
+//! [output]
+//! size = [32, 24]
+//!
+//! [[object]]
+//! name = "base"
+//! transform = ["translate 1 0 0"]
+//!
+//! [[object]]
+//! name = "arm"
+//! parent = "base"
+//! transform = ["scale 2"]
+//! "#).unwrap();
+//! let scene = Scene::load(&path).unwrap();
+//! assert_eq!(scene.frame_count(), 1);
+//! let world = scene.world_matrices(0).unwrap();
+//! // The arm's world matrix is its parent's times its own.
+//! assert_eq!(world[1], world[0] * glam::Mat4::from_scale(glam::Vec3::splat(2.0)));
+//! ```
+
+pub mod animation;
+mod build;
+pub mod camera;
+mod deps;
+mod error;
+pub mod hierarchy;
+mod load;
+pub mod model;
+mod object;
+pub mod range;
+pub mod units;
+
+use std::path::{Path, PathBuf};
+
+use glam::Mat4;
+
+pub use animation::Animation;
+pub use camera::{Camera, Projection};
+pub use error::{Location, SceneError};
+pub use load::{MAX_FRAMES, MAX_SIDE};
+pub use object::SceneObject;
+pub use range::{RangeError, parse_range};
+
+use crate::light::Lighting;
+use crate::mesh::Mesh;
+use crate::raster::{Frame, Settings};
+
+/// A validated scene, with its meshes loaded (each file once).
+///
+/// # Guarantees
+/// Every op parsed and built a finite, invertible matrix; every parent exists
+/// and the hierarchy has no cycle; every mesh loaded; animation keys are in
+/// range and increasing.
+#[derive(Debug, Clone)]
+pub struct Scene {
+    path: PathBuf,
+    settings: Settings,
+    camera: Camera,
+    lighting: Lighting,
+    objects: Vec<SceneObject>,
+    /// Object indices with every parent before its children.
+    order: Vec<usize>,
+    animation: Option<Animation>,
+    meshes: Vec<Mesh>,
+}
+
+impl Scene {
+    /// Reads, parses and validates a scene file; mesh paths are relative to its folder.
+    pub fn load(path: impl AsRef<Path>) -> Result<Self, SceneError> {
+        load::load(path.as_ref())
+    }
+
+    /// Validates scene text as if read from `path` (used for locations in
+    /// errors and to resolve mesh paths).
+    ///
+    /// ```
+    /// let error = gimbal::scene::Scene::parse("s.toml", "[output]\nsize = [0, 10]\n").unwrap_err();
+    /// assert!(error.to_string().starts_with("s.toml:2:8: image size 0×10"), "{error}");
+    /// ```
+    pub fn parse(path: impl AsRef<Path>, source: &str) -> Result<Self, SceneError> {
+        load::parse(path.as_ref(), source)
+    }
+
+    /// The scene file.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// Frames in the scene: the animation's frame count, 1 for a still.
+    pub fn frame_count(&self) -> u32 {
+        self.animation.as_ref().map_or(1, |a| a.frames)
+    }
+
+    /// Frames per second for GIF and APNG (24 when the scene has no animation).
+    pub fn fps(&self) -> f32 {
+        self.animation.as_ref().map_or(24.0, |a| a.fps)
+    }
+
+    /// Image size, samples, background and culling.
+    pub fn settings(&self) -> &Settings {
+        &self.settings
+    }
+
+    /// The camera before animation.
+    pub fn camera(&self) -> &Camera {
+        &self.camera
+    }
+
+    /// The lights.
+    pub fn lighting(&self) -> &Lighting {
+        &self.lighting
+    }
+
+    /// The objects, in file order.
+    pub fn objects(&self) -> &[SceneObject] {
+        &self.objects
+    }
+
+    /// The animation, if any.
+    pub fn animation(&self) -> Option<&Animation> {
+        self.animation.as_ref()
+    }
+
+    /// The loaded meshes that [`SceneObject::mesh`] indexes.
+    pub fn meshes(&self) -> &[Mesh] {
+        &self.meshes
+    }
+
+    /// Every object's world matrix at `frame`, in file order.
+    pub fn world_matrices(&self, frame: u32) -> Result<Vec<Mat4>, SceneError> {
+        build::world(self, frame)
+    }
+
+    /// The camera at `frame`, after animation.
+    pub fn camera_at(&self, frame: u32) -> Result<Camera, SceneError> {
+        build::camera(self, frame)
+    }
+
+    /// What the rasterizer draws for frame `frame` (`0..frame_count()`).
+    /// Objects without a mesh (groups) only place their children.
+    pub fn frame(&self, frame: u32) -> Result<Frame<'_>, SceneError> {
+        build::frame(self, frame)
+    }
+
+    /// Indices into [`Frame::items`] of the objects drawn with a wireframe overlay.
+    pub fn wireframe_items(&self) -> Vec<usize> {
+        self.objects.iter().filter(|o| o.mesh.is_some()).enumerate().filter(|(_, o)| o.wireframe).map(|(i, _)| i).collect()
+    }
+}
