@@ -7,8 +7,9 @@
 
 use glam::{Mat4, Vec3};
 
-use super::deps::{self, Quat};
 use crate::transform::TransformError;
+use crate::transform::euler::Euler;
+use crate::transform::quaternion::{self, Quaternion};
 
 /// How a rotation moves between two keys.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -52,36 +53,18 @@ impl Timing {
     }
 }
 
-/// Euler angles as a rotation key: the `euler` op's order, frame and angles.
-#[derive(Debug, Clone, PartialEq)]
-pub struct EulerKey {
-    /// One of the twelve orders, as `"zyx"`.
-    pub order: String,
-    /// Moving axes (`true`) or fixed axes.
-    pub intrinsic: bool,
-    /// Radians, `angles[0]` about the order's first axis.
-    pub angles: [f32; 3],
-}
-
-impl EulerKey {
-    /// The rotation matrix, exactly as the `euler` op builds it.
-    pub fn matrix(&self) -> Result<Mat4, TransformError> {
-        deps::euler_matrix(&self.order, self.intrinsic, self.angles)
-    }
-}
-
 /// One rotation key value.
 #[derive(Debug, Clone, PartialEq)]
 pub enum RotationKey {
     /// A unit quaternion (from `quat` or from `axis` + `angle`).
-    Quaternion(Quat),
-    /// Euler angles, with the matrix they build cached as a quaternion.
-    Euler(EulerKey, Quat),
+    Quaternion(Quaternion),
+    /// Euler angles, with the rotation they build as a quaternion (for SLERP and friends).
+    Euler(Euler, Quaternion),
 }
 
 impl RotationKey {
     /// The key as a unit quaternion.
-    pub fn quaternion(&self) -> Quat {
+    pub fn quaternion(&self) -> Quaternion {
         match self {
             RotationKey::Quaternion(q) | RotationKey::Euler(_, q) => *q,
         }
@@ -217,17 +200,17 @@ pub fn sample_rotation(
 ) -> Result<Mat4, TransformError> {
     let (a, b, u) = segment(keys, frame, timing);
     if let (Interpolation::Euler, RotationKey::Euler(ea, _), RotationKey::Euler(eb, _)) = (interpolation, a, b) {
+        // Each angle on its own: the path the gimbals take, locking included.
         let angle = |i: usize| ea.angles[i] * (1.0 - u) + eb.angles[i] * u;
-        let between = EulerKey { order: ea.order.clone(), intrinsic: ea.intrinsic, angles: [angle(0), angle(1), angle(2)] };
-        return between.matrix();
+        return Ok(Euler::new(ea.order, ea.frame, [angle(0), angle(1), angle(2)])?.to_matrix());
     }
     let (p, q) = (a.quaternion(), b.quaternion());
     let between = match interpolation {
-        Interpolation::Slerp | Interpolation::Euler => deps::slerp(p, q, u),
-        Interpolation::Nlerp => deps::nlerp(p, q, u),
-        Interpolation::Lerp => deps::lerp(p, q, u),
+        Interpolation::Slerp | Interpolation::Euler => quaternion::slerp(p, q, u)?,
+        Interpolation::Nlerp => quaternion::nlerp(p, q, u)?,
+        Interpolation::Lerp => quaternion::lerp(p, q, u)?,
     };
-    Ok(deps::quat_matrix(between))
+    Ok(between.to_mat4())
 }
 
 #[cfg(test)]

@@ -45,10 +45,6 @@ pub(super) fn camera(scene: &Scene, frame: u32) -> Result<Camera, SceneError> {
         camera.eye = camera.target + rotation.transform_vector3(camera.eye - camera.target);
         camera.up = rotation.transform_vector3(camera.up);
     }
-    if camera.eye == camera.target || camera.up.cross(camera.target - camera.eye).length_squared() == 0.0 {
-        let message = "the animated camera reaches its target or looks along its up vector".to_string();
-        return Err(frame_error(scene, frame, message));
-    }
     Ok(camera)
 }
 
@@ -71,10 +67,11 @@ pub(super) fn frame(scene: &Scene, frame: u32) -> Result<Frame<'_>, SceneError> 
         .collect();
     let settings = scene.settings;
     let aspect = settings.width as f32 / settings.height as f32;
+    let camera_error = |e: crate::transform::TransformError| frame_error(scene, frame, format!("the camera: {e}"));
     Ok(Frame {
         items,
-        view: camera.view(),
-        projection: camera.projection(aspect),
+        view: camera.view().map_err(camera_error)?,
+        projection: camera.projection(aspect).map_err(camera_error)?,
         lighting: scene.lighting.clone(),
         settings,
     })

@@ -1,8 +1,8 @@
 //! The scene camera: a look-at view and a perspective or orthographic projection.
 
-use glam::{Mat4, Vec3, Vec4};
+use glam::{Mat4, Vec3};
 
-use crate::transform::trig;
+use crate::transform::{TransformError, frame, projection};
 
 /// How the view volume is projected.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,10 +41,10 @@ pub struct Camera {
 }
 
 impl Camera {
-    /// World → view: the camera at the origin looking down −Z, +Y up
-    /// (the orthonormal basis of the look-at, as rows: parent → child).
-    pub fn view(&self) -> Mat4 {
-        glam::camera::rh::view::look_at_mat4(self.eye, self.target, self.up)
+    /// World → view: the camera at the origin looking down −Z, +Y up (the
+    /// look-at frame's parent → child change of basis).
+    pub fn view(&self) -> Result<Mat4, TransformError> {
+        frame::look_at(self.eye, self.target, self.up)
     }
 
     /// View → clip for an image of `aspect = width / height`, depth 0..1.
@@ -55,31 +55,17 @@ impl Camera {
     ///     eye: glam::Vec3::Z, target: glam::Vec3::ZERO, up: glam::Vec3::Y,
     ///     projection: Projection::Perspective { fovy: 1.0 }, near: 0.1, far: 10.0,
     /// };
-    /// let ours = camera.projection(1.5);
+    /// let ours = camera.projection(1.5).unwrap();
     /// let glams = glam::camera::rh::proj::directx::perspective(1.0, 1.5, 0.1, 10.0);
     /// assert!(ours.abs_diff_eq(glams, 1e-6));
     /// ```
-    pub fn projection(&self, aspect: f32) -> Mat4 {
+    pub fn projection(&self, aspect: f32) -> Result<Mat4, TransformError> {
         match self.projection {
-            Projection::Perspective { fovy } => perspective(fovy, aspect, self.near, self.far),
+            Projection::Perspective { fovy } => projection::perspective(fovy, aspect, self.near, self.far),
             Projection::Orthographic { height } => {
                 let (half_w, half_h) = (0.5 * height * aspect, 0.5 * height);
-                glam::camera::rh::proj::directx::orthographic(-half_w, half_w, -half_h, half_h, self.near, self.far)
+                projection::orthographic(-half_w, half_w, -half_h, half_h, self.near, self.far)
             }
         }
     }
-}
-
-/// glam's right-handed, depth 0..1 (`directx`) perspective, with the tangent through libm so the
-/// matrix is the same on every platform.
-fn perspective(fovy: f32, aspect: f32, near: f32, far: f32) -> Mat4 {
-    let focal = 1.0 / trig::tan(0.5 * fovy);
-    let depth_scale = far / (near - far);
-    Mat4::from_cols(
-        Vec4::new(focal / aspect, 0.0, 0.0, 0.0),
-        Vec4::new(0.0, focal, 0.0, 0.0),
-        // The P row: w' = −z_view, the perspective divide by distance.
-        Vec4::new(0.0, 0.0, depth_scale, -1.0),
-        Vec4::new(0.0, 0.0, depth_scale * near, 0.0),
-    )
 }

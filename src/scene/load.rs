@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use glam::{Mat4, Vec3};
 use toml::Spanned;
 
-use super::animation::{Animation, Channel, EulerKey, Interpolation, Key, RotationKey, Target, Timing, Track};
+use super::animation::{Animation, Channel, Interpolation, Key, RotationKey, Target, Timing, Track};
 use super::camera::{Camera, Projection};
 use super::deps;
 use super::error::{Location, SceneError};
@@ -28,7 +28,10 @@ use crate::color::LinearRgba;
 use crate::light::{Light, Lighting};
 use crate::mesh::Mesh;
 use crate::raster::{Background, Cull, Settings, Shading, Ssaa};
+use crate::transform::TransformError;
+use crate::transform::euler::{Euler, Frame, Order};
 use crate::transform::op::Op;
+use crate::transform::quaternion::{Quaternion, ROTATION_TOLERANCE};
 
 /// The largest image side a scene may ask for.
 pub const MAX_SIDE: u32 = 16_384;
@@ -47,7 +50,7 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
     let ctx = Ctx { file: path, source };
     let raw: SceneFile = toml::from_str(source).map_err(|e| ctx.toml_error(&e))?;
     let settings = output(&ctx, &raw.output)?;
-    let camera = camera(&ctx, &raw.camera)?;
+    let camera = camera(&ctx, &raw.camera, settings.width as f32 / settings.height as f32)?;
     let lighting = lighting(&ctx, &raw.lights)?;
     let mut meshes = MeshCache::default();
     let objects =
@@ -136,7 +139,7 @@ fn output(ctx: &Ctx, spec: &OutputSpec) -> Result<Settings, SceneError> {
     Ok(Settings { width, height, ssaa, background, cull })
 }
 
-fn camera(ctx: &Ctx, spec: &CameraSpec) -> Result<Camera, SceneError> {
+fn camera(ctx: &Ctx, spec: &CameraSpec, aspect: f32) -> Result<Camera, SceneError> {
     let eye = ctx.vec3(&spec.eye, "the camera eye")?;
     let target = ctx.vec3(&spec.target, "the camera target")?;
     let up = ctx.vec3(&spec.up, "the camera up vector")?;
@@ -147,6 +150,9 @@ fn camera(ctx: &Ctx, spec: &CameraSpec) -> Result<Camera, SceneError> {
     }
     if up.cross(target - eye).length_squared() == 0.0 {
         return Err(ctx.error(spec.up.span(), "the camera up vector is zero or parallel to the view direction (target − eye)"));
+    }
+    if let Err(e) = crate::transform::frame::look_at(eye, target, up) {
+        return Err(ctx.error(spec.up.span(), format!("the camera: {e}")));
     }
     let projection = match (&spec.fov, &spec.ortho) {
         (Some(_), Some(ortho)) => {
@@ -174,7 +180,11 @@ fn camera(ctx: &Ctx, spec: &CameraSpec) -> Result<Camera, SceneError> {
     if far <= near {
         return Err(ctx.error(spec.far.span(), format!("far ({far}) must be greater than near ({near})")));
     }
-    Ok(Camera { eye, target, up, projection, near, far })
+    let camera = Camera { eye, target, up, projection, near, far };
+    if let Err(e) = camera.projection(aspect) {
+        return Err(ctx.error(spec.far.span(), format!("the camera projection: {e}")));
+    }
+    Ok(camera)
 }
 
 fn lighting(ctx: &Ctx, specs: &[Spanned<LightSpec>]) -> Result<Lighting, SceneError> {
@@ -530,21 +540,22 @@ fn rotation_keys(ctx: &Ctx, keys: &[Spanned<KeySpec>]) -> Result<Vec<Key<Rotatio
             let spec = key.get_ref();
             let value = match (&spec.quat, &spec.axis, &spec.angle, &spec.euler) {
                 (Some(quat), None, None, None) => RotationKey::Quaternion(
-                    deps::quat_from_xyzw(*quat.get_ref())
+                    unit_quaternion(*quat.get_ref())
                         .map_err(|e| ctx.error(quat.span(), format!("in the rotation key: {e}")))?,
                 ),
                 (None, Some(axis), Some(angle), None) => {
                     let direction = ctx.vec3(axis, "the rotation axis")?;
                     let radians = ctx.angle(angle)?;
                     RotationKey::Quaternion(
-                        deps::quat_from_axis_angle(direction, radians)
+                        Quaternion::from_axis_angle(direction, radians)
                             .map_err(|e| ctx.error(axis.span(), format!("in the rotation key: {e}")))?,
                     )
                 }
                 (None, None, None, Some(euler)) => {
                     let angles = parse_euler(euler.get_ref()).map_err(|e| ctx.error(euler.span(), e))?;
-                    let matrix = angles.matrix().map_err(|e| ctx.error(euler.span(), e.to_string()))?;
-                    RotationKey::Euler(angles, deps::quat_from_matrix(matrix))
+                    let quaternion = Quaternion::from_mat3(angles.to_mat3())
+                        .map_err(|e| ctx.error(euler.span(), format!("in the rotation key: {e}")))?;
+                    RotationKey::Euler(angles, quaternion)
                 }
                 _ => return Err(ctx.error(key.span(), ROTATION_TAKES)),
             };
@@ -553,39 +564,48 @@ fn rotation_keys(ctx: &Ctx, keys: &[Spanned<KeySpec>]) -> Result<Vec<Key<Rotatio
         .collect()
 }
 
+/// `[x, y, z, w]` that must be a unit quaternion (within the rotation tolerance).
+fn unit_quaternion([x, y, z, w]: [f32; 4]) -> Result<Quaternion, TransformError> {
+    let q = Quaternion::new(x, y, z, w);
+    let norm = q.norm();
+    if !norm.is_finite() {
+        return Err(TransformError::NotFinite { what: "the quaternion" });
+    }
+    if norm == 0.0 {
+        return Err(TransformError::ZeroQuaternion);
+    }
+    if (norm - 1.0).abs() > ROTATION_TOLERANCE {
+        return Err(TransformError::NonUnitQuaternion { norm });
+    }
+    q.normalize()
+}
+
 /// `"ORDER A1 A2 A3 [extrinsic|intrinsic]"`, the arguments of the `euler` op.
-fn parse_euler(text: &str) -> Result<EulerKey, String> {
+fn parse_euler(text: &str) -> Result<Euler, String> {
     let words: Vec<&str> = text.split_whitespace().collect();
     let expected = "expected `ORDER A1 A2 A3 [extrinsic|intrinsic]`, as `zyx 30deg 0deg 10deg`";
     if !(4..=5).contains(&words.len()) {
         return Err(format!("in `{text}`: {expected}"));
     }
-    let order = words[0].to_ascii_lowercase();
-    if !deps::is_euler_order(&order) {
-        return Err(format!("in `{text}`: `{}` is not an Euler order (one of xyz, xzy, yxz, yzx, zxy, zyx, xyx, xzx, yxy, yzy, zxz, zyz)", words[0]));
-    }
+    let order: Order = words[0].parse().map_err(|e| format!("in `{text}`: {e}"))?;
     let mut angles = [0.0; 3];
     for (angle, word) in angles.iter_mut().zip(&words[1..4]) {
         *angle = parse_angle(word).map_err(|e| format!("in `{text}`: {e}"))?;
     }
-    let intrinsic = match words.get(4) {
-        None | Some(&"extrinsic") => false,
-        Some(&"intrinsic") => true,
-        Some(other) => return Err(format!("in `{text}`: expected `extrinsic` or `intrinsic`, got `{other}`")),
-    };
-    Ok(EulerKey { order, intrinsic, angles })
+    let frame: Frame = words.get(4).map_or(Ok(Frame::Extrinsic), |w| w.parse()).map_err(|e| format!("in `{text}`: {e}"))?;
+    Euler::new(order, frame, angles).map_err(|e| format!("in `{text}`: {e}"))
 }
 
 /// Per-angle interpolation needs every key to be Euler angles of one order and frame.
 fn check_euler_keys(ctx: &Ctx, specs: &[Spanned<KeySpec>], keys: &[Key<RotationKey>]) -> Result<(), SceneError> {
-    let mut first: Option<&EulerKey> = None;
+    let mut first: Option<&Euler> = None;
     for (spec, key) in specs.iter().zip(keys) {
         let RotationKey::Euler(euler, _) = &key.value else {
             return Err(ctx.error(spec.span(), "interpolation = \"euler\" needs every key to be an `euler` triple"));
         };
         match first {
             None => first = Some(euler),
-            Some(f) if f.order != euler.order || f.intrinsic != euler.intrinsic => {
+            Some(f) if f.order != euler.order || f.frame != euler.frame => {
                 let at = spec.get_ref().euler.as_ref().map_or(spec.span(), |e| e.span());
                 return Err(ctx.error(at, "interpolation = \"euler\" needs every key in the same order and frame"));
             }
