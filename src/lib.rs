@@ -24,6 +24,7 @@
 pub mod atomic_write;
 pub mod camera;
 pub mod color;
+pub mod encode;
 pub mod light;
 pub mod mesh;
 pub mod overlay;

@@ -1,5 +1,6 @@
 //! Argument parsing and dispatch. Each subcommand lives in its own file.
 
+mod check;
 mod matrix;
 
 use std::process::ExitCode;
@@ -18,6 +19,8 @@ struct Cli {
 enum Command {
     /// Compose transform ops and print the 4×4 matrix, row by row.
     Matrix(matrix::MatrixArgs),
+    /// Validate scene files without rendering (exit 0 ok, 1 invalid, 2 bad command line).
+    Check(check::CheckArgs),
 }
 
 /// Parses the command line and runs the subcommand.
@@ -25,5 +28,6 @@ pub fn run() -> anyhow::Result<ExitCode> {
     let cli = Cli::parse();
     match cli.command {
         Command::Matrix(args) => matrix::run(args),
+        Command::Check(args) => check::run(args),
     }
 }
