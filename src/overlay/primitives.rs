@@ -1,0 +1,273 @@
+//! Figure primitives: polylines, arrows, axes and ground grids, projected and near-clipped.
+//!
+//! Each takes a [`Projector`] (the figure's view-projection and viewport) and,
+//! like the wireframe, an optional depth buffer so a mesh can hide them.
+
+use glam::{Vec2, Vec3};
+use tiny_skia::{FillRule, Paint, PathBuilder, Pixmap, Transform};
+
+use super::error::OverlayError;
+use super::line_batch::LineBatch;
+use super::projector::Projector;
+use super::style::{HiddenLines, LineStyle};
+use crate::color::LinearRgba;
+use crate::raster::DepthBuffer;
+
+/// Arrowhead length in line widths, its floor in pixels, and its cap as a share of the projected arrow.
+const HEAD_LENGTH_WIDTHS: f32 = 5.0;
+const HEAD_LENGTH_MIN: f32 = 8.0;
+const HEAD_LENGTH_MAX_SHARE: f32 = 0.5;
+/// Arrowhead half-width over its length.
+const HEAD_HALF_WIDTH_RATIO: f32 = 0.4;
+/// The most cells a grid may have along one side.
+pub const MAX_GRID_CELLS: u32 = 4096;
+
+/// Checks that a point or vector is finite.
+fn finite(what: &'static str, v: Vec3) -> Result<(), OverlayError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(OverlayError::BadPrimitive { what, expected: "finite", got: format!("{v}") })
+    }
+}
+
+/// Draws the open polyline through `points` (in the projector's input space).
+///
+/// Fewer than two points draw nothing. See the [module example](super).
+pub fn draw_polyline(
+    pixmap: &mut Pixmap,
+    depth: Option<&DepthBuffer>,
+    projector: &Projector,
+    points: &[Vec3],
+    style: &LineStyle,
+) -> Result<(), OverlayError> {
+    style.validate()?;
+    for &point in points {
+        finite("polyline point", point)?;
+    }
+    let mut batch = LineBatch::new(pixmap, depth, style.hidden)?;
+    for pair in points.windows(2) {
+        if let Some((start, end)) = projector.project_segment(pair[0], pair[1]) {
+            batch.add(start, end);
+        }
+    }
+    batch.stroke(pixmap, style);
+    Ok(())
+}
+
+/// Draws a 3D arrow from `from` to `to` with a filled arrowhead at `to`.
+///
+/// The head is a triangle in screen space, `5 × width` long (at least 8 px,
+/// at most half the projected arrow), pointing along the projected shaft. It
+/// is drawn when the tip is in front of the near plane and not hidden (with
+/// [`HiddenLines::Dashed`], also when hidden). An arrow pointing straight at the
+/// viewer has no visible direction and gets no head.
+///
+/// ```
+/// use gimbal::color::LinearRgba;
+/// use gimbal::overlay::{HiddenLines, LineStyle, Projector, draw_arrow};
+/// use glam::{Mat4, Vec3};
+///
+/// let mut pixmap = tiny_skia::Pixmap::new(40, 40).unwrap();
+/// let projector = Projector::for_pixmap(Mat4::IDENTITY, &pixmap).unwrap();
+/// let style = LineStyle { color: LinearRgba::opaque(Vec3::X), width: 2.0, hidden: HiddenLines::Shown };
+/// // From the centre (20, 20) to the right edge's middle (36, 20).
+/// draw_arrow(&mut pixmap, None, &projector, Vec3::new(0.0, 0.0, 0.5), Vec3::new(0.8, 0.0, 0.5), &style).unwrap();
+/// assert_eq!(pixmap.pixel(25, 19).unwrap().alpha(), 255); // on the shaft
+/// assert_eq!(pixmap.pixel(33, 16).unwrap().alpha(), 0); // above the shaft, outside the head
+/// assert_eq!(pixmap.pixel(29, 18).unwrap().alpha(), 255); // inside the head, beside the shaft
+/// ```
+pub fn draw_arrow(
+    pixmap: &mut Pixmap,
+    depth: Option<&DepthBuffer>,
+    projector: &Projector,
+    from: Vec3,
+    to: Vec3,
+    style: &LineStyle,
+) -> Result<(), OverlayError> {
+    style.validate()?;
+    finite("arrow start", from)?;
+    finite("arrow end", to)?;
+    let mut batch = LineBatch::new(pixmap, depth, style.hidden)?;
+    let Some((start, end)) = projector.project_segment(from, to) else { return Ok(()) };
+    let tip = projector.project_point(to).filter(|&tip| tip == end);
+    let shaft = (end - start).truncate();
+    let head = match tip {
+        Some(tip) if shaft.length() > 0.0 => {
+            let length = (HEAD_LENGTH_WIDTHS * style.width)
+                .max(HEAD_LENGTH_MIN)
+                .min(HEAD_LENGTH_MAX_SHARE * shaft.length());
+            let show = style.hidden == HiddenLines::Dashed || batch.is_visible(tip);
+            show.then_some((tip, shaft / shaft.length(), length))
+        }
+        _ => None,
+    };
+    // The shaft stops at the head's base so its round cap stays inside the head.
+    let shaft_end = match head {
+        Some((_, _, length)) => start.lerp(end, 1.0 - length / shaft.length()),
+        None => end,
+    };
+    batch.add(start, shaft_end);
+    batch.stroke(pixmap, style);
+    if let Some((tip, direction, length)) = head {
+        fill_head(pixmap, style, tip.truncate(), direction, length);
+    }
+    Ok(())
+}
+
+/// Fills the triangular arrowhead with its point at `tip`, pointing along unit `direction`.
+fn fill_head(pixmap: &mut Pixmap, style: &LineStyle, tip: Vec2, direction: Vec2, length: f32) {
+    let base = tip - direction * length;
+    let side = direction.perp() * (length * HEAD_HALF_WIDTH_RATIO);
+    let mut path = PathBuilder::new();
+    path.move_to(tip.x, tip.y);
+    path.line_to(base.x + side.x, base.y + side.y);
+    path.line_to(base.x - side.x, base.y - side.y);
+    path.close();
+    let Some(path) = path.finish() else { return };
+    let mut paint = Paint { anti_alias: true, ..Paint::default() };
+    paint.set_color(style.skia_color());
+    pixmap.fill_path(&path, &paint, FillRule::Winding, Transform::identity(), None);
+}
+
+/// World axes drawn as three arrows: X red, Y green, Z blue.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Axes {
+    /// Where the three arrows start.
+    pub origin: Vec3,
+    /// Length of each arrow in world units, > 0.
+    pub length: f32,
+    /// Stroke width in pixels.
+    pub width: f32,
+    /// What happens behind the surface.
+    pub hidden: HiddenLines,
+    /// Colors of the X, Y and Z arrows (linear RGB).
+    pub colors: [LinearRgba; 3],
+}
+
+impl Default for Axes {
+    /// Unit axes at the origin, 2 px wide, pure red, green and blue, hidden parts dashed.
+    fn default() -> Self {
+        Self {
+            origin: Vec3::ZERO,
+            length: 1.0,
+            width: 2.0,
+            hidden: HiddenLines::Dashed,
+            colors: [LinearRgba::opaque(Vec3::X), LinearRgba::opaque(Vec3::Y), LinearRgba::opaque(Vec3::Z)],
+        }
+    }
+}
+
+/// Draws `axes`: an arrow from the origin along +X, +Y and +Z, in that order.
+///
+/// ```
+/// use gimbal::overlay::{Axes, HiddenLines, Projector, draw_axes};
+/// use glam::Mat4;
+///
+/// let mut pixmap = tiny_skia::Pixmap::new(40, 40).unwrap();
+/// let projector = Projector::for_pixmap(Mat4::IDENTITY, &pixmap).unwrap();
+/// let axes = Axes { length: 0.8, hidden: HiddenLines::Shown, ..Axes::default() };
+/// draw_axes(&mut pixmap, None, &projector, &axes).unwrap();
+/// let red = pixmap.pixel(25, 19).unwrap(); // on +X, right of the centre
+/// assert_eq!((red.red(), red.green(), red.alpha()), (255, 0, 255));
+/// let green = pixmap.pixel(19, 14).unwrap(); // on +Y, above the centre
+/// assert_eq!((green.red(), green.green(), green.alpha()), (0, 255, 255));
+/// ```
+pub fn draw_axes(
+    pixmap: &mut Pixmap,
+    depth: Option<&DepthBuffer>,
+    projector: &Projector,
+    axes: &Axes,
+) -> Result<(), OverlayError> {
+    finite("axes origin", axes.origin)?;
+    if !(axes.length.is_finite() && axes.length > 0.0) {
+        let got = axes.length.to_string();
+        return Err(OverlayError::BadPrimitive { what: "axes length", expected: "finite and > 0", got });
+    }
+    for (direction, color) in [Vec3::X, Vec3::Y, Vec3::Z].into_iter().zip(axes.colors) {
+        let style = LineStyle { color, width: axes.width, hidden: axes.hidden };
+        draw_arrow(pixmap, depth, projector, axes.origin, axes.origin + direction * axes.length, &style)?;
+    }
+    Ok(())
+}
+
+/// A rectangular grid of lines on a plane: the points `corner + i·step_u + j·step_v`
+/// for `i` in `0..=cells_u`, `j` in `0..=cells_v`, joined along both directions.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Grid {
+    /// One corner of the grid.
+    pub corner: Vec3,
+    /// One cell along the first direction.
+    pub step_u: Vec3,
+    /// One cell along the second direction.
+    pub step_v: Vec3,
+    /// Cells along `step_u`, 1..=[`MAX_GRID_CELLS`].
+    pub cells_u: u32,
+    /// Cells along `step_v`, 1..=[`MAX_GRID_CELLS`].
+    pub cells_v: u32,
+}
+
+impl Grid {
+    /// A ground grid on the plane y = 0 centred on the origin: `2 · half_cells`
+    /// cells of side `spacing` along X and along Z.
+    ///
+    /// ```
+    /// let grid = gimbal::overlay::Grid::ground(5, 0.5);
+    /// assert_eq!(grid.corner, glam::Vec3::new(-2.5, 0.0, -2.5));
+    /// assert_eq!(grid.cells_u, 10);
+    /// ```
+    pub fn ground(half_cells: u32, spacing: f32) -> Self {
+        let half = half_cells as f32 * spacing;
+        Self {
+            corner: Vec3::new(-half, 0.0, -half),
+            step_u: Vec3::new(spacing, 0.0, 0.0),
+            step_v: Vec3::new(0.0, 0.0, spacing),
+            cells_u: half_cells.saturating_mul(2),
+            cells_v: half_cells.saturating_mul(2),
+        }
+    }
+
+    /// Checks the vectors are finite and the cell counts in range.
+    fn validate(&self) -> Result<(), OverlayError> {
+        finite("grid corner", self.corner)?;
+        finite("grid step_u", self.step_u)?;
+        finite("grid step_v", self.step_v)?;
+        for (what, cells) in [("grid cells_u", self.cells_u), ("grid cells_v", self.cells_v)] {
+            if !(1..=MAX_GRID_CELLS).contains(&cells) {
+                let expected = "within 1..=4096";
+                return Err(OverlayError::BadPrimitive { what, expected, got: cells.to_string() });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Draws `grid`'s lines in one style (a ground grid usually wants `HiddenLines::Removed`
+/// so the mesh standing on it hides the lines behind it).
+pub fn draw_grid(
+    pixmap: &mut Pixmap,
+    depth: Option<&DepthBuffer>,
+    projector: &Projector,
+    grid: &Grid,
+    style: &LineStyle,
+) -> Result<(), OverlayError> {
+    style.validate()?;
+    grid.validate()?;
+    let mut batch = LineBatch::new(pixmap, depth, style.hidden)?;
+    let span_u = grid.step_u * grid.cells_u as f32;
+    let span_v = grid.step_v * grid.cells_v as f32;
+    for i in 0..=grid.cells_u {
+        let start = grid.corner + grid.step_u * i as f32;
+        if let Some((a, b)) = projector.project_segment(start, start + span_v) {
+            batch.add(a, b);
+        }
+    }
+    for j in 0..=grid.cells_v {
+        let start = grid.corner + grid.step_v * j as f32;
+        if let Some((a, b)) = projector.project_segment(start, start + span_u) {
+            batch.add(a, b);
+        }
+    }
+    batch.stroke(pixmap, style);
+    Ok(())
+}

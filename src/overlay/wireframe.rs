@@ -1,0 +1,106 @@
+//! Mesh edges as anti-aliased strokes, with hidden lines removed or dashed.
+
+use glam::{Mat4, Vec4};
+use tiny_skia::Pixmap;
+
+use super::edges::{feature_edges, unique_edges};
+use super::error::OverlayError;
+use super::line_batch::LineBatch;
+use super::projector::Projector;
+use super::style::LineStyle;
+use crate::mesh::Mesh;
+use crate::raster::DepthBuffer;
+use crate::transform::trig;
+
+/// Which edges of a mesh a wireframe draws.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum EdgeSelection {
+    /// Every unique edge of the triangulation once, quad diagonals included.
+    #[default]
+    All,
+    /// Only the edges that shape the outline: boundary and non-manifold edges,
+    /// creases (face normals more than `crease_angle` radians apart, measured in
+    /// object space) and silhouettes (one face towards the viewer, one away).
+    /// A cube gives its 12 edges, not its 18 triangle edges.
+    Feature {
+        /// Radians, 0..=π. `EdgeSelection::DEFAULT_CREASE_ANGLE` is 30°.
+        crease_angle: f32,
+    },
+}
+
+impl EdgeSelection {
+    /// A crease angle that keeps the edges of boxes and prisms and drops the
+    /// facets of a sphere with more than 12 segments around: 30°.
+    pub const DEFAULT_CREASE_ANGLE: f32 = std::f32::consts::PI / 6.0;
+}
+
+/// How a wireframe looks.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WireframeStyle {
+    /// Color, width and hidden-line treatment.
+    pub line: LineStyle,
+    /// Which edges.
+    pub edges: EdgeSelection,
+}
+
+/// Draws `mesh`'s edges onto `pixmap` (over a shaded image, or on its own background).
+///
+/// `model_view_projection` takes the mesh's object space to clip space (depth
+/// 0..1); the viewport is the whole pixmap. With [`HiddenLines::Removed`] or
+/// [`HiddenLines::Dashed`](super::HiddenLines::Dashed), `depth` must be the
+/// frame's depth buffer, the same size as the pixmap: each edge is cut into
+/// pieces of about a pixel, and a piece is hidden when it lies behind the
+/// buffer by more than the bias documented at [`DEPTH_BIAS`](super::DEPTH_BIAS).
+/// Edges are clipped to the near and far planes before the divide.
+///
+/// ```
+/// use gimbal::color::LinearRgba;
+/// use gimbal::mesh::Mesh;
+/// use gimbal::overlay::{HiddenLines, LineStyle, WireframeStyle, draw_wireframe};
+/// use glam::{Mat4, Vec3};
+///
+/// // One triangle in NDC (identity matrix) on a 10×10 pixmap.
+/// let mesh = Mesh {
+///     positions: vec![Vec3::new(-0.9, -0.9, 0.5), Vec3::new(0.9, -0.9, 0.5), Vec3::new(-0.9, 0.9, 0.5)],
+///     normals: vec![Vec3::Z; 3],
+///     indices: vec![0, 1, 2],
+///     ..Mesh::default()
+/// };
+/// let mut pixmap = tiny_skia::Pixmap::new(10, 10).unwrap();
+/// let line = LineStyle { color: LinearRgba::opaque(Vec3::ONE), width: 1.0, hidden: HiddenLines::Shown };
+/// let style = WireframeStyle { line, ..WireframeStyle::default() };
+/// draw_wireframe(&mut pixmap, None, &mesh, Mat4::IDENTITY, &style).unwrap();
+/// // The bottom edge runs along y = 9.5, the centres of row 9; the interior stays empty.
+/// assert_eq!(pixmap.pixel(5, 9).unwrap().alpha(), 255);
+/// assert_eq!(pixmap.pixel(3, 6).unwrap().alpha(), 0);
+/// ```
+///
+/// [`HiddenLines::Removed`]: super::HiddenLines::Removed
+pub fn draw_wireframe(
+    pixmap: &mut Pixmap,
+    depth: Option<&DepthBuffer>,
+    mesh: &Mesh,
+    model_view_projection: Mat4,
+    style: &WireframeStyle,
+) -> Result<(), OverlayError> {
+    style.line.validate()?;
+    let projector = Projector::for_pixmap(model_view_projection, pixmap)?;
+    let mut batch = LineBatch::new(pixmap, depth, style.line.hidden)?;
+    let clip: Vec<Vec4> = mesh.positions.iter().map(|&p| projector.to_clip(p)).collect();
+    let edges = match style.edges {
+        EdgeSelection::All => unique_edges(mesh),
+        EdgeSelection::Feature { crease_angle } => {
+            if !(0.0..=std::f32::consts::PI).contains(&crease_angle) {
+                return Err(OverlayError::BadCreaseAngle { angle: crease_angle });
+            }
+            feature_edges(mesh, &clip, trig::cos(crease_angle))
+        }
+    };
+    for [a, b] in edges {
+        if let Some((start, end)) = projector.project_clip_segment(clip[a as usize], clip[b as usize]) {
+            batch.add(start, end);
+        }
+    }
+    batch.stroke(pixmap, &style.line);
+    Ok(())
+}
