@@ -1,12 +1,69 @@
-//! The z-buffer rasterizer: clip, setup, bin, raster, resolve.
+//! The z-buffer rasterizer: vertex stage, clip, setup, bin, tiles, shading, resolve.
 //!
-//! STUB API (the raster helper replaces the bodies; the types are the contract).
+//! One frame goes through:
+//! 1. [`vertex`]: every vertex to clip space once; inside vertices straight to
+//!    snapped screen coordinates ([`viewport`]: pixel centres at +0.5, row 0 top,
+//!    8 subpixel bits).
+//! 2. [`clip`]: triangles crossing `w > 0`, near, far or the guard band are clipped
+//!    in homogeneous clip space (Sutherland–Hodgman).
+//! 3. [`setup`]: integer winding, culling, sample bounding boxes.
+//! 4. [`bin`]: 64×64-pixel tiles, triangles in submission order.
+//! 5. [`tile`]: per tile, integer edge functions with the top-left rule, f32 depth
+//!    test and write; deferred [`shade`] of each visible sample; [`resolve`] of the
+//!    samples into the Pixmap and the depth buffer.
+//!
+//! Tiles run in parallel on the current rayon pool; each tile row is owned by one
+//! task and nothing is accumulated across tasks, so the bytes do not depend on the
+//! thread count.
+//!
+//! ```
+//! use glam::{Mat4, Vec2, Vec3};
+//! use gimbal::light::Lighting;
+//! use gimbal::mesh::Mesh;
+//! use gimbal::raster::{render, DrawItem, Frame, Settings, Shading, Ssaa};
+//! // A triangle covering the lower-left half of a 4×4 image, seen orthographically.
+//! let mesh = Mesh {
+//!     positions: vec![Vec3::new(-1.0, -1.0, 0.0), Vec3::new(1.0, -1.0, 0.0), Vec3::new(-1.0, 1.0, 0.0)],
+//!     normals: vec![Vec3::Z; 3],
+//!     indices: vec![0, 1, 2],
+//!     ..Default::default()
+//! };
+//! let frame = Frame {
+//!     items: vec![DrawItem { mesh: &mesh, model: Mat4::IDENTITY, shading: Shading::Unlit, color: Some(Vec3::ONE) }],
+//!     view: Mat4::IDENTITY,
+//!     projection: glam::camera::rh::proj::directx::orthographic(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0),
+//!     lighting: Lighting::default(),
+//!     settings: Settings { width: 4, height: 4, ssaa: Ssaa::X1, ..Settings::default() },
+//! };
+//! let rendered = render(&frame).unwrap();
+//! let alpha = |x, y| rendered.color.pixel(x, y).unwrap().alpha();
+//! assert_eq!((alpha(0, 3), alpha(3, 0)), (255, 0)); // bottom-left in, top-right out
+//! assert_eq!(rendered.depth.depth[3 * 4], 0.5); // z = 0 maps to depth ½ here
+//! ```
 
+mod bin;
+mod clip;
+pub mod coverage;
+pub mod depth_image;
+mod grid;
+mod lights;
+mod prepare;
+mod resolve;
 pub mod settings;
+mod setup;
+mod shade;
+mod srgb_encode;
+pub mod texture_sample;
+mod tile;
+mod vertex;
+pub mod viewport;
 
+pub use grid::TILE_PIXELS;
 pub use settings::{Background, Cull, Settings, Shading, Ssaa};
+pub use viewport::{ScreenPoint, Viewport};
 
-use glam::{Mat4, Vec3};
+use glam::{Mat4, Vec3, Vec4};
+use rayon::prelude::*;
 use tiny_skia::Pixmap;
 
 use crate::light::Lighting;
@@ -74,10 +131,137 @@ pub enum RenderError {
         /// The largest side accepted.
         max: u32,
     },
+    /// A draw item's mesh breaks the guarantees of [`Mesh`].
+    #[error("draw item {item}: invalid mesh: {reason}")]
+    InvalidMesh {
+        /// Index of the draw item in [`Frame::items`].
+        item: usize,
+        /// What is wrong.
+        reason: String,
+    },
+    /// More triangles than sample ids can address.
+    #[error("too many triangles in one frame: at most {max} are supported")]
+    TooManyTriangles {
+        /// The largest triangle count accepted.
+        max: usize,
+    },
+}
+
+impl DepthBuffer {
+    /// A buffer of `width × height` pixels, all `f32::INFINITY`.
+    pub fn new(width: u32, height: u32) -> Self {
+        Self { width, height, depth: vec![f32::INFINITY; width as usize * height as usize] }
+    }
+}
+
+impl Rendered {
+    /// An empty (transparent, infinitely deep) frame of `width × height` pixels.
+    pub fn new(width: u32, height: u32) -> Result<Self, RenderError> {
+        Viewport::new(width, height)?;
+        let color = Pixmap::new(width, height).ok_or(RenderError::BadSize {
+            width,
+            height,
+            max: viewport::MAX_SIDE,
+        })?;
+        Ok(Self { color, depth: DepthBuffer::new(width, height) })
+    }
 }
 
 /// Renders `frame` with the z-buffer.
+///
+/// # Errors
+/// [`RenderError::BadSize`] for a side of 0 or above 16384, [`RenderError::InvalidMesh`]
+/// for a mesh whose indices or attribute arrays break [`Mesh`]'s guarantees.
+/// Non-finite matrices or vertices never fail: their triangles are culled.
 pub fn render(frame: &Frame) -> Result<Rendered, RenderError> {
-    let _ = frame;
-    todo!("raster helper")
+    let mut rendered = Rendered::new(frame.settings.width, frame.settings.height)?;
+    render_into(frame, &mut rendered)?;
+    Ok(rendered)
+}
+
+/// Renders `frame` into `target`, reusing its buffers when the size matches (what a
+/// benchmark or an animation wants: no page faults for fresh 8 MB buffers per frame).
+/// Every pixel of `target` is overwritten.
+///
+/// ```
+/// # use gimbal::raster::{render_into, Frame, Rendered, Settings};
+/// let frame = Frame {
+///     items: vec![],
+///     view: glam::Mat4::IDENTITY,
+///     projection: glam::Mat4::IDENTITY,
+///     lighting: Default::default(),
+///     settings: Settings { width: 8, height: 8, ..Settings::default() },
+/// };
+/// let mut target = Rendered::new(1, 1).unwrap();
+/// render_into(&frame, &mut target).unwrap();
+/// assert_eq!((target.color.width(), target.depth.depth.len()), (8, 64));
+/// ```
+pub fn render_into(frame: &Frame, target: &mut Rendered) -> Result<(), RenderError> {
+    let prepared = prepare::prepare(frame)?;
+    let (width, height) = (frame.settings.width, frame.settings.height);
+    if target.color.width() != width || target.color.height() != height {
+        *target = Rendered::new(width, height)?;
+    }
+    target.depth.width = width;
+    target.depth.height = height;
+    target.depth.depth.resize(width as usize * height as usize, f32::INFINITY);
+    let background = match frame.settings.background {
+        Background::Transparent => Vec4::ZERO,
+        Background::Color(color) => resolve::premultiplied(color),
+    };
+    let grid = prepared.grid;
+    let rows_per_task = (TILE_PIXELS * width) as usize;
+    target
+        .color
+        .pixels_mut()
+        .par_chunks_mut(rows_per_task)
+        .zip(target.depth.depth.par_chunks_mut(rows_per_task))
+        .enumerate()
+        .for_each_init(
+            || (TileScratch::new(&grid), shade::Shader::new(&prepared)),
+            |(scratch, shader), (tile_row, (color, depth))| {
+                let mut out = resolve::TileOutput { color, depth };
+                for tile_column in 0..grid.tiles_x {
+                    let rect = tile::TileRect::new(&grid, tile_column, tile_row as u32);
+                    scratch.rasterize(&prepared, &rect);
+                    resolve::resolve_tile(
+                        &grid,
+                        &rect,
+                        &scratch.depth,
+                        &scratch.ids,
+                        background,
+                        shader,
+                        &mut out,
+                    );
+                }
+            },
+        );
+    Ok(())
+}
+
+/// One task's sample buffers for a tile, reused for every tile it renders.
+struct TileScratch {
+    depth: Vec<f32>,
+    ids: Vec<u32>,
+}
+
+impl TileScratch {
+    fn new(grid: &grid::SampleGrid) -> Self {
+        let samples = (grid.tile * grid.tile) as usize;
+        Self { depth: vec![f32::INFINITY; samples], ids: vec![tile::EMPTY; samples] }
+    }
+
+    /// Clears the buffers and runs the visibility pass of every binned triangle.
+    fn rasterize(&mut self, frame: &prepare::PreparedFrame, rect: &tile::TileRect) {
+        self.depth.fill(f32::INFINITY);
+        self.ids.fill(tile::EMPTY);
+        let index = (rect.y0 / frame.grid.tile * frame.grid.tiles_x + rect.x0 / frame.grid.tile) as usize;
+        let mut sink = tile::DepthSink { depth: &mut self.depth, ids: &mut self.ids };
+        for (chunk_index, chunk) in frame.chunks.iter().enumerate() {
+            for &local in chunk.bins.tile(index) {
+                let triangle = &chunk.setup.triangles[local as usize];
+                tile::rasterize(triangle, rect, &frame.grid, prepare::pack_id(chunk_index, local), &mut sink);
+            }
+        }
+    }
 }

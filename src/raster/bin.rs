@@ -1,0 +1,63 @@
+//! Binning: which triangles touch which tile, in submission order.
+//!
+//! Each chunk of set-up triangles is binned on its own with a counting sort (count
+//! per tile, prefix sums, fill), so chunks bin in parallel and a tile that walks
+//! the chunks in order, and each chunk's list in order, sees its triangles in
+//! submission order whatever the thread count.
+
+use super::grid::SampleGrid;
+use super::setup::SetupTriangle;
+
+/// The tiles' triangle lists of one chunk, flattened.
+#[derive(Debug, Default)]
+pub(crate) struct Bins {
+    /// `start[t]..start[t + 1]` is tile `t`'s range in `triangles`.
+    pub start: Vec<u32>,
+    /// Chunk-local triangle indices, grouped by tile, increasing within a tile.
+    pub triangles: Vec<u32>,
+}
+
+impl Bins {
+    /// Chunk-local indices of the triangles touching tile `tile`.
+    #[inline]
+    pub fn tile(&self, tile: usize) -> &[u32] {
+        &self.triangles[self.start[tile] as usize..self.start[tile + 1] as usize]
+    }
+}
+
+/// The tile rectangle `(x0, y0, x1, y1)` (inclusive) a triangle's bbox touches.
+#[inline]
+fn tile_span(triangle: &SetupTriangle, grid: &SampleGrid) -> (usize, usize, usize, usize) {
+    let tile = grid.tile as usize;
+    let [x0, y0, x1, y1] = triangle.bbox.map(usize::from);
+    (x0 / tile, y0 / tile, x1 / tile, y1 / tile)
+}
+
+/// Bins `triangles` (chunk-local order) into the grid's tiles.
+pub(crate) fn bin(triangles: &[SetupTriangle], grid: &SampleGrid) -> Bins {
+    let tiles_x = grid.tiles_x as usize;
+    let mut start = vec![0u32; grid.tile_count() + 1];
+    for triangle in triangles {
+        let (tx0, ty0, tx1, ty1) = tile_span(triangle, grid);
+        for ty in ty0..=ty1 {
+            for count in &mut start[ty * tiles_x + tx0 + 1..=ty * tiles_x + tx1 + 1] {
+                *count += 1;
+            }
+        }
+    }
+    for t in 1..start.len() {
+        start[t] += start[t - 1];
+    }
+    let mut fill = start.clone();
+    let mut list = vec![0u32; start[start.len() - 1] as usize];
+    for (index, triangle) in triangles.iter().enumerate() {
+        let (tx0, ty0, tx1, ty1) = tile_span(triangle, grid);
+        for ty in ty0..=ty1 {
+            for slot in &mut fill[ty * tiles_x + tx0..=ty * tiles_x + tx1] {
+                list[*slot as usize] = index as u32;
+                *slot += 1;
+            }
+        }
+    }
+    Bins { start, triangles: list }
+}

@@ -1,0 +1,172 @@
+//! Blinn-Phong lighting in linear RGB: ambient, directional and point lights.
+//!
+//! For a surface point `p` with unit normal `n`, material `Ka, Kd, Ks, Ns`:
+//! `color = ambient·Ka + Σ_lights light·(Kd·max(n·l, 0) + Ks·max(n·h, 0)^Ns)`, the
+//! specular term only where `n·l > 0`, with `l` towards the light, `v` towards the
+//! viewer and `h = normalize(l + v)`. Point lights have no distance falloff.
+//! The result is split into a diffuse and a specular factor so a texture can
+//! modulate `Kd` per sample after lighting was computed elsewhere (flat, Gouraud).
+
+use glam::{Mat4, Vec3, Vec4};
+
+use crate::light::{Light, Lighting};
+
+/// Where the viewer is, for the half vector.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Viewer {
+    /// A perspective eye at a world position.
+    Point(Vec3),
+    /// An orthographic camera: the unit direction towards the viewer.
+    Direction(Vec3),
+}
+
+impl Viewer {
+    /// The viewer of a camera: the world point the projection's rays meet (the eye),
+    /// or their direction when it is at infinity (orthographic).
+    pub fn of_camera(view: Mat4, projection: Mat4) -> Self {
+        let to_world = view.inverse();
+        // The projection's bottom row is (0, 0, 0, 1) only for parallel projections.
+        if projection.row(3) == Vec4::new(0.0, 0.0, 0.0, 1.0) {
+            Viewer::Direction(to_world.transform_vector3(Vec3::Z).normalize_or_zero())
+        } else {
+            Viewer::Point(to_world.transform_point3(Vec3::ZERO))
+        }
+    }
+
+    #[inline]
+    fn towards_viewer(&self, position: Vec3) -> Vec3 {
+        match *self {
+            Viewer::Point(eye) => (eye - position).normalize_or_zero(),
+            Viewer::Direction(direction) => direction,
+        }
+    }
+}
+
+/// A light with its direction pre-normalised.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum PreparedLight {
+    Directional { to_light: Vec3, color: Vec3 },
+    Point { position: Vec3, color: Vec3 },
+}
+
+/// The material terms lighting needs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Reflectance {
+    /// `Ks`.
+    pub specular: Vec3,
+    /// `Ns`.
+    pub shininess: f32,
+}
+
+/// Light arriving at a point, before multiplying by `Kd`: `color = ambient·Ka + Kd·diffuse + specular`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(crate) struct LightTerms {
+    /// Σ light · max(n·l, 0).
+    pub diffuse: Vec3,
+    /// Σ light · Ks · max(n·h, 0)^Ns.
+    pub specular: Vec3,
+}
+
+/// The frame's lights, ready for shading.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct LightSet {
+    /// Ambient radiance.
+    pub ambient: Vec3,
+    lights: Vec<PreparedLight>,
+    viewer: Viewer,
+}
+
+impl LightSet {
+    /// Prepares `lighting` for a camera.
+    pub fn new(lighting: &Lighting, viewer: Viewer) -> Self {
+        let lights = lighting
+            .lights
+            .iter()
+            .map(|light| match *light {
+                Light::Directional { direction, color } => {
+                    PreparedLight::Directional { to_light: -direction.normalize_or_zero(), color }
+                }
+                Light::Point { position, color } => PreparedLight::Point { position, color },
+            })
+            .collect();
+        Self { ambient: lighting.ambient, lights, viewer }
+    }
+
+    /// Diffuse and specular light at `position` with unit `normal`.
+    #[inline]
+    pub fn terms(&self, position: Vec3, normal: Vec3, reflectance: &Reflectance) -> LightTerms {
+        let to_viewer = self.viewer.towards_viewer(position);
+        let mut terms = LightTerms::default();
+        for light in &self.lights {
+            let (to_light, color) = match *light {
+                PreparedLight::Directional { to_light, color } => (to_light, color),
+                PreparedLight::Point { position: at, color } => ((at - position).normalize_or_zero(), color),
+            };
+            let n_dot_l = normal.dot(to_light);
+            if n_dot_l > 0.0 {
+                terms.diffuse += color * n_dot_l;
+                let half = (to_light + to_viewer).normalize_or_zero();
+                let n_dot_h = normal.dot(half).max(0.0);
+                terms.specular += color * reflectance.specular * power(n_dot_h, reflectance.shininess);
+            }
+        }
+        terms
+    }
+}
+
+/// `base^exponent` for the specular lobe. Integer exponents (the usual `Ns`) use
+/// exact repeated squaring, deterministic and far cheaper than `powf`; others go
+/// through `libm::powf`.
+#[inline]
+pub(crate) fn power(base: f32, exponent: f32) -> f32 {
+    if exponent >= 0.0 && exponent <= 65536.0 && exponent == exponent.trunc() {
+        let mut n = exponent as u32;
+        let mut result = 1.0f32;
+        let mut square = base;
+        while n > 0 {
+            if n & 1 == 1 {
+                result *= square;
+            }
+            square *= square;
+            n >>= 1;
+        }
+        result
+    } else {
+        libm::powf(base, exponent)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn integer_powers_match_libm_closely() {
+        for exponent in [0.0f32, 1.0, 2.0, 5.0, 32.0, 100.0] {
+            for base in [0.0f32, 0.3, 0.9, 0.999, 1.0] {
+                let expected = libm::powf(base, exponent);
+                assert!(
+                    (power(base, exponent) - expected).abs() <= 1e-5 * expected.max(1e-30),
+                    "{base}^{exponent}"
+                );
+            }
+        }
+        assert_eq!(power(0.5, 2.5), libm::powf(0.5, 2.5));
+    }
+
+    #[test]
+    fn head_on_light_gives_full_diffuse_and_specular() {
+        let lighting = Lighting {
+            ambient: Vec3::ZERO,
+            lights: vec![Light::Directional { direction: Vec3::new(0.0, 0.0, -2.0), color: Vec3::ONE }],
+        };
+        let set = LightSet::new(&lighting, Viewer::Direction(Vec3::Z));
+        let reflectance = Reflectance { specular: Vec3::splat(0.5), shininess: 8.0 };
+        let terms = set.terms(Vec3::ZERO, Vec3::Z, &reflectance);
+        assert_eq!(terms.diffuse, Vec3::ONE);
+        assert_eq!(terms.specular, Vec3::splat(0.5));
+        // Lit from behind: nothing.
+        let behind = set.terms(Vec3::ZERO, -Vec3::Z, &reflectance);
+        assert_eq!(behind, LightTerms::default());
+    }
+}

@@ -1,0 +1,100 @@
+//! Resolve: a tile's samples to premultiplied sRGB pixels and per-pixel depth.
+//!
+//! Each pixel averages its `n²` samples in linear, premultiplied RGBA: a covered
+//! sample counts as its shaded color with alpha 1, an empty one as the background
+//! (alpha 0 when transparent). The average is un-premultiplied, encoded to 8-bit
+//! sRGB exactly as `color::linear_to_srgb8`, and premultiplied again in 8 bits
+//! (`round(c · a / 255)`), so an opaque pixel stores exactly the sRGB code of its
+//! color. Depth is the nearest of the pixel's samples.
+
+use glam::Vec4;
+use tiny_skia::PremultipliedColorU8;
+
+use super::grid::SampleGrid;
+use super::shade::Shader;
+use super::srgb_encode::SRGB8;
+use super::tile::{EMPTY, TileRect};
+use crate::color::LinearRgba;
+
+/// The background as premultiplied linear RGBA.
+#[inline]
+pub(crate) fn premultiplied(background: LinearRgba) -> Vec4 {
+    let alpha = background.alpha.clamp(0.0, 1.0);
+    (background.rgb * alpha).extend(alpha)
+}
+
+/// Averaged premultiplied linear RGBA to a tiny-skia pixel.
+#[inline]
+pub(crate) fn encode_pixel(average: Vec4) -> PremultipliedColorU8 {
+    let alpha = average.w;
+    if !(alpha > 0.0) {
+        return PremultipliedColorU8::TRANSPARENT;
+    }
+    let alpha8 = (alpha.min(1.0) * 255.0 + 0.5) as u32;
+    if alpha8 == 0 {
+        return PremultipliedColorU8::TRANSPARENT;
+    }
+    let straight = average.truncate() / alpha;
+    let channel = |linear: f32| {
+        let code = u32::from(SRGB8.encode(linear));
+        // code·a/255 rounded; ≤ alpha8 because code ≤ 255.
+        if alpha8 == 255 { code as u8 } else { ((code * alpha8 + 127) / 255) as u8 }
+    };
+    // r, g, b ≤ alpha by construction, so this is always Some.
+    PremultipliedColorU8::from_rgba(
+        channel(straight.x),
+        channel(straight.y),
+        channel(straight.z),
+        alpha8 as u8,
+    )
+    .unwrap_or(PremultipliedColorU8::TRANSPARENT)
+}
+
+/// Where one tile's pixels go: the tile row's slices of the color and depth images.
+pub(crate) struct TileOutput<'a> {
+    /// Pixels of the tile row, `width` per row, starting at the tile row's top.
+    pub color: &'a mut [PremultipliedColorU8],
+    /// Depth of the same pixels.
+    pub depth: &'a mut [f32],
+}
+
+/// Shades and resolves the samples of `tile` into `out`.
+pub(crate) fn resolve_tile(
+    grid: &SampleGrid,
+    tile: &TileRect,
+    depth: &[f32],
+    ids: &[u32],
+    background: Vec4,
+    shader: &mut Shader,
+    out: &mut TileOutput,
+) {
+    let n = grid.per_axis;
+    let weight = 1.0 / (n * n) as f32;
+    let (px0, px1) = (tile.x0 / n, tile.x1 / n);
+    let (py0, py1) = (tile.y0 / n, tile.y1 / n);
+    let row_width = grid.pixel_width as usize;
+    for py in py0..py1 {
+        let out_row = (py - py0) as usize * row_width;
+        for px in px0..px1 {
+            let mut sum = Vec4::ZERO;
+            let mut nearest = f32::INFINITY;
+            for sy in py * n..py * n + n {
+                let row = (sy - tile.y0) as usize * tile.stride;
+                let y = grid.sample_position(sy);
+                for sx in px * n..px * n + n {
+                    let index = row + (sx - tile.x0) as usize;
+                    let id = ids[index];
+                    if id == EMPTY {
+                        sum += background;
+                    } else {
+                        sum += shader.shade(id, grid.sample_position(sx), y).extend(1.0);
+                        nearest = nearest.min(depth[index]);
+                    }
+                }
+            }
+            let pixel = out_row + px as usize;
+            out.color[pixel] = encode_pixel(sum * weight);
+            out.depth[pixel] = if nearest.is_finite() { nearest.clamp(0.0, 1.0) } else { nearest };
+        }
+    }
+}

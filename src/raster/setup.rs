@@ -1,0 +1,274 @@
+//! Triangle setup: clipping when needed, fixed-point winding and culling, the
+//! sample bounding box, and the material of each triangle.
+//!
+//! Orientation: with y down, `area2 = (x1−x0)(y2−y0) − (y1−y0)(x2−x0)` is negative
+//! for triangles that are counter-clockwise in NDC (front faces). Kept triangles
+//! are reordered so that `area2 > 0`; then a sample is inside when all three edge
+//! functions are `≥ 0` after the top-left bias (see `tile`).
+
+use glam::{Vec3, Vec4};
+
+use super::Cull;
+use super::clip::{self, Outcode};
+use super::grid::SampleGrid;
+use super::vertex::{ClipVertices, ScreenVertex, to_screen};
+use super::viewport::{GUARD_BAND_PX, SUBPIXEL_ONE, Viewport};
+use crate::mesh::Part;
+
+/// How a set-up triangle's corners relate to the corners of its source triangle.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Corners {
+    /// Corner k is source corner k.
+    Same,
+    /// Corners 1 and 2 are swapped.
+    Swapped,
+    /// Clipped: index into the chunk's table of corner weights.
+    Clipped(u32),
+}
+
+/// A triangle ready for rasterization.
+///
+/// # Guarantees
+/// `area2 > 0`; coordinates lie within the guard band, so every edge-function
+/// product fits i64; `bbox` is a non-empty sample rectangle inside the image.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct SetupTriangle {
+    /// Fixed-point x of the corners.
+    pub x: [i32; 3],
+    /// Fixed-point y of the corners.
+    pub y: [i32; 3],
+    /// NDC depth of the corners.
+    pub z: [f32; 3],
+    /// 1/w of the corners.
+    pub inv_w: [f32; 3],
+    /// Twice the signed area in fixed-point units squared, > 0.
+    pub area2: i64,
+    /// Inclusive sample bounding box: min x, min y, max x, max y.
+    pub bbox: [u16; 4],
+    /// Which draw item it belongs to.
+    pub item: u32,
+    /// Its triangle index in the item's mesh.
+    pub triangle: u32,
+    /// Its material index in the item's resolved material list.
+    pub material: u32,
+    /// How its corners map to the source triangle.
+    pub corners: Corners,
+    /// Seen from behind (clockwise in NDC).
+    pub back_facing: bool,
+}
+
+/// What the setup of one mesh needs to see.
+pub(crate) struct SetupInput<'a> {
+    /// Index of the draw item.
+    pub item: u32,
+    /// Three indices per triangle.
+    pub indices: &'a [u32],
+    /// Its vertices after the vertex stage.
+    pub vertices: &'a ClipVertices,
+    /// Its parts (for materials).
+    pub parts: &'a [Part],
+    /// Material index for triangles outside every part.
+    pub default_material: u32,
+    /// The culling mode.
+    pub cull: Cull,
+    /// The model matrix mirrors (negative determinant), so screen winding is reversed.
+    pub mirrored: bool,
+}
+
+/// Set-up triangles of one chunk of source triangles, plus the corner weights of
+/// the clipped ones.
+#[derive(Debug, Default)]
+pub(crate) struct SetupChunk {
+    /// In submission order.
+    pub triangles: Vec<SetupTriangle>,
+    /// Corner weights (source barycentrics) of clipped triangles, per corner.
+    pub weights: Vec<[Vec3; 3]>,
+}
+
+/// Extra fixed-point range tolerated for rounding in clipped vertices.
+const CLAMP_PX: f32 = GUARD_BAND_PX + 16.0;
+
+/// Sets up triangles `range` of one mesh.
+pub(crate) fn setup_range(
+    input: &SetupInput,
+    range: std::ops::Range<usize>,
+    grid: &SampleGrid,
+    viewport: &Viewport,
+) -> SetupChunk {
+    let mut chunk = SetupChunk { triangles: Vec::with_capacity(range.len()), weights: Vec::new() };
+    let mut materials = MaterialCursor::new(input.parts, range.start, input.default_material);
+    let clamp = clamp_range(viewport);
+    for triangle in range {
+        let material = materials.material_of(triangle);
+        // Invariant (Mesh guarantees): every index < vertex count.
+        let i = [
+            input.indices[3 * triangle] as usize,
+            input.indices[3 * triangle + 1] as usize,
+            input.indices[3 * triangle + 2] as usize,
+        ];
+        let codes =
+            [input.vertices.outcode[i[0]], input.vertices.outcode[i[1]], input.vertices.outcode[i[2]]];
+        let all = codes[0].union(codes[1]).union(codes[2]);
+        let source =
+            Source { item: input.item, triangle: triangle as u32, material, mirrored: input.mirrored };
+        if all.is_empty() {
+            let corners =
+                [input.vertices.screen[i[0]], input.vertices.screen[i[1]], input.vertices.screen[i[2]]];
+            if let Some(t) = setup_triangle(corners, source, input.cull, grid) {
+                chunk.triangles.push(t);
+            }
+        } else if !all.is_non_finite() && codes[0].intersection(codes[1]).intersection(codes[2]).is_empty() {
+            let clips = [input.vertices.clip[i[0]], input.vertices.clip[i[1]], input.vertices.clip[i[2]]];
+            setup_clipped(&mut chunk, clips, codes, source, input.cull, grid, viewport, clamp);
+        }
+        // Otherwise: a non-finite vertex, or all three outside one plane: culled.
+    }
+    chunk
+}
+
+/// Identity of a source triangle.
+#[derive(Debug, Clone, Copy)]
+struct Source {
+    item: u32,
+    triangle: u32,
+    material: u32,
+    mirrored: bool,
+}
+
+/// Fixed-point clamp range for clipped vertices (x, y).
+fn clamp_range(viewport: &Viewport) -> ((i32, i32), (i32, i32)) {
+    let fixed = |px: f32| (px * SUBPIXEL_ONE as f32) as i32;
+    (
+        (fixed(-CLAMP_PX), fixed(viewport.width() as f32 + CLAMP_PX)),
+        (fixed(-CLAMP_PX), fixed(viewport.height() as f32 + CLAMP_PX)),
+    )
+}
+
+/// Clips, fans and sets up the pieces of a triangle that crosses a clip plane.
+#[allow(clippy::too_many_arguments)]
+fn setup_clipped(
+    chunk: &mut SetupChunk,
+    clips: [Vec4; 3],
+    codes: [Outcode; 3],
+    source: Source,
+    cull: Cull,
+    grid: &SampleGrid,
+    viewport: &Viewport,
+    ((x_min, x_max), (y_min, y_max)): ((i32, i32), (i32, i32)),
+) {
+    let polygon = clip::clip_triangle(clips, codes, viewport.guard_band());
+    let project = |v: &clip::ClipVertex| {
+        let mut s = to_screen(viewport, v.clip);
+        // Rounding can leave a clipped vertex a hair outside the planes: clamp so the
+        // fixed-point invariants hold whatever the input.
+        s.x = s.x.clamp(x_min, x_max);
+        s.y = s.y.clamp(y_min, y_max);
+        s.z = s.z.clamp(0.0, 1.0);
+        (v.clip.w > 0.0 && s.inv_w.is_finite()).then_some(s)
+    };
+    for k in 1..polygon.len.saturating_sub(1) {
+        let fan = [&polygon.vertices[0], &polygon.vertices[k], &polygon.vertices[k + 1]];
+        let (Some(a), Some(b), Some(c)) = (project(fan[0]), project(fan[1]), project(fan[2])) else {
+            continue;
+        };
+        let weights = [fan[0].weights, fan[1].weights, fan[2].weights];
+        let slot = chunk.weights.len() as u32;
+        if let Some(t) = setup_triangle([a, b, c], source, cull, grid) {
+            let ordered = match t.corners {
+                Corners::Swapped => [weights[0], weights[2], weights[1]],
+                _ => weights,
+            };
+            chunk.weights.push(ordered);
+            chunk.triangles.push(SetupTriangle { corners: Corners::Clipped(slot), ..t });
+        }
+    }
+}
+
+/// Winding, culling and bounding box of one screen triangle; `None` when it is
+/// culled, degenerate (zero area) or covers no sample.
+#[inline]
+fn setup_triangle(
+    corners: [ScreenVertex; 3],
+    source: Source,
+    cull: Cull,
+    grid: &SampleGrid,
+) -> Option<SetupTriangle> {
+    let [a, b, c] = corners;
+    let area2 = (i64::from(b.x) - i64::from(a.x)) * (i64::from(c.y) - i64::from(a.y))
+        - (i64::from(b.y) - i64::from(a.y)) * (i64::from(c.x) - i64::from(a.x));
+    if area2 == 0 {
+        return None;
+    }
+    // Winding is defined in object space: a mirroring model reverses it on screen.
+    let back_facing = (area2 > 0) != source.mirrored;
+    let culled = match cull {
+        Cull::Back => back_facing,
+        Cull::Front => !back_facing,
+        Cull::None => false,
+    };
+    if culled {
+        return None;
+    }
+    // Make every kept triangle positive by swapping corners 1 and 2 of negative ones.
+    let (ordered, corners_map, area2) =
+        if area2 > 0 { ([a, b, c], Corners::Same, area2) } else { ([a, c, b], Corners::Swapped, -area2) };
+    let xs = [ordered[0].x, ordered[1].x, ordered[2].x];
+    let ys = [ordered[0].y, ordered[1].y, ordered[2].y];
+    let (sx0, sx1) = grid.sample_span(min3(xs), max3(xs), grid.width)?;
+    let (sy0, sy1) = grid.sample_span(min3(ys), max3(ys), grid.height)?;
+    Some(SetupTriangle {
+        x: xs,
+        y: ys,
+        z: [ordered[0].z, ordered[1].z, ordered[2].z],
+        inv_w: [ordered[0].inv_w, ordered[1].inv_w, ordered[2].inv_w],
+        area2,
+        // Sample indices are < 16384 · 4 = 65536, so they fit u16.
+        bbox: [sx0 as u16, sy0 as u16, sx1 as u16, sy1 as u16],
+        item: source.item,
+        triangle: source.triangle,
+        material: source.material,
+        corners: corners_map,
+        back_facing,
+    })
+}
+
+fn min3(v: [i32; 3]) -> i32 {
+    v[0].min(v[1]).min(v[2])
+}
+
+fn max3(v: [i32; 3]) -> i32 {
+    v[0].max(v[1]).max(v[2])
+}
+
+/// Walks the parts in order to give each triangle its material without a search
+/// per triangle.
+struct MaterialCursor<'a> {
+    parts: &'a [Part],
+    next: usize,
+    default_material: u32,
+}
+
+impl<'a> MaterialCursor<'a> {
+    fn new(parts: &'a [Part], first_triangle: usize, default_material: u32) -> Self {
+        let next = parts
+            .partition_point(|p| (p.first_triangle as usize + p.triangle_count as usize) <= first_triangle);
+        Self { parts, next, default_material }
+    }
+
+    /// Material of `triangle`; calls come with increasing `triangle`.
+    #[inline]
+    fn material_of(&mut self, triangle: usize) -> u32 {
+        while let Some(part) = self.parts.get(self.next) {
+            let end = part.first_triangle as usize + part.triangle_count as usize;
+            if triangle < end {
+                return if triangle >= part.first_triangle as usize {
+                    part.material.map_or(self.default_material, |m| m as u32)
+                } else {
+                    self.default_material
+                };
+            }
+            self.next += 1;
+        }
+        self.default_material
+    }
+}

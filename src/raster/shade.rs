@@ -1,0 +1,221 @@
+//! Shading a visible sample: unlit, flat, Gouraud, Phong (Blinn-Phong) and normals.
+//!
+//! Shading is deferred: the visibility pass leaves one triangle id per sample, and
+//! each visible sample is shaded once, so overdraw costs no shading. Everything is
+//! linear RGB. Lit modes are two-sided: a triangle seen from behind is lit with
+//! its normal flipped. The material's opacity `d` and texture alpha are ignored:
+//! surfaces are opaque, alpha is coverage only. `map_Kd` multiplies `Kd` (as the
+//! MTL format says) and is sampled only when the mesh has texture coordinates.
+//! Normals mode shows `(n + 1) / 2` of the unit world normal as a linear color.
+
+use glam::{Vec2, Vec3};
+
+use super::Shading;
+use super::lights::{LightTerms, Reflectance};
+use super::prepare::{PreparedFrame, SurfaceMaterial};
+use super::setup::Corners;
+use super::texture_sample::sample_bilinear;
+
+/// Per-triangle data, reloaded when the sample's triangle changes.
+#[derive(Debug, Clone, Copy)]
+struct TriangleCache<'a> {
+    x: [i64; 3],
+    y: [i64; 3],
+    inv_area: f32,
+    inv_w: [f32; 3],
+    shading: Shading,
+    /// The frame's ambient light.
+    ambient: Vec3,
+    /// The final color when it is the same over the whole triangle.
+    constant: Option<Vec3>,
+    material: SurfaceMaterial<'a>,
+    textured: bool,
+    positions: [Vec3; 3],
+    normals: [Vec3; 3],
+    uvs: [Vec2; 3],
+    /// Flat: the face's terms; Gouraud: unused (see `corner_terms`).
+    face_terms: LightTerms,
+    corner_terms: [LightTerms; 3],
+}
+
+/// Shades the samples of one tile; owns its cache, so one per task.
+pub(crate) struct Shader<'a> {
+    frame: &'a PreparedFrame<'a>,
+    cached: u32,
+    cache: TriangleCache<'a>,
+}
+
+/// Barycentric-weighted sum of three corner values.
+#[inline]
+fn mix<T>(w: [f32; 3], v: [T; 3]) -> T
+where
+    T: std::ops::Mul<f32, Output = T> + std::ops::Add<Output = T> + Copy,
+{
+    v[0] * w[0] + v[1] * w[1] + v[2] * w[2]
+}
+
+impl<'a> Shader<'a> {
+    /// A shader for `frame`.
+    pub fn new(frame: &'a PreparedFrame<'a>) -> Self {
+        let material = SurfaceMaterial {
+            diffuse: Vec3::ZERO,
+            ambient: Vec3::ZERO,
+            specular: Vec3::ZERO,
+            shininess: 0.0,
+            texture: None,
+        };
+        let cache = TriangleCache {
+            x: [0; 3],
+            y: [0; 3],
+            inv_area: 0.0,
+            inv_w: [0.0; 3],
+            shading: Shading::Unlit,
+            ambient: frame.lights.ambient,
+            constant: None,
+            material,
+            textured: false,
+            positions: [Vec3::ZERO; 3],
+            normals: [Vec3::ZERO; 3],
+            uvs: [Vec2::ZERO; 3],
+            face_terms: LightTerms::default(),
+            corner_terms: [LightTerms::default(); 3],
+        };
+        Self { frame, cached: super::tile::EMPTY, cache }
+    }
+
+    /// Linear RGB of triangle `id` at fixed-point sample position `(x, y)`.
+    #[inline]
+    pub fn shade(&mut self, id: u32, x: i64, y: i64) -> Vec3 {
+        if id != self.cached {
+            self.load(id);
+            self.cached = id;
+        }
+        let c = &self.cache;
+        if let Some(color) = c.constant {
+            return color;
+        }
+        let w = c.perspective_weights(x, y);
+        match c.shading {
+            Shading::Unlit => c.diffuse_at(w),
+            Shading::Flat => c.lit(c.diffuse_at(w), c.face_terms),
+            Shading::Gouraud => {
+                let [t0, t1, t2] = c.corner_terms;
+                let terms = LightTerms {
+                    diffuse: mix(w, [t0.diffuse, t1.diffuse, t2.diffuse]),
+                    specular: mix(w, [t0.specular, t1.specular, t2.specular]),
+                };
+                c.lit(c.diffuse_at(w), terms)
+            }
+            Shading::Phong => {
+                let normal = mix(w, c.normals).normalize_or_zero();
+                let position = mix(w, c.positions);
+                let terms = self.frame.lights.terms(position, normal, &c.reflectance());
+                c.lit(c.diffuse_at(w), terms)
+            }
+            Shading::Normals => (mix(w, c.normals).normalize_or_zero() + Vec3::ONE) * 0.5,
+        }
+    }
+
+    /// Fills the cache for triangle `id`.
+    fn load(&mut self, id: u32) {
+        let frame = self.frame;
+        let (chunk, t) = frame.triangle(id);
+        let item = &frame.items[t.item as usize];
+        let mesh = item.mesh;
+        let material = item.materials.get(t.material as usize).or(item.materials.last()).copied();
+        // Invariant: `materials` always ends with the default material, so it is never empty.
+        let material = material.unwrap_or(self.cache.material);
+        let base = 3 * t.triangle as usize;
+        let source =
+            [mesh.indices[base] as usize, mesh.indices[base + 1] as usize, mesh.indices[base + 2] as usize];
+        let weights = match t.corners {
+            Corners::Same => [Vec3::X, Vec3::Y, Vec3::Z],
+            Corners::Swapped => [Vec3::X, Vec3::Z, Vec3::Y],
+            Corners::Clipped(slot) => chunk.setup.weights[slot as usize],
+        };
+        let corner = |values: [Vec3; 3]| weights.map(|w| mix(w.to_array(), values));
+        let c = &mut self.cache;
+        c.x = t.x.map(i64::from);
+        c.y = t.y.map(i64::from);
+        c.inv_area = 1.0 / t.area2 as f32;
+        c.inv_w = t.inv_w;
+        c.shading = item.shading;
+        c.material = material;
+        c.textured = material.texture.is_some() && !mesh.uvs.is_empty();
+        c.constant = None;
+        if c.textured {
+            let uv = source.map(|i| mesh.uvs[i]);
+            c.uvs = weights.map(|w| mix(w.to_array(), uv));
+        }
+        let needs_positions = matches!(item.shading, Shading::Flat | Shading::Gouraud | Shading::Phong);
+        let needs_normals = matches!(item.shading, Shading::Gouraud | Shading::Phong | Shading::Normals);
+        let world = source.map(|i| item.model.project_point3(mesh.positions[i]));
+        if needs_positions {
+            c.positions = corner(world);
+        }
+        // Two-sided lighting: seen from behind, light the other side.
+        let side = if t.back_facing && item.shading != Shading::Normals { -1.0 } else { 1.0 };
+        if needs_normals {
+            let normals = source.map(|i| (item.normal_matrix * mesh.normals[i]).normalize_or_zero());
+            c.normals = corner(normals).map(|n| n.normalize_or_zero() * side);
+        }
+        let reflectance = c.reflectance();
+        match item.shading {
+            Shading::Unlit if !c.textured => c.constant = Some(material.diffuse),
+            Shading::Flat => {
+                let mirror = if item.mirrored { -1.0 } else { 1.0 };
+                let face =
+                    (world[1] - world[0]).cross(world[2] - world[0]).normalize_or_zero() * (mirror * side);
+                let centroid = (c.positions[0] + c.positions[1] + c.positions[2]) * (1.0 / 3.0);
+                c.face_terms = frame.lights.terms(centroid, face, &reflectance);
+                if !c.textured {
+                    c.constant = Some(c.lit(material.diffuse, c.face_terms));
+                }
+            }
+            Shading::Gouraud => {
+                for k in 0..3 {
+                    c.corner_terms[k] = frame.lights.terms(c.positions[k], c.normals[k], &reflectance);
+                }
+            }
+            _ => {}
+        }
+    }
+}
+
+impl TriangleCache<'_> {
+    /// Perspective-correct weights of the three corners at fixed-point `(x, y)`.
+    #[inline]
+    fn perspective_weights(&self, x: i64, y: i64) -> [f32; 3] {
+        let [x0, x1, x2] = self.x;
+        let [y0, y1, y2] = self.y;
+        // Screen-space barycentrics from the (unbiased) edge functions opposite corners 1 and 2.
+        let b1 = ((x0 - x2) * (y - y2) - (y0 - y2) * (x - x2)) as f32 * self.inv_area;
+        let b2 = ((x1 - x0) * (y - y0) - (y1 - y0) * (x - x0)) as f32 * self.inv_area;
+        let b0 = 1.0 - b1 - b2;
+        // Interpolate b/w linearly on screen, then divide by the interpolated 1/w.
+        let p = [b0 * self.inv_w[0], b1 * self.inv_w[1], b2 * self.inv_w[2]];
+        let inv_sum = 1.0 / (p[0] + p[1] + p[2]);
+        [p[0] * inv_sum, p[1] * inv_sum, p[2] * inv_sum]
+    }
+
+    #[inline]
+    fn diffuse_at(&self, w: [f32; 3]) -> Vec3 {
+        match self.material.texture {
+            Some(texture) if self.textured => {
+                self.material.diffuse * sample_bilinear(texture, mix(w, self.uvs)).truncate()
+            }
+            _ => self.material.diffuse,
+        }
+    }
+
+    #[inline]
+    fn reflectance(&self) -> Reflectance {
+        Reflectance { specular: self.material.specular, shininess: self.material.shininess }
+    }
+
+    /// `ambient·Ka + Kd·diffuse + specular`.
+    #[inline]
+    fn lit(&self, diffuse_color: Vec3, terms: LightTerms) -> Vec3 {
+        self.ambient * self.material.ambient + diffuse_color * terms.diffuse + terms.specular
+    }
+}

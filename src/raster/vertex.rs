@@ -1,0 +1,85 @@
+//! The vertex stage: every vertex of a mesh to clip space, once, and (when it is
+//! inside every clip plane) straight on to snapped screen coordinates.
+//!
+//! Triangles whose three vertices are all inside then need no per-triangle
+//! transform at all; only the rare clipped ones go back to `clip`.
+
+use glam::{Mat4, Vec3, Vec4};
+use rayon::prelude::*;
+
+use super::clip::{self, Outcode};
+use super::viewport::{Viewport, snap};
+
+/// A vertex after the perspective divide: fixed-point pixel position (8 fractional
+/// bits), NDC depth and 1/w for perspective-correct interpolation.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(crate) struct ScreenVertex {
+    /// Fixed-point pixel x.
+    pub x: i32,
+    /// Fixed-point pixel y (down).
+    pub y: i32,
+    /// NDC depth, 0..=1.
+    pub z: f32,
+    /// 1 / clip w.
+    pub inv_w: f32,
+}
+
+/// One mesh's vertices in clip space and, where valid, on screen.
+#[derive(Debug, Default)]
+pub(crate) struct ClipVertices {
+    /// Clip-space positions.
+    pub clip: Vec<Vec4>,
+    /// Screen positions; meaningful only where `outcode` is empty.
+    pub screen: Vec<ScreenVertex>,
+    /// Which clip planes each vertex is outside of.
+    pub outcode: Vec<Outcode>,
+}
+
+/// Vertices per parallel job: large enough to amortise the task, small enough to balance.
+const VERTICES_PER_JOB: usize = 16 * 1024;
+
+/// Projects a clip-space vertex known to be inside every plane (so `w > 0` and the
+/// result lies in the guard band) to the screen.
+#[inline]
+pub(crate) fn to_screen(viewport: &Viewport, clip: Vec4) -> ScreenVertex {
+    let (x, y, z) = viewport.divide_and_map(clip);
+    ScreenVertex { x: snap(x), y: snap(y), z, inv_w: 1.0 / clip.w }
+}
+
+/// Transforms every position by `model_view_projection`, classifies it against the
+/// clip planes and projects the inside ones. Parallel over fixed-size runs of
+/// vertices; each output depends on its input only, so the result does not depend
+/// on the thread count.
+pub(crate) fn transform(
+    positions: &[Vec3],
+    model_view_projection: Mat4,
+    viewport: &Viewport,
+) -> ClipVertices {
+    let count = positions.len();
+    let mut out = ClipVertices {
+        clip: vec![Vec4::ZERO; count],
+        screen: vec![ScreenVertex::default(); count],
+        outcode: vec![Outcode::EMPTY; count],
+    };
+    let guard = viewport.guard_band();
+    positions
+        .par_chunks(VERTICES_PER_JOB)
+        .zip(out.clip.par_chunks_mut(VERTICES_PER_JOB))
+        .zip(out.screen.par_chunks_mut(VERTICES_PER_JOB))
+        .zip(out.outcode.par_chunks_mut(VERTICES_PER_JOB))
+        .for_each(|(((positions, clips), screens), outcodes)| {
+            // Invariant: the four slices have the same length (same chunking of equal lengths).
+            for (((position, clip_out), screen_out), outcode_out) in
+                positions.iter().zip(clips).zip(screens).zip(outcodes)
+            {
+                let clip = model_view_projection * position.extend(1.0);
+                let outcode = clip::outcode(clip, guard);
+                *clip_out = clip;
+                *outcode_out = outcode;
+                if outcode.is_empty() {
+                    *screen_out = to_screen(viewport, clip);
+                }
+            }
+        });
+    out
+}
