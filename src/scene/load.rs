@@ -14,7 +14,7 @@ use toml::Spanned;
 
 use super::animation::{Animation, Channel, Interpolation, Key, RotationKey, Target, Timing, Track};
 use super::camera::{Camera, Projection};
-use super::deps;
+use super::primitive::{self, PRIMITIVE_NAMES};
 use super::error::{Location, SceneError};
 use super::hierarchy::evaluation_order;
 use super::model::{
@@ -302,7 +302,7 @@ fn mesh_file(ctx: &Ctx, name: &str, path: &Spanned<String>, meshes: &mut MeshCac
     }
     let key = format!("file:{}", std::fs::canonicalize(&resolved).unwrap_or_else(|_| resolved.clone()).display());
     meshes
-        .get_or_load(key, || deps::load_obj(&resolved))
+        .get_or_load(key, || Mesh::load_obj(&resolved).map_err(|e| e.to_string()))
         .map_err(|e| ctx.error(path.span(), format!("object `{name}`: {e}")))
 }
 
@@ -314,12 +314,12 @@ fn mesh_primitive(
 ) -> Result<usize, SceneError> {
     let which = primitive.get_ref();
     let unknown = || {
-        let hint = suggestion(which, deps::PRIMITIVE_NAMES.iter().copied());
-        let known = deps::PRIMITIVE_NAMES.join(", ");
+        let hint = suggestion(which, PRIMITIVE_NAMES.iter().copied());
+        let known = PRIMITIVE_NAMES.join(", ");
         format!("object `{name}`: unknown primitive `{which}`{hint} (known: {known})")
     };
     meshes
-        .get_or_load(format!("primitive:{which}"), || deps::primitive(which).ok_or_else(unknown))
+        .get_or_load(format!("primitive:{which}"), || primitive::primitive(which).ok_or_else(unknown))
         .map_err(|message| ctx.error(primitive.span(), message))
 }
 

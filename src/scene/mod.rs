@@ -31,12 +31,12 @@
 pub mod animation;
 mod build;
 pub mod camera;
-mod deps;
 mod error;
 pub mod hierarchy;
 mod load;
 pub mod model;
 mod object;
+pub mod primitive;
 pub mod range;
 pub mod units;
 
