@@ -77,6 +77,24 @@ pub enum SceneError {
         /// What was wrong and what was expected.
         message: String,
     },
+    /// The rasterizer refused the frame.
+    #[error("frame {frame}: {source}")]
+    Render {
+        /// The frame being rendered.
+        frame: u32,
+        /// What the rasterizer said.
+        #[source]
+        source: crate::raster::RenderError,
+    },
+    /// A wireframe overlay could not be drawn.
+    #[error("frame {frame}: wireframe: {source}")]
+    Overlay {
+        /// The frame being rendered.
+        frame: u32,
+        /// What the overlay said.
+        #[source]
+        source: crate::overlay::OverlayError,
+    },
     /// A frame index outside the animation.
     #[error("frame {frame} is out of range: the scene has {count} frame(s), 0..{count}")]
     FrameOutOfRange {

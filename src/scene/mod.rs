@@ -38,6 +38,7 @@ pub mod model;
 mod object;
 pub mod primitive;
 pub mod range;
+mod render;
 pub mod units;
 
 use std::path::{Path, PathBuf};
@@ -150,6 +151,30 @@ impl Scene {
     /// Objects without a mesh (groups) only place their children.
     pub fn frame(&self, frame: u32) -> Result<Frame<'_>, SceneError> {
         build::frame(self, frame)
+    }
+
+    /// Renders frame `frame` (`0..frame_count()`): the rasterizer, then the
+    /// wireframe overlays of objects with `wireframe = true`.
+    ///
+    /// ```
+    /// let scene = gimbal::scene::Scene::parse("s.toml", r##"
+    /// [output]
+    /// size = [16, 16]
+    /// background = "#000000"
+    /// ssaa = 1
+    /// [[object]]
+    /// name = "box"
+    /// primitive = "cube"
+    /// shading = "unlit"
+    /// color = "#ffffff"
+    /// "##).unwrap();
+    /// let image = scene.render(0).unwrap().color;
+    /// // The cube, 2 units wide seen from 5 units away, covers the centre only.
+    /// assert_eq!(image.pixel(8, 8).unwrap().red(), 255);
+    /// assert_eq!(image.pixel(0, 0).unwrap().red(), 0);
+    /// ```
+    pub fn render(&self, frame: u32) -> Result<crate::raster::Rendered, SceneError> {
+        render::render_frame(self, frame)
     }
 
     /// Indices into [`Frame::items`] of the objects drawn with a wireframe overlay.
