@@ -8,9 +8,7 @@ use glam::{Mat3, Mat4, Vec3};
 
 /// A scene with one group object `f` (no mesh, so no mesh loading) and `tracks`.
 fn scene(frames: u32, tracks: &str) -> Scene {
-    let text = format!(
-        "[[object]]\nname = \"f\"\n\n[animation]\nframes = {frames}\nfps = 12\n\n{tracks}"
-    );
+    let text = format!("[[object]]\nname = \"f\"\n\n[animation]\nframes = {frames}\nfps = 12\n\n{tracks}");
     Scene::parse("anim.toml", &text).unwrap_or_else(|e| panic!("{e}"))
 }
 

@@ -29,7 +29,10 @@ fn every_shipped_scene_passes() {
     let output = gimbal(&[&["check"], args.as_slice()].concat());
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert_eq!(output.status.code(), Some(0), "{stderr}");
-    assert_eq!(String::from_utf8_lossy(&output.stdout).lines().filter(|l| l.starts_with("ok: ")).count(), scenes.len());
+    assert_eq!(
+        String::from_utf8_lossy(&output.stdout).lines().filter(|l| l.starts_with("ok: ")).count(),
+        scenes.len()
+    );
 }
 
 #[test]

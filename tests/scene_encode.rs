@@ -14,10 +14,14 @@ fn frames(count: u32) -> Vec<Pixmap> {
     (0..count)
         .map(|i| {
             let mut pixmap = Pixmap::new(24, 16).unwrap();
-            let mut paint = Paint::default();
-            paint.anti_alias = false;
+            let mut paint = Paint { anti_alias: false, ..Paint::default() };
             paint.set_color(Color::from_rgba8(220, 30, 30, 255));
-            pixmap.fill_rect(Rect::from_xywh(2.0, 2.0, 20.0, 4.0).unwrap(), &paint, Transform::identity(), None);
+            pixmap.fill_rect(
+                Rect::from_xywh(2.0, 2.0, 20.0, 4.0).unwrap(),
+                &paint,
+                Transform::identity(),
+                None,
+            );
             paint.set_color(Color::from_rgba8(20, 40, 230, 255));
             let square = Rect::from_xywh(2.0 + 3.0 * i as f32, 8.0, 5.0, 5.0).unwrap();
             pixmap.fill_rect(square, &paint, Transform::identity(), None);
@@ -52,7 +56,11 @@ fn gif_keeps_one_bit_alpha_by_thresholding_at_half() {
     let rgba = decoded[0].buffer().as_raw();
     assert_eq!(rgba[3], 0, "alpha 100 becomes transparent");
     let straight = straight_rgba(&pixmap);
-    assert_eq!(&rgba[4..8], &[straight[4], straight[5], straight[6], 255], "alpha 200 becomes opaque, color kept");
+    assert_eq!(
+        &rgba[4..8],
+        &[straight[4], straight[5], straight[6], 255],
+        "alpha 200 becomes opaque, color kept"
+    );
 }
 
 #[test]
@@ -113,7 +121,10 @@ fn contact_sheet_has_the_promised_size_and_layout() {
     }
     // The label strip under frame 0 holds dark digit pixels; the gap above it does not.
     let dark = |x0: u32, y0: u32, w: u32, h: u32| {
-        (y0..y0 + h).flat_map(|y| (x0..x0 + w).map(move |x| (x, y))).filter(|&(x, y)| at(x, y).red() < 100).count()
+        (y0..y0 + h)
+            .flat_map(|y| (x0..x0 + w).map(move |x| (x, y)))
+            .filter(|&(x, y)| at(x, y).red() < 100)
+            .count()
     };
     assert!(dark(4, 4 + 16, 24, 18) > 0, "frame 0 has no label");
     assert_eq!(dark(0, 0, sheet.width(), 4), 0, "the top margin is empty");

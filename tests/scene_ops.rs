@@ -40,7 +40,8 @@ fn samples() -> Vec<String> {
 
 fn scene_with(ops: &[String]) -> Scene {
     let list: Vec<String> = ops.iter().map(|op| format!("{op:?}")).collect();
-    let text = format!("[[object]]\nname = \"f\"\nprimitive = \"letter_f\"\ntransform = [{}]\n", list.join(", "));
+    let text =
+        format!("[[object]]\nname = \"f\"\nprimitive = \"letter_f\"\ntransform = [{}]\n", list.join(", "));
     Scene::parse("ops.toml", &text).unwrap_or_else(|e| panic!("{e}"))
 }
 
@@ -52,7 +53,10 @@ fn library_matrix(op: &str) -> Mat4 {
 fn the_samples_cover_every_op_name() {
     let samples = samples();
     for name in OP_NAMES {
-        assert!(samples.iter().any(|s| s.split_whitespace().next() == Some(name)), "no scene sample of `{name}`");
+        assert!(
+            samples.iter().any(|s| s.split_whitespace().next() == Some(name)),
+            "no scene sample of `{name}`"
+        );
     }
 }
 

@@ -53,8 +53,10 @@ fn gif_frames_equal_the_png_frames() {
         encode::write_png(&encode::frame_path(dir.path(), i), frame).unwrap();
     }
     let names: Vec<String> = {
-        let mut names: Vec<String> =
-            std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+        let mut names: Vec<String> = std::fs::read_dir(dir.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().into_string().unwrap())
+            .collect();
         names.sort();
         names
     };
@@ -73,7 +75,8 @@ fn gif_frames_equal_the_png_frames() {
 
 #[test]
 fn apng_frames_equal_the_rendered_frames_of_a_shaded_scene() {
-    let text = TWO_COLORS.replace("shading = \"unlit\"", "shading = \"phong\"").replace("ssaa = 1", "ssaa = 4");
+    let text =
+        TWO_COLORS.replace("shading = \"unlit\"", "shading = \"phong\"").replace("ssaa = 1", "ssaa = 4");
     let scene = Scene::parse("phong.toml", &text).unwrap();
     let frames = render_all(&scene);
     let apng = encode::encode_apng(&frames, scene.fps()).unwrap();
@@ -103,7 +106,11 @@ fn a_contact_sheet_of_a_range_has_the_right_size() {
 fn rendering_is_deterministic_and_wireframes_draw() {
     let scene = Scene::parse("two.toml", TWO_COLORS).unwrap();
     assert_eq!(scene.render(2).unwrap().color.data(), scene.render(2).unwrap().color.data());
-    let wired = Scene::parse("wire.toml", &TWO_COLORS.replace("color = \"#ffffff\"", "color = \"#ffffff\"\nwireframe = true")).unwrap();
+    let wired = Scene::parse(
+        "wire.toml",
+        &TWO_COLORS.replace("color = \"#ffffff\"", "color = \"#ffffff\"\nwireframe = true"),
+    )
+    .unwrap();
     let plain = scene.render(0).unwrap().color;
     let lined = wired.render(0).unwrap().color;
     // Black lines over the white cube: some white pixels darken, none brighten.

@@ -158,10 +158,10 @@ impl Animation {
         let mut pose = Pose::default();
         for track in self.tracks.iter().filter(|t| t.target == target) {
             match &track.channel {
-                Channel::Translation(keys) => pose.translation = Some(sample_vec3(keys, frame, track.timing)),
-                Channel::Scale(keys) => pose.scale = Some(sample_vec3(keys, frame, track.timing)),
+                Channel::Translation(keys) => pose.translation = sample_vec3(keys, frame, track.timing),
+                Channel::Scale(keys) => pose.scale = sample_vec3(keys, frame, track.timing),
                 Channel::Rotation(keys, interpolation) => {
-                    pose.rotation = Some(sample_rotation(keys, frame, *interpolation, track.timing)?);
+                    pose.rotation = sample_rotation(keys, frame, *interpolation, track.timing)?;
                 }
             }
         }
@@ -169,40 +169,45 @@ impl Animation {
     }
 }
 
-/// The keys around `frame` and the (timed) parameter between them.
-/// `keys` is non-empty with increasing frames.
-fn segment<T>(keys: &[Key<T>], frame: u32, timing: Timing) -> (&T, &T, f32) {
+/// The keys around `frame` and the (timed) parameter between them; `None`
+/// for no keys. Validated tracks have increasing key frames; the arithmetic
+/// saturates so that hand-built, unsorted tracks give some value, not a panic.
+fn segment<T>(keys: &[Key<T>], frame: u32, timing: Timing) -> Option<(&T, &T, f32)> {
+    let first = keys.first()?;
     let after = keys.partition_point(|k| k.frame <= frame);
-    if after == 0 {
-        return (&keys[0].value, &keys[0].value, 0.0);
-    }
-    let before = &keys[after - 1];
-    let Some(next) = keys.get(after) else {
-        return (&before.value, &before.value, 0.0);
+    let Some(before) = after.checked_sub(1).and_then(|i| keys.get(i)) else {
+        return Some((&first.value, &first.value, 0.0));
     };
-    // before.frame <= frame < next.frame, so the span is at least 1.
-    let u = (frame - before.frame) as f32 / (next.frame - before.frame) as f32;
-    (&before.value, &next.value, timing.apply(u))
+    let Some(next) = keys.get(after) else {
+        return Some((&before.value, &before.value, 0.0));
+    };
+    // before.frame <= frame < next.frame when sorted, so span ≥ 1 and u ∈ [0, 1).
+    let span = next.frame.saturating_sub(before.frame).max(1);
+    let u = (frame.saturating_sub(before.frame) as f32 / span as f32).min(1.0);
+    Some((&before.value, &next.value, timing.apply(u)))
 }
 
-/// A translation or scale at `frame`: `(1 − u)·a + u·b`, exactly `a` and `b` at the keys.
-pub fn sample_vec3(keys: &[Key<Vec3>], frame: u32, timing: Timing) -> Vec3 {
-    let (a, b, u) = segment(keys, frame, timing);
-    *a * (1.0 - u) + *b * u
+/// A translation or scale at `frame`: `(1 − u)·a + u·b`, exactly `a` and `b`
+/// at the keys; `None` for a track without keys.
+fn sample_vec3(keys: &[Key<Vec3>], frame: u32, timing: Timing) -> Option<Vec3> {
+    let (a, b, u) = segment(keys, frame, timing)?;
+    Some(*a * (1.0 - u) + *b * u)
 }
 
-/// A rotation at `frame`.
-pub fn sample_rotation(
+/// A rotation at `frame`; `None` for a track without keys.
+fn sample_rotation(
     keys: &[Key<RotationKey>],
     frame: u32,
     interpolation: Interpolation,
     timing: Timing,
-) -> Result<Mat4, TransformError> {
-    let (a, b, u) = segment(keys, frame, timing);
-    if let (Interpolation::Euler, RotationKey::Euler(ea, _), RotationKey::Euler(eb, _)) = (interpolation, a, b) {
+) -> Result<Option<Mat4>, TransformError> {
+    let Some((a, b, u)) = segment(keys, frame, timing) else { return Ok(None) };
+    if let (Interpolation::Euler, RotationKey::Euler(ea, _), RotationKey::Euler(eb, _)) =
+        (interpolation, a, b)
+    {
         // Each angle on its own: the path the gimbals take, locking included.
         let angle = |i: usize| ea.angles[i] * (1.0 - u) + eb.angles[i] * u;
-        return Ok(Euler::new(ea.order, ea.frame, [angle(0), angle(1), angle(2)])?.to_matrix());
+        return Ok(Some(Euler::new(ea.order, ea.frame, [angle(0), angle(1), angle(2)])?.to_matrix()));
     }
     let (p, q) = (a.quaternion(), b.quaternion());
     let between = match interpolation {
@@ -210,7 +215,7 @@ pub fn sample_rotation(
         Interpolation::Nlerp => quaternion::nlerp(p, q, u)?,
         Interpolation::Lerp => quaternion::lerp(p, q, u)?,
     };
-    Ok(between.to_mat4())
+    Ok(Some(between.to_mat4()))
 }
 
 #[cfg(test)]
@@ -224,18 +229,27 @@ mod tests {
     #[test]
     fn holds_before_the_first_and_after_the_last_key() {
         let k = keys(&[(4, 1.0), (8, 3.0)]);
-        assert_eq!(sample_vec3(&k, 0, Timing::Linear), Vec3::splat(1.0));
-        assert_eq!(sample_vec3(&k, 8, Timing::Linear), Vec3::splat(3.0));
-        assert_eq!(sample_vec3(&k, 100, Timing::Linear), Vec3::splat(3.0));
-        assert_eq!(sample_vec3(&k, 6, Timing::Linear), Vec3::splat(2.0));
-        assert_eq!(sample_vec3(&k, 5, Timing::Linear), Vec3::splat(1.5));
+        assert_eq!(sample_vec3(&k, 0, Timing::Linear), Some(Vec3::splat(1.0)));
+        assert_eq!(sample_vec3(&k, 8, Timing::Linear), Some(Vec3::splat(3.0)));
+        assert_eq!(sample_vec3(&k, 100, Timing::Linear), Some(Vec3::splat(3.0)));
+        assert_eq!(sample_vec3(&k, 6, Timing::Linear), Some(Vec3::splat(2.0)));
+        assert_eq!(sample_vec3(&k, 5, Timing::Linear), Some(Vec3::splat(1.5)));
     }
 
     #[test]
     fn a_single_key_is_constant() {
         let k = keys(&[(3, 7.0)]);
         for frame in [0, 3, 9] {
-            assert_eq!(sample_vec3(&k, frame, Timing::EaseInOut), Vec3::splat(7.0));
+            assert_eq!(sample_vec3(&k, frame, Timing::EaseInOut), Some(Vec3::splat(7.0)));
+        }
+    }
+
+    #[test]
+    fn hand_built_tracks_without_keys_or_order_do_not_panic() {
+        assert_eq!(sample_vec3(&[], 3, Timing::Linear), None);
+        let unsorted = keys(&[(8, 1.0), (2, 3.0), (5, 0.0)]);
+        for frame in 0..10 {
+            assert!(sample_vec3(&unsorted, frame, Timing::Linear).is_some_and(|v| v.is_finite()));
         }
     }
 

@@ -2,11 +2,11 @@
 
 use glam::Mat4;
 
+use super::Scene;
 use super::animation::Target;
 use super::camera::Camera;
 use super::error::{Location, SceneError};
 use super::hierarchy::world_matrices;
-use super::Scene;
 use crate::raster::{DrawItem, Frame};
 
 /// Every object's world matrix at `frame`: its animated pose applied after its
@@ -67,7 +67,8 @@ pub(super) fn frame(scene: &Scene, frame: u32) -> Result<Frame<'_>, SceneError> 
         .collect();
     let settings = scene.settings;
     let aspect = settings.width as f32 / settings.height as f32;
-    let camera_error = |e: crate::transform::TransformError| frame_error(scene, frame, format!("the camera: {e}"));
+    let camera_error =
+        |e: crate::transform::TransformError| frame_error(scene, frame, format!("the camera: {e}"));
     Ok(Frame {
         items,
         view: camera.view().map_err(camera_error)?,

@@ -12,18 +12,18 @@ use std::path::{Path, PathBuf};
 use glam::{Mat4, Vec3};
 use toml::Spanned;
 
+use super::Scene;
 use super::animation::{Animation, Channel, Interpolation, Key, RotationKey, Target, Timing, Track};
 use super::camera::{Camera, Projection};
-use super::primitive::{self, PRIMITIVE_NAMES};
 use super::error::{Location, SceneError};
 use super::hierarchy::evaluation_order;
 use super::model::{
-    AnimationSpec, CameraSpec, CullSpec, InterpolationSpec, KeySpec, LightKind, LightSpec, ObjectSpec, OutputSpec,
-    PropertySpec, SceneFile, ShadingSpec, TimingSpec, TrackSpec,
+    AnimationSpec, CameraSpec, CullSpec, InterpolationSpec, KeySpec, LightKind, LightSpec, ObjectSpec,
+    OutputSpec, PropertySpec, SceneFile, ShadingSpec, TimingSpec, TrackSpec,
 };
 use super::object::SceneObject;
+use super::primitive::{self, PRIMITIVE_NAMES};
 use super::units::parse_angle;
-use super::Scene;
 use crate::color::LinearRgba;
 use crate::light::{Light, Lighting};
 use crate::mesh::Mesh;
@@ -40,8 +40,8 @@ pub const MAX_FRAMES: u32 = 100_000;
 
 /// Reads and validates the scene file at `path`.
 pub(super) fn load(path: &Path) -> Result<Scene, SceneError> {
-    let source =
-        std::fs::read_to_string(path).map_err(|source| SceneError::Read { path: path.to_path_buf(), source })?;
+    let source = std::fs::read_to_string(path)
+        .map_err(|source| SceneError::Read { path: path.to_path_buf(), source })?;
     parse(path, &source)
 }
 
@@ -53,11 +53,19 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
     let camera = camera(&ctx, &raw.camera, settings.width as f32 / settings.height as f32)?;
     let lighting = lighting(&ctx, &raw.lights)?;
     let mut meshes = MeshCache::default();
-    let objects =
-        raw.objects.iter().map(|o| object(&ctx, o, &mut meshes)).collect::<Result<Vec<_>, _>>()?;
+    let objects = raw.objects.iter().map(|o| object(&ctx, o, &mut meshes)).collect::<Result<Vec<_>, _>>()?;
     let (objects, order) = link_parents(&ctx, &raw.objects, objects)?;
     let animation = raw.animation.as_ref().map(|a| animation(&ctx, a, &objects)).transpose()?;
-    Ok(Scene { path: path.to_path_buf(), settings, camera, lighting, objects, order, animation, meshes: meshes.meshes })
+    Ok(Scene {
+        path: path.to_path_buf(),
+        settings,
+        camera,
+        lighting,
+        objects,
+        order,
+        animation,
+        meshes: meshes.meshes,
+    })
 }
 
 /// The file being read, to turn byte spans into line:column.
@@ -67,7 +75,12 @@ struct Ctx<'a> {
 }
 
 impl Ctx<'_> {
+    /// The place of `span`; the empty span at 0 marks a default value, which
+    /// has no place in the file, so the error names the file alone.
     fn at(&self, span: Range<usize>) -> Location {
+        if span == (0..0) {
+            return Location::file(self.file);
+        }
         Location::at(self.file, self.source, span.start)
     }
 
@@ -83,13 +96,21 @@ impl Ctx<'_> {
     /// A finite vector, or an error naming it.
     fn vec3(&self, value: &Spanned<[f32; 3]>, what: &str) -> Result<Vec3, SceneError> {
         let v = Vec3::from_array(*value.get_ref());
-        if v.is_finite() { Ok(v) } else { Err(self.error(value.span(), format!("{what} must be finite, got {v}"))) }
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(self.error(value.span(), format!("{what} must be finite, got {v}")))
+        }
     }
 
     /// A finite number, or an error naming it.
     fn number(&self, value: &Spanned<f32>, what: &str) -> Result<f32, SceneError> {
         let x = *value.get_ref();
-        if x.is_finite() { Ok(x) } else { Err(self.error(value.span(), format!("{what} must be finite, got {x}"))) }
+        if x.is_finite() {
+            Ok(x)
+        } else {
+            Err(self.error(value.span(), format!("{what} must be finite, got {x}")))
+        }
     }
 
     fn color(&self, value: &Spanned<String>) -> Result<LinearRgba, SceneError> {
@@ -114,20 +135,26 @@ fn suggestion<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> 
 fn output(ctx: &Ctx, spec: &OutputSpec) -> Result<Settings, SceneError> {
     let [width, height] = *spec.size.get_ref();
     if !(1..=MAX_SIDE).contains(&width) || !(1..=MAX_SIDE).contains(&height) {
-        let message = format!("image size {width}×{height} is not supported: each side must be 1..={MAX_SIDE}");
+        let message =
+            format!("image size {width}×{height} is not supported: each side must be 1..={MAX_SIDE}");
         return Err(ctx.error(spec.size.span(), message));
     }
     let ssaa = match spec.ssaa.as_ref().map(|s| (*s.get_ref(), s.span())) {
         None | Some((4, _)) => Ssaa::X4,
         Some((1, _)) => Ssaa::X1,
         Some((16, _)) => Ssaa::X16,
-        Some((n, span)) => return Err(ctx.error(span, format!("ssaa must be 1, 4 or 16 samples per pixel, got {n}"))),
+        Some((n, span)) => {
+            return Err(ctx.error(span, format!("ssaa must be 1, 4 or 16 samples per pixel, got {n}")));
+        }
     };
     let background = match &spec.background {
         None => Background::Transparent,
         Some(text) if text.get_ref() == "transparent" => Background::Transparent,
         Some(text) => Background::Color(LinearRgba::parse_hex(text.get_ref()).map_err(|_| {
-            let message = format!("background must be \"transparent\", \"#rrggbb\" or \"#rrggbbaa\", got `{}`", text.get_ref());
+            let message = format!(
+                "background must be \"transparent\", \"#rrggbb\" or \"#rrggbbaa\", got `{}`",
+                text.get_ref()
+            );
             ctx.error(text.span(), message)
         })?),
     };
@@ -146,17 +173,24 @@ fn camera(ctx: &Ctx, spec: &CameraSpec, aspect: f32) -> Result<Camera, SceneErro
     let near = ctx.number(&spec.near, "near")?;
     let far = ctx.number(&spec.far, "far")?;
     if eye == target {
-        return Err(ctx.error(spec.eye.span(), "the camera eye and target are the same point: there is no view direction"));
+        return Err(ctx.error(
+            spec.eye.span(),
+            "the camera eye and target are the same point: there is no view direction",
+        ));
     }
     if up.cross(target - eye).length_squared() == 0.0 {
-        return Err(ctx.error(spec.up.span(), "the camera up vector is zero or parallel to the view direction (target − eye)"));
+        return Err(ctx.error(
+            spec.up.span(),
+            "the camera up vector is zero or parallel to the view direction (target − eye)",
+        ));
     }
     if let Err(e) = crate::transform::frame::look_at(eye, target, up) {
         return Err(ctx.error(spec.up.span(), format!("the camera: {e}")));
     }
     let projection = match (&spec.fov, &spec.ortho) {
         (Some(_), Some(ortho)) => {
-            return Err(ctx.error(ortho.span(), "give either `fov` (perspective) or `ortho` (orthographic), not both"));
+            return Err(ctx
+                .error(ortho.span(), "give either `fov` (perspective) or `ortho` (orthographic), not both"));
         }
         (Some(fov), None) => {
             let fovy = ctx.angle(fov)?;
@@ -168,14 +202,18 @@ fn camera(ctx: &Ctx, spec: &CameraSpec, aspect: f32) -> Result<Camera, SceneErro
         (None, Some(ortho)) => {
             let height = ctx.number(ortho, "ortho")?;
             if height <= 0.0 {
-                return Err(ctx.error(ortho.span(), format!("ortho is the view height and must be positive, got {height}")));
+                return Err(ctx.error(
+                    ortho.span(),
+                    format!("ortho is the view height and must be positive, got {height}"),
+                ));
             }
             Projection::Orthographic { height }
         }
         (None, None) => Projection::Perspective { fovy: crate::transform::trig::radians(40.0) },
     };
     if matches!(projection, Projection::Perspective { .. }) && near <= 0.0 {
-        return Err(ctx.error(spec.near.span(), format!("near must be positive for a perspective camera, got {near}")));
+        return Err(ctx
+            .error(spec.near.span(), format!("near must be positive for a perspective camera, got {near}")));
     }
     if far <= near {
         return Err(ctx.error(spec.far.span(), format!("far ({far}) must be greater than near ({near})")));
@@ -196,7 +234,8 @@ fn lighting(ctx: &Ctx, specs: &[Spanned<LightSpec>]) -> Result<Lighting, SceneEr
         let span = spec.span();
         let spec = spec.get_ref();
         let color = spec.color.as_ref().map(|c| ctx.color(c)).transpose()?.map_or(Vec3::ONE, |c| c.rgb);
-        let intensity = spec.intensity.as_ref().map(|i| ctx.number(i, "intensity")).transpose()?.unwrap_or(1.0);
+        let intensity =
+            spec.intensity.as_ref().map(|i| ctx.number(i, "intensity")).transpose()?.unwrap_or(1.0);
         if intensity < 0.0 {
             let at = spec.intensity.as_ref().map_or(span.clone(), |i| i.span());
             return Err(ctx.error(at, format!("intensity must not be negative, got {intensity}")));
@@ -210,7 +249,10 @@ fn lighting(ctx: &Ctx, specs: &[Spanned<LightSpec>]) -> Result<Lighting, SceneEr
             LightKind::Directional => {
                 unwanted(&spec.position, "position", "directional")?;
                 let direction = spec.direction.as_ref().ok_or_else(|| {
-                    ctx.error(span.clone(), "a directional light needs `direction = [x, y, z]`, the way its light travels")
+                    ctx.error(
+                        span.clone(),
+                        "a directional light needs `direction = [x, y, z]`, the way its light travels",
+                    )
                 })?;
                 let vector = ctx.vec3(direction, "the light direction")?;
                 if vector == Vec3::ZERO {
@@ -224,7 +266,9 @@ fn lighting(ctx: &Ctx, specs: &[Spanned<LightSpec>]) -> Result<Lighting, SceneEr
                     .position
                     .as_ref()
                     .ok_or_else(|| ctx.error(span.clone(), "a point light needs `position = [x, y, z]`"))?;
-                lighting.lights.push(Light::Point { position: ctx.vec3(position, "the light position")?, color });
+                lighting
+                    .lights
+                    .push(Light::Point { position: ctx.vec3(position, "the light position")?, color });
             }
             LightKind::Ambient => {
                 unwanted(&spec.direction, "direction", "ambient")?;
@@ -244,7 +288,11 @@ struct MeshCache {
 }
 
 impl MeshCache {
-    fn get_or_load(&mut self, key: String, load: impl FnOnce() -> Result<Mesh, String>) -> Result<usize, String> {
+    fn get_or_load(
+        &mut self,
+        key: String,
+        load: impl FnOnce() -> Result<Mesh, String>,
+    ) -> Result<usize, String> {
         if let Some(&index) = self.by_key.get(&key) {
             return Ok(index);
         }
@@ -266,12 +314,19 @@ fn object(ctx: &Ctx, spec: &Spanned<ObjectSpec>, meshes: &mut MeshCache) -> Resu
     let object = spec.get_ref();
     let name = object.name.get_ref().clone();
     if name.is_empty() || name == "camera" {
-        let message = if name.is_empty() { "an object name must not be empty" } else { "`camera` is reserved for animation tracks of the camera; pick another object name" };
+        let message = if name.is_empty() {
+            "an object name must not be empty"
+        } else {
+            "`camera` is reserved for animation tracks of the camera; pick another object name"
+        };
         return Err(ctx.error(object.name.span(), message));
     }
     let mesh = match (&object.mesh, &object.primitive) {
         (Some(_), Some(primitive)) => {
-            return Err(ctx.error(primitive.span(), format!("object `{name}` has both `mesh` and `primitive`: give one")));
+            return Err(ctx.error(
+                primitive.span(),
+                format!("object `{name}` has both `mesh` and `primitive`: give one"),
+            ));
         }
         (Some(path), None) => Some(mesh_file(ctx, &name, path, meshes)?),
         (None, Some(primitive)) => Some(mesh_primitive(ctx, &name, primitive, meshes)?),
@@ -290,7 +345,12 @@ fn object(ctx: &Ctx, spec: &Spanned<ObjectSpec>, meshes: &mut MeshCache) -> Resu
     })
 }
 
-fn mesh_file(ctx: &Ctx, name: &str, path: &Spanned<String>, meshes: &mut MeshCache) -> Result<usize, SceneError> {
+fn mesh_file(
+    ctx: &Ctx,
+    name: &str,
+    path: &Spanned<String>,
+    meshes: &mut MeshCache,
+) -> Result<usize, SceneError> {
     let written = path.get_ref();
     let resolved = scene_folder(ctx.file).join(written);
     if !resolved.is_file() {
@@ -300,7 +360,8 @@ fn mesh_file(ctx: &Ctx, name: &str, path: &Spanned<String>, meshes: &mut MeshCac
         );
         return Err(ctx.error(path.span(), message));
     }
-    let key = format!("file:{}", std::fs::canonicalize(&resolved).unwrap_or_else(|_| resolved.clone()).display());
+    let key =
+        format!("file:{}", std::fs::canonicalize(&resolved).unwrap_or_else(|_| resolved.clone()).display());
     meshes
         .get_or_load(key, || Mesh::load_obj(&resolved).map_err(|e| e.to_string()))
         .map_err(|e| ctx.error(path.span(), format!("object `{name}`: {e}")))
@@ -338,15 +399,19 @@ fn shading(spec: ShadingSpec) -> Shading {
 fn transform(ctx: &Ctx, name: &str, ops: &[Spanned<String>]) -> Result<Mat4, SceneError> {
     let mut composed = Mat4::IDENTITY;
     for text in ops {
-        let op: Op = text.get_ref().parse().map_err(|e| ctx.error(text.span(), format!("object `{name}`: {e}")))?;
-        let matrix =
-            op.matrix().map_err(|e| ctx.error(text.span(), format!("object `{name}`: in `{}`: {e}", text.get_ref())))?;
+        let op: Op =
+            text.get_ref().parse().map_err(|e| ctx.error(text.span(), format!("object `{name}`: {e}")))?;
+        let matrix = op
+            .matrix()
+            .map_err(|e| ctx.error(text.span(), format!("object `{name}`: in `{}`: {e}", text.get_ref())))?;
         composed = matrix * composed;
     }
     let determinant = composed.determinant();
     if !composed.is_finite() || !determinant.is_finite() || determinant == 0.0 {
         let at = ops.first().map_or(0..0, |op| op.span());
-        let message = format!("object `{name}`: its transform is singular (determinant {determinant}): the object would be flattened or lost");
+        let message = format!(
+            "object `{name}`: its transform is singular (determinant {determinant}): the object would be flattened or lost"
+        );
         return Err(ctx.error(at, message));
     }
     Ok(composed)
@@ -363,7 +428,10 @@ fn link_parents(
         let name = spec.get_ref().name.get_ref().as_str();
         if let Some(&first) = by_name.get(name) {
             let line = ctx.at(specs[first].get_ref().name.span()).line;
-            return Err(ctx.error(spec.get_ref().name.span(), format!("duplicate object name `{name}` (first used on line {line})")));
+            return Err(ctx.error(
+                spec.get_ref().name.span(),
+                format!("duplicate object name `{name}` (first used on line {line})"),
+            ));
         }
         by_name.insert(name, i);
     }
@@ -372,7 +440,10 @@ fn link_parents(
         let wanted = parent.get_ref().as_str();
         let index = *by_name.get(wanted).ok_or_else(|| {
             let hint = suggestion(wanted, by_name.keys().copied());
-            ctx.error(parent.span(), format!("object `{}`: no object named `{wanted}` to be its parent{hint}", objects[i].name))
+            ctx.error(
+                parent.span(),
+                format!("object `{}`: no object named `{wanted}` to be its parent{hint}", objects[i].name),
+            )
         })?;
         objects[i].parent = Some(index);
     }
@@ -385,11 +456,17 @@ fn link_parents(
     Ok((objects, order))
 }
 
-fn animation(ctx: &Ctx, spec: &Spanned<AnimationSpec>, objects: &[SceneObject]) -> Result<Animation, SceneError> {
+fn animation(
+    ctx: &Ctx,
+    spec: &Spanned<AnimationSpec>,
+    objects: &[SceneObject],
+) -> Result<Animation, SceneError> {
     let animation = spec.get_ref();
     let frames = *animation.frames.get_ref();
     if !(1..=MAX_FRAMES).contains(&frames) {
-        return Err(ctx.error(animation.frames.span(), format!("frames must be 1..={MAX_FRAMES}, got {frames}")));
+        return Err(
+            ctx.error(animation.frames.span(), format!("frames must be 1..={MAX_FRAMES}, got {frames}"))
+        );
     }
     let fps = ctx.number(&animation.fps, "fps")?;
     if !(fps > 0.0 && fps <= 1000.0) {
@@ -423,7 +500,12 @@ fn property_name(property: PropertySpec) -> &'static str {
     }
 }
 
-fn track(ctx: &Ctx, spec: &Spanned<TrackSpec>, frames: u32, objects: &[SceneObject]) -> Result<Track, SceneError> {
+fn track(
+    ctx: &Ctx,
+    spec: &Spanned<TrackSpec>,
+    frames: u32,
+    objects: &[SceneObject],
+) -> Result<Track, SceneError> {
     let track = spec.get_ref();
     let wanted = track.target.get_ref().as_str();
     let target = if wanted == "camera" {
@@ -449,10 +531,15 @@ fn track(ctx: &Ctx, spec: &Spanned<TrackSpec>, frames: u32, objects: &[SceneObje
         let frame = *key.get_ref().frame.get_ref();
         let span = key.get_ref().frame.span();
         if frame >= frames {
-            return Err(ctx.error(span, format!("key frame {frame} is outside the animation's frames 0..{frames}")));
+            return Err(
+                ctx.error(span, format!("key frame {frame} is outside the animation's frames 0..{frames}"))
+            );
         }
         if previous.is_some_and(|p| frame <= p) {
-            return Err(ctx.error(span, format!("key frames must increase: {frame} comes after {}", previous.unwrap_or(0))));
+            return Err(ctx.error(
+                span,
+                format!("key frames must increase: {frame} comes after {}", previous.unwrap_or(0)),
+            ));
         }
         previous = Some(frame);
     }
@@ -520,7 +607,11 @@ fn vector_keys(ctx: &Ctx, keys: &[Spanned<KeySpec>], scale: bool) -> Result<Vec<
             only_fields(ctx, key, allowed, takes)?;
             let spec = key.get_ref();
             let value = match (&spec.value, &spec.uniform) {
-                (Some(_), Some(uniform)) => return Err(ctx.error(uniform.span(), format!("give `value` or `uniform`, not both: {takes}"))),
+                (Some(_), Some(uniform)) => {
+                    return Err(
+                        ctx.error(uniform.span(), format!("give `value` or `uniform`, not both: {takes}"))
+                    );
+                }
                 (Some(value), None) => ctx.vec3(value, "the key value")?,
                 (None, Some(uniform)) => Vec3::splat(ctx.number(uniform, "the uniform scale")?),
                 (None, None) => return Err(ctx.error(key.span(), format!("the key has no value: {takes}"))),
@@ -530,8 +621,7 @@ fn vector_keys(ctx: &Ctx, keys: &[Spanned<KeySpec>], scale: bool) -> Result<Vec<
         .collect()
 }
 
-const ROTATION_TAKES: &str =
-    "a rotation key takes one of `quat = [x, y, z, w]`, `axis = [x, y, z]` with `angle = \"30deg\"`, or `euler = \"zyx 10deg 20deg 30deg [extrinsic|intrinsic]\"`";
+const ROTATION_TAKES: &str = "a rotation key takes one of `quat = [x, y, z, w]`, `axis = [x, y, z]` with `angle = \"30deg\"`, or `euler = \"zyx 10deg 20deg 30deg [extrinsic|intrinsic]\"`";
 
 fn rotation_keys(ctx: &Ctx, keys: &[Spanned<KeySpec>]) -> Result<Vec<Key<RotationKey>>, SceneError> {
     keys.iter()
@@ -592,22 +682,31 @@ fn parse_euler(text: &str) -> Result<Euler, String> {
     for (angle, word) in angles.iter_mut().zip(&words[1..4]) {
         *angle = parse_angle(word).map_err(|e| format!("in `{text}`: {e}"))?;
     }
-    let frame: Frame = words.get(4).map_or(Ok(Frame::Extrinsic), |w| w.parse()).map_err(|e| format!("in `{text}`: {e}"))?;
+    let frame: Frame =
+        words.get(4).map_or(Ok(Frame::Extrinsic), |w| w.parse()).map_err(|e| format!("in `{text}`: {e}"))?;
     Euler::new(order, frame, angles).map_err(|e| format!("in `{text}`: {e}"))
 }
 
 /// Per-angle interpolation needs every key to be Euler angles of one order and frame.
-fn check_euler_keys(ctx: &Ctx, specs: &[Spanned<KeySpec>], keys: &[Key<RotationKey>]) -> Result<(), SceneError> {
+fn check_euler_keys(
+    ctx: &Ctx,
+    specs: &[Spanned<KeySpec>],
+    keys: &[Key<RotationKey>],
+) -> Result<(), SceneError> {
     let mut first: Option<&Euler> = None;
     for (spec, key) in specs.iter().zip(keys) {
         let RotationKey::Euler(euler, _) = &key.value else {
-            return Err(ctx.error(spec.span(), "interpolation = \"euler\" needs every key to be an `euler` triple"));
+            return Err(
+                ctx.error(spec.span(), "interpolation = \"euler\" needs every key to be an `euler` triple")
+            );
         };
         match first {
             None => first = Some(euler),
             Some(f) if f.order != euler.order || f.frame != euler.frame => {
                 let at = spec.get_ref().euler.as_ref().map_or(spec.span(), |e| e.span());
-                return Err(ctx.error(at, "interpolation = \"euler\" needs every key in the same order and frame"));
+                return Err(
+                    ctx.error(at, "interpolation = \"euler\" needs every key in the same order and frame")
+                );
             }
             Some(_) => {}
         }

@@ -179,6 +179,12 @@ impl Scene {
 
     /// Indices into [`Frame::items`] of the objects drawn with a wireframe overlay.
     pub fn wireframe_items(&self) -> Vec<usize> {
-        self.objects.iter().filter(|o| o.mesh.is_some()).enumerate().filter(|(_, o)| o.wireframe).map(|(i, _)| i).collect()
+        self.objects
+            .iter()
+            .filter(|o| o.mesh.is_some())
+            .enumerate()
+            .filter(|(_, o)| o.wireframe)
+            .map(|(i, _)| i)
+            .collect()
     }
 }

@@ -18,7 +18,9 @@ pub enum RangeError {
         end: u32,
     },
     /// END is beyond the animation.
-    #[error("the frame range {start}..{end} goes past the last frame: the scene has {count} frame(s), 0..{count}")]
+    #[error(
+        "the frame range {start}..{end} goes past the last frame: the scene has {count} frame(s), 0..{count}"
+    )]
     OutOfRange {
         /// First frame.
         start: u32,
@@ -73,7 +75,9 @@ mod tests {
 
     #[test]
     fn rejects_every_malformed_range() {
-        for bad in ["", "..", "1..", "..2", "a..b", "-1..3", "1...3", "1..2..3", "+1..2", " 1..2", "99999999999..1"] {
+        for bad in
+            ["", "..", "1..", "..2", "a..b", "-1..3", "1...3", "1..2..3", "+1..2", " 1..2", "99999999999..1"]
+        {
             assert!(parse_range(bad).is_err(), "{bad:?}");
         }
         assert_eq!(parse_range("0..1"), Ok(0..1));

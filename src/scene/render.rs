@@ -2,8 +2,8 @@
 //! objects that ask for one (drawn over the shaded image, hidden lines removed
 //! with the frame's depth buffer).
 
-use super::error::SceneError;
 use super::Scene;
+use super::error::SceneError;
 use crate::overlay::{WireframeStyle, draw_wireframe};
 use crate::raster::{Rendered, render};
 
