@@ -101,7 +101,7 @@ fn ease_in_out_has_exact_endpoints_and_is_symmetric() {
 }
 
 #[test]
-fn tracks_hold_outside_their_keys_and_compose_t_r_s_after_the_ops() {
+fn tracks_hold_outside_their_keys_and_compose_t_r_s() {
     let text = "[[object]]\nname = \"f\"\n\n[animation]\nframes = 10\n\n\
         [[animation.track]]\ntarget = \"f\"\nproperty = \"translation\"\n\
         keys = [{ frame = 3, value = [1, 2, 3] }, { frame = 5, value = [3, 2, 1] }]\n\n\
@@ -112,6 +112,21 @@ fn tracks_hold_outside_their_keys_and_compose_t_r_s_after_the_ops() {
     assert_eq!(world(0), Mat4::from_translation(Vec3::new(1.0, 2.0, 3.0)) * scale);
     assert_eq!(world(4), Mat4::from_translation(Vec3::new(2.0, 2.0, 2.0)) * scale);
     assert_eq!(world(9), Mat4::from_translation(Vec3::new(3.0, 2.0, 1.0)) * scale);
+}
+
+#[test]
+fn a_rotation_track_turns_the_object_about_its_own_origin_after_its_ops() {
+    let text = "[[object]]\nname = \"f\"\ntransform = [\"scale 2\", \"translate 3 0 0\"]\n\n[animation]\nframes = 2\n\n\
+        [[animation.track]]\ntarget = \"f\"\nproperty = \"rotation\"\n\
+        keys = [{ frame = 1, axis = [0, 0, 1], angle = \"90deg\" }]\n";
+    let scene = Scene::parse("spin.toml", text).unwrap();
+    let world = scene.world_matrices(0).unwrap()[0];
+    // ops · R: the origin stays where the ops put it ...
+    assert!(world.transform_point3(Vec3::ZERO).abs_diff_eq(Vec3::new(3.0, 0.0, 0.0), 1e-6));
+    // ... and the object's x axis turns to y, then is scaled by 2.
+    assert!(world.transform_vector3(Vec3::X).abs_diff_eq(Vec3::new(0.0, 2.0, 0.0), 1e-6));
+    let ops = Mat4::from_translation(Vec3::new(3.0, 0.0, 0.0)) * Mat4::from_scale(Vec3::splat(2.0));
+    assert!(world.abs_diff_eq(ops * Mat4::from_rotation_z(90f32.to_radians()), 1e-6));
 }
 
 #[test]

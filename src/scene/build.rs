@@ -9,14 +9,15 @@ use super::error::{Location, SceneError};
 use super::hierarchy::world_matrices;
 use crate::raster::{DrawItem, Frame};
 
-/// Every object's world matrix at `frame`: its animated pose applied after its
-/// transform ops (`T·R·S·ops`), then carried up the hierarchy.
+/// Every object's world matrix at `frame`: its animated pose in its own frame,
+/// then its transform ops (`ops · T·R·S`, so a rotation track turns the object
+/// about its own origin wherever the ops put it), then up the hierarchy.
 pub(super) fn world(scene: &Scene, frame: u32) -> Result<Vec<Mat4>, SceneError> {
     let locals = scene
         .objects
         .iter()
         .enumerate()
-        .map(|(i, object)| Ok(pose_matrix(scene, Target::Object(i), frame)? * object.local))
+        .map(|(i, object)| Ok(object.local * pose_matrix(scene, Target::Object(i), frame)?))
         .collect::<Result<Vec<_>, SceneError>>()?;
     let parents: Vec<Option<usize>> = scene.objects.iter().map(|o| o.parent).collect();
     Ok(world_matrices(&parents, &scene.order, &locals))
