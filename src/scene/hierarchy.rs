@@ -43,7 +43,8 @@ pub fn evaluation_order(parents: &[Option<usize>]) -> Result<Vec<usize>, Vec<usi
                 Mark::New => {
                     marks[i] = Mark::OnPath;
                     path.push(i);
-                    at = parents.get(i).copied().flatten();
+                    // A link out of range (hand-made input only) counts as no parent.
+                    at = parents.get(i).copied().flatten().filter(|&p| p < parents.len());
                 }
             }
         }
@@ -70,9 +71,12 @@ pub fn evaluation_order(parents: &[Option<usize>]) -> Result<Vec<usize>, Vec<usi
 pub fn world_matrices(parents: &[Option<usize>], order: &[usize], locals: &[Mat4]) -> Vec<Mat4> {
     let mut world = locals.to_vec();
     for &i in order {
-        if let Some(parent) = parents[i] {
+        // Links out of range (possible only in hand-made input, never from a
+        // validated scene) leave the object at its local matrix.
+        let Some(&Some(parent)) = parents.get(i) else { continue };
+        if let (Some(&parent_world), Some(&local)) = (world.get(parent), locals.get(i)) {
             // The parent was placed earlier in `order`, so its world is final.
-            world[i] = world[parent] * locals[i];
+            world[i] = parent_world * local;
         }
     }
     world
@@ -87,6 +91,13 @@ mod tests {
         let parents = [None, Some(3), None, Some(0), Some(1)];
         let order = evaluation_order(&parents).unwrap();
         assert_eq!(order, vec![0, 3, 1, 2, 4]);
+    }
+
+    #[test]
+    fn links_out_of_range_are_roots_not_panics() {
+        assert_eq!(evaluation_order(&[Some(7), None]), Ok(vec![0, 1]));
+        let world = world_matrices(&[Some(7)], &[0, 3], &[Mat4::IDENTITY]);
+        assert_eq!(world, vec![Mat4::IDENTITY]);
     }
 
     #[test]
