@@ -255,6 +255,14 @@ fn animation_keys_are_checked() {
     );
     assert_message(&twice, "bad.toml:10:10: a second scale track for `f` (the first is on line 5)", &[]);
     assert_message("[animation]\nframes = 0\n", "bad.toml:2:10: frames must be 1..=100000", &[]);
+    // What goes wrong only between keys is caught before rendering.
+    let through_zero = track(
+        "property = \"rotation\"\ninterpolation = \"lerp\"\nkeys = [{ frame = 0, quat = [0, 0, 0, 1] }, { frame = 2, quat = [0, 0, 0, -1] }]\n",
+    );
+    assert_message(&through_zero, "bad.toml:6:10: at frame 1:", &["zero"]);
+    let through_target = "[animation]\nframes = 3\n[[animation.track]]\ntarget = \"camera\"\nproperty = \"translation\"\n\
+        keys = [{ frame = 0, value = [0, 0, 5] }, { frame = 2, value = [0, 0, -5] }]\n";
+    assert_message(through_target, "bad.toml:4:10: at frame 1 the animated camera fails:", &[]);
 }
 
 #[test]

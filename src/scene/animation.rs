@@ -152,18 +152,30 @@ pub struct Animation {
     pub tracks: Vec<Track>,
 }
 
+impl Track {
+    /// This track's property at `frame`; the other properties are `None`.
+    pub fn sample(&self, frame: u32) -> Result<Pose, TransformError> {
+        let mut pose = Pose::default();
+        match &self.channel {
+            Channel::Translation(keys) => pose.translation = sample_vec3(keys, frame, self.timing),
+            Channel::Scale(keys) => pose.scale = sample_vec3(keys, frame, self.timing),
+            Channel::Rotation(keys, interpolation) => {
+                pose.rotation = sample_rotation(keys, frame, *interpolation, self.timing)?;
+            }
+        }
+        Ok(pose)
+    }
+}
+
 impl Animation {
-    /// The pose of `target` at `frame`.
+    /// The pose of `target` at `frame`: every track of the target, sampled.
     pub fn pose(&self, target: Target, frame: u32) -> Result<Pose, TransformError> {
         let mut pose = Pose::default();
         for track in self.tracks.iter().filter(|t| t.target == target) {
-            match &track.channel {
-                Channel::Translation(keys) => pose.translation = sample_vec3(keys, frame, track.timing),
-                Channel::Scale(keys) => pose.scale = sample_vec3(keys, frame, track.timing),
-                Channel::Rotation(keys, interpolation) => {
-                    pose.rotation = sample_rotation(keys, frame, *interpolation, track.timing)?;
-                }
-            }
+            let sampled = track.sample(frame)?;
+            pose.translation = sampled.translation.or(pose.translation);
+            pose.rotation = sampled.rotation.or(pose.rotation);
+            pose.scale = sampled.scale.or(pose.scale);
         }
         Ok(pose)
     }

@@ -36,17 +36,9 @@ fn frame_error(scene: &Scene, frame: u32, message: String) -> SceneError {
 /// The camera at `frame`: a translation track moves the eye, a rotation track
 /// orbits the eye (and turns the up vector) about the target.
 pub(super) fn camera(scene: &Scene, frame: u32) -> Result<Camera, SceneError> {
-    let mut camera = scene.camera;
-    let Some(animation) = &scene.animation else { return Ok(camera) };
+    let Some(animation) = &scene.animation else { return Ok(scene.camera) };
     let pose = animation.pose(Target::Camera, frame).map_err(|e| frame_error(scene, frame, e.to_string()))?;
-    if let Some(eye) = pose.translation {
-        camera.eye = eye;
-    }
-    if let Some(rotation) = pose.rotation {
-        camera.eye = camera.target + rotation.transform_vector3(camera.eye - camera.target);
-        camera.up = rotation.transform_vector3(camera.up);
-    }
-    Ok(camera)
+    Ok(scene.camera.posed(&pose))
 }
 
 /// The frame the rasterizer draws at index `frame`.

@@ -2,6 +2,7 @@
 
 use glam::{Mat4, Vec3};
 
+use super::animation::Pose;
 use crate::transform::{TransformError, frame, projection};
 
 /// How the view volume is projected.
@@ -41,6 +42,20 @@ pub struct Camera {
 }
 
 impl Camera {
+    /// The camera moved by an animation pose: a translation sets the eye; a
+    /// rotation orbits the eye about the target and turns the up vector with it.
+    pub fn posed(&self, pose: &Pose) -> Camera {
+        let mut camera = *self;
+        if let Some(eye) = pose.translation {
+            camera.eye = eye;
+        }
+        if let Some(rotation) = pose.rotation {
+            camera.eye = camera.target + rotation.transform_vector3(camera.eye - camera.target);
+            camera.up = rotation.transform_vector3(camera.up);
+        }
+        camera
+    }
+
     /// World → view: the camera at the origin looking down −Z, +Y up (the
     /// look-at frame's parent → child change of basis).
     pub fn view(&self) -> Result<Mat4, TransformError> {

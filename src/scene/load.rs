@@ -56,6 +56,15 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
     let objects = raw.objects.iter().map(|o| object(&ctx, o, &mut meshes)).collect::<Result<Vec<_>, _>>()?;
     let (objects, order) = link_parents(&ctx, &raw.objects, objects)?;
     let animation = raw.animation.as_ref().map(|a| animation(&ctx, a, &objects)).transpose()?;
+    if let (Some(spec), Some(animation)) = (&raw.animation, &animation) {
+        check_every_frame(
+            &ctx,
+            spec.get_ref(),
+            animation,
+            &camera,
+            settings.width as f32 / settings.height as f32,
+        )?;
+    }
     Ok(Scene {
         path: path.to_path_buf(),
         settings,
@@ -489,6 +498,38 @@ fn animation(
         tracks.push(track);
     }
     Ok(Animation { frames, fps, tracks })
+}
+
+/// Samples every track at every frame, so that what only goes wrong between
+/// keys (LERP through zero between opposite quaternions, a camera orbiting
+/// onto its up vector) is caught by `gimbal check`, not half way through a render.
+fn check_every_frame(
+    ctx: &Ctx,
+    spec: &AnimationSpec,
+    animation: &Animation,
+    camera: &Camera,
+    aspect: f32,
+) -> Result<(), SceneError> {
+    for (track, track_spec) in animation.tracks.iter().zip(&spec.tracks) {
+        let at = track_spec.get_ref().target.span();
+        for frame in 0..animation.frames {
+            track.sample(frame).map_err(|e| ctx.error(at.clone(), format!("at frame {frame}: {e}")))?;
+        }
+    }
+    // The camera's tracks together: the orbit applies to the animated eye.
+    let Some(first) = spec.tracks.iter().find(|t| t.get_ref().target.get_ref() == "camera") else {
+        return Ok(());
+    };
+    for frame in 0..animation.frames {
+        let pose =
+            animation.pose(Target::Camera, frame).map_err(|e| ctx.error(first.span(), e.to_string()))?;
+        let moved = camera.posed(&pose);
+        moved.view().and_then(|_| moved.projection(aspect)).map_err(|e| {
+            let message = format!("at frame {frame} the animated camera fails: {e}");
+            ctx.error(first.get_ref().target.span(), message)
+        })?;
+    }
+    Ok(())
 }
 
 /// The key word of a property, as written in the file.
