@@ -16,10 +16,11 @@ use super::Scene;
 use super::animation::{Animation, Channel, Interpolation, Key, RotationKey, Target, Timing, Track};
 use super::camera::{Camera, Projection};
 use super::error::{Location, SceneError};
+use super::golden::GoldenSettings;
 use super::hierarchy::evaluation_order;
 use super::model::{
-    AnimationSpec, CameraSpec, CullSpec, InterpolationSpec, KeySpec, LightKind, LightSpec, ObjectSpec,
-    OutputSpec, PropertySpec, SceneFile, ShadingSpec, TimingSpec, TrackSpec,
+    AnimationSpec, CameraSpec, CullSpec, GoldenSpec, InterpolationSpec, KeySpec, LightKind, LightSpec,
+    ObjectSpec, OutputSpec, PropertySpec, SceneFile, ShadingSpec, TimingSpec, TrackSpec,
 };
 use super::object::SceneObject;
 use super::primitive::{self, PRIMITIVE_NAMES};
@@ -65,7 +66,10 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
             settings.width as f32 / settings.height as f32,
         )?;
     }
+    let frame_count = animation.as_ref().map_or(1, |a| a.frames);
+    let golden = raw.golden.as_ref().map(|g| golden(&ctx, g, frame_count)).transpose()?.unwrap_or_default();
     Ok(Scene {
+        golden,
         path: path.to_path_buf(),
         settings,
         camera,
@@ -530,6 +534,41 @@ fn check_every_frame(
         })?;
     }
     Ok(())
+}
+
+fn golden(ctx: &Ctx, spec: &Spanned<GoldenSpec>, frame_count: u32) -> Result<GoldenSettings, SceneError> {
+    let table = spec.get_ref();
+    let frame = match &table.frame {
+        Some(f) if *f.get_ref() >= frame_count => {
+            let message =
+                format!("golden frame {} is outside the scene's frames 0..{frame_count}", f.get_ref());
+            return Err(ctx.error(f.span(), message));
+        }
+        Some(f) => *f.get_ref(),
+        None => 0,
+    };
+    if let Some(ratio) = &table.max_diff_ratio {
+        if table.max_diff_pixels.is_some() {
+            return Err(ctx.error(ratio.span(), "give `max_diff_pixels` or `max_diff_ratio`, not both"));
+        }
+        let r = *ratio.get_ref();
+        if !(r.is_finite() && (0.0..=1.0).contains(&r)) {
+            return Err(ctx.error(ratio.span(), format!("max_diff_ratio must be in 0..=1, got {r}")));
+        }
+    }
+    let settings = GoldenSettings {
+        frame,
+        threshold: table.threshold.unwrap_or(0),
+        max_diff_pixels: table.max_diff_pixels,
+        max_diff_ratio: table.max_diff_ratio.as_ref().map(|r| *r.get_ref()),
+        aa: table.aa,
+        reason: table.reason.clone().filter(|r| !r.trim().is_empty()),
+    };
+    if !settings.is_exact() && settings.reason.is_none() {
+        let message = "a golden tolerance needs `reason = \"...\"` saying why the image may differ";
+        return Err(ctx.error(spec.span(), message));
+    }
+    Ok(settings)
 }
 
 /// The key word of a property, as written in the file.

@@ -32,6 +32,7 @@ pub mod animation;
 mod build;
 pub mod camera;
 mod error;
+mod golden;
 pub mod hierarchy;
 mod load;
 pub mod model;
@@ -48,6 +49,7 @@ use glam::Mat4;
 pub use animation::Animation;
 pub use camera::{Camera, Projection};
 pub use error::{Location, SceneError};
+pub use golden::GoldenSettings;
 pub use load::{MAX_FRAMES, MAX_SIDE};
 pub use object::SceneObject;
 pub use range::{RangeError, parse_range};
@@ -73,6 +75,7 @@ pub struct Scene {
     order: Vec<usize>,
     animation: Option<Animation>,
     meshes: Vec<Mesh>,
+    golden: GoldenSettings,
 }
 
 impl Scene {
@@ -130,6 +133,12 @@ impl Scene {
     /// The animation, if any.
     pub fn animation(&self) -> Option<&Animation> {
         self.animation.as_ref()
+    }
+
+    /// How the golden suite renders and compares this scene (`[golden]`;
+    /// frame 0, exact, when the table is absent).
+    pub fn golden(&self) -> &GoldenSettings {
+        &self.golden
     }
 
     /// The loaded meshes that [`SceneObject::mesh`] indexes.

@@ -27,6 +27,27 @@ pub struct SceneFile {
     pub objects: Vec<Spanned<ObjectSpec>>,
     /// `[animation]`, absent for a still image.
     pub animation: Option<Spanned<AnimationSpec>>,
+    /// `[golden]`: how the golden suite uses this scene.
+    pub golden: Option<Spanned<GoldenSpec>>,
+}
+
+/// `[golden]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GoldenSpec {
+    /// Which frame the golden image shows.
+    pub frame: Option<Spanned<u32>>,
+    /// Per-channel threshold, 0..=255.
+    pub threshold: Option<u8>,
+    /// At most this many differing pixels.
+    pub max_diff_pixels: Option<u64>,
+    /// At most this fraction of differing pixels, 0..=1.
+    pub max_diff_ratio: Option<Spanned<f64>>,
+    /// Ignore anti-aliased edges.
+    #[serde(default)]
+    pub aa: bool,
+    /// Why the comparison is not exact.
+    pub reason: Option<String>,
 }
 
 /// `[output]`.

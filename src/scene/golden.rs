@@ -1,0 +1,40 @@
+//! `[golden]`: how the golden suite renders and compares this scene. The
+//! renderer is deterministic, so the default is one exact frame; a tolerance
+//! must say why it is there.
+
+/// A validated `[golden]` table.
+///
+/// # Guarantees
+/// `frame < frame_count`; at most one of `max_diff_pixels` and `max_diff_ratio`,
+/// the ratio in `0..=1`; `reason` is non-empty whenever the comparison is not exact.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct GoldenSettings {
+    /// Which frame of an animated scene the golden image shows.
+    pub frame: u32,
+    /// A pixel differs when a channel differs by more than this.
+    pub threshold: u8,
+    /// At most this many differing pixels.
+    pub max_diff_pixels: Option<u64>,
+    /// At most this fraction of differing pixels.
+    pub max_diff_ratio: Option<f64>,
+    /// Ignore pixels that are anti-aliased edges in both images.
+    pub aa: bool,
+    /// Why the comparison is not exact.
+    pub reason: Option<String>,
+}
+
+impl GoldenSettings {
+    /// Whether the comparison is bit-exact (no tolerance at all).
+    ///
+    /// ```
+    /// use gimbal::scene::GoldenSettings;
+    /// assert!(GoldenSettings::default().is_exact());
+    /// assert!(!GoldenSettings { threshold: 1, ..GoldenSettings::default() }.is_exact());
+    /// ```
+    pub fn is_exact(&self) -> bool {
+        self.threshold == 0
+            && self.max_diff_pixels.unwrap_or(0) == 0
+            && self.max_diff_ratio.unwrap_or(0.0) == 0.0
+            && !self.aa
+    }
+}
