@@ -34,8 +34,8 @@ use crate::transform::euler::{Euler, Frame, Order};
 use crate::transform::op::Op;
 use crate::transform::quaternion::{Quaternion, ROTATION_TOLERANCE};
 
-/// The largest image side a scene may ask for.
-pub const MAX_SIDE: u32 = 16_384;
+/// The largest image side a scene may ask for: the rasterizer's limit.
+pub const MAX_SIDE: u32 = crate::raster::viewport::MAX_SIDE;
 /// The most frames an animation may have.
 pub const MAX_FRAMES: u32 = 100_000;
 
