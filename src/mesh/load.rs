@@ -4,23 +4,7 @@
 //! its line; tobj then parses it with `triangulate` (polygons fan from their first
 //! vertex) and `single_index` (one index per distinct `v/vt/vn` triple).
 //!
-//! Decisions, so users know what to expect:
-//! - Each run of faces under one `o`/`g` name and one `usemtl` becomes a [`Part`], in
-//!   file order. Parts do not share vertices.
-//! - Indices must name elements defined *before* their line (the OBJ rule; negative
-//!   indices count back from the last one). Every face vertex of a file carries a `vt`
-//!   index, or none does; the same for `vn`.
-//! - `l` (polyline) and `p` (point) statements are ignored; vertex colors are ignored.
-//! - `\` line continuations are not supported (tobj does not join lines): an error.
-//! - A missing or unreadable `.mtl` file, a `usemtl` naming no loaded material and a
-//!   `map_Kd` image that cannot be decoded are *tolerated*: the part falls back to
-//!   [`Material::default`] (or the material loses its texture) and the loader returns a
-//!   warning in [`LoadReport::warnings`], naming the file and line. A *malformed* MTL
-//!   line is an error, like a malformed OBJ line.
-//! - MTL colors (`Kd`, `Ka`, `Ks`) are taken as linear RGB, as renderers conventionally
-//!   treat them; `map_Kd` images are sRGB and decoded to linear.
-//! - Degenerate (zero-area) triangles are kept, since the rasterizer drops them, and
-//!   counted in [`LoadReport::degenerate_triangles`].
+//! The rules it follows are documented on the [`crate::mesh`] module.
 
 use std::cell::RefCell;
 use std::path::{Path, PathBuf};
@@ -104,9 +88,11 @@ impl Mesh {
     /// assert!(report.warnings[0].contains("quad.obj:1"));
     /// ```
     pub fn load_obj_with(path: &Path, options: &LoadOptions) -> Result<(Mesh, LoadReport), MeshError> {
-        let bytes = std::fs::read(path).map_err(|source| MeshError::Io { path: path.to_path_buf(), source })?;
+        let bytes =
+            std::fs::read(path).map_err(|source| MeshError::Io { path: path.to_path_buf(), source })?;
         let line_error = |(line, problem)| MeshError::Line { path: path.to_path_buf(), line, problem };
         let text = scan::utf8(&bytes).map_err(line_error)?;
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let scan = scan::scan_obj(text).map_err(line_error)?;
         if scan.triangles == 0 {
             return Err(MeshError::Empty { path: path.to_path_buf() });
@@ -129,17 +115,22 @@ fn parse_with_tobj(
 ) -> Result<(Vec<tobj::Model>, MaterialState), MeshError> {
     let folder = path.parent().unwrap_or(Path::new("")).to_path_buf();
     let state = RefCell::new(MaterialState::default());
-    let options = tobj::LoadOptions {
-        triangulate: true,
-        single_index: true,
-        ignore_points: true,
-        ignore_lines: true,
-        ..Default::default()
-    };
+    let options =
+        tobj::LoadOptions { triangulate: true, single_index: true, ignore_points: true, ignore_lines: true };
     let tobj_text = scan::text_for_tobj(text);
     let result = tobj::load_obj_buf(&mut tobj_text.as_bytes(), &options, |library| {
-        let line = scan.mtllibs.iter().find(|(_, name)| Path::new(name) == library).map_or(0, |(line, _)| *line);
-        load_library(path, line, &folder.join(library), &mut state.borrow_mut())
+        let line =
+            scan.mtllibs.iter().find(|(_, name)| Path::new(name) == library).map_or(0, |(line, _)| *line);
+        let whole = folder.join(library);
+        // `mtllib a.mtl b.mtl` names two libraries; tobj passes the whole text as one name.
+        let several =
+            library.to_str().filter(|names| names.split_whitespace().nth(1).is_some() && !whole.is_file());
+        match several {
+            Some(names) => names.split_whitespace().try_fold(Default::default(), |merged, name| {
+                concatenate(merged, load_library(path, line, &folder.join(name), &mut state.borrow_mut()))
+            }),
+            None => load_library(path, line, &whole, &mut state.borrow_mut()),
+        }
     });
     let mut state = state.into_inner();
     if let Some(error) = state.error.take() {
@@ -147,6 +138,20 @@ fn parse_with_tobj(
     }
     let (models, _) = result.map_err(|source| MeshError::Tobj { path: path.to_path_buf(), source })?;
     Ok((models, state))
+}
+
+/// A loaded library as tobj returns it: materials and its own name-to-index map.
+type Library = <tobj::MTLLoadResult as IntoIterator>::Item;
+
+/// Appends library `next` to `merged`, as tobj itself merges successive `mtllib` lines.
+fn concatenate((mut materials, mut names): Library, next: tobj::MTLLoadResult) -> tobj::MTLLoadResult {
+    let (more, more_names) = next?;
+    let offset = materials.len();
+    materials.extend(more);
+    for (name, index) in more_names {
+        names.insert(name, index + offset);
+    }
+    Ok((materials, names))
 }
 
 /// tobj's `mtllib` callback: reads, checks and converts one library. The tobj
@@ -167,7 +172,9 @@ fn load_library(obj: &Path, line: usize, library: &Path, state: &mut MaterialSta
             return nothing();
         }
     };
-    let checked = scan::utf8(&bytes).and_then(|text| scan::scan_mtl(text).map(|()| text));
+    let checked = scan::utf8(&bytes)
+        .map(|text| text.strip_prefix('\u{feff}').unwrap_or(text))
+        .and_then(|text| scan::scan_mtl(text).map(|()| text));
     let text = match checked {
         Ok(text) => text,
         Err((line, problem)) => {
@@ -175,7 +182,7 @@ fn load_library(obj: &Path, line: usize, library: &Path, state: &mut MaterialSta
             return nothing();
         }
     };
-    match tobj::load_mtl_buf(&mut text.as_bytes()) {
+    match tobj::load_mtl_buf(&mut scan::mtl_for_tobj(text).as_bytes()) {
         Ok((materials, names)) => {
             let folder = library.parent().unwrap_or(Path::new(""));
             for material in &materials {
@@ -192,7 +199,12 @@ fn load_library(obj: &Path, line: usize, library: &Path, state: &mut MaterialSta
 }
 
 /// tobj's material to ours; absent values take [`Material::default`]'s.
-fn convert_material(material: &tobj::Material, folder: &Path, library: &Path, warnings: &mut Vec<String>) -> Material {
+fn convert_material(
+    material: &tobj::Material,
+    folder: &Path,
+    library: &Path,
+    warnings: &mut Vec<String>,
+) -> Material {
     let fallback = Material::default();
     let color = |value: Option<[f32; 3]>, default: Vec3| value.map_or(default, Vec3::from_array);
     Material {
@@ -202,9 +214,10 @@ fn convert_material(material: &tobj::Material, folder: &Path, library: &Path, wa
         specular: color(material.specular, fallback.specular),
         shininess: material.shininess.unwrap_or(fallback.shininess),
         opacity: material.dissolve.unwrap_or(fallback.opacity),
-        diffuse_texture: material.diffuse_texture.as_deref().and_then(|name| {
-            load_texture(name, folder, library, &material.name, warnings).map(Arc::new)
-        }),
+        diffuse_texture: material
+            .diffuse_texture
+            .as_deref()
+            .and_then(|name| load_texture(name, folder, library, &material.name, warnings).map(Arc::new)),
     }
 }
 
@@ -218,10 +231,7 @@ fn load_texture(
 ) -> Option<Texture> {
     // `map_Kd -o 1 1 tex.png`: options are not supported; the file name comes last.
     let file = if name.starts_with('-') {
-        warnings.push(format!(
-            "{}: map_Kd options of material `{material}` are ignored",
-            library.display()
-        ));
+        warnings.push(format!("{}: map_Kd options of material `{material}` are ignored", library.display()));
         name.split_whitespace().last().unwrap_or(name)
     } else {
         name
@@ -240,7 +250,12 @@ fn load_texture(
 }
 
 /// Warns about each `usemtl` that names no loaded material (tobj gives the part none).
-fn warn_unknown_materials(path: &Path, scan: &scan::ObjScan, materials: &[Material], warnings: &mut Vec<String>) {
+fn warn_unknown_materials(
+    path: &Path,
+    scan: &scan::ObjScan,
+    materials: &[Material],
+    warnings: &mut Vec<String>,
+) {
     for (line, name) in &scan.usemtls {
         if !materials.iter().any(|material| &material.name == name) {
             warnings.push(format!(
@@ -258,7 +273,8 @@ fn assemble(
     materials: Vec<Material>,
     warnings: &mut Vec<String>,
 ) -> Result<Mesh, MeshError> {
-    let models: Vec<tobj::Model> = models.into_iter().filter(|model| !model.mesh.indices.is_empty()).collect();
+    let models: Vec<tobj::Model> =
+        models.into_iter().filter(|model| !model.mesh.indices.is_empty()).collect();
     let all_have = |per_vertex: usize, data: fn(&tobj::Mesh) -> &Vec<f32>| {
         models.iter().all(|model| data(&model.mesh).len() * 3 == model.mesh.positions.len() * per_vertex)
     };

@@ -68,70 +68,120 @@ pub(crate) fn scan_obj(text: &str) -> Result<ObjScan, LineError> {
     Ok(scan)
 }
 
-fn scan_obj_line(number: usize, line: &str, scan: &mut ObjScan, counts: &mut ObjCounts) -> Result<(), LineProblem> {
+fn scan_obj_line(
+    number: usize,
+    line: &str,
+    scan: &mut ObjScan,
+    counts: &mut ObjCounts,
+) -> Result<(), LineProblem> {
+    let line = without_comment(line);
     let mut words = line.split_whitespace();
     let Some(keyword) = words.next() else { return Ok(()) };
-    let values: Vec<&str> = words.collect();
     match keyword {
         "v" => {
-            check_position(&values)?;
+            check_position(&Values::gather(words))?;
             counts.positions += 1;
         }
         "vt" => {
-            check_floats(keyword, &values, &[2, 3], "2 or 3")?;
+            check_floats(keyword, &Values::gather(words), &[2, 3], "2 or 3")?;
             counts.uvs += 1;
         }
         "vn" => {
-            check_floats(keyword, &values, &[3], "3")?;
+            check_floats(keyword, &Values::gather(words), &[3], "3")?;
             counts.normals += 1;
         }
-        "f" => scan.triangles += check_face(number, &values, counts)?,
-        "mtllib" => scan.mtllibs.push((number, tobj_rest_of_line(line, keyword)?)),
-        "usemtl" => scan.usemtls.push((number, tobj_rest_of_line(line, keyword)?)),
+        "f" => scan.triangles += check_face(number, words, counts)?,
+        "mtllib" => scan.mtllibs.push((number, required_name(line, keyword)?)),
+        "usemtl" => scan.usemtls.push((number, required_name(line, keyword)?)),
         _ => {}
     }
     Ok(())
 }
 
-/// The text after the first space, trimmed: how tobj reads `mtllib` and `usemtl` names.
-fn tobj_rest_of_line(line: &str, keyword: &str) -> Result<String, LineProblem> {
-    let name = line.split_once(' ').map(|(_, rest)| rest.trim()).unwrap_or_default();
+/// The name after a `mtllib`, `usemtl`, `o` or `g` keyword: the rest of the statement,
+/// trimmed, spaces inside kept (file and material names may contain them).
+fn name_after<'a>(statement: &'a str, keyword: &str) -> &'a str {
+    statement.trim_start().get(keyword.len()..).unwrap_or_default().trim()
+}
+
+/// [`name_after`], which must not be empty.
+fn required_name(statement: &str, keyword: &str) -> Result<String, LineProblem> {
+    let name = name_after(statement, keyword);
     if name.is_empty() {
         return Err(LineProblem::MissingName { keyword: keyword.to_string() });
     }
     Ok(name.to_string())
 }
 
+/// The first [`Values::CAPACITY`] values of a statement and how many it has in all,
+/// gathered without allocating (this runs once per line of files with millions of lines).
+pub(crate) struct Values<'a> {
+    items: [&'a str; Values::CAPACITY],
+    total: usize,
+}
+
+impl<'a> Values<'a> {
+    /// More than any statement checked here takes.
+    const CAPACITY: usize = 8;
+
+    /// Gathers the words after a keyword.
+    pub fn gather(words: impl Iterator<Item = &'a str>) -> Self {
+        let mut values = Values { items: [""; Values::CAPACITY], total: 0 };
+        for word in words {
+            if let Some(slot) = values.items.get_mut(values.total) {
+                *slot = word;
+            }
+            values.total += 1;
+        }
+        values
+    }
+
+    /// The values kept (all of them when there are at most [`Values::CAPACITY`]).
+    pub fn kept(&self) -> &[&'a str] {
+        &self.items[..self.total.min(Values::CAPACITY)]
+    }
+}
+
 /// `v x y z`, `v x y z w` (w ≠ 0; tobj divides by it) or `v x y z r g b` (colors ignored).
-fn check_position(values: &[&str]) -> Result<(), LineProblem> {
+fn check_position(values: &Values<'_>) -> Result<(), LineProblem> {
     let numbers = check_floats("v", values, &[3, 4, 6], "3, 4 (with w) or 6 (with a color)")?;
-    if let [x, y, z, w] = numbers[..] {
+    if values.total == 4 {
+        let (text, w) = (values.kept(), numbers[3]);
         if w == 0.0 {
             return Err(LineProblem::ZeroW);
         }
-        for (value, text) in [(x / w, values[0]), (y / w, values[1]), (z / w, values[2])] {
-            if !value.is_finite() {
-                return Err(LineProblem::NotFinite { keyword: "v".into(), text: format!("{text} / {}", values[3]) });
+        for k in 0..3 {
+            if !(numbers[k] / w).is_finite() {
+                return Err(LineProblem::NotFinite {
+                    keyword: "v".into(),
+                    text: format!("{} / {}", text[k], text[3]),
+                });
             }
         }
     }
     Ok(())
 }
 
-/// Parses every value as a finite `f32`, with one of the allowed counts.
+/// Parses every value as a finite `f32`, with one of the allowed counts (each at most
+/// [`Values::CAPACITY`]). Returns them in the first slots of an array.
 pub(crate) fn check_floats(
     keyword: &str,
-    values: &[&str],
+    values: &Values<'_>,
     counts: &[usize],
     expected: &'static str,
-) -> Result<Vec<f32>, LineProblem> {
-    if values.last().is_some_and(|text| text.ends_with('\\')) {
+) -> Result<[f32; Values::CAPACITY], LineProblem> {
+    let kept = values.kept();
+    if values.total == kept.len() && kept.last().is_some_and(|text| text.ends_with('\\')) {
         return Err(LineProblem::LineContinuation);
     }
-    if !counts.contains(&values.len()) {
-        return Err(LineProblem::WrongCount { keyword: keyword.to_string(), expected, found: values.len() });
+    if !counts.contains(&values.total) {
+        return Err(LineProblem::WrongCount { keyword: keyword.to_string(), expected, found: values.total });
     }
-    values.iter().map(|text| finite_float(keyword, text)).collect()
+    let mut numbers = [0.0; Values::CAPACITY];
+    for (number, text) in numbers.iter_mut().zip(kept) {
+        *number = finite_float(keyword, text)?;
+    }
+    Ok(numbers)
 }
 
 /// One finite `f32`, parsed exactly as tobj parses it (`f32::from_str`).
@@ -146,27 +196,34 @@ pub(crate) fn finite_float(keyword: &str, text: &str) -> Result<f32, LineProblem
 }
 
 /// Checks an `f` line and returns how many triangles it fans into.
-fn check_face(number: usize, values: &[&str], counts: &mut ObjCounts) -> Result<usize, LineProblem> {
-    if values.last().is_some_and(|text| text.ends_with('\\')) {
-        return Err(LineProblem::LineContinuation);
-    }
-    if values.len() < 3 {
-        return Err(LineProblem::TooFewFaceVertices { found: values.len() });
-    }
-    for text in values {
+fn check_face<'a>(
+    number: usize,
+    words: impl Iterator<Item = &'a str>,
+    counts: &mut ObjCounts,
+) -> Result<usize, LineProblem> {
+    let mut found = 0;
+    for text in words {
+        if text.ends_with('\\') {
+            return Err(LineProblem::LineContinuation);
+        }
         check_face_vertex(number, text, counts)?;
+        found += 1;
     }
-    Ok(values.len() - 2)
+    if found < 3 {
+        return Err(LineProblem::TooFewFaceVertices { found });
+    }
+    Ok(found - 2)
 }
 
 /// Checks one `v`, `v/vt`, `v//vn` or `v/vt/vn` against the elements defined so far.
 fn check_face_vertex(number: usize, text: &str, counts: &mut ObjCounts) -> Result<(), LineProblem> {
     let bad = || LineProblem::BadFaceVertex { text: text.to_string() };
-    let parts: Vec<&str> = text.split('/').collect();
-    if parts.len() > 3 || parts[0].is_empty() {
+    let mut parts = text.split('/');
+    let slots = [parts.next(), parts.next(), parts.next()];
+    if parts.next().is_some() || slots[0].is_none_or(str::is_empty) {
         return Err(bad());
     }
-    let slot = |i: usize| parts.get(i).copied().filter(|part| !part.is_empty());
+    let slot = |i: usize| slots[i].filter(|part| !part.is_empty());
     check_index(slot(0), "vertex", counts.positions, &bad)?;
     check_index(slot(1), "texture coordinate", counts.uvs, &bad)?;
     check_index(slot(2), "normal", counts.normals, &bad)?;
@@ -199,32 +256,59 @@ fn check_index(
     }
 }
 
-/// The text tobj should parse: without a byte-order mark, with `l` (polyline) lines
-/// blanked (tobj would otherwise fan a 3-point polyline into a triangle), and `v`
-/// colors dropped (gimbal does not use them, and a file where only some vertices have
-/// one makes tobj fail). Line numbers are preserved.
+/// `line` up to its first `#`: OBJ and MTL comments run to the end of the line.
+pub(crate) fn without_comment(line: &str) -> &str {
+    line.split_once('#').map_or(line, |(before, _)| before)
+}
+
+/// Whether the line has a comment after a statement (`v 1 2 3 # note`), which tobj would
+/// read as more values.
+fn has_inline_comment(line: &str) -> bool {
+    line.find('#').is_some_and(|at| !line[..at].trim().is_empty())
+}
+
+/// The text tobj should parse: inline comments cut off, names after `mtllib`, `usemtl`,
+/// `o` and `g` written as `keyword name`, `l` (polyline) lines blanked
+/// (tobj would otherwise fan a 3-point polyline into a triangle), and `v` colors
+/// dropped (gimbal does not use them, and a file where only some vertices have one
+/// makes tobj fail). Line numbers are preserved. Expects the byte-order mark removed.
 pub(crate) fn text_for_tobj(text: &str) -> Cow<'_, str> {
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let needs_rewrite = |line: &str| {
-        let mut words = line.split_whitespace();
+    let rewritten = |line: &str| -> Option<String> {
+        let statement = without_comment(line);
+        let mut words = statement.split_whitespace();
         match words.next() {
-            Some("l") => true,
-            Some("v") => words.count() == 6,
-            _ => false,
+            Some("l") => Some(String::new()),
+            Some("v") if words.clone().count() == 6 => {
+                Some(format!("v {}", words.take(3).collect::<Vec<_>>().join(" ")))
+            }
+            // tobj takes these names from after the line's first *space* and would
+            // misread `\tusemtl red` or `usemtl\tred`: give it `keyword name`.
+            Some(keyword @ ("mtllib" | "usemtl" | "o" | "g")) => {
+                let canonical = format!("{keyword} {}", name_after(statement, keyword));
+                (canonical != line).then_some(canonical)
+            }
+            _ if has_inline_comment(line) => Some(statement.to_string()),
+            _ => None,
         }
     };
-    if !numbered_lines(text).any(|(_, line)| needs_rewrite(line)) {
+    rewrite_lines(text, rewritten)
+}
+
+/// MTL text for tobj: inline comments cut off, line numbers preserved.
+pub(crate) fn mtl_for_tobj(text: &str) -> Cow<'_, str> {
+    rewrite_lines(text, |line| has_inline_comment(line).then(|| without_comment(line).to_string()))
+}
+
+/// Rewrites the lines `rewrite` returns a replacement for, copying only if there is one.
+fn rewrite_lines<'a>(text: &'a str, rewrite: impl Fn(&str) -> Option<String>) -> Cow<'a, str> {
+    if !numbered_lines(text).any(|(_, line)| rewrite(line).is_some()) {
         return Cow::Borrowed(text);
     }
     let mut out = String::with_capacity(text.len());
     for (_, line) in numbered_lines(text) {
-        if needs_rewrite(line) {
-            let words: Vec<&str> = line.split_whitespace().collect();
-            if words[0] == "v" {
-                out.push_str(&words[..4].join(" "));
-            }
-        } else {
-            out.push_str(line);
+        match rewrite(line) {
+            Some(replacement) => out.push_str(&replacement),
+            None => out.push_str(line),
         }
         out.push('\n');
     }
@@ -240,18 +324,22 @@ pub(crate) fn scan_mtl(text: &str) -> Result<(), LineError> {
 }
 
 fn scan_mtl_line(line: &str) -> Result<(), LineProblem> {
-    let trimmed = line.trim();
+    let trimmed = without_comment(line).trim();
     let mut words = trimmed.split_whitespace();
     let Some(keyword) = words.next() else { return Ok(()) };
-    let values: Vec<&str> = words.collect();
+    let values = Values::gather(words);
     let named = |keyword: &str| {
-        if values.is_empty() { Err(LineProblem::MissingName { keyword: keyword.to_string() }) } else { Ok(()) }
+        if values.total == 0 {
+            Err(LineProblem::MissingName { keyword: keyword.to_string() })
+        } else {
+            Ok(())
+        }
     };
     match keyword {
-        "newmtl" | "map_Ka" | "map_Kd" | "map_Ks" | "map_Bump" | "map_bump" | "map_Ns" | "map_ns" | "map_NS"
-        | "bump" | "map_d" => named(keyword)?,
+        "newmtl" | "map_Ka" | "map_Kd" | "map_Ks" | "map_Bump" | "map_bump" | "map_Ns" | "map_ns"
+        | "map_NS" | "bump" | "map_d" => named(keyword)?,
         "Ka" | "Kd" | "Ks" | "Ke" => {
-            for value in check_floats(keyword, &values, &[3], "3")? {
+            for &value in &check_floats(keyword, &values, &[3], "3")?[..3] {
                 at_least_zero(keyword, value)?;
             }
         }
@@ -264,7 +352,7 @@ fn scan_mtl_line(line: &str) -> Result<(), LineProblem> {
             }
         }
         "illum" => {
-            let text = values.first().copied().unwrap_or_default();
+            let text = values.kept().first().copied().unwrap_or_default();
             if text.parse::<u8>().is_err() {
                 return Err(LineProblem::NotANumber { keyword: keyword.into(), text: text.into() });
             }
@@ -274,7 +362,7 @@ fn scan_mtl_line(line: &str) -> Result<(), LineProblem> {
     Ok(())
 }
 
-fn single_float(keyword: &str, values: &[&str]) -> Result<f32, LineProblem> {
+fn single_float(keyword: &str, values: &Values<'_>) -> Result<f32, LineProblem> {
     Ok(check_floats(keyword, values, &[1], "1")?[0])
 }
 
