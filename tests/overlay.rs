@@ -185,8 +185,11 @@ fn oracle_depth(mesh: &Mesh, mvp: Mat4, width: u32, height: u32) -> DepthBuffer 
     DepthBuffer { width, height, depth }
 }
 
+/// A 3D segment.
+type Segment = (Vec3, Vec3);
+
 /// The cube's 12 edges split into the 9 seen from the eye and the 3 at the far corner (−1, −1, −1).
-fn cube_edges() -> (Vec<(Vec3, Vec3)>, Vec<(Vec3, Vec3)>) {
+fn cube_edges() -> (Vec<Segment>, Vec<Segment>) {
     let mesh = cube();
     let (mut visible, mut hidden) = (Vec::new(), Vec::new());
     for a in 0..8usize {
@@ -202,7 +205,7 @@ fn cube_edges() -> (Vec<(Vec3, Vec3)>, Vec<(Vec3, Vec3)>) {
 
 /// For each edge, the pixels under points 15 %..85 % along its projection that lie
 /// at least 4 px from every edge of `others`; how many of them are drawn, and how many there are.
-fn drawn_along(pixmap: &Pixmap, edges: &[(Vec3, Vec3)], others: &[(Vec3, Vec3)]) -> (usize, usize) {
+fn drawn_along(pixmap: &Pixmap, edges: &[Segment], others: &[Segment]) -> (usize, usize) {
     let mvp = cube_mvp();
     let project = |p: Vec3| screen_of(mvp, p, CUBE_SIZE, CUBE_SIZE).truncate();
     let (mut drawn, mut total) = (0, 0);

@@ -50,8 +50,9 @@ pub(crate) fn clip_segment(a: Vec4, b: Vec4) -> Option<(f32, f32)> {
     let (from, to) = (plane_distances(a), plane_distances(b));
     let (mut t_start, mut t_end) = (0.0_f32, 1.0_f32);
     for (&da, &db) in from.iter().zip(to.iter()) {
-        // `!(d >= 0)` also counts a NaN distance as outside.
-        let (a_out, b_out) = (!(da >= 0.0), !(db >= 0.0));
+        // A NaN distance (from an overflow) counts as outside.
+        let outside = |d: f32| d.is_nan() || d < 0.0;
+        let (a_out, b_out) = (outside(da), outside(db));
         if a_out && b_out {
             return None;
         }

@@ -47,6 +47,7 @@ pub mod coverage;
 pub mod depth_image;
 mod grid;
 mod lights;
+pub mod painter;
 mod prepare;
 mod resolve;
 pub mod settings;

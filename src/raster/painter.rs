@@ -1,0 +1,290 @@
+//! The painter's algorithm (`--raster painter`): triangles sorted back to front
+//! and filled as anti-aliased tiny-skia paths, one flat color each.
+//!
+//! It exists for two reasons: flat-shaded low-poly slide figures get smooth,
+//! analytically anti-aliased edges without supersampling, and a slide can show
+//! *why* the z-buffer exists. Sorting whole triangles by one depth cannot be
+//! right when triangles intersect or overlap cyclically: one of them is simply
+//! painted over the other. The default renderer stays [`super::render`].
+//!
+//! Per triangle, in this order:
+//! 1. object → world (`model`), world → clip (`projection · view`);
+//! 2. facing from the sign of `det[xyw]` of the three clip corners (the screen
+//!    winding, but defined even when a corner is behind the eye), flipped for a
+//!    mirroring model as the z-buffer does; culled as [`Settings::cull`](super::Settings::cull) says;
+//! 3. clipped in clip space against `w > 0`, the near and far planes and the
+//!    guard band (the z-buffer's clipper), so nothing is divided by `w ≤ 0`;
+//! 4. one flat color: the z-buffer's flat shading (ambient·Ka + Lambert +
+//!    Blinn-Phong specular with the world-space face normal at the centroid,
+//!    two-sided), for every lit mode; `Unlit` is the diffuse color, `Normals`
+//!    the face normal. Textures and vertex normals are not used.
+//!
+//! Then all triangles are sorted by **mean view depth**, the mean of the
+//! three corners' view-space z, farthest first, with a stable sort: ties keep
+//! submission order (items in order, triangles in index order). Each is filled
+//! with tiny-skia's anti-aliased, non-zero fill over the frame's background.
+//!
+//! Known limits, by design: intersecting or cyclically overlapping triangles
+//! come out wrong (that is the point of the slide); neighbouring triangles
+//! show faint seams, because each edge's coverage is blended twice (once per
+//! triangle) instead of summed; there is no depth buffer to return.
+
+use glam::{Vec2, Vec3, Vec4};
+use tiny_skia::{FillRule, Paint, PathBuilder, Pixmap, PremultipliedColorU8, Transform};
+
+use super::clip::{Outcode, clip_triangle, outcode};
+use super::lights::{LightSet, Reflectance, Viewer};
+use super::viewport::{MAX_SIDE, Viewport};
+use super::{Background, Cull, DrawItem, Frame, RenderError, Shading};
+use crate::color::linear_to_srgb8;
+use crate::mesh::{Material, Mesh};
+
+/// Most corners of a clipped triangle: 3, plus one per clip plane.
+const MAX_CORNERS: usize = super::clip::MAX_POLYGON;
+
+/// One triangle ready to be filled.
+#[derive(Debug, Clone, Copy)]
+struct Fill {
+    /// Mean view-space z of the three corners; more negative is farther.
+    view_depth: f32,
+    /// Opaque sRGB color.
+    color: [u8; 3],
+    /// Screen-space corners of the clipped polygon; the first `len` are meaningful.
+    corners: [Vec2; MAX_CORNERS],
+    len: usize,
+}
+
+/// Renders `frame` with the painter's algorithm into a new pixmap.
+///
+/// # Errors
+/// [`RenderError::BadSize`] for a side of 0 or above 16384,
+/// [`RenderError::InvalidMesh`] for a mesh whose indices or normals break
+/// [`Mesh`]'s guarantees. Triangles with non-finite coordinates are dropped.
+///
+/// ```
+/// use gimbal::light::Lighting;
+/// use gimbal::mesh::Mesh;
+/// use gimbal::raster::painter::render_painter;
+/// use gimbal::raster::{DrawItem, Frame, Settings, Shading};
+/// use glam::{Mat4, Vec3};
+///
+/// // A white triangle over the lower-left half of an 8×8 image, orthographic.
+/// let mesh = Mesh {
+///     positions: vec![Vec3::new(-1.0, -1.0, -1.0), Vec3::new(1.0, -1.0, -1.0), Vec3::new(-1.0, 1.0, -1.0)],
+///     normals: vec![Vec3::Z; 3],
+///     indices: vec![0, 1, 2],
+///     ..Mesh::default()
+/// };
+/// let frame = Frame {
+///     items: vec![DrawItem { mesh: &mesh, model: Mat4::IDENTITY, shading: Shading::Unlit, color: Some(Vec3::ONE) }],
+///     view: Mat4::IDENTITY,
+///     projection: glam::camera::rh::proj::directx::orthographic(-1.0, 1.0, -1.0, 1.0, 0.0, 2.0),
+///     lighting: Lighting::default(),
+///     settings: Settings { width: 8, height: 8, ..Settings::default() },
+/// };
+/// let image = render_painter(&frame).unwrap();
+/// assert_eq!(image.pixel(1, 6).unwrap().alpha(), 255); // lower left: inside
+/// assert_eq!(image.pixel(6, 1).unwrap().alpha(), 0); // upper right: background
+/// // The diagonal passes through the centres of pixels (i, 7 − i): about half covered.
+/// let edge = image.pixel(3, 4).unwrap().alpha();
+/// assert!(edge > 64 && edge < 192, "anti-aliased edge: {edge}");
+/// ```
+pub fn render_painter(frame: &Frame) -> Result<Pixmap, RenderError> {
+    let (width, height) = (frame.settings.width, frame.settings.height);
+    let viewport = Viewport::new(width, height)?;
+    let mut pixmap =
+        Pixmap::new(width, height).ok_or(RenderError::BadSize { width, height, max: MAX_SIDE })?;
+    for (index, item) in frame.items.iter().enumerate() {
+        validate(index, item.mesh)?;
+    }
+    fill_background(&mut pixmap, frame.settings.background);
+    let lights = LightSet::new(&frame.lighting, Viewer::of_camera(frame.view, frame.projection));
+    let mut fills = Vec::with_capacity(frame.items.iter().map(|item| item.mesh.triangle_count()).sum());
+    for item in &frame.items {
+        collect_item(frame, item, &viewport, &lights, &mut fills);
+    }
+    // Farthest first; `sort_by` is stable, so equal depths keep submission order.
+    fills.sort_by(|a, b| a.view_depth.total_cmp(&b.view_depth));
+    paint(&mut pixmap, &fills);
+    Ok(pixmap)
+}
+
+/// Checks the mesh guarantees the painter indexes by (same rules as the z-buffer).
+fn validate(item: usize, mesh: &Mesh) -> Result<(), RenderError> {
+    let bad = |reason: String| Err(RenderError::InvalidMesh { item, reason });
+    let count = mesh.positions.len();
+    if !mesh.indices.len().is_multiple_of(3) {
+        return bad(format!("{} indices is not a multiple of 3", mesh.indices.len()));
+    }
+    if let Some(&max) = mesh.indices.iter().max()
+        && max as usize >= count
+    {
+        return bad(format!("index {max} is out of range for {count} vertices"));
+    }
+    if mesh.normals.len() != count {
+        return bad(format!("{} normals for {count} positions", mesh.normals.len()));
+    }
+    Ok(())
+}
+
+/// Fills every pixel with the background, encoded as the z-buffer's resolve does.
+fn fill_background(pixmap: &mut Pixmap, background: Background) {
+    let pixel = match background {
+        Background::Transparent => PremultipliedColorU8::TRANSPARENT,
+        Background::Color(color) => super::resolve::encode_pixel(super::resolve::premultiplied(color)),
+    };
+    pixmap.pixels_mut().fill(pixel);
+}
+
+/// The material of each triangle: its part's, else the default one.
+fn part_materials(mesh: &Mesh) -> impl Iterator<Item = Option<&Material>> {
+    let mut parts = mesh.parts.iter().peekable();
+    (0..mesh.triangle_count() as u32).map(move |triangle| {
+        // Parts are in order: skip those that end at or before this triangle.
+        while parts.next_if(|p| p.first_triangle.saturating_add(p.triangle_count) <= triangle).is_some() {}
+        let part = parts.peek().filter(|p| p.first_triangle <= triangle)?;
+        part.material.and_then(|m| mesh.materials.get(m))
+    })
+}
+
+/// Transforms, culls, clips and shades the triangles of one item into `fills`.
+fn collect_item(
+    frame: &Frame,
+    item: &DrawItem,
+    viewport: &Viewport,
+    lights: &LightSet,
+    fills: &mut Vec<Fill>,
+) {
+    let mesh = item.mesh;
+    let model_view = frame.view * item.model;
+    let model_view_projection = frame.projection * model_view;
+    let mirrored = glam::Mat3::from_mat4(item.model).determinant() < 0.0;
+    let default_material = Material::default();
+    let guard = viewport.guard_band();
+    for (corners, material) in mesh.indices.chunks_exact(3).zip(part_materials(mesh)) {
+        // Invariant (validated): every index is < positions.len().
+        let object = [0, 1, 2].map(|k| mesh.positions[corners[k] as usize]);
+        let clip = object.map(|p| model_view_projection * p.extend(1.0));
+        let Some(front) = faces_viewer(clip, mirrored) else { continue };
+        let culled = match frame.settings.cull {
+            Cull::Back => !front,
+            Cull::Front => front,
+            Cull::None => false,
+        };
+        if culled {
+            continue;
+        }
+        let Some((screen, len)) = clip_to_screen(clip, viewport, guard) else { continue };
+        let view_z = object.map(|p| model_view.transform_point3(p).z);
+        let world = object.map(|p| item.model.project_point3(p));
+        let material = material.unwrap_or(&default_material);
+        let color = face_color(item, material, world, front, mirrored, lights);
+        fills.push(Fill {
+            view_depth: (view_z[0] + view_z[1] + view_z[2]) / 3.0,
+            color: color.to_array().map(linear_to_srgb8),
+            corners: screen,
+            len,
+        });
+    }
+}
+
+/// Whether the triangle faces the viewer: `det[xyw]` of its clip corners is the
+/// screen-space signed area times `w₀w₁w₂` (positive counter-clockwise, +y up),
+/// i.e. which side of the triangle's plane the eye is on. `None` for an edge-on
+/// (zero) or non-finite determinant: nothing to fill.
+fn faces_viewer(clip: [Vec4; 3], mirrored: bool) -> Option<bool> {
+    let [a, b, c] = clip.map(|c| Vec3::new(c.x, c.y, c.w));
+    let det = a.dot(b.cross(c));
+    if det == 0.0 || !det.is_finite() {
+        return None;
+    }
+    Some((det > 0.0) != mirrored)
+}
+
+/// The visible part of a triangle in pixel coordinates, clipped before the divide;
+/// `None` when nothing is left.
+fn clip_to_screen(
+    clip: [Vec4; 3],
+    viewport: &Viewport,
+    guard: (f32, f32),
+) -> Option<([Vec2; MAX_CORNERS], usize)> {
+    let codes = clip.map(|c| outcode(c, guard));
+    if codes.iter().any(|c| c.is_non_finite()) {
+        return None;
+    }
+    if !codes[0].intersection(codes[1]).intersection(codes[2]).is_empty() {
+        return None; // wholly outside one plane
+    }
+    let mut screen = [Vec2::ZERO; MAX_CORNERS];
+    let mut place = |i: usize, c: Vec4| {
+        // Clipped (or inside) vertices have w > 0, so this divide is safe and `Some`.
+        let point = viewport.clip_to_screen(c)?;
+        screen[i] = Vec2::new(point.x, point.y);
+        Some(())
+    };
+    if codes.iter().all(|c| *c == Outcode::EMPTY) {
+        for (i, &c) in clip.iter().enumerate() {
+            place(i, c)?;
+        }
+        return Some((screen, 3));
+    }
+    let polygon = clip_triangle(clip, codes, guard);
+    if polygon.len < 3 {
+        return None;
+    }
+    for (i, vertex) in polygon.vertices[..polygon.len].iter().enumerate() {
+        place(i, vertex.clip)?;
+    }
+    Some((screen, polygon.len))
+}
+
+/// The triangle's one color, linear RGB (see the module docs for the modes).
+fn face_color(
+    item: &DrawItem,
+    material: &Material,
+    world: [Vec3; 3],
+    front: bool,
+    mirrored: bool,
+    lights: &LightSet,
+) -> Vec3 {
+    let diffuse = item.color.unwrap_or(material.diffuse);
+    // The winding normal points outwards unless the model mirrors; lit modes are
+    // two-sided, so a triangle seen from behind is lit on its back.
+    let outward = (world[1] - world[0]).cross(world[2] - world[0]).normalize_or_zero()
+        * if mirrored { -1.0 } else { 1.0 };
+    match item.shading {
+        Shading::Unlit => diffuse,
+        Shading::Normals => (outward + Vec3::ONE) * 0.5,
+        Shading::Flat | Shading::Gouraud | Shading::Phong => {
+            let normal = if front { outward } else { -outward };
+            let centroid = (world[0] + world[1] + world[2]) * (1.0 / 3.0);
+            let reflectance = Reflectance { specular: material.specular, shininess: material.shininess };
+            let terms = lights.terms(centroid, normal, &reflectance);
+            lights.ambient * material.ambient + diffuse * terms.diffuse + terms.specular
+        }
+    }
+}
+
+/// Fills the sorted triangles in order, reusing one path allocation.
+fn paint(pixmap: &mut Pixmap, fills: &[Fill]) {
+    let mut paint = Paint { anti_alias: true, ..Paint::default() };
+    let mut builder = PathBuilder::new();
+    for fill in fills {
+        // Invariant: `len ≥ 3`, checked when the fill was made.
+        let [first, rest @ ..] = &fill.corners[..fill.len] else { continue };
+        builder.move_to(first.x, first.y);
+        for corner in rest {
+            builder.line_to(corner.x, corner.y);
+        }
+        builder.close();
+        // `finish` refuses degenerate (e.g. zero-area) paths; the builder is then spent.
+        let Some(path) = builder.finish() else {
+            builder = PathBuilder::new();
+            continue;
+        };
+        let [r, g, b] = fill.color;
+        paint.set_color_rgba8(r, g, b, 255);
+        pixmap.fill_path(&path, &paint, FillRule::Winding, Transform::identity(), None);
+        builder = path.clear();
+    }
+}
