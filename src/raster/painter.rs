@@ -85,8 +85,8 @@ struct Fill {
 /// let image = render_painter(&frame).unwrap();
 /// assert_eq!(image.pixel(1, 6).unwrap().alpha(), 255); // lower left: inside
 /// assert_eq!(image.pixel(6, 1).unwrap().alpha(), 0); // upper right: background
-/// // The diagonal passes through the centres of pixels (i, 7 − i): about half covered.
-/// let edge = image.pixel(3, 4).unwrap().alpha();
+/// // The hypotenuse runs through the centres of the pixels (i, i): about half covered.
+/// let edge = image.pixel(3, 3).unwrap().alpha();
 /// assert!(edge > 64 && edge < 192, "anti-aliased edge: {edge}");
 /// ```
 pub fn render_painter(frame: &Frame) -> Result<Pixmap, RenderError> {
