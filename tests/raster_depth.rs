@@ -1,0 +1,121 @@
+//! Depth testing and determinism.
+
+mod raster_support;
+
+use glam::{Mat4, Vec3};
+use gimbal::light::Lighting;
+use gimbal::raster::{DrawItem, Frame, Shading, Ssaa, render};
+use raster_support::*;
+
+fn colored<'a>(meshes: &[(&'a gimbal::mesh::Mesh, Vec3)], view: Mat4, projection: Mat4, ssaa: Ssaa) -> Frame<'a> {
+    Frame {
+        items: meshes
+            .iter()
+            .map(|(m, c)| DrawItem { mesh: m, model: Mat4::IDENTITY, shading: Shading::Unlit, color: Some(*c) })
+            .collect(),
+        view,
+        projection,
+        lighting: Lighting::default(),
+        settings: settings(90, 70, ssaa),
+    }
+}
+
+const RED: Vec3 = Vec3::new(1.0, 0.0, 0.0);
+const BLUE: Vec3 = Vec3::new(0.0, 0.0, 1.0);
+
+fn camera() -> (Mat4, Mat4) {
+    let view = glam::camera::rh::view::look_at_mat4(Vec3::new(0.7, 0.4, 3.0), Vec3::ZERO, Vec3::Y);
+    (view, glam::camera::rh::proj::directx::perspective(0.9, 90.0 / 70.0, 0.5, 10.0))
+}
+
+#[test]
+fn overlapping_quads_give_the_same_image_in_both_orders() {
+    let (view, projection) = camera();
+    let near = rect(-1.0, -1.0, 0.5, 0.5, 0.3);
+    let far = rect(-0.5, -0.5, 1.0, 1.0, -0.3);
+    for ssaa in [Ssaa::X1, Ssaa::X4] {
+        let a = render(&colored(&[(&near, RED), (&far, BLUE)], view, projection, ssaa)).unwrap();
+        let b = render(&colored(&[(&far, BLUE), (&near, RED)], view, projection, ssaa)).unwrap();
+        assert_eq!(a.color.data(), b.color.data(), "{ssaa:?}");
+        assert_eq!(a.depth, b.depth);
+    }
+    // In the overlap the nearer (red) quad wins: the image centre is in both.
+    let a = render(&colored(&[(&far, BLUE), (&near, RED)], view, projection, Ssaa::X1)).unwrap();
+    let p = a.color.pixel(45, 35).unwrap();
+    assert_eq!((p.red(), p.green(), p.blue()), (255, 0, 0));
+}
+
+#[test]
+fn intersecting_quads_give_the_same_image_in_both_orders() {
+    let (view, projection) = camera();
+    // A vertical quad in z = 0 and one tilted through it: they cross along a line.
+    let upright = rect(-1.0, -1.0, 1.0, 1.0, 0.0);
+    let tilted = gimbal::mesh::Mesh {
+        positions: vec![
+            Vec3::new(-1.1, -0.9, -0.73),
+            Vec3::new(1.1, -0.9, -0.73),
+            Vec3::new(1.1, 0.9, 0.61),
+            Vec3::new(-1.1, 0.9, 0.61),
+        ],
+        ..upright.clone()
+    };
+    for ssaa in [Ssaa::X1, Ssaa::X16] {
+        let a = render(&colored(&[(&upright, RED), (&tilted, BLUE)], view, projection, ssaa)).unwrap();
+        let b = render(&colored(&[(&tilted, BLUE), (&upright, RED)], view, projection, ssaa)).unwrap();
+        assert_eq!(a.color.data(), b.color.data(), "{ssaa:?}");
+        let colors: std::collections::HashSet<_> = a.color.pixels().iter().map(|p| (p.red(), p.blue())).collect();
+        assert!(colors.contains(&(255, 0)) && colors.contains(&(0, 255)), "both quads show");
+    }
+}
+
+#[test]
+fn depth_buffer_holds_ndc_depth_of_the_nearest_surface() {
+    // Face-on quad at view z = −4 with near 1, far 9: NDC depth (glam's matrix as the oracle).
+    let projection = glam::camera::rh::proj::directx::perspective(1.0, 1.0, 1.0, 9.0);
+    let clip = projection * glam::Vec4::new(0.0, 0.0, -4.0, 1.0);
+    let expected = clip.z / clip.w;
+    let quad = rect(-1.0, -1.0, 1.0, 1.0, -4.0);
+    let behind = rect(-2.0, -2.0, 2.0, 2.0, -6.0);
+    let f = frame(&[&behind, &quad], Mat4::IDENTITY, projection, settings(40, 40, Ssaa::X4));
+    let rendered = render(&f).unwrap();
+    assert!((rendered.depth.depth[20 * 40 + 20] - expected).abs() < 2e-7);
+    let png = gimbal::raster::depth_image::encode_png(&rendered.depth).unwrap();
+    let mut reader = png::Decoder::new(std::io::Cursor::new(png)).read_info().unwrap();
+    let mut bytes = vec![0; reader.output_buffer_size().unwrap()];
+    reader.next_frame(&mut bytes).unwrap();
+    let centre = u16::from_be_bytes([bytes[2 * (20 * 40 + 20)], bytes[2 * (20 * 40 + 20) + 1]]);
+    assert_eq!(centre, gimbal::raster::depth_image::depth_code(rendered.depth.depth[20 * 40 + 20]));
+    // By hand: z_ndc = f/(f − n)·(1 − n/d) = 9/8 · 3/4 = 0.84375 → 1 + round(0.15625 · 65534) = 10241.
+    assert!((i32::from(centre) - 10241).abs() <= 1, "{centre}");
+    assert_eq!(u16::from_be_bytes([bytes[0], bytes[1]]), 0, "nothing drawn in the corner: black");
+}
+
+#[test]
+fn one_thread_and_eight_threads_give_identical_bytes() {
+    let ball = sphere(1.0, 256, 128); // ~65k triangles: 16 setup chunks
+    let torus_like = grid(-3.0, -3.0, 3.0, 3.0, -1.5, 120);
+    let view = glam::camera::rh::view::look_at_mat4(Vec3::new(0.5, 1.2, 2.6), Vec3::ZERO, Vec3::Y);
+    let projection = glam::camera::rh::proj::directx::perspective(0.9, 4.0 / 3.0, 0.1, 20.0);
+    let make = |shading| Frame {
+        items: vec![
+            DrawItem { mesh: &ball, model: Mat4::IDENTITY, shading, color: None },
+            DrawItem { mesh: &torus_like, model: Mat4::from_rotation_x(-1.2), shading, color: Some(Vec3::new(0.2, 0.5, 0.3)) },
+        ],
+        view,
+        projection,
+        lighting: Lighting::default(),
+        settings: gimbal::raster::Settings { width: 400, height: 300, ssaa: Ssaa::X4, ..Default::default() },
+    };
+    for shading in [Shading::Phong, Shading::Normals] {
+        let frame = make(shading);
+        let in_pool = |threads| {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+            pool.install(|| render(&frame).unwrap())
+        };
+        let one = in_pool(1);
+        let eight = in_pool(8);
+        assert_eq!(one.color.data(), eight.color.data(), "{shading:?}");
+        assert_eq!(one.depth, eight.depth);
+        assert!(one.color.pixels().iter().filter(|p| p.alpha() == 255).count() > 30_000);
+    }
+}
