@@ -7,47 +7,45 @@
 //! | near | `z ≥ 0` |
 //! | far | `z ≤ w` |
 //! | positive w | `w ≥ MIN_W` |
-//! | guard band | `−G·w ≤ x ≤ G·w`, `−G·w ≤ y ≤ G·w` |
+//! | guard band | `−gx·w ≤ x ≤ gx·w`, `−gy·w ≤ y ≤ gy·w` |
 //!
-//! Lines stay straight under projection, so cutting them at the guard band
-//! (G = [`GUARD_BAND`] viewports wide) changes no visible pixel; it only keeps
-//! screen coordinates bounded for tiny-skia and bounds the work of splitting a
+//! The guard band is the rasterizer's (`Viewport::guard_band`, 8192 pixels
+//! beyond each side of the image). Lines stay straight under projection, so
+//! cutting them there changes no visible pixel; it only keeps screen
+//! coordinates bounded for tiny-skia and bounds the work of splitting a
 //! segment into depth-tested pieces. The `w ≥ MIN_W` plane matters only for
 //! unusual matrices: with glam's `perspective_rh`, `z ≥ 0` already implies
 //! `w ≥ near > 0`.
 
 use glam::Vec4;
 
-/// Half-width of the guard band in NDC units: segments are cut at `|x|, |y| ≤ G·w`.
-pub(crate) const GUARD_BAND: f32 = 8.0;
-
 /// The smallest `w` kept, so the divide never meets zero.
 const MIN_W: f32 = 1e-6;
 
 /// Signed distances of a clip-space point to the seven planes, inside ≥ 0.
-fn plane_distances(clip: Vec4) -> [f32; 7] {
-    let band = GUARD_BAND * clip.w;
+fn plane_distances(clip: Vec4, (gx, gy): (f32, f32)) -> [f32; 7] {
     [
-        clip.z,          // near
-        clip.w - clip.z, // far
-        clip.w - MIN_W,  // in front of the eye
-        band + clip.x,   // guard left
-        band - clip.x,   // guard right
-        band + clip.y,   // guard bottom
-        band - clip.y,   // guard top
+        clip.z,               // near
+        clip.w - clip.z,      // far
+        clip.w - MIN_W,       // in front of the eye
+        gx * clip.w + clip.x, // guard left
+        gx * clip.w - clip.x, // guard right
+        gy * clip.w + clip.y, // guard bottom
+        gy * clip.w - clip.y, // guard top
     ]
 }
 
-/// Clips the segment `a`–`b` (clip space) to the planes above, Liang–Barsky style.
+/// Clips the segment `a`–`b` (clip space) to the planes above, Liang–Barsky style;
+/// `guard` holds the guard band's half extents in units of `w`.
 ///
 /// Returns the kept part as parameters `(t_start, t_end)` along `a → b`, with
 /// `0 ≤ t_start ≤ t_end ≤ 1`, or `None` when nothing is inside. A segment
 /// with a non-finite coordinate (or whose distances overflow) is rejected.
-pub(crate) fn clip_segment(a: Vec4, b: Vec4) -> Option<(f32, f32)> {
+pub(crate) fn clip_segment(a: Vec4, b: Vec4, guard: (f32, f32)) -> Option<(f32, f32)> {
     if !(a.is_finite() && b.is_finite()) {
         return None;
     }
-    let (from, to) = (plane_distances(a), plane_distances(b));
+    let (from, to) = (plane_distances(a, guard), plane_distances(b, guard));
     let (mut t_start, mut t_end) = (0.0_f32, 1.0_f32);
     for (&da, &db) in from.iter().zip(to.iter()) {
         // A NaN distance (from an overflow) counts as outside.
@@ -73,11 +71,13 @@ pub(crate) fn clip_segment(a: Vec4, b: Vec4) -> Option<(f32, f32)> {
 mod tests {
     use super::*;
 
+    const GUARD: (f32, f32) = (2.0, 2.0);
+
     #[test]
     fn a_segment_inside_is_kept_whole() {
         let a = Vec4::new(-0.5, 0.0, 0.5, 1.0);
         let b = Vec4::new(0.5, 0.2, 0.7, 1.0);
-        assert_eq!(clip_segment(a, b), Some((0.0, 1.0)));
+        assert_eq!(clip_segment(a, b, GUARD), Some((0.0, 1.0)));
     }
 
     #[test]
@@ -85,19 +85,19 @@ mod tests {
         // z goes from −1 to 3 while w stays 1: z = 0 at t = 1/4.
         let a = Vec4::new(0.0, 0.0, -1.0, 1.0);
         let b = Vec4::new(0.0, 0.0, 3.0, 4.0);
-        assert_eq!(clip_segment(a, b), Some((0.25, 1.0)));
+        assert_eq!(clip_segment(a, b, GUARD), Some((0.25, 1.0)));
     }
 
     #[test]
     fn a_segment_wholly_behind_is_rejected() {
         let a = Vec4::new(0.0, 0.0, -1.0, -1.0);
         let b = Vec4::new(1.0, 0.0, -2.0, -2.0);
-        assert_eq!(clip_segment(a, b), None);
+        assert_eq!(clip_segment(a, b, GUARD), None);
     }
 
     #[test]
     fn nan_is_rejected() {
         let a = Vec4::new(f32::NAN, 0.0, 0.5, 1.0);
-        assert_eq!(clip_segment(a, Vec4::new(0.0, 0.0, 0.5, 1.0)), None);
+        assert_eq!(clip_segment(a, Vec4::new(0.0, 0.0, 0.5, 1.0), GUARD), None);
     }
 }

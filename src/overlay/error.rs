@@ -9,13 +9,15 @@ pub enum OverlayError {
         /// The matrix, as glam prints it.
         matrix: String,
     },
-    /// The viewport has a zero side.
-    #[error("the viewport must be at least 1×1 pixels, got {width}×{height}")]
-    EmptyViewport {
+    /// The viewport has a side of 0 or beyond the rasterizer's maximum.
+    #[error("the viewport is {width}×{height} pixels: each side must be 1..={max}")]
+    BadViewport {
         /// Width in pixels.
         width: u32,
         /// Height in pixels.
         height: u32,
+        /// The largest side accepted.
+        max: u32,
     },
     /// The depth buffer and the image differ in size.
     #[error("the depth buffer is {depth_width}×{depth_height} but the image is {width}×{height}")]

@@ -46,6 +46,6 @@ mod wireframe;
 pub use error::OverlayError;
 pub use occlusion::{DEPTH_BIAS, DEPTH_SLOPE_FACTOR};
 pub use primitives::{Axes, Grid, MAX_GRID_CELLS, draw_arrow, draw_axes, draw_grid, draw_polyline};
-pub use projector::{Projector, ndc_to_screen};
+pub use projector::Projector;
 pub use style::{HiddenLines, LineStyle};
 pub use wireframe::{EdgeSelection, WireframeStyle, draw_wireframe};
