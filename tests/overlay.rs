@@ -6,12 +6,13 @@
 //! this file (every pixel centre against every triangle), not from the rasterizer.
 
 use gimbal::color::LinearRgba;
+use gimbal::light::Lighting;
 use gimbal::mesh::Mesh;
 use gimbal::overlay::{
     Axes, EdgeSelection, Grid, HiddenLines, LineStyle, OverlayError, Projector, WireframeStyle, draw_arrow,
-    draw_axes, draw_grid, draw_polyline, draw_wireframe,
+    draw_axes, draw_frame_wireframe, draw_grid, draw_polyline, draw_wireframe,
 };
-use gimbal::raster::DepthBuffer;
+use gimbal::raster::{DepthBuffer, DrawItem, Frame, Settings, Shading, Ssaa, render};
 use gimbal::transform::trig;
 use glam::camera::rh::proj::directx::{orthographic, perspective};
 use glam::camera::rh::view::look_at_mat4 as look_at;
@@ -280,6 +281,91 @@ fn all_edges_of_the_cube_include_the_face_diagonals() {
     // The centre of the face x = +1 lies on its diagonal.
     assert!(alpha(&all, centre.x as i32, centre.y as i32) > 0);
     assert_eq!(alpha(&features, centre.x as i32, centre.y as i32), 0);
+}
+
+#[test]
+fn hidden_lines_are_removed_with_the_rasterizers_own_depth_buffer() {
+    // The same check against the real z-buffer (4 samples per pixel, the nearest
+    // kept per pixel), over its shaded image.
+    let mesh = cube();
+    let frame = Frame {
+        items: vec![DrawItem { mesh: &mesh, model: Mat4::IDENTITY, shading: Shading::Phong, color: None }],
+        view: look_at(Vec3::new(4.2, 3.4, 2.9), Vec3::ZERO, Vec3::Y),
+        projection: perspective(trig::radians(40.0), 1.0, 0.5, 20.0),
+        lighting: Lighting::default(),
+        settings: Settings { width: CUBE_SIZE, height: CUBE_SIZE, ssaa: Ssaa::X4, ..Settings::default() },
+    };
+    let rendered = render(&frame).unwrap();
+    let wire = |hidden| WireframeStyle {
+        line: LineStyle { color: LinearRgba::opaque(Vec3::X), width: 1.5, hidden },
+        edges: EdgeSelection::Feature { crease_angle: EdgeSelection::DEFAULT_CREASE_ANGLE },
+    };
+    // Alone on a transparent pixmap, to count the line's own pixels.
+    let mut alone = Pixmap::new(CUBE_SIZE, CUBE_SIZE).unwrap();
+    draw_frame_wireframe(&mut alone, Some(&rendered.depth), &frame, &wire(HiddenLines::Removed)).unwrap();
+    let (visible, hidden) = cube_edges();
+    let (drawn, total) = drawn_along(&alone, &visible, &hidden);
+    assert_eq!(drawn, total, "visible edges must be drawn everywhere");
+    let (drawn, total) = drawn_along(&alone, &hidden, &visible);
+    assert!(total > 100);
+    assert_eq!(drawn, 0, "hidden edges must not be drawn");
+    // Over the shaded image: the grey cube turns red exactly under the alone-drawn lines.
+    let mut over = rendered.color.clone();
+    draw_frame_wireframe(&mut over, Some(&rendered.depth), &frame, &wire(HiddenLines::Removed)).unwrap();
+    for (i, (line, pixel)) in alone.pixels().iter().zip(over.pixels()).enumerate() {
+        if line.alpha() == 255 {
+            assert_eq!((pixel.red(), pixel.green(), pixel.alpha()), (255, 0, 255), "pixel {i}");
+        } else if line.alpha() == 0 {
+            assert_eq!(pixel, &rendered.color.pixels()[i], "pixel {i} must be untouched");
+        }
+    }
+}
+
+/// An open cylinder of radius 1 and height 2 around the axis x = 0, z = −5, with
+/// 24 side quads (15° apart, below the 30° crease angle), wound outwards.
+fn cylinder() -> Mesh {
+    let segments = 24;
+    let mut positions = Vec::new();
+    for k in 0..segments {
+        let angle = trig::radians(15.0 * k as f32);
+        let (sin, cos) = trig::sin_cos(angle);
+        positions.push(Vec3::new(cos, -1.0, -5.0 + sin));
+        positions.push(Vec3::new(cos, 1.0, -5.0 + sin));
+    }
+    let mut indices = Vec::new();
+    for k in 0..segments {
+        let (b0, t0, b1, t1) = (2 * k, 2 * k + 1, 2 * ((k + 1) % segments), 2 * ((k + 1) % segments) + 1);
+        // Going from angle k to k + 1 turns from +x towards +z; outward winding is b0, t0, t1 / b0, t1, b1.
+        indices.extend([b0, t0, t1, b0, t1, b1]);
+    }
+    Mesh {
+        normals: positions.iter().map(|p| Vec3::new(p.x, 0.0, p.z + 5.0)).collect(),
+        positions,
+        indices,
+        ..Mesh::default()
+    }
+}
+
+#[test]
+fn feature_edges_of_a_smooth_cylinder_are_its_silhouette_and_its_rims() {
+    // Orthographic along −Z over x, y in −2..2 on 64×64: x = ±1 lands on columns 16 and 48.
+    let mesh = cylinder();
+    let mvp = orthographic(-2.0, 2.0, -2.0, 2.0, 0.0, 10.0);
+    let draw = |edges| {
+        let mut pixmap = Pixmap::new(64, 64).unwrap();
+        let wire = WireframeStyle { line: style(1.0, HiddenLines::Shown), edges };
+        draw_wireframe(&mut pixmap, None, &mesh, mvp, &wire).unwrap();
+        pixmap
+    };
+    let features = draw(EdgeSelection::Feature { crease_angle: EdgeSelection::DEFAULT_CREASE_ANGLE });
+    let all = draw(EdgeSelection::All);
+    let row_32 = |p: &Pixmap| (0..64).filter(|&x| alpha(p, x, 32) > 0).collect::<Vec<_>>();
+    // Silhouettes at x = ±1: a 1 px line on a column boundary half-covers the columns either side.
+    assert_eq!(row_32(&features), vec![15, 16, 47, 48]);
+    // Every triangle edge: the vertical edges at x = cos(15° k) and the quad diagonals cross row 32 too.
+    assert!(row_32(&all).len() > 10, "{:?}", row_32(&all));
+    // The rims (boundary edges) project onto rows 16 and 48.
+    assert!((18..46).all(|x| alpha(&features, x, 16) > 0 && alpha(&features, x, 47) > 0));
 }
 
 // ---------------------------------------------------------------- near plane

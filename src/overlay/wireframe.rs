@@ -9,7 +9,7 @@ use super::line_batch::LineBatch;
 use super::projector::Projector;
 use super::style::LineStyle;
 use crate::mesh::Mesh;
-use crate::raster::DepthBuffer;
+use crate::raster::{DepthBuffer, Frame};
 use crate::transform::trig;
 
 /// Which edges of a mesh a wireframe draws.
@@ -102,5 +102,54 @@ pub fn draw_wireframe(
         }
     }
     batch.stroke(pixmap, &style.line);
+    Ok(())
+}
+
+/// Draws the wireframe of every item of `frame` (each with `projection · view · model`),
+/// e.g. over `render(frame)`'s color with its depth.
+///
+/// ```
+/// use gimbal::light::Lighting;
+/// use gimbal::mesh::Mesh;
+/// use gimbal::overlay::{LineStyle, WireframeStyle, draw_frame_wireframe};
+/// use gimbal::raster::{DrawItem, Frame, Settings, Shading, render};
+/// use glam::{Mat4, Vec3};
+///
+/// let mesh = Mesh {
+///     positions: vec![Vec3::new(-0.5, -0.5, -1.0), Vec3::new(0.5, -0.5, -1.0), Vec3::new(0.0, 0.5, -1.0)],
+///     normals: vec![Vec3::Z; 3],
+///     indices: vec![0, 1, 2],
+///     ..Mesh::default()
+/// };
+/// let frame = Frame {
+///     items: vec![DrawItem { mesh: &mesh, model: Mat4::IDENTITY, shading: Shading::Flat, color: None }],
+///     view: Mat4::IDENTITY,
+///     projection: glam::camera::rh::proj::directx::orthographic(-1.0, 1.0, -1.0, 1.0, 0.0, 2.0),
+///     lighting: Lighting::default(),
+///     settings: Settings { width: 32, height: 32, ..Settings::default() },
+/// };
+/// let mut rendered = render(&frame).unwrap();
+/// // Black, hidden lines removed, 2 px wide.
+/// let line = LineStyle { width: 2.0, ..LineStyle::default() };
+/// let style = WireframeStyle { line, ..WireframeStyle::default() };
+/// draw_frame_wireframe(&mut rendered.color, Some(&rendered.depth), &frame, &style).unwrap();
+/// // The bottom edge, y = −0.5, is the boundary of rows 23 (triangle) and 24 (background):
+/// // the line covers both in black.
+/// for row in [23, 24] {
+///     let on_edge = rendered.color.pixel(16, row).unwrap();
+///     assert_eq!((on_edge.red(), on_edge.alpha()), (0, 255));
+/// }
+/// assert!(rendered.color.pixel(16, 16).unwrap().red() > 0); // the shaded inside
+/// ```
+pub fn draw_frame_wireframe(
+    pixmap: &mut Pixmap,
+    depth: Option<&DepthBuffer>,
+    frame: &Frame,
+    style: &WireframeStyle,
+) -> Result<(), OverlayError> {
+    let view_projection = frame.projection * frame.view;
+    for item in &frame.items {
+        draw_wireframe(pixmap, depth, item.mesh, view_projection * item.model, style)?;
+    }
     Ok(())
 }
