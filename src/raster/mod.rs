@@ -54,6 +54,7 @@ pub mod settings;
 mod setup;
 mod shade;
 mod srgb_encode;
+pub mod stats;
 pub mod texture_sample;
 mod tile;
 mod vertex;

@@ -1,10 +1,10 @@
 //! Shared helpers for the raster tests: tiny inline meshes and frames.
 #![allow(dead_code)]
 
-use glam::{Mat4, Vec2, Vec3};
 use gimbal::light::Lighting;
 use gimbal::mesh::Mesh;
 use gimbal::raster::{Background, Cull, DrawItem, Frame, Settings, Shading, Ssaa};
+use glam::{Mat4, Vec2, Vec3};
 
 /// A mesh from positions and triangle indices, all normals `normal`.
 pub fn mesh(positions: Vec<Vec3>, indices: Vec<u32>, normal: Vec3) -> Mesh {
@@ -14,7 +14,8 @@ pub fn mesh(positions: Vec<Vec3>, indices: Vec<u32>, normal: Vec3) -> Mesh {
 
 /// An axis-aligned rectangle `x0..x1 × y0..y1` at height z, counter-clockwise seen from +z.
 pub fn rect(x0: f32, y0: f32, x1: f32, y1: f32, z: f32) -> Mesh {
-    let positions = vec![Vec3::new(x0, y0, z), Vec3::new(x1, y0, z), Vec3::new(x1, y1, z), Vec3::new(x0, y1, z)];
+    let positions =
+        vec![Vec3::new(x0, y0, z), Vec3::new(x1, y0, z), Vec3::new(x1, y1, z), Vec3::new(x0, y1, z)];
     mesh(positions, vec![0, 1, 2, 0, 2, 3], Vec3::Z)
 }
 
@@ -33,7 +34,14 @@ pub fn grid(x0: f32, y0: f32, x1: f32, y1: f32, z: f32, n: u32) -> Mesh {
     let at = |i: u32, j: u32| j * (n + 1) + i;
     for j in 0..n {
         for i in 0..n {
-            indices.extend([at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1)]);
+            indices.extend([
+                at(i, j),
+                at(i + 1, j),
+                at(i + 1, j + 1),
+                at(i, j),
+                at(i + 1, j + 1),
+                at(i, j + 1),
+            ]);
         }
     }
     let mut m = mesh(positions, indices, Vec3::Z);
@@ -56,7 +64,8 @@ pub fn sphere(r: f32, segments: u32, rings: u32) -> Mesh {
     let mut indices = Vec::new();
     for ring in 0..rings {
         for s in 0..segments {
-            let (a, b, c, d) = (ring * row + s, (ring + 1) * row + s, (ring + 1) * row + s + 1, ring * row + s + 1);
+            let (a, b, c, d) =
+                (ring * row + s, (ring + 1) * row + s, (ring + 1) * row + s + 1, ring * row + s + 1);
             if ring != 0 {
                 indices.extend([a, b, d]);
             }
@@ -85,7 +94,12 @@ pub fn frame<'a>(meshes: &[&'a Mesh], view: Mat4, projection: Mat4, settings: Se
     Frame {
         items: meshes
             .iter()
-            .map(|m| DrawItem { mesh: m, model: Mat4::IDENTITY, shading: Shading::Unlit, color: Some(Vec3::ONE) })
+            .map(|m| DrawItem {
+                mesh: m,
+                model: Mat4::IDENTITY,
+                shading: Shading::Unlit,
+                color: Some(Vec3::ONE),
+            })
             .collect(),
         view,
         projection,
