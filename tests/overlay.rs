@@ -576,3 +576,63 @@ fn bad_inputs_are_errors_not_panics() {
     // Nothing was drawn by any failed call.
     assert!(pixmap.pixels().iter().all(|p| p.alpha() == 0));
 }
+
+// ---------------------------------------------------------------- properties
+
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn point() -> impl Strategy<Value = Vec3> {
+        (-50.0f32..50.0, -50.0f32..50.0, -50.0f32..50.0).prop_map(|(x, y, z)| Vec3::new(x, y, z))
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+        /// Any segment, anywhere around a perspective camera (through it, behind it,
+        /// crossing the near plane), with any depth buffer: no panic, and every drawn
+        /// pixel is on the image (tiny-skia clips) with a finite, bounded path.
+        #[test]
+        fn any_segment_draws_without_panicking(
+            a in point(),
+            b in point(),
+            depth in prop::collection::vec(0.0f32..1.0, 24 * 16),
+            width in 0.5f32..6.0,
+            hidden in prop::sample::select(vec![HiddenLines::Removed, HiddenLines::Dashed, HiddenLines::Shown]),
+        ) {
+            let mut pixmap = Pixmap::new(24, 16).unwrap();
+            let projector = Projector::for_pixmap(perspective(trig::radians(60.0), 1.5, 0.1, 40.0), &pixmap).unwrap();
+            let depth = DepthBuffer { width: 24, height: 16, depth };
+            let line = LineStyle { color: WHITE, width, hidden };
+            prop_assert!(draw_polyline(&mut pixmap, Some(&depth), &projector, &[a, b], &line).is_ok());
+            prop_assert!(draw_arrow(&mut pixmap, Some(&depth), &projector, a, b, &line).is_ok());
+        }
+
+        /// A segment wholly behind the eye (view z > 0) never reaches the image.
+        #[test]
+        fn a_segment_behind_the_eye_draws_nothing(a in point(), b in point()) {
+            let behind = |p: Vec3| Vec3::new(p.x, p.y, p.z.abs() + 0.01);
+            let mut pixmap = Pixmap::new(24, 16).unwrap();
+            let projector = Projector::for_pixmap(perspective(trig::radians(60.0), 1.5, 0.1, 40.0), &pixmap).unwrap();
+            draw_polyline(&mut pixmap, None, &projector, &[behind(a), behind(b)], &style(3.0, HiddenLines::Shown)).unwrap();
+            prop_assert!(pixmap.pixels().iter().all(|p| p.alpha() == 0));
+        }
+
+        /// The projected screen point agrees with glam's `project_point3` and the viewport formula.
+        #[test]
+        fn projection_agrees_with_glam(p in point()) {
+            let mvp = perspective(trig::radians(60.0), 1.5, 0.1, 40.0);
+            let projector = Projector::new(mvp, 240, 160).unwrap();
+            let clip = mvp * p.extend(1.0);
+            let in_frustum = clip.w > 0.0 && clip.z >= 0.0 && clip.z <= clip.w && clip.x.abs() <= clip.w && clip.y.abs() <= clip.w;
+            if let Some(screen) = projector.project_point(p) {
+                let expected = screen_of(mvp, p, 240, 160);
+                prop_assert!((screen - expected).abs().max_element() <= 1e-3 * expected.abs().max_element().max(1.0),
+                    "{screen} vs {expected}");
+            } else {
+                prop_assert!(!in_frustum, "{p} is in the frustum but was not projected");
+            }
+        }
+    }
+}

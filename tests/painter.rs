@@ -268,3 +268,66 @@ fn bad_frames_are_errors() {
     let image = render_painter(&ortho_frame(vec![unlit(&nan, RED)])).unwrap();
     assert!(image.pixels().iter().all(|p| p.alpha() == 0));
 }
+
+// ---------------------------------------------------------------- properties
+
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn corner() -> impl Strategy<Value = (f32, f32)> {
+        (-1.5f32..1.5, -1.5f32..1.5)
+    }
+
+    /// A point below the eye (y < 0), anywhere in front of or behind it.
+    fn below_eye() -> impl Strategy<Value = (f32, f32, f32)> {
+        (-20.0f32..20.0, -20.0f32..-0.01, -20.0f32..20.0)
+    }
+
+    /// A triangle parallel to the screen at view depth `z`.
+    fn flat_triangle(corners: [(f32, f32); 3], z: f32) -> Mesh {
+        let [a, b, c] = corners.map(|(x, y)| Vec3::new(x, y, z));
+        triangle(a, b, c)
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+        /// Triangles parallel to the screen at different depths never intersect, so
+        /// sorting must make the image independent of their submission order.
+        #[test]
+        fn parallel_triangles_give_the_same_image_in_either_order(
+            first in [corner(), corner(), corner()],
+            second in [corner(), corner(), corner()],
+            z1 in -9.0f32..-0.5,
+            gap in 0.01f32..4.0,
+        ) {
+            prop_assume!(z1 + gap <= -0.1);
+            let (one, two) = (flat_triangle(first, z1), flat_triangle(second, z1 + gap));
+            let mut frame = ortho_frame(vec![unlit(&one, RED), unlit(&two, BLUE)]);
+            frame.settings.cull = Cull::None;
+            let forward = render_painter(&frame).unwrap();
+            frame.items.reverse();
+            let backward = render_painter(&frame).unwrap();
+            prop_assert_eq!(forward.data(), backward.data());
+        }
+
+        /// Any triangle around a perspective camera (crossing the near plane, behind
+        /// it, through the eye): no panic, and nothing above the horizon when it lies
+        /// wholly below the eye.
+        #[test]
+        fn any_triangle_renders_without_panicking(
+            corners in [below_eye(), below_eye(), below_eye()],
+        ) {
+            let [a, b, c] = corners.map(|(x, y, z)| Vec3::new(x, y, z));
+            let mesh = triangle(a, b, c);
+            let mut frame = ortho_frame(vec![unlit(&mesh, BLUE)]);
+            frame.projection = perspective(std::f32::consts::FRAC_PI_2, 1.0, 0.1, 100.0);
+            frame.settings.cull = Cull::None;
+            let image = render_painter(&frame).unwrap();
+            // Below the eye (y < 0) projects below the horizon (row 32), whatever z is, once clipped.
+            // Anti-aliasing may touch row 31 at most.
+            prop_assert!((0..SIZE).all(|x| (0..31).all(|y| rgba(&image, x, y)[3] == 0)));
+        }
+    }
+}
