@@ -189,6 +189,48 @@ fn flat_shading_is_ambient_plus_lambert_plus_specular_as_in_the_z_buffer() {
 }
 
 #[test]
+fn shared_edges_show_no_seam_of_background() {
+    // A square of two triangles on white: filled one after the other, each with
+    // anti-aliased edges, the diagonal would let a quarter of the white through.
+    // The painter closes shared edges, so every pixel inside the square is the fill color.
+    let quad = Mesh {
+        positions: vec![
+            Vec3::new(-0.8, -0.8, -3.0),
+            Vec3::new(0.8, -0.8, -3.0),
+            Vec3::new(0.8, 0.8, -3.0),
+            // The fourth corner twice, split as an OBJ loader splits a UV seam.
+            Vec3::new(-0.8, 0.8, -3.0),
+            Vec3::new(-0.8, -0.8, -3.0),
+        ],
+        normals: vec![Vec3::Z; 5],
+        indices: vec![0, 1, 2, 4, 2, 3],
+        ..Mesh::default()
+    };
+    let mut frame = ortho_frame(vec![unlit(&quad, BLUE)]);
+    frame.settings.background = Background::Color(LinearRgba::opaque(Vec3::ONE));
+    let painted = render_painter(&frame).unwrap();
+    // The square spans pixels 6.4..57.6; its diagonal is x + y = 64 in pixels.
+    for y in 8..56u32 {
+        for x in 8..56u32 {
+            let [r, g, b, a] = rgba(&painted, x, y);
+            let from_diagonal = ((x + y) as f32 + 1.0 - 64.0).abs() / std::f32::consts::SQRT_2;
+            if from_diagonal >= 1.5 {
+                assert_eq!([r, g, b, a], [0, 0, 255, 255], "inside pixel ({x}, {y})");
+            } else {
+                // Without the seam stroke a pixel centred on the diagonal keeps a quarter of
+                // the white (≈ 60 codes). The 1 px stroke covers at least 91 % of it (45° worst
+                // case), leaving at most 0.25 · 0.09 of white: under 6 codes.
+                assert!(
+                    r <= 6 && g <= 6 && b == 255 && a == 255,
+                    "diagonal pixel ({x}, {y}): {:?}",
+                    [r, g, b, a]
+                );
+            }
+        }
+    }
+}
+
+#[test]
 fn a_triangle_crossing_the_near_plane_is_clipped_like_the_z_buffer_clips_it() {
     // A ground triangle at y = −0.5 from 3 in front of the eye to 2 behind it.
     // Its far edge is at NDC y = −0.5 / 3: row 37.3; the part in front of the near

@@ -24,13 +24,21 @@
 //! submission order (items in order, triangles in index order). Each is filled
 //! with tiny-skia's anti-aliased, non-zero fill over the frame's background.
 //!
+//! Seams: two anti-aliased fills meeting at an edge each cover an edge pixel
+//! partly, and blending one after the other lets the background show through
+//! (a quarter of it where both cover half). So every edge a triangle shares
+//! with another drawn triangle of the same item facing the same way (matched
+//! by position, so split OBJ vertices count) is also stroked, 1 px wide in the
+//! triangle's color, right after its fill. Outline and silhouette edges are
+//! not stroked and keep their exact anti-aliased coverage; a shared edge moves
+//! by up to half a pixel towards the triangle painted first.
+//!
 //! Known limits, by design: intersecting or cyclically overlapping triangles
-//! come out wrong (that is the point of the slide); neighbouring triangles
-//! show faint seams, because each edge's coverage is blended twice (once per
-//! triangle) instead of summed; there is no depth buffer to return.
+//! come out wrong (that is the point of the slide); textures, vertex normals
+//! and material opacity are not used; there is no depth buffer to return.
 
 use glam::{Vec2, Vec3, Vec4};
-use tiny_skia::{FillRule, Paint, PathBuilder, Pixmap, PremultipliedColorU8, Transform};
+use tiny_skia::{FillRule, LineCap, Paint, PathBuilder, Pixmap, PremultipliedColorU8, Stroke, Transform};
 
 use super::clip::{Outcode, clip_triangle, outcode};
 use super::lights::{LightSet, Reflectance, Viewer};
@@ -42,6 +50,12 @@ use crate::mesh::{Material, Mesh};
 /// Most corners of a clipped triangle: 3, plus one per clip plane.
 const MAX_CORNERS: usize = super::clip::MAX_POLYGON;
 
+/// Marks a polygon edge that lies on no triangle edge (it was made by clipping).
+const NO_EDGE: u8 = 3;
+
+/// Width of the stroke that closes shared edges, in pixels.
+const SEAM_STROKE_WIDTH: f32 = 1.0;
+
 /// One triangle ready to be filled.
 #[derive(Debug, Clone, Copy)]
 struct Fill {
@@ -51,8 +65,20 @@ struct Fill {
     color: [u8; 3],
     /// Screen-space corners of the clipped polygon; the first `len` are meaningful.
     corners: [Vec2; MAX_CORNERS],
+    /// For polygon edge `i` (corner `i` → `i + 1`), the triangle edge it lies on
+    /// (`k`: corner `k` → `k + 1`), or [`NO_EDGE`].
+    on_edge: [u8; MAX_CORNERS],
     len: usize,
+    /// Bit `k`: triangle edge `k` is shared with another drawn triangle (stroke it).
+    shared: u8,
 }
+
+/// A triangle edge by its two object-space end positions (bit patterns, ordered),
+/// and which way its triangle faces.
+type EdgeKey = (bool, [u32; 3], [u32; 3]);
+
+/// One drawn triangle's edge: its key, the fill it belongs to, and which edge of it.
+type HalfEdge = (EdgeKey, u32, u8);
 
 /// Renders `frame` with the painter's algorithm into a new pixmap.
 ///
@@ -99,9 +125,14 @@ pub fn render_painter(frame: &Frame) -> Result<Pixmap, RenderError> {
     }
     fill_background(&mut pixmap, frame.settings.background);
     let lights = LightSet::new(&frame.lighting, Viewer::of_camera(frame.view, frame.projection));
+    // At most one fill per triangle: reserved once, so the per-triangle loop never reallocates.
     let mut fills = Vec::with_capacity(frame.items.iter().map(|item| item.mesh.triangle_count()).sum());
+    let mut half_edges = Vec::new();
     for item in &frame.items {
-        collect_item(frame, item, &viewport, &lights, &mut fills);
+        let first_fill = fills.len();
+        half_edges.clear();
+        collect_item(frame, item, &viewport, &lights, &mut fills, &mut half_edges);
+        mark_shared_edges(&mut fills[first_fill..], &mut half_edges, first_fill);
     }
     // Farthest first; `sort_by` is stable, so equal depths keep submission order.
     fills.sort_by(|a, b| a.view_depth.total_cmp(&b.view_depth));
@@ -147,13 +178,15 @@ fn part_materials(mesh: &Mesh) -> impl Iterator<Item = Option<&Material>> {
     })
 }
 
-/// Transforms, culls, clips and shades the triangles of one item into `fills`.
+/// Transforms, culls, clips and shades the triangles of one item into `fills`,
+/// and records each drawn triangle's edges in `half_edges`.
 fn collect_item(
     frame: &Frame,
     item: &DrawItem,
     viewport: &Viewport,
     lights: &LightSet,
     fills: &mut Vec<Fill>,
+    half_edges: &mut Vec<HalfEdge>,
 ) {
     let mesh = item.mesh;
     let model_view = frame.view * item.model;
@@ -174,17 +207,40 @@ fn collect_item(
         if culled {
             continue;
         }
-        let Some((screen, len)) = clip_to_screen(clip, viewport, guard) else { continue };
+        let Some((screen, on_edge, len)) = clip_to_screen(clip, viewport, guard) else { continue };
         let view_z = object.map(|p| model_view.transform_point3(p).z);
         let world = object.map(|p| item.model.project_point3(p));
         let material = material.unwrap_or(&default_material);
         let color = face_color(item, material, world, front, mirrored, lights);
+        // `+ 0.0` makes −0.0 and 0.0 one key.
+        let key = object.map(|p| p.to_array().map(|c| (c + 0.0).to_bits()));
+        for k in 0..3 {
+            let (a, b) = (key[k], key[(k + 1) % 3]);
+            half_edges.push(((front, a.min(b), a.max(b)), fills.len() as u32, k as u8));
+        }
         fills.push(Fill {
             view_depth: (view_z[0] + view_z[1] + view_z[2]) / 3.0,
             color: color.to_array().map(linear_to_srgb8),
             corners: screen,
+            on_edge,
             len,
+            shared: 0,
         });
+    }
+}
+
+/// Sets `shared` on the fills (`fills[i]` is fill `first + i`) whose edges appear
+/// in `half_edges` more than once.
+fn mark_shared_edges(fills: &mut [Fill], half_edges: &mut [HalfEdge], first: usize) {
+    half_edges.sort_unstable_by_key(|&(key, _, _)| key);
+    for group in half_edges.chunk_by(|x, y| x.0 == y.0) {
+        if group.len() < 2 {
+            continue;
+        }
+        for &(_, fill, k) in group {
+            // Invariant: `fill` indexes a fill of this item, pushed with its half-edges.
+            fills[fill as usize - first].shared |= 1 << k;
+        }
     }
 }
 
@@ -201,13 +257,13 @@ fn faces_viewer(clip: [Vec4; 3], mirrored: bool) -> Option<bool> {
     Some((det > 0.0) != mirrored)
 }
 
-/// The visible part of a triangle in pixel coordinates, clipped before the divide;
-/// `None` when nothing is left.
+/// The visible part of a triangle in pixel coordinates, clipped before the divide,
+/// with the triangle edge each polygon edge lies on; `None` when nothing is left.
 fn clip_to_screen(
     clip: [Vec4; 3],
     viewport: &Viewport,
     guard: (f32, f32),
-) -> Option<([Vec2; MAX_CORNERS], usize)> {
+) -> Option<([Vec2; MAX_CORNERS], [u8; MAX_CORNERS], usize)> {
     let codes = clip.map(|c| outcode(c, guard));
     if codes.iter().any(|c| c.is_non_finite()) {
         return None;
@@ -222,20 +278,29 @@ fn clip_to_screen(
         screen[i] = Vec2::new(point.x, point.y);
         Some(())
     };
+    let mut on_edge = [NO_EDGE; MAX_CORNERS];
     if codes.iter().all(|c| *c == Outcode::EMPTY) {
         for (i, &c) in clip.iter().enumerate() {
             place(i, c)?;
+            on_edge[i] = i as u8;
         }
-        return Some((screen, 3));
+        return Some((screen, on_edge, 3));
     }
     let polygon = clip_triangle(clip, codes, guard);
     if polygon.len < 3 {
         return None;
     }
-    for (i, vertex) in polygon.vertices[..polygon.len].iter().enumerate() {
+    let vertices = &polygon.vertices[..polygon.len];
+    for (i, vertex) in vertices.iter().enumerate() {
         place(i, vertex.clip)?;
+        // The polygon edge lies on triangle edge k (corners k, k + 1) when both ends
+        // have no weight on the third corner; the clipper interpolates weights
+        // along edges, so that weight is exactly 0 there.
+        let next = vertices[(i + 1) % vertices.len()];
+        let on = (0..3).find(|&k| vertex.weights[(k + 2) % 3] == 0.0 && next.weights[(k + 2) % 3] == 0.0);
+        on_edge[i] = on.map_or(NO_EDGE, |k| k as u8);
     }
-    Some((screen, polygon.len))
+    Some((screen, on_edge, polygon.len))
 }
 
 /// The triangle's one color, linear RGB (see the module docs for the modes).
@@ -265,10 +330,14 @@ fn face_color(
     }
 }
 
-/// Fills the sorted triangles in order, reusing one path allocation.
+/// Fills the sorted triangles in order, each followed by the stroke of its shared
+/// edges, reusing two path allocations.
 fn paint(pixmap: &mut Pixmap, fills: &[Fill]) {
     let mut paint = Paint { anti_alias: true, ..Paint::default() };
+    // Butt caps: the stroke ends at the edge's corners, so it never pokes out of the outline.
+    let seam = Stroke { width: SEAM_STROKE_WIDTH, line_cap: LineCap::Butt, ..Stroke::default() };
     let mut builder = PathBuilder::new();
+    let mut seams = PathBuilder::new();
     for fill in fills {
         // Invariant: `len ≥ 3`, checked when the fill was made.
         let [first, rest @ ..] = &fill.corners[..fill.len] else { continue };
@@ -286,5 +355,23 @@ fn paint(pixmap: &mut Pixmap, fills: &[Fill]) {
         paint.set_color_rgba8(r, g, b, 255);
         pixmap.fill_path(&path, &paint, FillRule::Winding, Transform::identity(), None);
         builder = path.clear();
+        if fill.shared == 0 {
+            continue;
+        }
+        for i in 0..fill.len {
+            let k = fill.on_edge[i];
+            if k != NO_EDGE && fill.shared & (1 << k) != 0 {
+                let (from, to) = (fill.corners[i], fill.corners[(i + 1) % fill.len]);
+                seams.move_to(from.x, from.y);
+                seams.line_to(to.x, to.y);
+            }
+        }
+        // `None` when no edge qualified (all shared edges clipped away) or it has zero length.
+        if let Some(path) = seams.finish() {
+            pixmap.stroke_path(&path, &paint, &seam, Transform::identity(), None);
+            seams = path.clear();
+        } else {
+            seams = PathBuilder::new();
+        }
     }
 }
