@@ -16,10 +16,20 @@
 
 use crate::raster::DepthBuffer;
 
-/// Constant part of the bias, in NDC depth units (0..1).
+/// Constant part of the hidden-line bias, in NDC depth units (0..1).
+///
+/// A point of a line at pixmap position `(x, y)` with NDC depth `z` is visible when
+/// `z ≤ d + DEPTH_BIAS + DEPTH_SLOPE_FACTOR · slope`, where `d` is the depth buffer
+/// at pixel `(⌊x⌋, ⌊y⌋)` and `slope` its local change per pixel (per axis the
+/// smaller of the forward and backward differences, then the larger axis). The
+/// slope term is needed because the buffer holds the surface's depth up to about
+/// a pixel away from the line (pixel centres, or the nearest of the samples), and
+/// on a surface tilting towards the viewer that is nearer than the line itself.
+/// Pixels where nothing was drawn, and points off the image, are visible.
 pub const DEPTH_BIAS: f32 = 1e-5;
 
-/// Slope part of the bias, in pixels: how far from the line the buffer's depth may come from.
+/// Slope part of the hidden-line bias, in pixels: how far from the line the buffer's
+/// depth may have been taken (see [`DEPTH_BIAS`]).
 pub const DEPTH_SLOPE_FACTOR: f32 = 2.0;
 
 /// A depth buffer to test line points against.

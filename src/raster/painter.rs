@@ -35,7 +35,8 @@
 //!
 //! Known limits, by design: intersecting or cyclically overlapping triangles
 //! come out wrong (that is the point of the slide); textures, vertex normals
-//! and material opacity are not used; there is no depth buffer to return.
+//! and material opacity are not used; `settings.ssaa` is ignored (the edges are
+//! anti-aliased analytically); there is no depth buffer to return.
 
 use glam::{Vec2, Vec3, Vec4};
 use tiny_skia::{FillRule, LineCap, Paint, PathBuilder, Pixmap, PremultipliedColorU8, Stroke, Transform};
