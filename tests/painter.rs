@@ -189,6 +189,27 @@ fn flat_shading_is_ambient_plus_lambert_plus_specular_as_in_the_z_buffer() {
 }
 
 #[test]
+fn back_faces_point_lights_and_normals_shade_as_in_the_z_buffer() {
+    // Clockwise, so seen from behind: with culling off it is lit on its back (two-sided).
+    let cw = triangle(Vec3::new(-0.9, -0.9, -3.0), Vec3::new(0.0, 0.9, -3.0), Vec3::new(0.9, -0.9, -3.0));
+    let item = DrawItem { mesh: &cw, model: Mat4::IDENTITY, shading: Shading::Flat, color: None };
+    let mut frame = ortho_frame(vec![item]);
+    frame.settings.cull = Cull::None;
+    frame.lighting = one_light();
+    // Two-sided: the same 0.74 as the front face of the flat-shading test.
+    assert_eq!(rgba(&render_painter(&frame).unwrap(), 32, 40), opaque(Vec3::splat(0.74)));
+    assert_same_inside_and_outside(&frame);
+    // A point light off to the side, evaluated at the centroid.
+    frame.lighting.lights =
+        vec![Light::Point { position: Vec3::new(3.0, 1.0, 0.0), color: Vec3::new(0.9, 0.6, 0.3) }];
+    assert_same_inside_and_outside(&frame);
+    // Normals mode shows the face's winding normal as (n + 1) / 2: for this clockwise
+    // triangle n = −Z, so (0.5, 0.5, 0). (The z-buffer interpolates vertex normals instead.)
+    frame.items[0].shading = Shading::Normals;
+    assert_eq!(rgba(&render_painter(&frame).unwrap(), 32, 40), opaque(Vec3::new(0.5, 0.5, 0.0)));
+}
+
+#[test]
 fn shared_edges_show_no_seam_of_background() {
     // A square of two triangles on white: filled one after the other, each with
     // anti-aliased edges, the diagonal would let a quarter of the white through.
