@@ -244,6 +244,22 @@ impl Grid {
 
 /// Draws `grid`'s lines in one style (a ground grid usually wants `HiddenLines::Removed`
 /// so the mesh standing on it hides the lines behind it).
+///
+/// ```
+/// use gimbal::overlay::{Grid, HiddenLines, LineStyle, Projector, draw_grid};
+/// use glam::{Mat4, Vec3};
+///
+/// // Seen from straight above (x right, z down the image), ±2 units on 40×40 pixels.
+/// let view = glam::camera::rh::view::look_at_mat4(Vec3::new(0.0, 5.0, 0.0), Vec3::ZERO, Vec3::NEG_Z);
+/// let projection = glam::camera::rh::proj::directx::orthographic(-2.0, 2.0, -2.0, 2.0, 0.1, 10.0);
+/// let mut pixmap = tiny_skia::Pixmap::new(40, 40).unwrap();
+/// let projector = Projector::for_pixmap(projection * view, &pixmap).unwrap();
+/// let style = LineStyle { width: 2.0, hidden: HiddenLines::Shown, ..LineStyle::default() };
+/// draw_grid(&mut pixmap, None, &projector, &Grid::ground(1, 1.0), &style).unwrap();
+/// // The line x = 0 is the boundary of columns 19 and 20; cell centres stay empty.
+/// assert_eq!(pixmap.pixel(19, 15).unwrap().alpha(), 255);
+/// assert_eq!(pixmap.pixel(15, 15).unwrap().alpha(), 0);
+/// ```
 pub fn draw_grid(
     pixmap: &mut Pixmap,
     depth: Option<&DepthBuffer>,
