@@ -2,9 +2,9 @@
 
 mod raster_support;
 
-use glam::{Mat4, Vec3};
 use gimbal::raster::coverage::coverage_counts;
 use gimbal::raster::{RenderError, Ssaa, render};
+use glam::{Mat4, Vec3};
 use raster_support::*;
 
 /// Pixels with count 1, as the inclusive rectangle they span (and checks it is full).
@@ -29,14 +29,19 @@ fn square_in_perspective_covers_the_rectangle_computed_by_hand() {
     // y ∈ [−0.3, 0.5] → pixel rows 57.5 (bottom) .. 37.5 (top): the top edge owns
     // row 37, the bottom edge does not own row 57: rows 37..=56.
     let square = rect(-0.3, -0.3, 0.5, 0.5, -2.0);
-    let projection = glam::camera::rh::proj::directx::perspective(std::f32::consts::FRAC_PI_2, 1.0, 0.5, 10.0);
-    let counts = coverage_counts(&frame(&[&square], Mat4::IDENTITY, projection, settings(100, 100, Ssaa::X1))).unwrap();
+    let projection =
+        glam::camera::rh::proj::directx::perspective(std::f32::consts::FRAC_PI_2, 1.0, 0.5, 10.0);
+    let counts =
+        coverage_counts(&frame(&[&square], Mat4::IDENTITY, projection, settings(100, 100, Ssaa::X1)))
+            .unwrap();
     assert_eq!(covered_rect(&counts, 100), (42, 37, 61, 56));
 
     // Off the centres: x ∈ [−0.61, 0.23] → 34.75 .. 55.75 → centres 35.5 ..= 55.5;
     // y ∈ [−0.07, 0.77] → rows 51.75 .. 30.75 → centres 31.5 ..= 51.5.
     let square = rect(-1.22, -0.14, 0.46, 1.54, -4.0); // same ndc at twice the distance
-    let counts = coverage_counts(&frame(&[&square], Mat4::IDENTITY, projection, settings(100, 100, Ssaa::X1))).unwrap();
+    let counts =
+        coverage_counts(&frame(&[&square], Mat4::IDENTITY, projection, settings(100, 100, Ssaa::X1)))
+            .unwrap();
     assert_eq!(covered_rect(&counts, 100), (35, 31, 55, 51));
 }
 
@@ -47,10 +52,12 @@ fn square_in_orthographic_covers_the_rectangle_computed_by_hand() {
     // y ∈ [−0.5, 0.8] → rows 50 .. 24 → centres 24.5 ..= 49.5 → rows 24..=49.
     let square = rect(-1.0, -0.5, 1.05, 0.8, -3.0);
     let projection = glam::camera::rh::proj::directx::orthographic(-2.0, 2.0, -2.0, 2.0, 0.0, 10.0);
-    let counts = coverage_counts(&frame(&[&square], Mat4::IDENTITY, projection, settings(80, 80, Ssaa::X1))).unwrap();
+    let counts =
+        coverage_counts(&frame(&[&square], Mat4::IDENTITY, projection, settings(80, 80, Ssaa::X1))).unwrap();
     assert_eq!(covered_rect(&counts, 80), (20, 24, 60, 49));
     // The rendered depth is the NDC depth of z = −3 with near 0, far 10: 0.3.
-    let rendered = render(&frame(&[&square], Mat4::IDENTITY, projection, settings(80, 80, Ssaa::X1))).unwrap();
+    let rendered =
+        render(&frame(&[&square], Mat4::IDENTITY, projection, settings(80, 80, Ssaa::X1))).unwrap();
     assert!((rendered.depth.depth[30 * 80 + 30] - 0.3).abs() < 1e-6);
     assert_eq!(rendered.depth.depth[0], f32::INFINITY);
 }
@@ -65,7 +72,9 @@ fn edges_through_pixel_centres_obey_the_top_left_rule() {
     let flip = |x: f32, y: f32| Vec3::new(x, h as f32 - y, 0.0);
     let upper = mesh(vec![flip(2.5, 2.5), flip(10.5, 2.5), flip(2.5, 10.5)], vec![0, 2, 1], Vec3::Z);
     let lower = mesh(vec![flip(10.5, 2.5), flip(10.5, 10.5), flip(2.5, 10.5)], vec![0, 2, 1], Vec3::Z);
-    let counts = coverage_counts(&frame(&[&upper], Mat4::IDENTITY, pixel_ortho(w, h), settings(w, h, Ssaa::X1))).unwrap();
+    let counts =
+        coverage_counts(&frame(&[&upper], Mat4::IDENTITY, pixel_ortho(w, h), settings(w, h, Ssaa::X1)))
+            .unwrap();
     for y in 0..h as usize {
         for x in 0..w as usize {
             let expected = u32::from(x >= 2 && y >= 2 && x + y < 12);
@@ -74,8 +83,13 @@ fn edges_through_pixel_centres_obey_the_top_left_rule() {
     }
     // With its partner across the hypotenuse: the square 2..=9 once (the right edge
     // x = 10.5 and the bottom edge y = 10.5 own nothing).
-    let both =
-        coverage_counts(&frame(&[&upper, &lower], Mat4::IDENTITY, pixel_ortho(w, h), settings(w, h, Ssaa::X1))).unwrap();
+    let both = coverage_counts(&frame(
+        &[&upper, &lower],
+        Mat4::IDENTITY,
+        pixel_ortho(w, h),
+        settings(w, h, Ssaa::X1),
+    ))
+    .unwrap();
     for y in 0..h as usize {
         for x in 0..w as usize {
             let expected = u32::from((2..=9).contains(&x) && (2..=9).contains(&y));
@@ -92,7 +106,8 @@ fn supersampled_alpha_is_the_fraction_of_samples_covered() {
     let (w, h) = (4u32, 4u32);
     let bar = rect(0.0, 0.0, 1.3, 4.0, 0.0);
     for (ssaa, alpha) in [(Ssaa::X1, 0u8), (Ssaa::X4, 128), (Ssaa::X16, 64)] {
-        let rendered = render(&frame(&[&bar], Mat4::IDENTITY, pixel_ortho(w, h), settings(w, h, ssaa))).unwrap();
+        let rendered =
+            render(&frame(&[&bar], Mat4::IDENTITY, pixel_ortho(w, h), settings(w, h, ssaa))).unwrap();
         let a = alphas(&rendered.color);
         for y in 0..h as usize {
             assert_eq!(a[y * 4..y * 4 + 4], [255, alpha, 0, 0], "{ssaa:?} row {y}");
@@ -106,7 +121,8 @@ fn supersampled_alpha_is_the_fraction_of_samples_covered() {
 #[test]
 fn transparent_background_is_zero_and_a_color_background_is_its_srgb() {
     let nothing = rect(0.0, 0.0, 0.0, 0.0, 0.0);
-    let rendered = render(&frame(&[&nothing], Mat4::IDENTITY, pixel_ortho(8, 8), settings(8, 8, Ssaa::X4))).unwrap();
+    let rendered =
+        render(&frame(&[&nothing], Mat4::IDENTITY, pixel_ortho(8, 8), settings(8, 8, Ssaa::X4))).unwrap();
     assert!(rendered.color.data().iter().all(|&b| b == 0));
     let mut s = settings(8, 8, Ssaa::X4);
     let background = gimbal::color::LinearRgba::parse_hex("#336699").unwrap();
@@ -121,9 +137,11 @@ fn transparent_background_is_zero_and_a_color_background_is_its_srgb() {
 fn bad_sizes_are_rejected_and_the_largest_is_accepted() {
     let nothing = rect(0.0, 0.0, 0.0, 0.0, 0.0);
     for (w, h) in [(0, 10), (10, 0), (16385, 1), (1, 16385)] {
-        let error = render(&frame(&[&nothing], Mat4::IDENTITY, pixel_ortho(1, 1), settings(w, h, Ssaa::X1))).unwrap_err();
+        let error = render(&frame(&[&nothing], Mat4::IDENTITY, pixel_ortho(1, 1), settings(w, h, Ssaa::X1)))
+            .unwrap_err();
         assert_eq!(error, RenderError::BadSize { width: w, height: h, max: 16384 });
     }
-    let wide = render(&frame(&[&nothing], Mat4::IDENTITY, pixel_ortho(1, 1), settings(16384, 1, Ssaa::X16))).unwrap();
+    let wide = render(&frame(&[&nothing], Mat4::IDENTITY, pixel_ortho(1, 1), settings(16384, 1, Ssaa::X16)))
+        .unwrap();
     assert_eq!(wide.color.width(), 16384);
 }

@@ -2,9 +2,9 @@
 
 mod raster_support;
 
-use glam::{Mat4, Vec2, Vec3, Vec4};
 use gimbal::raster::coverage::coverage_counts;
 use gimbal::raster::{Ssaa, render};
+use glam::{Mat4, Vec2, Vec3, Vec4};
 use raster_support::*;
 
 /// Signed distances of point `p` to the edges of a convex polygon (screen space,
@@ -33,7 +33,8 @@ fn triangle_crossing_the_near_plane_covers_the_pixels_of_its_front_part() {
     let projection = glam::camera::rh::proj::directx::perspective(1.2, w as f32 / h as f32, 1.0, 50.0);
     let corners = [Vec3::new(-2.0, -1.0, -4.0), Vec3::new(2.5, -0.5, -3.0), Vec3::new(0.5, 1.5, 2.0)];
     let tri = mesh(corners.to_vec(), vec![0, 1, 2], Vec3::Z);
-    let counts = coverage_counts(&frame(&[&tri], Mat4::IDENTITY, projection, settings(w, h, Ssaa::X1))).unwrap();
+    let counts =
+        coverage_counts(&frame(&[&tri], Mat4::IDENTITY, projection, settings(w, h, Ssaa::X1))).unwrap();
     // Oracle: clip by hand against z = −1 (the near plane in view space), then project.
     let mut polygon3 = Vec::new();
     for i in 0..3 {
@@ -77,11 +78,19 @@ fn triangle_crossing_the_near_plane_covers_the_pixels_of_its_front_part() {
 fn triangle_wholly_behind_the_camera_draws_nothing() {
     let projection = glam::camera::rh::proj::directx::perspective(1.0, 1.0, 0.1, 50.0);
     // Behind (z > 0): its projection through w < 0 would land on screen if not clipped.
-    let tri = mesh(vec![Vec3::new(-1.0, -1.0, 2.0), Vec3::new(1.0, -1.0, 2.0), Vec3::new(0.0, 1.0, 2.0)], vec![0, 1, 2], Vec3::Z);
+    let tri = mesh(
+        vec![Vec3::new(-1.0, -1.0, 2.0), Vec3::new(1.0, -1.0, 2.0), Vec3::new(0.0, 1.0, 2.0)],
+        vec![0, 1, 2],
+        Vec3::Z,
+    );
     let rendered = render(&frame(&[&tri], Mat4::IDENTITY, projection, settings(64, 64, Ssaa::X4))).unwrap();
     assert!(rendered.color.data().iter().all(|&b| b == 0));
     // Beyond the far plane: also nothing.
-    let far = mesh(vec![Vec3::new(-9.0, -9.0, -60.0), Vec3::new(9.0, -9.0, -60.0), Vec3::new(0.0, 9.0, -60.0)], vec![0, 1, 2], Vec3::Z);
+    let far = mesh(
+        vec![Vec3::new(-9.0, -9.0, -60.0), Vec3::new(9.0, -9.0, -60.0), Vec3::new(0.0, 9.0, -60.0)],
+        vec![0, 1, 2],
+        Vec3::Z,
+    );
     let rendered = render(&frame(&[&far], Mat4::IDENTITY, projection, settings(64, 64, Ssaa::X4))).unwrap();
     assert!(rendered.color.data().iter().all(|&b| b == 0));
 }
@@ -91,23 +100,34 @@ fn triangle_a_thousand_times_larger_than_the_screen_fills_it_once() {
     let (w, h) = (96u32, 64u32);
     // Orthographic: the screen is 96 × 64 units; the triangle spans ~100 000 units.
     let huge = mesh(
-        vec![Vec3::new(-48_000.0, -32_000.0, 0.0), Vec3::new(96_000.0, -32_000.0, 0.0), Vec3::new(-48_000.0, 64_000.0, 0.0)],
+        vec![
+            Vec3::new(-48_000.0, -32_000.0, 0.0),
+            Vec3::new(96_000.0, -32_000.0, 0.0),
+            Vec3::new(-48_000.0, 64_000.0, 0.0),
+        ],
         vec![0, 1, 2],
         Vec3::Z,
     );
     for ssaa in [Ssaa::X1, Ssaa::X16] {
-        let counts = coverage_counts(&frame(&[&huge], Mat4::IDENTITY, pixel_ortho(w, h), settings(w, h, ssaa))).unwrap();
+        let counts =
+            coverage_counts(&frame(&[&huge], Mat4::IDENTITY, pixel_ortho(w, h), settings(w, h, ssaa)))
+                .unwrap();
         assert!(counts.iter().all(|&c| c == 1), "{ssaa:?}");
     }
     // In perspective, in the plane z = −3 − x/1000, with two corners behind the
     // camera (z = +1): clipped by the near plane far off screen, still the full screen.
     let projection = glam::camera::rh::proj::directx::perspective(1.0, 1.5, 0.1, 100.0);
     let through = mesh(
-        vec![Vec3::new(-4000.0, -4000.0, 1.0), Vec3::new(8000.0, -4000.0, -11.0), Vec3::new(-4000.0, 8000.0, 1.0)],
+        vec![
+            Vec3::new(-4000.0, -4000.0, 1.0),
+            Vec3::new(8000.0, -4000.0, -11.0),
+            Vec3::new(-4000.0, 8000.0, 1.0),
+        ],
         vec![0, 1, 2],
         Vec3::Z,
     );
-    let counts = coverage_counts(&frame(&[&through], Mat4::IDENTITY, projection, settings(w, h, Ssaa::X4))).unwrap();
+    let counts =
+        coverage_counts(&frame(&[&through], Mat4::IDENTITY, projection, settings(w, h, Ssaa::X4))).unwrap();
     assert!(counts.iter().all(|&c| c == 1));
 }
 
@@ -117,9 +137,15 @@ fn two_huge_triangles_sharing_a_clipped_edge_stay_watertight() {
     // vertex on the shared edge is computed from the same inside vertex.
     let (w, h) = (80u32, 60u32);
     let projection = glam::camera::rh::proj::directx::perspective(1.3, w as f32 / h as f32, 0.2, 100.0);
-    let view = glam::camera::rh::view::look_at_mat4(Vec3::new(0.0, 1.0, 0.0), Vec3::new(0.3, 0.8, -1.0), Vec3::Y);
+    let view =
+        glam::camera::rh::view::look_at_mat4(Vec3::new(0.0, 1.0, 0.0), Vec3::new(0.3, 0.8, -1.0), Vec3::Y);
     let floor = mesh(
-        vec![Vec3::new(-900.0, 0.0, 700.0), Vec3::new(800.0, 0.0, 900.0), Vec3::new(700.0, 0.0, -950.0), Vec3::new(-850.0, 0.0, -800.0)],
+        vec![
+            Vec3::new(-900.0, 0.0, 700.0),
+            Vec3::new(800.0, 0.0, 900.0),
+            Vec3::new(700.0, 0.0, -950.0),
+            Vec3::new(-850.0, 0.0, -800.0),
+        ],
         vec![0, 1, 2, 0, 2, 3],
         Vec3::Y,
     );
@@ -163,7 +189,8 @@ fn non_finite_matrices_and_vertices_render_nothing_without_panicking() {
 fn invalid_meshes_are_errors_not_panics() {
     let mut bad = rect(0.0, 0.0, 1.0, 1.0, 0.0);
     bad.indices[4] = 17;
-    let error = render(&frame(&[&bad], Mat4::IDENTITY, pixel_ortho(4, 4), settings(4, 4, Ssaa::X1))).unwrap_err();
+    let error =
+        render(&frame(&[&bad], Mat4::IDENTITY, pixel_ortho(4, 4), settings(4, 4, Ssaa::X1))).unwrap_err();
     assert_eq!(error.to_string(), "draw item 0: invalid mesh: index 17 is out of range for 4 vertices");
     let mut short = rect(0.0, 0.0, 1.0, 1.0, 0.0);
     short.normals.pop();

@@ -2,9 +2,9 @@
 
 mod raster_support;
 
-use glam::{Mat4, Vec3};
 use gimbal::raster::coverage::coverage_counts;
 use gimbal::raster::{Cull, Ssaa};
+use glam::{Mat4, Vec3};
 use raster_support::*;
 
 #[test]
@@ -42,7 +42,9 @@ fn subdivided_quad_in_perspective_has_no_cracks_or_double_hits() {
     for y in 1..h as usize - 1 {
         for x in 1..w as usize - 1 {
             let all_inside = (-1..=1).all(|dy: isize| {
-                (-1..=1).all(|dx: isize| outline[(y as isize + dy) as usize * w as usize + (x as isize + dx) as usize] == 1)
+                (-1..=1).all(|dx: isize| {
+                    outline[(y as isize + dy) as usize * w as usize + (x as isize + dx) as usize] == 1
+                })
             });
             if all_inside {
                 inside += 1;
@@ -65,7 +67,9 @@ fn fan_of_64_triangles_covers_its_disc_once() {
     let indices: Vec<u32> = (0..64).flat_map(|k| [0, 1 + k, 1 + (k + 1) % 64]).collect();
     let fan = mesh(positions.clone(), indices, Vec3::Z);
     for ssaa in [Ssaa::X1, Ssaa::X16] {
-        let counts = coverage_counts(&frame(&[&fan], Mat4::IDENTITY, pixel_ortho(w, h), settings(w, h, ssaa))).unwrap();
+        let counts =
+            coverage_counts(&frame(&[&fan], Mat4::IDENTITY, pixel_ortho(w, h), settings(w, h, ssaa)))
+                .unwrap();
         assert_at_most_once(&counts, "fan");
         let n = ssaa.per_axis() as usize;
         // Every sample within 48 px of the centre (inside the 64-gon of radius 50) is hit once.

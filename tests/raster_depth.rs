@@ -2,16 +2,26 @@
 
 mod raster_support;
 
-use glam::{Mat4, Vec3};
 use gimbal::light::Lighting;
 use gimbal::raster::{DrawItem, Frame, Shading, Ssaa, render};
+use glam::{Mat4, Vec3};
 use raster_support::*;
 
-fn colored<'a>(meshes: &[(&'a gimbal::mesh::Mesh, Vec3)], view: Mat4, projection: Mat4, ssaa: Ssaa) -> Frame<'a> {
+fn colored<'a>(
+    meshes: &[(&'a gimbal::mesh::Mesh, Vec3)],
+    view: Mat4,
+    projection: Mat4,
+    ssaa: Ssaa,
+) -> Frame<'a> {
     Frame {
         items: meshes
             .iter()
-            .map(|(m, c)| DrawItem { mesh: m, model: Mat4::IDENTITY, shading: Shading::Unlit, color: Some(*c) })
+            .map(|(m, c)| DrawItem {
+                mesh: m,
+                model: Mat4::IDENTITY,
+                shading: Shading::Unlit,
+                color: Some(*c),
+            })
             .collect(),
         view,
         projection,
@@ -63,7 +73,8 @@ fn intersecting_quads_give_the_same_image_in_both_orders() {
         let a = render(&colored(&[(&upright, RED), (&tilted, BLUE)], view, projection, ssaa)).unwrap();
         let b = render(&colored(&[(&tilted, BLUE), (&upright, RED)], view, projection, ssaa)).unwrap();
         assert_eq!(a.color.data(), b.color.data(), "{ssaa:?}");
-        let colors: std::collections::HashSet<_> = a.color.pixels().iter().map(|p| (p.red(), p.blue())).collect();
+        let colors: std::collections::HashSet<_> =
+            a.color.pixels().iter().map(|p| (p.red(), p.blue())).collect();
         assert!(colors.contains(&(255, 0)) && colors.contains(&(0, 255)), "both quads show");
     }
 }
@@ -99,7 +110,12 @@ fn one_thread_and_eight_threads_give_identical_bytes() {
     let make = |shading| Frame {
         items: vec![
             DrawItem { mesh: &ball, model: Mat4::IDENTITY, shading, color: None },
-            DrawItem { mesh: &torus_like, model: Mat4::from_rotation_x(-1.2), shading, color: Some(Vec3::new(0.2, 0.5, 0.3)) },
+            DrawItem {
+                mesh: &torus_like,
+                model: Mat4::from_rotation_x(-1.2),
+                shading,
+                color: Some(Vec3::new(0.2, 0.5, 0.3)),
+            },
         ],
         view,
         projection,

@@ -225,16 +225,12 @@ pub fn render_into(frame: &Frame, target: &mut Rendered) -> Result<(), RenderErr
                 let mut out = resolve::TileOutput { color, depth };
                 for tile_column in 0..grid.tiles_x {
                     let rect = tile::TileRect::new(&grid, tile_column, tile_row as u32);
-                    scratch.rasterize(&prepared, &rect);
-                    resolve::resolve_tile(
-                        &grid,
-                        &rect,
-                        &scratch.depth,
-                        &scratch.ids,
-                        background,
-                        shader,
-                        &mut out,
-                    );
+                    if scratch.rasterize(&prepared, &rect) == 0 {
+                        resolve::fill_tile(&grid, &rect, background, &mut out);
+                    } else {
+                        let (depth, ids) = (&scratch.depth, &scratch.ids);
+                        resolve::resolve_tile(&grid, &rect, depth, ids, background, shader, &mut out);
+                    }
                 }
             },
         );
@@ -253,11 +249,16 @@ impl TileScratch {
         Self { depth: vec![f32::INFINITY; samples], ids: vec![tile::EMPTY; samples] }
     }
 
-    /// Clears the buffers and runs the visibility pass of every binned triangle.
-    fn rasterize(&mut self, frame: &prepare::PreparedFrame, rect: &tile::TileRect) {
+    /// Clears the buffers and runs the visibility pass of every binned triangle;
+    /// returns how many there were (0: the buffers were not touched).
+    fn rasterize(&mut self, frame: &prepare::PreparedFrame, rect: &tile::TileRect) -> usize {
+        let index = (rect.y0 / frame.grid.tile * frame.grid.tiles_x + rect.x0 / frame.grid.tile) as usize;
+        let binned: usize = frame.chunks.iter().map(|chunk| chunk.bins.tile(index).len()).sum();
+        if binned == 0 {
+            return 0;
+        }
         self.depth.fill(f32::INFINITY);
         self.ids.fill(tile::EMPTY);
-        let index = (rect.y0 / frame.grid.tile * frame.grid.tiles_x + rect.x0 / frame.grid.tile) as usize;
         let mut sink = tile::DepthSink { depth: &mut self.depth, ids: &mut self.ids };
         for (chunk_index, chunk) in frame.chunks.iter().enumerate() {
             for &local in chunk.bins.tile(index) {
@@ -265,5 +266,6 @@ impl TileScratch {
                 tile::rasterize(triangle, rect, &frame.grid, prepare::pack_id(chunk_index, local), &mut sink);
             }
         }
+        binned
     }
 }

@@ -58,6 +58,19 @@ pub(crate) struct TileOutput<'a> {
     pub depth: &'a mut [f32],
 }
 
+/// Fills the pixels of `tile` with the background: a tile no triangle touches.
+pub(crate) fn fill_tile(grid: &SampleGrid, tile: &TileRect, background: Vec4, out: &mut TileOutput) {
+    let n = grid.per_axis;
+    let pixel = encode_pixel(background);
+    let row_width = grid.pixel_width as usize;
+    let (px0, px1) = ((tile.x0 / n) as usize, (tile.x1 / n) as usize);
+    for py in 0..(tile.y1 - tile.y0) / n {
+        let row = py as usize * row_width;
+        out.color[row + px0..row + px1].fill(pixel);
+        out.depth[row + px0..row + px1].fill(f32::INFINITY);
+    }
+}
+
 /// Shades and resolves the samples of `tile` into `out`.
 pub(crate) fn resolve_tile(
     grid: &SampleGrid,
@@ -69,10 +82,18 @@ pub(crate) fn resolve_tile(
     out: &mut TileOutput,
 ) {
     let n = grid.per_axis;
+    if n == 1 {
+        resolve_single(grid, tile, depth, ids, background, shader, out);
+        return;
+    }
     let weight = 1.0 / (n * n) as f32;
     let (px0, px1) = (tile.x0 / n, tile.x1 / n);
     let (py0, py1) = (tile.y0 / n, tile.y1 / n);
     let row_width = grid.pixel_width as usize;
+    // Neighbouring pixels usually average to the same value (background, unlit or
+    // flat faces): encoding is skipped when the average repeats, bit for bit.
+    let mut last_average = Vec4::NAN;
+    let mut last_pixel = PremultipliedColorU8::TRANSPARENT;
     for py in py0..py1 {
         let out_row = (py - py0) as usize * row_width;
         for px in px0..px1 {
@@ -92,9 +113,64 @@ pub(crate) fn resolve_tile(
                     }
                 }
             }
+            let average = sum * weight;
+            if average != last_average {
+                last_average = average;
+                last_pixel = encode_pixel(average);
+            }
             let pixel = out_row + px as usize;
-            out.color[pixel] = encode_pixel(sum * weight);
+            out.color[pixel] = last_pixel;
             out.depth[pixel] = if nearest.is_finite() { nearest.clamp(0.0, 1.0) } else { nearest };
+        }
+    }
+}
+
+/// The one-sample case: no averaging, and constant-colored triangles (unlit, flat)
+/// reuse their memoised pixel without calling the shader.
+fn resolve_single(
+    grid: &SampleGrid,
+    tile: &TileRect,
+    depth: &[f32],
+    ids: &[u32],
+    background: Vec4,
+    shader: &mut Shader,
+    out: &mut TileOutput,
+) {
+    let row_width = grid.pixel_width as usize;
+    let background_pixel = encode_pixel(background);
+    let columns = (tile.x1 - tile.x0) as usize;
+    let mut last_rgb = glam::Vec3::NAN;
+    let mut last_pixel = background_pixel;
+    // The last constant-colored triangle seen and its pixel: the cheapest memo.
+    let mut run_id = EMPTY;
+    let mut run_pixel = background_pixel;
+    for sy in tile.y0..tile.y1 {
+        let samples = (sy - tile.y0) as usize * tile.stride;
+        let pixels = (sy - tile.y0) as usize * row_width + tile.x0 as usize;
+        let y = grid.sample_position(sy);
+        let mut x = grid.sample_position(tile.x0);
+        for column in 0..columns {
+            let index = samples + column;
+            let id = ids[index];
+            let (pixel, z) = if id == EMPTY {
+                (background_pixel, f32::INFINITY)
+            } else if id == run_id {
+                (run_pixel, depth[index].clamp(0.0, 1.0))
+            } else if let Some(pixel) = shader.memo(id) {
+                (run_id, run_pixel) = (id, pixel);
+                (pixel, depth[index].clamp(0.0, 1.0))
+            } else {
+                let rgb = shader.shade(id, x, y);
+                if rgb != last_rgb {
+                    last_rgb = rgb;
+                    last_pixel = encode_pixel(rgb.extend(1.0));
+                }
+                shader.remember(id, last_pixel);
+                (last_pixel, depth[index].clamp(0.0, 1.0))
+            };
+            out.color[pixels + column] = pixel;
+            out.depth[pixels + column] = z;
+            x += i64::from(grid.step);
         }
     }
 }

@@ -9,6 +9,7 @@
 //! Normals mode shows `(n + 1) / 2` of the unit world normal as a linear color.
 
 use glam::{Vec2, Vec3};
+use tiny_skia::PremultipliedColorU8;
 
 use super::Shading;
 use super::lights::{LightTerms, Reflectance};
@@ -43,7 +44,13 @@ pub(crate) struct Shader<'a> {
     frame: &'a PreparedFrame<'a>,
     cached: u32,
     cache: TriangleCache<'a>,
+    /// Direct-mapped memo of encoded pixels of constant-colored triangles, by id:
+    /// rows of a tile cross the same triangles again and again.
+    constant_pixels: [(u32, PremultipliedColorU8); CONSTANT_SLOTS],
 }
+
+/// Entries of the constant-pixel memo (a power of two).
+const CONSTANT_SLOTS: usize = 512;
 
 /// Barycentric-weighted sum of three corner values.
 #[inline]
@@ -80,7 +87,23 @@ impl<'a> Shader<'a> {
             face_terms: LightTerms::default(),
             corner_terms: [LightTerms::default(); 3],
         };
-        Self { frame, cached: super::tile::EMPTY, cache }
+        let constant_pixels = [(super::tile::EMPTY, PremultipliedColorU8::TRANSPARENT); CONSTANT_SLOTS];
+        Self { frame, cached: super::tile::EMPTY, cache, constant_pixels }
+    }
+
+    /// The memoised opaque pixel of triangle `id` if it is constant-colored and seen before.
+    #[inline]
+    pub fn memo(&self, id: u32) -> Option<PremultipliedColorU8> {
+        let (key, pixel) = self.constant_pixels[id as usize % CONSTANT_SLOTS];
+        (key == id).then_some(pixel)
+    }
+
+    /// Remembers the pixel of the last shaded triangle if it is constant-colored.
+    #[inline]
+    pub fn remember(&mut self, id: u32, pixel: PremultipliedColorU8) {
+        if self.cache.constant.is_some() {
+            self.constant_pixels[id as usize % CONSTANT_SLOTS] = (id, pixel);
+        }
     }
 
     /// Linear RGB of triangle `id` at fixed-point sample position `(x, y)`.
@@ -93,6 +116,9 @@ impl<'a> Shader<'a> {
         let c = &self.cache;
         if let Some(color) = c.constant {
             return color;
+        }
+        if c.shading == Shading::Normals {
+            return (Self::normal_direction(c, x, y) + Vec3::ONE) * 0.5;
         }
         let w = c.perspective_weights(x, y);
         match c.shading {
@@ -114,6 +140,14 @@ impl<'a> Shader<'a> {
             }
             Shading::Normals => (mix(w, c.normals).normalize_or_zero() + Vec3::ONE) * 0.5,
         }
+    }
+
+    /// Like [`Shader::shade`] for normals mode only: the direction of the perspective-
+    /// correct normal does not need the division by Σ b/w (a positive scale).
+    #[inline]
+    fn normal_direction(c: &TriangleCache, x: i64, y: i64) -> Vec3 {
+        let p = c.screen_weights_over_w(x, y);
+        mix(p, c.normals).normalize_or_zero()
     }
 
     /// Fills the cache for triangle `id`.
@@ -149,7 +183,11 @@ impl<'a> Shader<'a> {
         }
         let needs_positions = matches!(item.shading, Shading::Flat | Shading::Gouraud | Shading::Phong);
         let needs_normals = matches!(item.shading, Shading::Gouraud | Shading::Phong | Shading::Normals);
-        let world = source.map(|i| item.model.project_point3(mesh.positions[i]));
+        let world = if needs_positions {
+            source.map(|i| item.model.project_point3(mesh.positions[i]))
+        } else {
+            [Vec3::ZERO; 3]
+        };
         if needs_positions {
             c.positions = corner(world);
         }
@@ -186,16 +224,23 @@ impl TriangleCache<'_> {
     /// Perspective-correct weights of the three corners at fixed-point `(x, y)`.
     #[inline]
     fn perspective_weights(&self, x: i64, y: i64) -> [f32; 3] {
+        let p = self.screen_weights_over_w(x, y);
+        let inv_sum = 1.0 / (p[0] + p[1] + p[2]);
+        [p[0] * inv_sum, p[1] * inv_sum, p[2] * inv_sum]
+    }
+
+    /// Screen-space barycentrics divided by each corner's w: proportional to the
+    /// perspective-correct weights (all w > 0).
+    #[inline]
+    fn screen_weights_over_w(&self, x: i64, y: i64) -> [f32; 3] {
         let [x0, x1, x2] = self.x;
         let [y0, y1, y2] = self.y;
         // Screen-space barycentrics from the (unbiased) edge functions opposite corners 1 and 2.
         let b1 = ((x0 - x2) * (y - y2) - (y0 - y2) * (x - x2)) as f32 * self.inv_area;
         let b2 = ((x1 - x0) * (y - y0) - (y1 - y0) * (x - x0)) as f32 * self.inv_area;
         let b0 = 1.0 - b1 - b2;
-        // Interpolate b/w linearly on screen, then divide by the interpolated 1/w.
-        let p = [b0 * self.inv_w[0], b1 * self.inv_w[1], b2 * self.inv_w[2]];
-        let inv_sum = 1.0 / (p[0] + p[1] + p[2]);
-        [p[0] * inv_sum, p[1] * inv_sum, p[2] * inv_sum]
+        // b/w is linear on screen; dividing by the interpolated 1/w makes it perspective-correct.
+        [b0 * self.inv_w[0], b1 * self.inv_w[1], b2 * self.inv_w[2]]
     }
 
     #[inline]
