@@ -6,12 +6,13 @@
 //! this file (every pixel centre against every triangle), not from the rasterizer.
 
 use gimbal::color::LinearRgba;
+use gimbal::light::Lighting;
 use gimbal::mesh::Mesh;
 use gimbal::overlay::{
     Axes, EdgeSelection, Grid, HiddenLines, LineStyle, OverlayError, Projector, WireframeStyle, draw_arrow,
-    draw_axes, draw_grid, draw_polyline, draw_wireframe,
+    draw_axes, draw_frame_wireframe, draw_grid, draw_polyline, draw_wireframe,
 };
-use gimbal::raster::DepthBuffer;
+use gimbal::raster::{DepthBuffer, DrawItem, Frame, Settings, Shading, Ssaa, render};
 use gimbal::transform::trig;
 use glam::camera::rh::proj::directx::{orthographic, perspective};
 use glam::camera::rh::view::look_at_mat4 as look_at;
@@ -185,8 +186,11 @@ fn oracle_depth(mesh: &Mesh, mvp: Mat4, width: u32, height: u32) -> DepthBuffer 
     DepthBuffer { width, height, depth }
 }
 
+/// A 3D segment.
+type Segment = (Vec3, Vec3);
+
 /// The cube's 12 edges split into the 9 seen from the eye and the 3 at the far corner (−1, −1, −1).
-fn cube_edges() -> (Vec<(Vec3, Vec3)>, Vec<(Vec3, Vec3)>) {
+fn cube_edges() -> (Vec<Segment>, Vec<Segment>) {
     let mesh = cube();
     let (mut visible, mut hidden) = (Vec::new(), Vec::new());
     for a in 0..8usize {
@@ -202,7 +206,7 @@ fn cube_edges() -> (Vec<(Vec3, Vec3)>, Vec<(Vec3, Vec3)>) {
 
 /// For each edge, the pixels under points 15 %..85 % along its projection that lie
 /// at least 4 px from every edge of `others`; how many of them are drawn, and how many there are.
-fn drawn_along(pixmap: &Pixmap, edges: &[(Vec3, Vec3)], others: &[(Vec3, Vec3)]) -> (usize, usize) {
+fn drawn_along(pixmap: &Pixmap, edges: &[Segment], others: &[Segment]) -> (usize, usize) {
     let mvp = cube_mvp();
     let project = |p: Vec3| screen_of(mvp, p, CUBE_SIZE, CUBE_SIZE).truncate();
     let (mut drawn, mut total) = (0, 0);
@@ -277,6 +281,91 @@ fn all_edges_of_the_cube_include_the_face_diagonals() {
     // The centre of the face x = +1 lies on its diagonal.
     assert!(alpha(&all, centre.x as i32, centre.y as i32) > 0);
     assert_eq!(alpha(&features, centre.x as i32, centre.y as i32), 0);
+}
+
+#[test]
+fn hidden_lines_are_removed_with_the_rasterizers_own_depth_buffer() {
+    // The same check against the real z-buffer (4 samples per pixel, the nearest
+    // kept per pixel), over its shaded image.
+    let mesh = cube();
+    let frame = Frame {
+        items: vec![DrawItem { mesh: &mesh, model: Mat4::IDENTITY, shading: Shading::Phong, color: None }],
+        view: look_at(Vec3::new(4.2, 3.4, 2.9), Vec3::ZERO, Vec3::Y),
+        projection: perspective(trig::radians(40.0), 1.0, 0.5, 20.0),
+        lighting: Lighting::default(),
+        settings: Settings { width: CUBE_SIZE, height: CUBE_SIZE, ssaa: Ssaa::X4, ..Settings::default() },
+    };
+    let rendered = render(&frame).unwrap();
+    let wire = |hidden| WireframeStyle {
+        line: LineStyle { color: LinearRgba::opaque(Vec3::X), width: 1.5, hidden },
+        edges: EdgeSelection::Feature { crease_angle: EdgeSelection::DEFAULT_CREASE_ANGLE },
+    };
+    // Alone on a transparent pixmap, to count the line's own pixels.
+    let mut alone = Pixmap::new(CUBE_SIZE, CUBE_SIZE).unwrap();
+    draw_frame_wireframe(&mut alone, Some(&rendered.depth), &frame, &wire(HiddenLines::Removed)).unwrap();
+    let (visible, hidden) = cube_edges();
+    let (drawn, total) = drawn_along(&alone, &visible, &hidden);
+    assert_eq!(drawn, total, "visible edges must be drawn everywhere");
+    let (drawn, total) = drawn_along(&alone, &hidden, &visible);
+    assert!(total > 100);
+    assert_eq!(drawn, 0, "hidden edges must not be drawn");
+    // Over the shaded image: the grey cube turns red exactly under the alone-drawn lines.
+    let mut over = rendered.color.clone();
+    draw_frame_wireframe(&mut over, Some(&rendered.depth), &frame, &wire(HiddenLines::Removed)).unwrap();
+    for (i, (line, pixel)) in alone.pixels().iter().zip(over.pixels()).enumerate() {
+        if line.alpha() == 255 {
+            assert_eq!((pixel.red(), pixel.green(), pixel.alpha()), (255, 0, 255), "pixel {i}");
+        } else if line.alpha() == 0 {
+            assert_eq!(pixel, &rendered.color.pixels()[i], "pixel {i} must be untouched");
+        }
+    }
+}
+
+/// An open cylinder of radius 1 and height 2 around the axis x = 0, z = −5, with
+/// 24 side quads (15° apart, below the 30° crease angle), wound outwards.
+fn cylinder() -> Mesh {
+    let segments = 24;
+    let mut positions = Vec::new();
+    for k in 0..segments {
+        let angle = trig::radians(15.0 * k as f32);
+        let (sin, cos) = trig::sin_cos(angle);
+        positions.push(Vec3::new(cos, -1.0, -5.0 + sin));
+        positions.push(Vec3::new(cos, 1.0, -5.0 + sin));
+    }
+    let mut indices = Vec::new();
+    for k in 0..segments {
+        let (b0, t0, b1, t1) = (2 * k, 2 * k + 1, 2 * ((k + 1) % segments), 2 * ((k + 1) % segments) + 1);
+        // Going from angle k to k + 1 turns from +x towards +z; outward winding is b0, t0, t1 / b0, t1, b1.
+        indices.extend([b0, t0, t1, b0, t1, b1]);
+    }
+    Mesh {
+        normals: positions.iter().map(|p| Vec3::new(p.x, 0.0, p.z + 5.0)).collect(),
+        positions,
+        indices,
+        ..Mesh::default()
+    }
+}
+
+#[test]
+fn feature_edges_of_a_smooth_cylinder_are_its_silhouette_and_its_rims() {
+    // Orthographic along −Z over x, y in −2..2 on 64×64: x = ±1 lands on columns 16 and 48.
+    let mesh = cylinder();
+    let mvp = orthographic(-2.0, 2.0, -2.0, 2.0, 0.0, 10.0);
+    let draw = |edges| {
+        let mut pixmap = Pixmap::new(64, 64).unwrap();
+        let wire = WireframeStyle { line: style(1.0, HiddenLines::Shown), edges };
+        draw_wireframe(&mut pixmap, None, &mesh, mvp, &wire).unwrap();
+        pixmap
+    };
+    let features = draw(EdgeSelection::Feature { crease_angle: EdgeSelection::DEFAULT_CREASE_ANGLE });
+    let all = draw(EdgeSelection::All);
+    let row_32 = |p: &Pixmap| (0..64).filter(|&x| alpha(p, x, 32) > 0).collect::<Vec<_>>();
+    // Silhouettes at x = ±1: a 1 px line on a column boundary half-covers the columns either side.
+    assert_eq!(row_32(&features), vec![15, 16, 47, 48]);
+    // Every triangle edge: the vertical edges at x = cos(15° k) and the quad diagonals cross row 32 too.
+    assert!(row_32(&all).len() > 10, "{:?}", row_32(&all));
+    // The rims (boundary edges) project onto rows 16 and 48.
+    assert!((18..46).all(|x| alpha(&features, x, 16) > 0 && alpha(&features, x, 47) > 0));
 }
 
 // ---------------------------------------------------------------- near plane
@@ -486,4 +575,64 @@ fn bad_inputs_are_errors_not_panics() {
 
     // Nothing was drawn by any failed call.
     assert!(pixmap.pixels().iter().all(|p| p.alpha() == 0));
+}
+
+// ---------------------------------------------------------------- properties
+
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn point() -> impl Strategy<Value = Vec3> {
+        (-50.0f32..50.0, -50.0f32..50.0, -50.0f32..50.0).prop_map(|(x, y, z)| Vec3::new(x, y, z))
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+        /// Any segment, anywhere around a perspective camera (through it, behind it,
+        /// crossing the near plane), with any depth buffer: no panic, and every drawn
+        /// pixel is on the image (tiny-skia clips) with a finite, bounded path.
+        #[test]
+        fn any_segment_draws_without_panicking(
+            a in point(),
+            b in point(),
+            depth in prop::collection::vec(0.0f32..1.0, 24 * 16),
+            width in 0.5f32..6.0,
+            hidden in prop::sample::select(vec![HiddenLines::Removed, HiddenLines::Dashed, HiddenLines::Shown]),
+        ) {
+            let mut pixmap = Pixmap::new(24, 16).unwrap();
+            let projector = Projector::for_pixmap(perspective(trig::radians(60.0), 1.5, 0.1, 40.0), &pixmap).unwrap();
+            let depth = DepthBuffer { width: 24, height: 16, depth };
+            let line = LineStyle { color: WHITE, width, hidden };
+            prop_assert!(draw_polyline(&mut pixmap, Some(&depth), &projector, &[a, b], &line).is_ok());
+            prop_assert!(draw_arrow(&mut pixmap, Some(&depth), &projector, a, b, &line).is_ok());
+        }
+
+        /// A segment wholly behind the eye (view z > 0) never reaches the image.
+        #[test]
+        fn a_segment_behind_the_eye_draws_nothing(a in point(), b in point()) {
+            let behind = |p: Vec3| Vec3::new(p.x, p.y, p.z.abs() + 0.01);
+            let mut pixmap = Pixmap::new(24, 16).unwrap();
+            let projector = Projector::for_pixmap(perspective(trig::radians(60.0), 1.5, 0.1, 40.0), &pixmap).unwrap();
+            draw_polyline(&mut pixmap, None, &projector, &[behind(a), behind(b)], &style(3.0, HiddenLines::Shown)).unwrap();
+            prop_assert!(pixmap.pixels().iter().all(|p| p.alpha() == 0));
+        }
+
+        /// The projected screen point agrees with glam's `project_point3` and the viewport formula.
+        #[test]
+        fn projection_agrees_with_glam(p in point()) {
+            let mvp = perspective(trig::radians(60.0), 1.5, 0.1, 40.0);
+            let projector = Projector::new(mvp, 240, 160).unwrap();
+            let clip = mvp * p.extend(1.0);
+            let in_frustum = clip.w > 0.0 && clip.z >= 0.0 && clip.z <= clip.w && clip.x.abs() <= clip.w && clip.y.abs() <= clip.w;
+            if let Some(screen) = projector.project_point(p) {
+                let expected = screen_of(mvp, p, 240, 160);
+                prop_assert!((screen - expected).abs().max_element() <= 1e-3 * expected.abs().max_element().max(1.0),
+                    "{screen} vs {expected}");
+            } else {
+                prop_assert!(!in_frustum, "{p} is in the frustum but was not projected");
+            }
+        }
+    }
 }
