@@ -84,3 +84,17 @@ fn an_animated_parent_carries_its_children() {
         assert!(moved[i].abs_diff_eq(shift * still[i], 1e-6), "object {i}");
     }
 }
+
+#[test]
+fn a_mesh_file_is_loaded_once_and_keeps_its_materials_unless_overridden() {
+    let obj = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/meshes/airplane.obj");
+    let text = format!(
+        "[[object]]\nname = \"a\"\nmesh = {obj:?}\n\n[[object]]\nname = \"b\"\nmesh = {obj:?}\ncolor = \"#ff0000\"\n"
+    );
+    let scene = Scene::parse("planes.toml", &text).unwrap();
+    assert_eq!(scene.meshes().len(), 1, "one file, one load");
+    assert!(!scene.meshes()[0].materials.is_empty(), "the MTL materials are loaded");
+    let frame = scene.frame(0).unwrap();
+    assert_eq!(frame.items[0].color, None, "no override: the MTL colors apply");
+    assert_eq!(frame.items[1].color, Some(Vec3::new(1.0, 0.0, 0.0)), "#ff0000 in linear RGB");
+}
