@@ -1,0 +1,78 @@
+//! Reading a scene file: TOML → [`model`] structs → a validated [`Scene`].
+//!
+//! Every check happens here, before anything is rendered, and every failure
+//! names the file, the line and column of the offending value, and what was
+//! expected. Meshes are loaded here too (once each, however many objects use
+//! them), so `gimbal check` also catches a broken OBJ.
+
+use std::path::Path;
+
+use super::Scene;
+use super::error::SceneError;
+use super::model::SceneFile;
+
+mod animation;
+mod camera;
+mod context;
+mod golden;
+mod keys;
+mod lights;
+mod objects;
+mod output;
+mod parents;
+
+use animation::{animation, check_every_frame};
+use camera::camera;
+use context::Ctx;
+use golden::golden;
+use lights::lighting;
+use objects::{MeshCache, object};
+use output::output;
+use parents::link_parents;
+
+/// The largest image side a scene may ask for: the rasterizer's limit.
+pub const MAX_SIDE: u32 = crate::raster::viewport::MAX_SIDE;
+/// The most frames an animation may have.
+pub const MAX_FRAMES: u32 = 100_000;
+
+/// Reads and validates the scene file at `path`.
+pub(super) fn load(path: &Path) -> Result<Scene, SceneError> {
+    let source = std::fs::read_to_string(path)
+        .map_err(|source| SceneError::Read { path: path.to_path_buf(), source })?;
+    parse(path, &source)
+}
+
+/// Validates `source` as the scene file `path` (mesh paths are relative to its folder).
+pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
+    let ctx = Ctx { file: path, source };
+    let raw: SceneFile = toml::from_str(source).map_err(|e| ctx.toml_error(&e))?;
+    let settings = output(&ctx, &raw.output)?;
+    let camera = camera(&ctx, &raw.camera, settings.width as f32 / settings.height as f32)?;
+    let lighting = lighting(&ctx, &raw.lights)?;
+    let mut meshes = MeshCache::default();
+    let objects = raw.objects.iter().map(|o| object(&ctx, o, &mut meshes)).collect::<Result<Vec<_>, _>>()?;
+    let (objects, order) = link_parents(&ctx, &raw.objects, objects)?;
+    let animation = raw.animation.as_ref().map(|a| animation(&ctx, a, &objects)).transpose()?;
+    if let (Some(spec), Some(animation)) = (&raw.animation, &animation) {
+        check_every_frame(
+            &ctx,
+            spec.get_ref(),
+            animation,
+            &camera,
+            settings.width as f32 / settings.height as f32,
+        )?;
+    }
+    let frame_count = animation.as_ref().map_or(1, |a| a.frames);
+    let golden = raw.golden.as_ref().map(|g| golden(&ctx, g, frame_count)).transpose()?.unwrap_or_default();
+    Ok(Scene {
+        golden,
+        path: path.to_path_buf(),
+        settings,
+        camera,
+        lighting,
+        objects,
+        order,
+        animation,
+        meshes: meshes.meshes,
+    })
+}
