@@ -3,7 +3,7 @@
 //! Every table denies unknown keys, so a misspelt key is an error with its line
 //! and column rather than a silently ignored setting. Values that need checking
 //! after parsing (op strings, colors, angles, names) are kept [`Spanned`] so the
-//! checks in [`super::load`] can point at them. The meaning of each key is in
+//! checks in the loader (`scene::load`) can point at them. The meaning of each key is in
 //! docs/scene-format.md.
 
 use serde::Deserialize;
@@ -145,7 +145,7 @@ fn default_far() -> Spanned<f32> {
 }
 
 /// One `[[light]]`. A flat struct rather than a tagged enum so that toml keeps
-/// the spans of its values; [`super::load`] checks which keys each kind takes.
+/// the spans of its values; the loader (`scene::load`) checks which keys each kind takes.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LightSpec {

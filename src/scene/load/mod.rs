@@ -1,4 +1,4 @@
-//! Reading a scene file: TOML → [`model`] structs → a validated [`Scene`].
+//! Reading a scene file: TOML → [`model`](super::model) structs → a validated [`Scene`].
 //!
 //! Every check happens here, before anything is rendered, and every failure
 //! names the file, the line and column of the offending value, and what was
