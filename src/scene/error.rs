@@ -95,6 +95,9 @@ pub enum SceneError {
         #[source]
         source: crate::overlay::OverlayError,
     },
+    /// A `--range` outside the animation.
+    #[error(transparent)]
+    Range(#[from] super::range::RangeError),
     /// A frame index outside the animation.
     #[error("frame {frame} is out of range: the scene has {count} frame(s), 0..{count}")]
     FrameOutOfRange {

@@ -186,6 +186,31 @@ impl Scene {
         render::render_frame(self, frame)
     }
 
+    /// Renders the frames in `range` (numbered as in the whole sequence), in
+    /// order, calling `on_frame` with each index once it is done (for a progress bar).
+    ///
+    /// ```
+    /// let scene = gimbal::scene::Scene::parse("s.toml", "[output]\nsize = [8, 8]\n[animation]\nframes = 3\n").unwrap();
+    /// let mut done = Vec::new();
+    /// let frames = scene.render_range(1..3, |i| done.push(i)).unwrap();
+    /// assert_eq!((frames.len(), done), (2, vec![1, 2]));
+    /// assert!(scene.render_range(2..4, |_| {}).is_err());
+    /// ```
+    pub fn render_range(
+        &self,
+        range: std::ops::Range<u32>,
+        mut on_frame: impl FnMut(u32),
+    ) -> Result<Vec<tiny_skia::Pixmap>, SceneError> {
+        range::check_range(&range, self.frame_count())?;
+        range
+            .map(|i| {
+                let image = self.render(i)?.color;
+                on_frame(i);
+                Ok(image)
+            })
+            .collect()
+    }
+
     /// Indices into [`Frame::items`] of the objects drawn with a wireframe overlay.
     pub fn wireframe_items(&self) -> Vec<usize> {
         self.objects
