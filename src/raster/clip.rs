@@ -98,7 +98,8 @@ pub(crate) fn outcode(clip: Vec4, guard: (f32, f32)) -> Outcode {
     }
     let mut bits = 0u8;
     for plane in PLANES {
-        if !(plane.distance(clip, guard) >= 0.0) {
+        let distance = plane.distance(clip, guard);
+        if distance.is_nan() || distance < 0.0 {
             bits |= plane.bit();
         }
     }

@@ -119,7 +119,7 @@ impl LightSet {
 /// through `libm::powf`.
 #[inline]
 pub(crate) fn power(base: f32, exponent: f32) -> f32 {
-    if exponent >= 0.0 && exponent <= 65536.0 && exponent == exponent.trunc() {
+    if (0.0..=65536.0).contains(&exponent) && exponent == exponent.trunc() {
         let mut n = exponent as u32;
         let mut result = 1.0f32;
         let mut square = base;

@@ -100,7 +100,7 @@ pub(crate) fn pack_id(chunk: usize, local: u32) -> u32 {
 fn validate(item: usize, mesh: &Mesh) -> Result<(), RenderError> {
     let bad = |reason: String| Err(RenderError::InvalidMesh { item, reason });
     let count = mesh.positions.len();
-    if mesh.indices.len() % 3 != 0 {
+    if !mesh.indices.len().is_multiple_of(3) {
         return bad(format!("{} indices is not a multiple of 3", mesh.indices.len()));
     }
     if let Some(&max) = mesh.indices.iter().max()

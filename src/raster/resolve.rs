@@ -27,7 +27,7 @@ pub(crate) fn premultiplied(background: LinearRgba) -> Vec4 {
 #[inline]
 pub(crate) fn encode_pixel(average: Vec4) -> PremultipliedColorU8 {
     let alpha = average.w;
-    if !(alpha > 0.0) {
+    if alpha.is_nan() || alpha <= 0.0 {
         return PremultipliedColorU8::TRANSPARENT;
     }
     let alpha8 = (alpha.min(1.0) * 255.0 + 0.5) as u32;

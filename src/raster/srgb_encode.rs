@@ -50,7 +50,7 @@ impl Srgb8Encoder {
     /// The same code as `linear_to_srgb8(linear)`, without `powf`.
     #[inline]
     pub fn encode(&self, linear: f32) -> u8 {
-        if !(linear > 0.0) {
+        if linear.is_nan() || linear <= 0.0 {
             return 0; // negative, zero and NaN
         }
         if linear >= 1.0 {

@@ -76,7 +76,7 @@ impl Viewport {
     /// finite (the point is behind the camera or the matrices are broken); the point
     /// is not clipped against the near/far planes, check `depth` for that.
     pub fn clip_to_screen(&self, clip: Vec4) -> Option<ScreenPoint> {
-        if !(clip.w > 0.0) || !clip.is_finite() {
+        if clip.w <= 0.0 || !clip.is_finite() {
             return None;
         }
         let (x, y, depth) = self.divide_and_map(clip);
