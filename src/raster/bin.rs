@@ -28,9 +28,9 @@ impl Bins {
 /// The tile rectangle `(x0, y0, x1, y1)` (inclusive) a triangle's bbox touches.
 #[inline]
 fn tile_span(triangle: &SetupTriangle, grid: &SampleGrid) -> (usize, usize, usize, usize) {
-    let tile = grid.tile as usize;
     let [x0, y0, x1, y1] = triangle.bbox.map(usize::from);
-    (x0 / tile, y0 / tile, x1 / tile, y1 / tile)
+    let shift = grid.tile_shift; // tile = 2^shift samples
+    (x0 >> shift, y0 >> shift, x1 >> shift, y1 >> shift)
 }
 
 /// Bins `triangles` (chunk-local order) into the grid's tiles.

@@ -20,6 +20,10 @@ pub(crate) struct SampleGrid {
     pub step: i32,
     /// Offset of the first sample from the pixel corner, fixed point.
     pub half: i32,
+    /// `log2(step)`: divisions by the step are shifts.
+    pub step_shift: u32,
+    /// `log2(tile)`: sample index to tile index is a shift.
+    pub tile_shift: u32,
     /// Image width in pixels.
     pub pixel_width: u32,
     /// Image height in pixels.
@@ -46,6 +50,8 @@ impl SampleGrid {
             per_axis,
             step,
             half: step / 2,
+            step_shift: step.trailing_zeros(),
+            tile_shift: (TILE_PIXELS * per_axis).trailing_zeros(),
             pixel_width,
             pixel_height,
             width: pixel_width * per_axis,
@@ -71,9 +77,9 @@ impl SampleGrid {
     /// to `0..limit`; `None` if there are none.
     #[inline]
     pub fn sample_span(&self, min: i32, max: i32, limit: u32) -> Option<(u32, u32)> {
-        let first = (i64::from(min) - i64::from(self.half)).div_euclid(i64::from(self.step))
-            + i64::from((i64::from(min) - i64::from(self.half)).rem_euclid(i64::from(self.step)) != 0);
-        let last = (i64::from(max) - i64::from(self.half)).div_euclid(i64::from(self.step));
+        // step = 2^step_shift: floor division is an arithmetic shift, ceil(a) = −floor(−a).
+        let first = -((i64::from(self.half) - i64::from(min)) >> self.step_shift);
+        let last = (i64::from(max) - i64::from(self.half)) >> self.step_shift;
         let first = first.max(0);
         let last = last.min(i64::from(limit) - 1);
         // Both fit u32: 0 ≤ first ≤ last < limit ≤ 65536.

@@ -241,12 +241,17 @@ pub fn render_into(frame: &Frame, target: &mut Rendered) -> Result<(), RenderErr
 struct TileScratch {
     depth: Vec<f32>,
     ids: Vec<u32>,
+    mask: [u32; tile::MAX_ROW],
 }
 
 impl TileScratch {
     fn new(grid: &grid::SampleGrid) -> Self {
         let samples = (grid.tile * grid.tile) as usize;
-        Self { depth: vec![f32::INFINITY; samples], ids: vec![tile::EMPTY; samples] }
+        Self {
+            depth: vec![f32::INFINITY; samples],
+            ids: vec![tile::EMPTY; samples],
+            mask: [0; tile::MAX_ROW],
+        }
     }
 
     /// Clears the buffers and runs the visibility pass of every binned triangle;
@@ -263,7 +268,8 @@ impl TileScratch {
         for (chunk_index, chunk) in frame.chunks.iter().enumerate() {
             for &local in chunk.bins.tile(index) {
                 let triangle = &chunk.setup.triangles[local as usize];
-                tile::rasterize(triangle, rect, &frame.grid, prepare::pack_id(chunk_index, local), &mut sink);
+                let id = prepare::pack_id(chunk_index, local);
+                tile::rasterize(triangle, rect, &frame.grid, id, &mut self.mask, &mut sink);
             }
         }
         binned

@@ -6,16 +6,23 @@
 //! exactly on an edge (`E = 0`) belongs to the triangle only if the edge is a top
 //! edge (horizontal, interior below: `dy = 0, dx > 0`) or a left edge (`dy < 0`);
 //! subtracting 1 from the other edges' functions turns that into a plain `≥ 0`
-//! test. Coordinates are fixed point with 8 bits, so products need i64.
+//! test. Coordinates are fixed point with 8 bits, so products need i64; within a
+//! box where an edge's values fit i32 (small triangles) the row is stepped in i32.
 
 use super::grid::SampleGrid;
 use super::setup::SetupTriangle;
 
-/// Receives the covered samples of a triangle, in row-major order.
+/// Receives the covered samples of a triangle, one row at a time.
 pub(crate) trait SampleSink {
-    /// Sample `index` (into the tile buffer) is inside triangle `id` at depth `depth`.
-    fn cover(&mut self, index: usize, depth: f32, id: u32);
+    /// Samples `base + c` of the tile buffer for `c < covered.len()`: covered where
+    /// `covered[c] == 1`, at depth `row_depth + per_column · c`, by triangle `id`.
+    fn cover_row(&mut self, base: usize, covered: &[u32], row_depth: f32, per_column: f32, id: u32);
 }
+
+/// The longest tile row: 64 pixels × 4 samples.
+pub(crate) const MAX_ROW: usize = 256;
+/// A row of "all covered".
+static ALL_COVERED: [u32; MAX_ROW] = [1; MAX_ROW];
 
 /// A tile's sample rectangle, `x0..x1 × y0..y1` (exclusive ends), and its buffer stride.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -86,6 +93,7 @@ pub(crate) fn rasterize<S: SampleSink>(
     tile: &TileRect,
     grid: &SampleGrid,
     id: u32,
+    mask: &mut [u32; MAX_ROW],
     sink: &mut S,
 ) {
     let [bx0, by0, bx1, by1] = triangle.bbox.map(u32::from);
@@ -106,21 +114,76 @@ pub(crate) fn rasterize<S: SampleSink>(
         Edge::new(x0, y0, x1, y1, x, y, step),
     ];
     let (w, h) = (i64::from(sx1 - sx0), i64::from(sy1 - sy0));
+    let mut edges = edges;
     let mut fully_inside = true;
-    for edge in &edges {
+    let mut fits_i32 = true;
+    for edge in &mut edges {
         let (low, high) = edge.range(w, h);
         if high < 0 {
             return; // the whole box is outside this edge
         }
-        fully_inside &= low >= 0;
+        if low >= 0 {
+            // Inside this edge everywhere in the box: test it no more.
+            *edge = Edge { origin: 0, step_x: 0, step_y: 0 };
+        } else {
+            fully_inside = false;
+            fits_i32 &= low >= i64::from(i32::MIN / 2) && high <= i64::from(i32::MAX / 2);
+        }
     }
     let depth = DepthPlane::new(triangle, x, y, step);
     let first = (sy0 - tile.y0) as usize * tile.stride + (sx0 - tile.x0) as usize;
     let columns = (sx1 - sx0 + 1) as usize;
-    if fully_inside {
-        fill_box(first, columns, (sy1 - sy0 + 1) as usize, tile.stride, depth, id, sink);
-    } else {
-        walk_box(first, columns, (sy1 - sy0 + 1) as usize, tile.stride, edges, depth, id, sink);
+    let rows = (sy1 - sy0 + 1) as usize;
+    let mut row_start = [edges[0].origin, edges[1].origin, edges[2].origin];
+    for row in 0..rows {
+        let base = first + row * tile.stride;
+        let row_depth = depth.origin + depth.per_row * row as f32;
+        let covered: &[u32] = if fully_inside {
+            &ALL_COVERED[..columns]
+        } else if fits_i32 {
+            // In range by the check above: every value in the box fits i32.
+            let start = row_start.map(|e| e as i32);
+            let steps = [edges[0].step_x as i32, edges[1].step_x as i32, edges[2].step_x as i32];
+            row_mask_i32(start, steps, &mut mask[..columns]);
+            &mask[..columns]
+        } else {
+            row_mask_i64(
+                row_start,
+                [edges[0].step_x, edges[1].step_x, edges[2].step_x],
+                &mut mask[..columns],
+            );
+            &mask[..columns]
+        };
+        sink.cover_row(base, covered, row_depth, depth.per_column, id);
+        for (value, edge) in row_start.iter_mut().zip(&edges) {
+            *value += edge.step_y;
+        }
+    }
+}
+
+/// Coverage of one row: 1 where all three edge functions are ≥ 0 (their OR has a
+/// clear sign bit). Written flat so it vectorises: small triangles take this path.
+#[inline]
+fn row_mask_i32(start: [i32; 3], steps: [i32; 3], out: &mut [u32]) {
+    let [mut e0, mut e1, mut e2] = start;
+    for covered in out {
+        *covered = u32::from((e0 | e1 | e2) >= 0);
+        // The value after the last column is never used and may leave the range.
+        e0 = e0.wrapping_add(steps[0]);
+        e1 = e1.wrapping_add(steps[1]);
+        e2 = e2.wrapping_add(steps[2]);
+    }
+}
+
+/// The same as [`row_mask_i32`] for edge values beyond i32 (huge triangles).
+#[inline]
+fn row_mask_i64(start: [i64; 3], steps: [i64; 3], out: &mut [u32]) {
+    let [mut e0, mut e1, mut e2] = start;
+    for covered in out {
+        *covered = u32::from((e0 | e1 | e2) >= 0);
+        e0 += steps[0];
+        e1 += steps[1];
+        e2 += steps[2];
     }
 }
 
@@ -146,62 +209,6 @@ impl DepthPlane {
         let step = step as f64;
         Self { origin: origin as f32, per_column: (dzdx * step) as f32, per_row: (dzdy * step) as f32 }
     }
-
-    #[inline]
-    fn at(&self, row: usize, column: usize) -> f32 {
-        self.origin + self.per_row * row as f32 + self.per_column * column as f32
-    }
-}
-
-/// The box lies inside all three edges: every sample is covered.
-#[inline]
-fn fill_box<S: SampleSink>(
-    first: usize,
-    columns: usize,
-    rows: usize,
-    stride: usize,
-    depth: DepthPlane,
-    id: u32,
-    sink: &mut S,
-) {
-    for row in 0..rows {
-        let base = first + row * stride;
-        for column in 0..columns {
-            sink.cover(base + column, depth.at(row, column), id);
-        }
-    }
-}
-
-/// Steps the three edge functions over the box; a sample is covered when all are ≥ 0.
-#[allow(clippy::too_many_arguments)]
-#[inline]
-fn walk_box<S: SampleSink>(
-    first: usize,
-    columns: usize,
-    rows: usize,
-    stride: usize,
-    edges: [Edge; 3],
-    depth: DepthPlane,
-    id: u32,
-    sink: &mut S,
-) {
-    let mut row_start = [edges[0].origin, edges[1].origin, edges[2].origin];
-    for row in 0..rows {
-        let base = first + row * stride;
-        let [mut e0, mut e1, mut e2] = row_start;
-        for column in 0..columns {
-            // All three non-negative ⇔ the OR of the three has its sign bit clear.
-            if (e0 | e1 | e2) >= 0 {
-                sink.cover(base + column, depth.at(row, column), id);
-            }
-            e0 += edges[0].step_x;
-            e1 += edges[1].step_x;
-            e2 += edges[2].step_x;
-        }
-        row_start[0] += edges[0].step_y;
-        row_start[1] += edges[1].step_y;
-        row_start[2] += edges[2].step_y;
-    }
 }
 
 /// The visibility pass: nearest depth and the id of the triangle that wrote it.
@@ -217,11 +224,18 @@ pub(crate) const EMPTY: u32 = u32::MAX;
 
 impl SampleSink for DepthSink<'_> {
     #[inline]
-    fn cover(&mut self, index: usize, depth: f32, id: u32) {
-        // Strictly nearer wins: on a tie the earlier triangle stays (submission order).
-        if depth < self.depth[index] {
-            self.depth[index] = depth;
-            self.ids[index] = id;
+    fn cover_row(&mut self, base: usize, covered: &[u32], row_depth: f32, per_column: f32, id: u32) {
+        let depths = &mut self.depth[base..base + covered.len()];
+        let ids = &mut self.ids[base..base + covered.len()];
+        // Branch-free selects so the loop vectorises.
+        for (column, ((depth, slot), &inside)) in
+            depths.iter_mut().zip(ids.iter_mut()).zip(covered).enumerate()
+        {
+            let z = row_depth + per_column * column as f32;
+            // Strictly nearer wins: on a tie the earlier triangle stays (submission order).
+            let pass = (inside != 0) & (z < *depth);
+            *depth = if pass { z } else { *depth };
+            *slot = if pass { id } else { *slot };
         }
     }
 }
