@@ -24,10 +24,12 @@
 pub mod atomic_write;
 pub mod camera;
 pub mod color;
+pub mod encode;
 pub mod golden;
 pub mod light;
 pub mod mesh;
 pub mod overlay;
 pub mod raster;
+pub mod scene;
 pub mod texture;
 pub mod transform;

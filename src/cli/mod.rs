@@ -2,6 +2,7 @@
 
 mod diff;
 mod golden;
+mod check;
 mod matrix;
 
 use std::process::ExitCode;
@@ -24,6 +25,8 @@ enum Command {
     Diff(diff::DiffArgs),
     /// Check a folder of images against goldens, or bless reviewed images.
     Golden(golden::GoldenArgs),
+    /// Validate scene files without rendering (exit 0 ok, 1 invalid, 2 bad command line).
+    Check(check::CheckArgs),
 }
 
 /// Parses the command line and runs the subcommand.
@@ -33,5 +36,6 @@ pub fn run() -> anyhow::Result<ExitCode> {
         Command::Matrix(args) => matrix::run(args),
         Command::Diff(args) => diff::run(args),
         Command::Golden(args) => golden::run(args),
+        Command::Check(args) => check::run(args),
     }
 }

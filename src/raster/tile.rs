@@ -1,0 +1,241 @@
+//! Rasterizing one triangle inside one tile: integer edge functions stepped
+//! sample by sample, the top-left rule as a bias, and a depth plane.
+//!
+//! Edge `a → b` of a positive triangle (see `setup`) has the edge function
+//! `E(X, Y) = (xb − xa)(Y − ya) − (yb − ya)(X − xa)`, positive inside. A sample
+//! exactly on an edge (`E = 0`) belongs to the triangle only if the edge is a top
+//! edge (horizontal, interior below: `dy = 0, dx > 0`) or a left edge (`dy < 0`);
+//! subtracting 1 from the other edges' functions turns that into a plain `≥ 0`
+//! test. Coordinates are fixed point with 8 bits, so products need i64; within a
+//! box where an edge's values fit i32 (small triangles) the row is stepped in i32.
+
+use super::grid::SampleGrid;
+use super::setup::SetupTriangle;
+
+/// Receives the covered samples of a triangle, one row at a time.
+pub(crate) trait SampleSink {
+    /// Samples `base + c` of the tile buffer for `c < covered.len()`: covered where
+    /// `covered[c] == 1`, at depth `row_depth + per_column · c`, by triangle `id`.
+    fn cover_row(&mut self, base: usize, covered: &[u32], row_depth: f32, per_column: f32, id: u32);
+}
+
+/// The longest tile row: 64 pixels × 4 samples.
+pub(crate) const MAX_ROW: usize = 256;
+/// A row of "all covered".
+static ALL_COVERED: [u32; MAX_ROW] = [1; MAX_ROW];
+
+/// A tile's sample rectangle, `x0..x1 × y0..y1` (exclusive ends), and its buffer stride.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct TileRect {
+    /// First sample column.
+    pub x0: u32,
+    /// First sample row.
+    pub y0: u32,
+    /// One past the last column.
+    pub x1: u32,
+    /// One past the last row.
+    pub y1: u32,
+    /// Samples per buffer row.
+    pub stride: usize,
+}
+
+impl TileRect {
+    /// Tile `(tx, ty)` of the grid, cut to the image.
+    pub fn new(grid: &SampleGrid, tx: u32, ty: u32) -> Self {
+        let x0 = tx * grid.tile;
+        let y0 = ty * grid.tile;
+        Self {
+            x0,
+            y0,
+            x1: (x0 + grid.tile).min(grid.width),
+            y1: (y0 + grid.tile).min(grid.height),
+            stride: grid.tile as usize,
+        }
+    }
+}
+
+/// An edge function evaluated at the first sample of a box, and its steps.
+#[derive(Debug, Clone, Copy)]
+struct Edge {
+    /// Value (with the fill-rule bias) at the box's first sample.
+    origin: i64,
+    /// Change per sample to the right.
+    step_x: i64,
+    /// Change per sample down.
+    step_y: i64,
+}
+
+impl Edge {
+    #[inline]
+    fn new(xa: i32, ya: i32, xb: i32, yb: i32, x: i64, y: i64, step: i64) -> Self {
+        let dx = i64::from(xb) - i64::from(xa);
+        let dy = i64::from(yb) - i64::from(ya);
+        let top_left = dy < 0 || (dy == 0 && dx > 0);
+        let bias = if top_left { 0 } else { 1 };
+        // |dx|, |dy| < 2^24 and |x − xa|, |y − ya| < 2^24 (guard band), so this fits i64.
+        let origin = dx * (y - i64::from(ya)) - dy * (x - i64::from(xa)) - bias;
+        Self { origin, step_x: -dy * step, step_y: dx * step }
+    }
+
+    /// Smallest and largest value over a box `w × h` samples from the origin.
+    #[inline]
+    fn range(&self, w: i64, h: i64) -> (i64, i64) {
+        let across = self.step_x * w;
+        let down = self.step_y * h;
+        (self.origin + across.min(0) + down.min(0), self.origin + across.max(0) + down.max(0))
+    }
+}
+
+/// Rasterizes `triangle` within `tile`, calling `sink` for every covered sample.
+#[inline]
+pub(crate) fn rasterize<S: SampleSink>(
+    triangle: &SetupTriangle,
+    tile: &TileRect,
+    grid: &SampleGrid,
+    id: u32,
+    mask: &mut [u32; MAX_ROW],
+    sink: &mut S,
+) {
+    let [bx0, by0, bx1, by1] = triangle.bbox.map(u32::from);
+    let sx0 = bx0.max(tile.x0);
+    let sy0 = by0.max(tile.y0);
+    let sx1 = bx1.min(tile.x1 - 1);
+    let sy1 = by1.min(tile.y1 - 1);
+    if sx0 > sx1 || sy0 > sy1 {
+        return;
+    }
+    let (x, y) = (grid.sample_position(sx0), grid.sample_position(sy0));
+    let step = i64::from(grid.step);
+    let [x0, x1, x2] = triangle.x;
+    let [y0, y1, y2] = triangle.y;
+    let edges = [
+        Edge::new(x1, y1, x2, y2, x, y, step),
+        Edge::new(x2, y2, x0, y0, x, y, step),
+        Edge::new(x0, y0, x1, y1, x, y, step),
+    ];
+    let (w, h) = (i64::from(sx1 - sx0), i64::from(sy1 - sy0));
+    let mut edges = edges;
+    let mut fully_inside = true;
+    let mut fits_i32 = true;
+    for edge in &mut edges {
+        let (low, high) = edge.range(w, h);
+        if high < 0 {
+            return; // the whole box is outside this edge
+        }
+        if low >= 0 {
+            // Inside this edge everywhere in the box: test it no more.
+            *edge = Edge { origin: 0, step_x: 0, step_y: 0 };
+        } else {
+            fully_inside = false;
+            fits_i32 &= low >= i64::from(i32::MIN / 2) && high <= i64::from(i32::MAX / 2);
+        }
+    }
+    let depth = DepthPlane::new(triangle, x, y, step);
+    let first = (sy0 - tile.y0) as usize * tile.stride + (sx0 - tile.x0) as usize;
+    let columns = (sx1 - sx0 + 1) as usize;
+    let rows = (sy1 - sy0 + 1) as usize;
+    let mut row_start = [edges[0].origin, edges[1].origin, edges[2].origin];
+    for row in 0..rows {
+        let base = first + row * tile.stride;
+        let row_depth = depth.origin + depth.per_row * row as f32;
+        let covered: &[u32] = if fully_inside {
+            &ALL_COVERED[..columns]
+        } else if fits_i32 {
+            // In range by the check above: every value in the box fits i32.
+            let start = row_start.map(|e| e as i32);
+            let steps = [edges[0].step_x as i32, edges[1].step_x as i32, edges[2].step_x as i32];
+            row_mask_i32(start, steps, &mut mask[..columns]);
+            &mask[..columns]
+        } else {
+            row_mask_i64(
+                row_start,
+                [edges[0].step_x, edges[1].step_x, edges[2].step_x],
+                &mut mask[..columns],
+            );
+            &mask[..columns]
+        };
+        sink.cover_row(base, covered, row_depth, depth.per_column, id);
+        for (value, edge) in row_start.iter_mut().zip(&edges) {
+            *value += edge.step_y;
+        }
+    }
+}
+
+/// Coverage of one row: 1 where all three edge functions are ≥ 0 (their OR has a
+/// clear sign bit). Written flat so it vectorises: small triangles take this path.
+#[inline]
+fn row_mask_i32(start: [i32; 3], steps: [i32; 3], out: &mut [u32]) {
+    let [mut e0, mut e1, mut e2] = start;
+    for covered in out {
+        *covered = u32::from((e0 | e1 | e2) >= 0);
+        // The value after the last column is never used and may leave the range.
+        e0 = e0.wrapping_add(steps[0]);
+        e1 = e1.wrapping_add(steps[1]);
+        e2 = e2.wrapping_add(steps[2]);
+    }
+}
+
+/// The same as [`row_mask_i32`] for edge values beyond i32 (huge triangles).
+#[inline]
+fn row_mask_i64(start: [i64; 3], steps: [i64; 3], out: &mut [u32]) {
+    let [mut e0, mut e1, mut e2] = start;
+    for covered in out {
+        *covered = u32::from((e0 | e1 | e2) >= 0);
+        e0 += steps[0];
+        e1 += steps[1];
+        e2 += steps[2];
+    }
+}
+
+/// Depth as a plane over sample indices, relative to the box origin.
+#[derive(Debug, Clone, Copy)]
+struct DepthPlane {
+    origin: f32,
+    per_column: f32,
+    per_row: f32,
+}
+
+impl DepthPlane {
+    /// From the corners' depths; computed in f64 so the plane is exact to f32.
+    fn new(t: &SetupTriangle, x: i64, y: i64, step: i64) -> Self {
+        let [x0, x1, x2] = t.x.map(f64::from);
+        let [y0, y1, y2] = t.y.map(f64::from);
+        let [z0, z1, z2] = t.z.map(f64::from);
+        let area = t.area2 as f64;
+        // z = z0 + b1 (z1 − z0) + b2 (z2 − z0), b1 = E20 / area, b2 = E01 / area.
+        let dzdx = ((z1 - z0) * (y2 - y0) + (z2 - z0) * (y0 - y1)) / area;
+        let dzdy = ((z1 - z0) * (x0 - x2) + (z2 - z0) * (x1 - x0)) / area;
+        let origin = z0 + dzdx * (x as f64 - x0) + dzdy * (y as f64 - y0);
+        let step = step as f64;
+        Self { origin: origin as f32, per_column: (dzdx * step) as f32, per_row: (dzdy * step) as f32 }
+    }
+}
+
+/// The visibility pass: nearest depth and the id of the triangle that wrote it.
+pub(crate) struct DepthSink<'a> {
+    /// Per-sample depth, `INFINITY` where empty.
+    pub depth: &'a mut [f32],
+    /// Per-sample triangle id, [`EMPTY`] where empty.
+    pub ids: &'a mut [u32],
+}
+
+/// The id of no triangle.
+pub(crate) const EMPTY: u32 = u32::MAX;
+
+impl SampleSink for DepthSink<'_> {
+    #[inline]
+    fn cover_row(&mut self, base: usize, covered: &[u32], row_depth: f32, per_column: f32, id: u32) {
+        let depths = &mut self.depth[base..base + covered.len()];
+        let ids = &mut self.ids[base..base + covered.len()];
+        // Branch-free selects so the loop vectorises.
+        for (column, ((depth, slot), &inside)) in
+            depths.iter_mut().zip(ids.iter_mut()).zip(covered).enumerate()
+        {
+            let z = row_depth + per_column * column as f32;
+            // Strictly nearer wins: on a tie the earlier triangle stays (submission order).
+            let pass = (inside != 0) & (z < *depth);
+            *depth = if pass { z } else { *depth };
+            *slot = if pass { id } else { *slot };
+        }
+    }
+}
