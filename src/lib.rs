@@ -29,6 +29,7 @@ pub mod golden;
 pub mod light;
 pub mod mesh;
 pub mod overlay;
+pub mod pipeline;
 pub mod raster;
 pub mod scene;
 pub mod texture;

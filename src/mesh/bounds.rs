@@ -42,6 +42,33 @@ impl Bounds {
     pub fn largest_side(&self) -> f32 {
         self.size().max_element()
     }
+
+    /// The axis-aligned box around this box's eight corners after `matrix`
+    /// (an affine placement such as a model matrix; the homogeneous row is ignored).
+    ///
+    /// ```
+    /// use gimbal::mesh::Bounds;
+    /// use glam::{Mat4, Vec3};
+    /// let unit = Bounds { min: Vec3::ZERO, max: Vec3::ONE };
+    /// let turned = unit.transformed(&Mat4::from_rotation_z(std::f32::consts::FRAC_PI_2));
+    /// assert!((turned.min - Vec3::new(-1.0, 0.0, 0.0)).length() < 1e-6);
+    /// assert!((turned.max - Vec3::new(0.0, 1.0, 1.0)).length() < 1e-6);
+    /// ```
+    pub fn transformed(&self, matrix: &Mat4) -> Bounds {
+        let corner = |i: u32| {
+            let pick = |bit: u32, lo: f32, hi: f32| if i & bit == 0 { lo } else { hi };
+            let local = Vec3::new(
+                pick(1, self.min.x, self.max.x),
+                pick(2, self.min.y, self.max.y),
+                pick(4, self.min.z, self.max.z),
+            );
+            matrix.transform_point3(local)
+        };
+        (1..8).map(corner).fold(Bounds { min: corner(0), max: corner(0) }, |b, p| Bounds {
+            min: b.min.min(p),
+            max: b.max.max(p),
+        })
+    }
 }
 
 impl Mesh {

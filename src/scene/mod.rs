@@ -52,7 +52,7 @@ pub use error::{Location, SceneError};
 pub use golden::GoldenSettings;
 pub use load::{MAX_FRAMES, MAX_SIDE};
 pub use object::SceneObject;
-pub use range::{RangeError, parse_range};
+pub use range::{RangeError, check_range, parse_range};
 
 use crate::light::Lighting;
 use crate::mesh::Mesh;
@@ -183,7 +183,29 @@ impl Scene {
     /// assert_eq!(image.pixel(0, 0).unwrap().red(), 0);
     /// ```
     pub fn render(&self, frame: u32) -> Result<crate::raster::Rendered, SceneError> {
-        render::render_frame(self, frame)
+        render::render_frame(self, frame, &crate::pipeline::Options::default())
+    }
+
+    /// Renders frame `frame` with the pipeline's options (painter's algorithm,
+    /// line drawing, wireframe over the items listed there); objects with
+    /// `wireframe = true` still get their own overlay.
+    pub fn render_with(
+        &self,
+        frame: u32,
+        options: &crate::pipeline::Options,
+    ) -> Result<crate::raster::Rendered, SceneError> {
+        render::render_frame(self, frame, options)
+    }
+
+    /// Replaces the output settings (image size, samples, background, culling),
+    /// as `gimbal render --size` does. The size is checked when a frame renders.
+    pub fn set_settings(&mut self, settings: Settings) {
+        self.settings = settings;
+    }
+
+    /// How many objects have a mesh, i.e. how many items [`Scene::frame`] draws.
+    pub fn drawn_object_count(&self) -> usize {
+        self.objects.iter().filter(|o| o.mesh.is_some()).count()
     }
 
     /// Renders the frames in `range` (numbered as in the whole sequence), in

@@ -1,19 +1,27 @@
-//! Rendering a scene frame: the rasterizer, then the wireframe overlays of the
-//! objects that ask for one (drawn over the shaded image, hidden lines removed
-//! with the frame's depth buffer).
+//! Rendering a scene frame: the pipeline (surfaces, then any wireframe the
+//! caller asks for), then the wireframe overlays of the objects whose scene
+//! entry says `wireframe = true` (drawn over the shaded image, hidden lines
+//! removed with the frame's depth buffer).
 
 use super::Scene;
 use super::error::SceneError;
 use crate::overlay::{WireframeStyle, draw_wireframe};
-use crate::raster::{Rendered, render};
+use crate::pipeline::{self, Options, PipelineError};
+use crate::raster::Rendered;
 
-/// Renders frame `index` of `scene`.
-pub(super) fn render_frame(scene: &Scene, index: u32) -> Result<Rendered, SceneError> {
+/// Renders frame `index` of `scene` with `options`.
+pub(super) fn render_frame(scene: &Scene, index: u32, options: &Options) -> Result<Rendered, SceneError> {
     let frame = scene.frame(index)?;
-    let mut rendered = render(&frame).map_err(|source| SceneError::Render { frame: index, source })?;
+    let mut rendered = pipeline::render_frame(&frame, options).map_err(|error| match error {
+        PipelineError::Render(source) => SceneError::Render { frame: index, source },
+        PipelineError::Overlay(source) => SceneError::Overlay { frame: index, source },
+    })?;
     let view_projection = frame.projection * frame.view;
     let style = WireframeStyle::default();
-    for item in scene.wireframe_items().into_iter().filter_map(|i| frame.items.get(i)) {
+    let already_drawn = |i: &usize| options.wireframe.as_ref().is_some_and(|w| w.items.contains(i));
+    for item in
+        scene.wireframe_items().iter().filter(|i| !already_drawn(i)).filter_map(|&i| frame.items.get(i))
+    {
         let Rendered { color, depth } = &mut rendered;
         draw_wireframe(color, Some(depth), item.mesh, view_projection * item.model, &style)
             .map_err(|source| SceneError::Overlay { frame: index, source })?;

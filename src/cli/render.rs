@@ -1,0 +1,257 @@
+//! `gimbal render`: a mesh (OBJ) or a scene (TOML) to PNG, frames, GIF, APNG or a contact sheet.
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{Context, bail};
+use clap::parser::ValueSource;
+use tiny_skia::Pixmap;
+
+use gimbal::atomic_write::write_atomically;
+use gimbal::color::LinearRgba;
+use gimbal::encode;
+use gimbal::mesh::{LoadOptions, Mesh};
+use gimbal::overlay::{EdgeSelection, HiddenLines, LineStyle, WireframeStyle};
+use gimbal::pipeline::{self, Options, Raster, Surfaces, Wireframe};
+use gimbal::raster::{Rendered, depth_image};
+use gimbal::scene::{Scene, parse_range};
+
+use super::view::ViewArgs;
+
+/// Arguments of `gimbal render`.
+#[derive(Debug, clap::Args)]
+#[command(after_help = "Examples:
+  gimbal render assets/meshes/letter_f.obj -o f.png
+  gimbal render bunny.obj -o bunny.png --orbit 30,20,0.4 --shading flat --wireframe
+  gimbal render assets/scenes/demo.toml -o demo.png
+  gimbal render assets/scenes/slerp_vs_lerp.toml --gif slerp.gif --sheet sheet.png")]
+pub struct RenderArgs {
+    /// A mesh (.obj) or a scene file (.toml).
+    pub input: PathBuf,
+
+    /// The PNG to write (for an animated scene: its first frame in --range).
+    #[arg(short, long, value_name = "OUT.png")]
+    pub output: Option<PathBuf>,
+
+    /// Draw the mesh's edges over the shaded surface.
+    #[arg(long)]
+    pub wireframe: bool,
+
+    /// Draw only the edges (a line drawing), hidden lines still removed.
+    #[arg(long)]
+    pub wireframe_only: bool,
+
+    /// Edges behind the surface: removed, dashed or shown.
+    #[arg(long, value_name = "MODE", default_value = "removed", value_parser = hidden_lines)]
+    pub hidden_lines: HiddenLines,
+
+    /// Only the outline edges (boundaries, creases over 30°, silhouettes) instead of every triangle edge.
+    #[arg(long)]
+    pub feature_edges: bool,
+
+    /// Surface algorithm: zbuffer, or painter (sorted anti-aliased paths, for low-poly figures).
+    #[arg(long, value_name = "ALGORITHM", default_value = "zbuffer", value_parser = raster)]
+    pub raster: Raster,
+
+    /// Also write the depth buffer as a 16-bit grayscale PNG (near is white).
+    #[arg(long, value_name = "DEPTH.png")]
+    pub depth_out: Option<PathBuf>,
+
+    /// Scenes: write every frame as DIR/frame_NNNN.png.
+    #[arg(long, value_name = "DIR")]
+    pub frames: Option<PathBuf>,
+
+    /// Scenes: write an animated GIF.
+    #[arg(long, value_name = "OUT.gif")]
+    pub gif: Option<PathBuf>,
+
+    /// Scenes: write an animated PNG.
+    #[arg(long, value_name = "OUT.png")]
+    pub apng: Option<PathBuf>,
+
+    /// Scenes: write a contact sheet, every frame in a numbered grid.
+    #[arg(long, value_name = "OUT.png")]
+    pub sheet: Option<PathBuf>,
+
+    /// Scenes: render only frames START..END (END excluded), numbered as in the whole animation.
+    #[arg(long, value_name = "START..END")]
+    pub range: Option<String>,
+
+    #[command(flatten)]
+    pub view: ViewArgs,
+}
+
+fn hidden_lines(text: &str) -> Result<HiddenLines, String> {
+    match text {
+        "removed" => Ok(HiddenLines::Removed),
+        "dashed" => Ok(HiddenLines::Dashed),
+        "shown" => Ok(HiddenLines::Shown),
+        _ => Err(format!("expected removed, dashed or shown, got `{text}`")),
+    }
+}
+
+fn raster(text: &str) -> Result<Raster, String> {
+    match text {
+        "zbuffer" => Ok(Raster::ZBuffer),
+        "painter" => Ok(Raster::Painter),
+        _ => Err(format!("expected zbuffer or painter, got `{text}`")),
+    }
+}
+
+/// Flags that describe a mesh's camera and look; a scene file says these itself.
+const MESH_ONLY_FLAGS: &[&str] =
+    &["eye", "target", "up", "orbit", "fov", "ortho", "near", "far", "fit", "shading", "color", "light"];
+
+/// Renders a mesh or a scene; `matches` tells which flags the user typed.
+pub fn run(args: RenderArgs, matches: &clap::ArgMatches) -> anyhow::Result<ExitCode> {
+    let given = |id: &str| matches!(matches.value_source(id), Some(ValueSource::CommandLine));
+    let is_scene = args.input.extension().is_some_and(|e| e.eq_ignore_ascii_case("toml"));
+    if is_scene {
+        if let Some(flag) = MESH_ONLY_FLAGS.iter().find(|id| given(id)) {
+            bail!(
+                "--{flag} applies to a mesh; {} is a scene, whose camera, lights and materials are in the file",
+                args.input.display()
+            );
+        }
+        render_scene(&args, &given)
+    } else {
+        if let Some(flag) = ["frames", "gif", "apng", "sheet", "range"].iter().find(|id| given(id)) {
+            bail!("--{flag} needs an animated scene (.toml); {} is a mesh", args.input.display());
+        }
+        render_mesh(&args)
+    }
+}
+
+fn output_path(args: &RenderArgs) -> anyhow::Result<&Path> {
+    args.output.as_deref().context("no output: give -o OUT.png")
+}
+
+fn overlay_options(args: &RenderArgs, items: Vec<usize>) -> Options {
+    let draw_lines = args.wireframe || args.wireframe_only;
+    let edges = if args.feature_edges {
+        EdgeSelection::Feature { crease_angle: EdgeSelection::DEFAULT_CREASE_ANGLE }
+    } else {
+        EdgeSelection::All
+    };
+    // Lines over a shaded surface read best dark; a line drawing on its own gets
+    // a darker grey than the usual black so dashed hidden lines stay legible.
+    let color = LinearRgba::opaque(glam::Vec3::splat(if args.wireframe_only { 0.02 } else { 0.0 }));
+    let line = LineStyle { color, width: 1.0, hidden: args.hidden_lines };
+    Options {
+        raster: args.raster,
+        surfaces: if args.wireframe_only { Surfaces::Hidden } else { Surfaces::Shown },
+        wireframe: draw_lines.then(|| Wireframe { items, style: WireframeStyle { line, edges } }),
+    }
+}
+
+fn render_mesh(args: &RenderArgs) -> anyhow::Result<ExitCode> {
+    let output = output_path(args)?;
+    let (mesh, report) = Mesh::load_obj_with(&args.input, &LoadOptions::default())?;
+    for warning in &report.warnings {
+        eprintln!("warning: {warning}");
+    }
+    let frame = args.view.frame(&mesh)?;
+    let options = overlay_options(args, vec![0]);
+    let rendered = args.view.thread_pool()?.install(|| pipeline::render_frame(&frame, &options))?;
+    write_outputs(args, output, &rendered)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+fn write_outputs(args: &RenderArgs, output: &Path, rendered: &Rendered) -> anyhow::Result<()> {
+    encode::write_png(output, &rendered.color)?;
+    if let Some(depth_path) = &args.depth_out {
+        let bytes = depth_image::encode_png(&rendered.depth).context("encoding the depth image")?;
+        write_atomically(depth_path, &bytes)?;
+    }
+    Ok(())
+}
+
+fn render_scene(args: &RenderArgs, given: &dyn Fn(&str) -> bool) -> anyhow::Result<ExitCode> {
+    let mut scene = Scene::load(&args.input)?;
+    let mut settings = *scene.settings();
+    if given("size") {
+        (settings.width, settings.height) = args.view.size;
+    }
+    if given("ssaa") {
+        settings.ssaa = args.view.ssaa;
+    }
+    if given("background") {
+        settings.background = args.view.background;
+    }
+    if given("cull") {
+        settings.cull = args.view.cull;
+    }
+    scene.set_settings(settings);
+
+    let range = match &args.range {
+        Some(text) => parse_range(text)?,
+        None => 0..scene.frame_count(),
+    };
+    let animated = args.frames.is_some() || args.gif.is_some() || args.apng.is_some() || args.sheet.is_some();
+    if !animated && args.output.is_none() {
+        bail!("no output: give -o OUT.png, or --frames DIR, --gif, --apng or --sheet for an animation");
+    }
+    let options = overlay_options(args, (0..scene.drawn_object_count()).collect());
+    let pool = args.view.thread_pool()?;
+    let frames = pool.install(|| render_scene_frames(&scene, range.clone(), &options))?;
+
+    if let Some(output) = &args.output {
+        write_outputs(args, output, &frames.first_rendered)?;
+    }
+    let fps = scene.fps();
+    if let Some(dir) = &args.frames {
+        std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+        let paths = encode::write_frames(dir, range.start, &frames.images)?;
+        eprintln!("wrote {} frames to {}", paths.len(), dir.display());
+    }
+    if let Some(path) = &args.gif {
+        encode::write_gif(path, &frames.images, fps)?;
+    }
+    if let Some(path) = &args.apng {
+        encode::write_apng(path, &frames.images, fps)?;
+    }
+    if let Some(path) = &args.sheet {
+        let labels: Vec<u32> = range.clone().collect();
+        let columns = (frames.images.len() as f64).sqrt().ceil() as u32;
+        encode::write_png(path, &encode::contact_sheet(&frames.images, &labels, columns.max(1))?)?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The rendered frames of a range: every color image, and the first frame whole
+/// (color and depth) for `-o` and `--depth-out`.
+struct SceneFrames {
+    images: Vec<Pixmap>,
+    first_rendered: Rendered,
+}
+
+fn render_scene_frames(
+    scene: &Scene,
+    range: std::ops::Range<u32>,
+    options: &Options,
+) -> anyhow::Result<SceneFrames> {
+    gimbal::scene::check_range(&range, scene.frame_count())?;
+    let progress = progress_bar(range.len() as u64);
+    let mut images = Vec::with_capacity(range.len());
+    let mut first_rendered = None;
+    for index in range {
+        let rendered = scene.render_with(index, options)?;
+        images.push(rendered.color.clone());
+        first_rendered.get_or_insert(rendered);
+        progress.inc(1);
+    }
+    progress.finish_and_clear();
+    let first_rendered = first_rendered.context("the frame range is empty")?;
+    Ok(SceneFrames { images, first_rendered })
+}
+
+/// A progress bar on a terminal for multi-frame renders; silent otherwise.
+fn progress_bar(frames: u64) -> indicatif::ProgressBar {
+    if frames < 2 || !std::io::stderr().is_terminal() {
+        return indicatif::ProgressBar::hidden();
+    }
+    let style = indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} frames, {elapsed} (eta {eta})")
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar());
+    indicatif::ProgressBar::new(frames).with_style(style)
+}

@@ -1,0 +1,110 @@
+//! Parsers for the command line's value syntax: `X,Y,Z`, `WxH`, colors, enums.
+//!
+//! Every parser names what it expected, so clap's message reads
+//! `invalid value '1,2' for '--eye <X,Y,Z>': expected three numbers X,Y,Z`.
+
+use glam::Vec3;
+
+use gimbal::color::LinearRgba;
+use gimbal::raster::{Background, Cull, Shading, Ssaa};
+
+/// `X,Y,Z`: three finite numbers separated by commas (negative values welcome).
+pub fn vec3(text: &str) -> Result<Vec3, String> {
+    let numbers: Vec<&str> = text.split(',').map(str::trim).collect();
+    let [x, y, z] = numbers[..] else {
+        return Err(format!("expected three numbers X,Y,Z, got `{text}`"));
+    };
+    Ok(Vec3::new(number(x)?, number(y)?, number(z)?))
+}
+
+/// A finite number (Rust's parser alone would accept `nan` and `inf`).
+pub fn number(text: &str) -> Result<f32, String> {
+    match text.trim().parse::<f32>() {
+        Ok(value) if value.is_finite() => Ok(value),
+        _ => Err(format!("expected a finite number, got `{text}`")),
+    }
+}
+
+/// A positive finite number.
+pub fn positive(text: &str) -> Result<f32, String> {
+    match number(text)? {
+        value if value > 0.0 => Ok(value),
+        _ => Err(format!("expected a positive number, got `{text}`")),
+    }
+}
+
+/// `WxH`, each side 1..=16384.
+pub fn size(text: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("expected a size WIDTHxHEIGHT such as 960x540, each side 1..=16384, got `{text}`");
+    let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
+    let side = |s: &str| s.trim().parse::<u32>().ok().filter(|v| (1..=16384).contains(v));
+    Ok((side(w).ok_or_else(bad)?, side(h).ok_or_else(bad)?))
+}
+
+/// `#rrggbb` or `#rrggbbaa`.
+pub fn color(text: &str) -> Result<LinearRgba, String> {
+    LinearRgba::parse_hex(text).map_err(|e| e.to_string())
+}
+
+/// `transparent` or a color.
+pub fn background(text: &str) -> Result<Background, String> {
+    if text.eq_ignore_ascii_case("transparent") {
+        return Ok(Background::Transparent);
+    }
+    color(text).map(Background::Color).map_err(|_| format!("expected `transparent` or #rrggbb, got `{text}`"))
+}
+
+/// `1`, `4` or `16`.
+pub fn ssaa(text: &str) -> Result<Ssaa, String> {
+    match text {
+        "1" => Ok(Ssaa::X1),
+        "4" => Ok(Ssaa::X4),
+        "16" => Ok(Ssaa::X16),
+        _ => Err(format!("expected 1, 4 or 16 samples per pixel, got `{text}`")),
+    }
+}
+
+/// `unlit`, `flat`, `gouraud`, `phong` or `normals`.
+pub fn shading(text: &str) -> Result<Shading, String> {
+    match text {
+        "unlit" => Ok(Shading::Unlit),
+        "flat" => Ok(Shading::Flat),
+        "gouraud" => Ok(Shading::Gouraud),
+        "phong" => Ok(Shading::Phong),
+        "normals" => Ok(Shading::Normals),
+        _ => Err(format!("expected unlit, flat, gouraud, phong or normals, got `{text}`")),
+    }
+}
+
+/// `back`, `front` or `none`.
+pub fn cull(text: &str) -> Result<Cull, String> {
+    match text {
+        "back" => Ok(Cull::Back),
+        "front" => Ok(Cull::Front),
+        "none" => Ok(Cull::None),
+        _ => Err(format!("expected back, front or none, got `{text}`")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn vectors_take_negative_values_and_refuse_nan() {
+        assert_eq!(vec3("-3,1,2.5"), Ok(Vec3::new(-3.0, 1.0, 2.5)));
+        assert!(vec3("1,2").is_err());
+        assert!(vec3("1,2,3,4").is_err());
+        assert!(vec3("nan,0,0").unwrap_err().contains("finite"));
+        assert!(vec3("inf,0,0").is_err());
+    }
+
+    #[test]
+    fn sizes_are_bounded() {
+        assert_eq!(size("960x540"), Ok((960, 540)));
+        assert!(size("0x10").is_err());
+        assert!(size("20000x10").is_err());
+        assert!(size("10").is_err());
+        assert!(size("-5x5").is_err());
+    }
+}
