@@ -88,10 +88,13 @@ impl Camera {
                 trig::degrees(elevation)
             )));
         }
-        if !(distance.is_finite() && distance > 0.0) || !azimuth.is_finite() {
+        if !(distance.is_finite() && distance > 0.0) {
             return Err(TransformError::OutOfDomain(format!(
                 "orbit distance must be positive and finite, got {distance}"
             )));
+        }
+        if !azimuth.is_finite() {
+            return Err(TransformError::OutOfDomain(format!("orbit azimuth must be finite, got {azimuth}")));
         }
         let (sin_az, cos_az) = trig::sin_cos(azimuth);
         let (sin_el, cos_el) = trig::sin_cos(elevation);
@@ -126,7 +129,19 @@ impl Camera {
         frame::look_at(self.eye, self.target, self.up)
     }
 
-    /// View → clip space for an image of the given aspect ratio (width / height).
+    /// View → clip space for an image of the given aspect ratio (width / height),
+    /// depth 0..1.
+    ///
+    /// ```
+    /// use gimbal::camera::{Camera, Projection};
+    /// let camera = Camera {
+    ///     eye: glam::Vec3::Z, target: glam::Vec3::ZERO, up: glam::Vec3::Y,
+    ///     projection: Projection::Perspective { fovy: 1.0, near: 0.1, far: 10.0 },
+    /// };
+    /// let ours = camera.projection_matrix(1.5).unwrap();
+    /// let glams = glam::camera::rh::proj::directx::perspective(1.0, 1.5, 0.1, 10.0);
+    /// assert!(ours.abs_diff_eq(glams, 1e-6));
+    /// ```
     pub fn projection_matrix(&self, aspect: f32) -> Result<Mat4, TransformError> {
         match self.projection {
             Projection::Perspective { fovy, near, far } => projection::perspective(fovy, aspect, near, far),
@@ -162,6 +177,17 @@ mod tests {
         let projection = Projection::Orthographic { height: 2.0, near: 0.1, far: 10.0 };
         assert!(Camera::orbit(Vec3::ZERO, 0.0, trig::radians(90.0), 2.0, projection).is_err());
         assert!(Camera::orbit(Vec3::ZERO, 0.0, 0.0, 0.0, projection).is_err());
+    }
+
+    #[test]
+    fn orbit_names_the_value_that_is_wrong() {
+        let projection = Projection::Orthographic { height: 2.0, near: 0.1, far: 10.0 };
+        let message = |azimuth: f32, distance: f32| {
+            Camera::orbit(Vec3::ZERO, azimuth, 0.0, distance, projection).unwrap_err().to_string()
+        };
+        assert!(message(f32::NAN, 2.0).contains("azimuth must be finite"), "{}", message(f32::NAN, 2.0));
+        assert!(message(0.0, -1.0).contains("distance must be positive"), "{}", message(0.0, -1.0));
+        assert!(message(0.0, f32::INFINITY).contains("distance"), "{}", message(0.0, f32::INFINITY));
     }
 
     #[test]

@@ -4,9 +4,10 @@ use glam::Mat4;
 
 use super::Scene;
 use super::animation::Target;
-use super::camera::Camera;
+use super::camera_pose::posed;
 use super::error::{Location, SceneError};
 use super::hierarchy::world_matrices;
+use crate::camera::Camera;
 use crate::raster::{DrawItem, Frame};
 
 /// Every object's world matrix at `frame`: its animated pose in its own frame,
@@ -38,7 +39,7 @@ fn frame_error(scene: &Scene, frame: u32, message: String) -> SceneError {
 pub(super) fn camera(scene: &Scene, frame: u32) -> Result<Camera, SceneError> {
     let Some(animation) = &scene.animation else { return Ok(scene.camera) };
     let pose = animation.pose(Target::Camera, frame).map_err(|e| frame_error(scene, frame, e.to_string()))?;
-    Ok(scene.camera.posed(&pose))
+    Ok(posed(&scene.camera, &pose))
 }
 
 /// The frame the rasterizer draws at index `frame`.
@@ -65,7 +66,7 @@ pub(super) fn frame(scene: &Scene, frame: u32) -> Result<Frame<'_>, SceneError> 
     Ok(Frame {
         items,
         view: camera.view().map_err(camera_error)?,
-        projection: camera.projection(aspect).map_err(camera_error)?,
+        projection: camera.projection_matrix(aspect).map_err(camera_error)?,
         lighting: scene.lighting.clone(),
         settings,
     })

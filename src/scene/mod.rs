@@ -30,7 +30,7 @@
 
 pub mod animation;
 mod build;
-pub mod camera;
+pub mod camera_pose;
 mod error;
 mod golden;
 pub mod hierarchy;
@@ -46,8 +46,9 @@ use std::path::{Path, PathBuf};
 
 use glam::Mat4;
 
+/// The scene's camera is the crate's one camera ([`crate::camera`]).
+pub use crate::camera::{Camera, Projection};
 pub use animation::Animation;
-pub use camera::{Camera, Projection};
 pub use error::{Location, SceneError};
 pub use golden::GoldenSettings;
 pub use load::{MAX_FRAMES, MAX_SIDE};
@@ -116,6 +117,12 @@ impl Scene {
     }
 
     /// The camera before animation.
+    ///
+    /// # Guarantees
+    /// `eye != target`, `up` is not parallel to `target - eye`, every value is
+    /// finite, `near < far` (and `near > 0` in perspective); [`Camera::view`]
+    /// succeeds, and so does [`Camera::projection_matrix`] at the output's
+    /// aspect ratio.
     pub fn camera(&self) -> &Camera {
         &self.camera
     }
@@ -151,7 +158,7 @@ impl Scene {
         build::world(self, frame)
     }
 
-    /// The camera at `frame`, after animation.
+    /// The camera at `frame`, after animation ([`camera_pose::posed`]).
     pub fn camera_at(&self, frame: u32) -> Result<Camera, SceneError> {
         build::camera(self, frame)
     }

@@ -7,8 +7,9 @@ use toml::Spanned;
 use super::MAX_FRAMES;
 use super::context::{Ctx, suggestion};
 use super::keys::{check_euler_keys, rotation_keys, vector_keys};
+use crate::camera::Camera;
 use crate::scene::animation::{Animation, Channel, Interpolation, Target, Timing, Track};
-use crate::scene::camera::Camera;
+use crate::scene::camera_pose::posed;
 use crate::scene::error::SceneError;
 use crate::scene::model::{AnimationSpec, InterpolationSpec, PropertySpec, TimingSpec, TrackSpec};
 use crate::scene::object::SceneObject;
@@ -71,8 +72,8 @@ pub(super) fn check_every_frame(
     for frame in 0..animation.frames {
         let pose =
             animation.pose(Target::Camera, frame).map_err(|e| ctx.error(first.span(), e.to_string()))?;
-        let moved = camera.posed(&pose);
-        moved.view().and_then(|_| moved.projection(aspect)).map_err(|e| {
+        let moved = posed(camera, &pose);
+        moved.view().and_then(|_| moved.projection_matrix(aspect)).map_err(|e| {
             let message = format!("at frame {frame} the animated camera fails: {e}");
             ctx.error(first.get_ref().target.span(), message)
         })?;

@@ -1,7 +1,7 @@
 //! `[camera]`: a look-at camera with a perspective or orthographic projection.
 
 use super::context::Ctx;
-use crate::scene::camera::{Camera, Projection};
+use crate::camera::{Camera, Projection};
 use crate::scene::error::SceneError;
 use crate::scene::model::CameraSpec;
 
@@ -36,7 +36,7 @@ pub(super) fn camera(ctx: &Ctx, spec: &CameraSpec, aspect: f32) -> Result<Camera
             if !(fovy > 0.0 && fovy < std::f32::consts::PI) {
                 return Err(ctx.error(fov.span(), "fov must be between 0deg and 180deg (exclusive)"));
             }
-            Projection::Perspective { fovy }
+            Projection::Perspective { fovy, near, far }
         }
         (None, Some(ortho)) => {
             let height = ctx.number(ortho, "ortho")?;
@@ -46,9 +46,9 @@ pub(super) fn camera(ctx: &Ctx, spec: &CameraSpec, aspect: f32) -> Result<Camera
                     format!("ortho is the view height and must be positive, got {height}"),
                 ));
             }
-            Projection::Orthographic { height }
+            Projection::Orthographic { height, near, far }
         }
-        (None, None) => Projection::Perspective { fovy: crate::transform::trig::radians(40.0) },
+        (None, None) => Projection::Perspective { fovy: crate::transform::trig::radians(40.0), near, far },
     };
     if matches!(projection, Projection::Perspective { .. }) && near <= 0.0 {
         return Err(ctx
@@ -57,8 +57,8 @@ pub(super) fn camera(ctx: &Ctx, spec: &CameraSpec, aspect: f32) -> Result<Camera
     if far <= near {
         return Err(ctx.error(spec.far.span(), format!("far ({far}) must be greater than near ({near})")));
     }
-    let camera = Camera { eye, target, up, projection, near, far };
-    if let Err(e) = camera.projection(aspect) {
+    let camera = Camera { eye, target, up, projection };
+    if let Err(e) = camera.projection_matrix(aspect) {
         return Err(ctx.error(spec.far.span(), format!("the camera projection: {e}")));
     }
     Ok(camera)
