@@ -76,24 +76,18 @@ fn check_fps(fps: f32) -> Result<(), EncodeError> {
     if fps.is_finite() && fps > 0.0 { Ok(()) } else { Err(EncodeError::BadFps(fps)) }
 }
 
-/// The straight-alpha (not premultiplied) RGBA8 bytes of a pixmap, row by row.
+/// The straight-alpha (not premultiplied) RGBA8 bytes of a pixmap, row by row:
+/// tiny-skia's own `take_demultiplied`, the conversion `Pixmap::encode_png`
+/// makes, so GIF and APNG frames carry the same bytes as the PNGs.
 ///
 /// ```
 /// let mut pixmap = tiny_skia::Pixmap::new(1, 1).unwrap();
-/// pixmap.fill(tiny_skia::Color::from_rgba8(200, 100, 50, 128));
-/// let rgba = gimbal::encode::straight_rgba(&pixmap);
-/// assert_eq!(rgba[3], 128);
-/// assert!((i32::from(rgba[0]) - 200).abs() <= 1);
+/// pixmap.pixels_mut()[0] = tiny_skia::PremultipliedColorU8::from_rgba(50, 0, 0, 128).unwrap();
+/// // 50 / (128 / 255) = 99.6, rounded: 100.
+/// assert_eq!(gimbal::encode::straight_rgba(&pixmap), [100, 0, 0, 128]);
 /// ```
 pub fn straight_rgba(pixmap: &Pixmap) -> Vec<u8> {
-    pixmap
-        .pixels()
-        .iter()
-        .flat_map(|p| {
-            let c = p.demultiply();
-            [c.red(), c.green(), c.blue(), c.alpha()]
-        })
-        .collect()
+    pixmap.clone().take_demultiplied()
 }
 
 /// The file of frame `index` in a `--frames DIR` sequence: `DIR/frame_0007.png`
