@@ -54,7 +54,7 @@ pub struct ViewArgs {
     #[arg(long)]
     pub fit: bool,
 
-    /// Surface shading.
+    /// Surface shading: unlit, flat, gouraud, phong or normals.
     #[arg(long, value_name = "MODE", default_value = "phong", value_parser = values::shading)]
     pub shading: Shading,
 
