@@ -33,8 +33,18 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), WriteError> {
         Some(parent) if !parent.as_os_str().is_empty() => parent,
         _ => Path::new("."),
     };
+    if !folder.is_dir() {
+        let missing = std::io::Error::new(
+            std::io::ErrorKind::NotFound,
+            format!("the folder {} does not exist", folder.display()),
+        );
+        return Err(error(missing));
+    }
+    // tempfile's own messages name the temporary file, which the user never asked
+    // for; keep only what went wrong.
+    let plain = |e: std::io::Error| error(std::io::Error::from(e.kind()));
     let mut file =
-        tempfile::Builder::new().prefix(".gimbal-").suffix(".tmp").tempfile_in(folder).map_err(error)?;
+        tempfile::Builder::new().prefix(".gimbal-").suffix(".tmp").tempfile_in(folder).map_err(plain)?;
     file.write_all(bytes).map_err(error)?;
     // tempfile creates files readable by their owner only; an output image should
     // keep the permissions of the file it replaces, or get the usual rw-r--r--.
@@ -44,7 +54,7 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), WriteError> {
     };
     file.as_file().set_permissions(permissions).map_err(error)?;
     file.as_file().sync_all().map_err(error)?;
-    file.persist(path).map_err(|e| error(e.error))?;
+    file.persist(path).map_err(|e| plain(e.error))?;
     Ok(())
 }
 

@@ -152,10 +152,25 @@ fn render_mesh(args: &RenderArgs) -> anyhow::Result<ExitCode> {
         eprintln!("warning: {warning}");
     }
     let frame = args.view.frame(&mesh)?;
+    warn_if_camera_inside(&mesh, &frame);
     let options = overlay_options(args, vec![0]);
     let rendered = args.view.thread_pool()?.install(|| pipeline::render_frame(&frame, &options))?;
     write_outputs(args, output, &rendered)?;
     Ok(ExitCode::SUCCESS)
+}
+
+/// Near-plane clipping makes a camera inside the mesh render correctly, but the
+/// picture is rarely what was meant, so say so.
+fn warn_if_camera_inside(mesh: &Mesh, frame: &gimbal::raster::Frame) {
+    let (Some(bounds), Some(item)) = (mesh.bounds(), frame.items.first()) else { return };
+    let bounds = bounds.transformed(&item.model);
+    let eye = frame.view.inverse().w_axis.truncate();
+    if eye.cmpge(bounds.min).all() && eye.cmple(bounds.max).all() {
+        eprintln!(
+            "warning: the camera at {eye} is inside the mesh's bounds {}..{}; the near plane cuts the mesh open",
+            bounds.min, bounds.max
+        );
+    }
 }
 
 fn write_outputs(args: &RenderArgs, output: &Path, rendered: &Rendered) -> anyhow::Result<()> {
