@@ -6,6 +6,7 @@
 //! submission order whatever the thread count.
 
 use super::grid::SampleGrid;
+use super::pool::Pool;
 use super::setup::SetupTriangle;
 
 /// The tiles' triangle lists of one chunk, flattened.
@@ -36,7 +37,8 @@ fn tile_span(triangle: &SetupTriangle, grid: &SampleGrid) -> (usize, usize, usiz
 /// Bins `triangles` (chunk-local order) into the grid's tiles.
 pub(crate) fn bin(triangles: &[SetupTriangle], grid: &SampleGrid) -> Bins {
     let tiles_x = grid.tiles_x as usize;
-    let mut start = vec![0u32; grid.tile_count() + 1];
+    let mut start = INDICES.take(grid.tile_count() + 1);
+    start.resize(grid.tile_count() + 1, 0);
     for triangle in triangles {
         let (tx0, ty0, tx1, ty1) = tile_span(triangle, grid);
         for ty in ty0..=ty1 {
@@ -48,8 +50,10 @@ pub(crate) fn bin(triangles: &[SetupTriangle], grid: &SampleGrid) -> Bins {
     for t in 1..start.len() {
         start[t] += start[t - 1];
     }
-    let mut fill = start.clone();
-    let mut list = vec![0u32; start[start.len() - 1] as usize];
+    let mut fill = INDICES.take(start.len());
+    fill.extend_from_slice(&start);
+    let mut list = INDICES.take(start[start.len() - 1] as usize);
+    list.resize(start[start.len() - 1] as usize, 0);
     for (index, triangle) in triangles.iter().enumerate() {
         let (tx0, ty0, tx1, ty1) = tile_span(triangle, grid);
         for ty in ty0..=ty1 {
@@ -59,5 +63,16 @@ pub(crate) fn bin(triangles: &[SetupTriangle], grid: &SampleGrid) -> Bins {
             }
         }
     }
+    INDICES.give(fill);
     Bins { start, triangles: list }
+}
+
+/// Recycled index buffers.
+static INDICES: Pool<u32> = Pool::new();
+
+impl Drop for Bins {
+    fn drop(&mut self) {
+        INDICES.give(std::mem::take(&mut self.start));
+        INDICES.give(std::mem::take(&mut self.triangles));
+    }
 }

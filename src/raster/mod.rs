@@ -48,6 +48,7 @@ pub mod depth_image;
 mod grid;
 mod lights;
 pub mod painter;
+mod pool;
 mod prepare;
 mod resolve;
 pub mod settings;

@@ -11,6 +11,7 @@ use glam::{Vec3, Vec4};
 use super::Cull;
 use super::clip::{self, Outcode};
 use super::grid::SampleGrid;
+use super::pool::Pool;
 use super::vertex::{ClipVertices, ScreenVertex, to_screen};
 use super::viewport::{GUARD_BAND_PX, SUBPIXEL_ONE, Viewport};
 use crate::mesh::Part;
@@ -85,6 +86,15 @@ pub(crate) struct SetupChunk {
     pub weights: Vec<[Vec3; 3]>,
 }
 
+/// Recycled triangle buffers.
+static TRIANGLES: Pool<SetupTriangle> = Pool::new();
+
+impl Drop for SetupChunk {
+    fn drop(&mut self) {
+        TRIANGLES.give(std::mem::take(&mut self.triangles));
+    }
+}
+
 /// Extra fixed-point range tolerated for rounding in clipped vertices.
 const CLAMP_PX: f32 = GUARD_BAND_PX + 16.0;
 
@@ -95,7 +105,7 @@ pub(crate) fn setup_range(
     grid: &SampleGrid,
     viewport: &Viewport,
 ) -> SetupChunk {
-    let mut chunk = SetupChunk { triangles: Vec::with_capacity(range.len()), weights: Vec::new() };
+    let mut chunk = SetupChunk { triangles: TRIANGLES.take(range.len()), weights: Vec::new() };
     let mut materials = MaterialCursor::new(input.parts, range.start, input.default_material);
     let clamp = clamp_range(viewport);
     for triangle in range {

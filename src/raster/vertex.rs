@@ -8,6 +8,7 @@ use glam::{Mat4, Vec3, Vec4};
 use rayon::prelude::*;
 
 use super::clip::{self, Outcode};
+use super::pool::Pool;
 use super::viewport::{Viewport, snap};
 
 /// A vertex after the perspective divide: fixed-point pixel position (8 fractional
@@ -35,6 +36,18 @@ pub(crate) struct ClipVertices {
     pub outcode: Vec<Outcode>,
 }
 
+static CLIPS: Pool<Vec4> = Pool::new();
+static SCREENS: Pool<ScreenVertex> = Pool::new();
+static OUTCODES: Pool<Outcode> = Pool::new();
+
+impl Drop for ClipVertices {
+    fn drop(&mut self) {
+        CLIPS.give(std::mem::take(&mut self.clip));
+        SCREENS.give(std::mem::take(&mut self.screen));
+        OUTCODES.give(std::mem::take(&mut self.outcode));
+    }
+}
+
 /// Vertices per parallel job: large enough to amortise the task, small enough to balance.
 const VERTICES_PER_JOB: usize = 16 * 1024;
 
@@ -56,11 +69,11 @@ pub(crate) fn transform(
     viewport: &Viewport,
 ) -> ClipVertices {
     let count = positions.len();
-    let mut out = ClipVertices {
-        clip: vec![Vec4::ZERO; count],
-        screen: vec![ScreenVertex::default(); count],
-        outcode: vec![Outcode::EMPTY; count],
-    };
+    let mut out =
+        ClipVertices { clip: CLIPS.take(count), screen: SCREENS.take(count), outcode: OUTCODES.take(count) };
+    out.clip.resize(count, Vec4::ZERO);
+    out.screen.resize(count, ScreenVertex::default());
+    out.outcode.resize(count, Outcode::EMPTY);
     let guard = viewport.guard_band();
     positions
         .par_chunks(VERTICES_PER_JOB)

@@ -122,5 +122,28 @@ impl Viewport {
 /// Callers guarantee the guard band, so the value fits with room to spare.
 #[inline]
 pub(crate) fn snap(pixel: f32) -> i32 {
-    (pixel * SUBPIXEL_ONE as f32).round() as i32
+    // Round half away from zero, as `f32::round`, but exactly in f64 without the
+    // `roundf` call: f32 → f64 and the scaling by 256 are exact, so is adding ½.
+    let fixed = f64::from(pixel) * f64::from(SUBPIXEL_ONE);
+    if fixed >= 0.0 { (fixed + 0.5) as i32 } else { -((0.5 - fixed) as i32) }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn snap_rounds_half_away_from_zero_like_f32_round() {
+        for x in
+            [0.0f32, 0.5 / 256.0, -0.5 / 256.0, 1.5 / 256.0, -2.5 / 256.0, 100.25, -7.001, 24576.0, -8192.0]
+        {
+            assert_eq!(snap(x), (x * 256.0).round() as i32, "{x}");
+        }
+        let mut x = -9000.0f32;
+        while x < 25000.0 {
+            assert_eq!(snap(x), (x * 256.0).round() as i32, "{x}");
+            x += 0.123_456_7;
+        }
+        assert_eq!(snap(f32::NAN), 0);
+    }
 }
