@@ -201,10 +201,10 @@ impl DepthPlane {
         let [x0, x1, x2] = t.x.map(f64::from);
         let [y0, y1, y2] = t.y.map(f64::from);
         let [z0, z1, z2] = t.z.map(f64::from);
-        let area = t.area2 as f64;
+        let inv_area = 1.0 / t.area2 as f64;
         // z = z0 + b1 (z1 − z0) + b2 (z2 − z0), b1 = E20 / area, b2 = E01 / area.
-        let dzdx = ((z1 - z0) * (y2 - y0) + (z2 - z0) * (y0 - y1)) / area;
-        let dzdy = ((z1 - z0) * (x0 - x2) + (z2 - z0) * (x1 - x0)) / area;
+        let dzdx = ((z1 - z0) * (y2 - y0) + (z2 - z0) * (y0 - y1)) * inv_area;
+        let dzdy = ((z1 - z0) * (x0 - x2) + (z2 - z0) * (x1 - x0)) * inv_area;
         let origin = z0 + dzdx * (x as f64 - x0) + dzdy * (y as f64 - y0);
         let step = step as f64;
         Self { origin: origin as f32, per_column: (dzdx * step) as f32, per_row: (dzdy * step) as f32 }
