@@ -111,3 +111,22 @@ fn sphere_covers_its_silhouette_once_from_the_front_and_twice_with_both_sides() 
     assert_eq!(once, behind, "a closed surface has the same silhouette front and back");
     assert!(once.iter().filter(|&&c| c == 1).count() > 3000);
 }
+
+#[test]
+fn culling_follows_object_space_winding_even_under_a_mirror() {
+    // A quad counter-clockwise towards the camera: kept by back-face culling, dropped
+    // by front-face culling; mirrored in x (det < 0) it is still the same face.
+    let (w, h) = (20, 20);
+    let quad = rect(-0.5, -0.5, 0.5, 0.5, 0.0);
+    let projection = glam::camera::rh::proj::directx::orthographic(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0);
+    for model in [Mat4::IDENTITY, Mat4::from_scale(Vec3::new(-1.0, 1.0, 1.0))] {
+        for (cull, expected) in [(Cull::Back, 100), (Cull::Front, 0), (Cull::None, 100)] {
+            let mut s = settings(w, h, Ssaa::X1);
+            s.cull = cull;
+            let mut f = frame(&[&quad], Mat4::IDENTITY, projection, s);
+            f.items[0].model = model;
+            let covered: u32 = coverage_counts(&f).unwrap().iter().sum();
+            assert_eq!(covered, expected, "{cull:?} with model {model}");
+        }
+    }
+}

@@ -237,3 +237,47 @@ fn checkerboard_at_a_steep_angle_has_its_lines_where_the_projection_puts_them() 
     }
     assert_eq!(checked, 5);
 }
+
+#[test]
+fn flat_is_constant_gouraud_interpolates_vertex_light_and_phong_lights_each_sample() {
+    // One big triangle in z = 0 (normals +z), a point light just above its centroid.
+    // Flat: one color (lit at the centroid). Gouraud: the corners are lit at a grazing
+    // angle, so the centre is only as bright as their blend, darker than Phong, which
+    // lights the centre head-on.
+    let corners = vec![Vec3::new(-0.9, -0.9, 0.0), Vec3::new(0.9, -0.9, 0.0), Vec3::new(0.0, 0.9, 0.0)];
+    let mut tri = mesh(corners, vec![0, 1, 2], Vec3::Z);
+    tri.materials = vec![Material {
+        diffuse: Vec3::ONE,
+        ambient: Vec3::ZERO,
+        specular: Vec3::ZERO,
+        ..Material::default()
+    }];
+    tri.parts = vec![Part { name: "t".into(), first_triangle: 0, triangle_count: 1, material: Some(0) }];
+    let centroid = Vec3::new(0.0, -0.3, 0.0);
+    let lighting = Lighting {
+        ambient: Vec3::ZERO,
+        lights: vec![Light::Point { position: centroid + Vec3::Z * 0.2, color: Vec3::ONE }],
+    };
+    let shade = |shading| {
+        let mut f = single(&tri, shading, None, lighting.clone(), ortho());
+        f.settings.width = 40;
+        f.settings.height = 40;
+        f.settings.ssaa = Ssaa::X1;
+        render(&f).unwrap()
+    };
+    let (flat, gouraud, phong) = (shade(Shading::Flat), shade(Shading::Gouraud), shade(Shading::Phong));
+    // Pixel of the centroid: x = 20, y = (1 − (−0.3)) / 2 · 40 = 26 (its centre is 0.025 off).
+    let lit = |r: &gimbal::raster::Rendered, x, y| rgb(r, x, y).0;
+    let covered: Vec<(u32, u32)> = (0..40)
+        .flat_map(|y| (0..40).map(move |x| (x, y)))
+        .filter(|&(x, y)| rgb(&flat, x, y).3 == 255)
+        .collect();
+    assert!(covered.len() > 400);
+    // Flat: the centroid is lit head-on (n·l = 1): white everywhere.
+    assert!(covered.iter().all(|&(x, y)| lit(&flat, x, y) == 255));
+    assert!(lit(&phong, 20, 26) >= 250, "phong centre {}", lit(&phong, 20, 26));
+    assert!(lit(&gouraud, 20, 26) < 200, "gouraud centre {}", lit(&gouraud, 20, 26));
+    // Phong falls off away from the light; at the centre Gouraud is the darker one.
+    assert!(lit(&phong, 20, 10) < lit(&phong, 20, 26));
+    assert!(lit(&gouraud, 20, 26) < lit(&phong, 20, 26));
+}
