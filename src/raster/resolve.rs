@@ -120,7 +120,7 @@ pub(crate) fn resolve_tile(
             }
             let pixel = out_row + px as usize;
             out.color[pixel] = last_pixel;
-            out.depth[pixel] = if nearest.is_finite() { nearest.clamp(0.0, 1.0) } else { nearest };
+            out.depth[pixel] = nearest; // sample depths are clamped to 0..=1 already
         }
     }
 }
@@ -147,30 +147,30 @@ fn resolve_single(
     for sy in tile.y0..tile.y1 {
         let samples = (sy - tile.y0) as usize * tile.stride;
         let pixels = (sy - tile.y0) as usize * row_width + tile.x0 as usize;
+        // Depths are already clamped to 0..=1 (or ∞ where empty): copy the row.
+        out.depth[pixels..pixels + columns].copy_from_slice(&depth[samples..samples + columns]);
         let y = grid.sample_position(sy);
-        let mut x = grid.sample_position(tile.x0);
-        for column in 0..columns {
-            let index = samples + column;
-            let id = ids[index];
-            let (pixel, z) = if id == EMPTY {
-                (background_pixel, f32::INFINITY)
+        let first_x = grid.sample_position(tile.x0);
+        let ids_row = &ids[samples..samples + columns];
+        let color_row = &mut out.color[pixels..pixels + columns];
+        for (column, (&id, color)) in ids_row.iter().zip(color_row.iter_mut()).enumerate() {
+            *color = if id == EMPTY {
+                background_pixel
             } else if id == run_id {
-                (run_pixel, depth[index].clamp(0.0, 1.0))
+                run_pixel
             } else if let Some(pixel) = shader.memo(id) {
                 (run_id, run_pixel) = (id, pixel);
-                (pixel, depth[index].clamp(0.0, 1.0))
+                pixel
             } else {
+                let x = first_x + column as i64 * i64::from(grid.step);
                 let rgb = shader.shade(id, x, y);
                 if rgb != last_rgb {
                     last_rgb = rgb;
                     last_pixel = encode_pixel(rgb.extend(1.0));
                 }
                 shader.remember(id, last_pixel);
-                (last_pixel, depth[index].clamp(0.0, 1.0))
+                last_pixel
             };
-            out.color[pixels + column] = pixel;
-            out.depth[pixels + column] = z;
-            x += i64::from(grid.step);
         }
     }
 }

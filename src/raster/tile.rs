@@ -231,7 +231,9 @@ impl SampleSink for DepthSink<'_> {
         for (column, ((depth, slot), &inside)) in
             depths.iter_mut().zip(ids.iter_mut()).zip(covered).enumerate()
         {
-            let z = row_depth + per_column * column as f32;
+            // Clamped to the depth range here, so the resolve can copy depths as they are
+            // (rounding can put a sample at an edge a hair outside 0..=1).
+            let z = (row_depth + per_column * column as f32).clamp(0.0, 1.0);
             // Strictly nearer wins: on a tie the earlier triangle stays (submission order).
             let pass = (inside != 0) & (z < *depth);
             *depth = if pass { z } else { *depth };
