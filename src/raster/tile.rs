@@ -130,14 +130,15 @@ pub(crate) fn rasterize<S: SampleSink>(
             fits_i32 &= low >= i64::from(i32::MIN / 2) && high <= i64::from(i32::MAX / 2);
         }
     }
-    let depth = DepthPlane::new(triangle, x, y, step);
+    // The depth plane costs a division: built only once a row has a covered sample
+    // (many of a dense mesh's sub-pixel triangles cover none).
+    let mut depth: Option<DepthPlane> = None;
     let first = (sy0 - tile.y0) as usize * tile.stride + (sx0 - tile.x0) as usize;
     let columns = (sx1 - sx0 + 1) as usize;
     let rows = (sy1 - sy0 + 1) as usize;
     let mut row_start = [edges[0].origin, edges[1].origin, edges[2].origin];
     for row in 0..rows {
         let base = first + row * tile.stride;
-        let row_depth = depth.origin + depth.per_row * row as f32;
         let covered: &[u32] = if fully_inside {
             &ALL_COVERED[..columns]
         } else if fits_i32 {
@@ -154,7 +155,11 @@ pub(crate) fn rasterize<S: SampleSink>(
             );
             &mask[..columns]
         };
-        sink.cover_row(base, covered, row_depth, depth.per_column, id);
+        if fully_inside || covered.iter().any(|&inside| inside != 0) {
+            let plane = *depth.get_or_insert_with(|| DepthPlane::new(triangle, x, y, step));
+            let row_depth = plane.origin + plane.per_row * row as f32;
+            sink.cover_row(base, covered, row_depth, plane.per_column, id);
+        }
         for (value, edge) in row_start.iter_mut().zip(&edges) {
             *value += edge.step_y;
         }
