@@ -130,14 +130,15 @@ pub(crate) fn rasterize<S: SampleSink>(
             fits_i32 &= low >= i64::from(i32::MIN / 2) && high <= i64::from(i32::MAX / 2);
         }
     }
-    let depth = DepthPlane::new(triangle, x, y, step);
+    // The depth plane costs a division: built only once a row has a covered sample
+    // (many of a dense mesh's sub-pixel triangles cover none).
+    let mut depth: Option<DepthPlane> = None;
     let first = (sy0 - tile.y0) as usize * tile.stride + (sx0 - tile.x0) as usize;
     let columns = (sx1 - sx0 + 1) as usize;
     let rows = (sy1 - sy0 + 1) as usize;
     let mut row_start = [edges[0].origin, edges[1].origin, edges[2].origin];
     for row in 0..rows {
         let base = first + row * tile.stride;
-        let row_depth = depth.origin + depth.per_row * row as f32;
         let covered: &[u32] = if fully_inside {
             &ALL_COVERED[..columns]
         } else if fits_i32 {
@@ -154,7 +155,11 @@ pub(crate) fn rasterize<S: SampleSink>(
             );
             &mask[..columns]
         };
-        sink.cover_row(base, covered, row_depth, depth.per_column, id);
+        if fully_inside || covered.iter().any(|&inside| inside != 0) {
+            let plane = *depth.get_or_insert_with(|| DepthPlane::new(triangle, x, y, step));
+            let row_depth = plane.origin + plane.per_row * row as f32;
+            sink.cover_row(base, covered, row_depth, plane.per_column, id);
+        }
         for (value, edge) in row_start.iter_mut().zip(&edges) {
             *value += edge.step_y;
         }
@@ -201,10 +206,10 @@ impl DepthPlane {
         let [x0, x1, x2] = t.x.map(f64::from);
         let [y0, y1, y2] = t.y.map(f64::from);
         let [z0, z1, z2] = t.z.map(f64::from);
-        let area = t.area2 as f64;
+        let inv_area = 1.0 / t.area2 as f64;
         // z = z0 + b1 (z1 − z0) + b2 (z2 − z0), b1 = E20 / area, b2 = E01 / area.
-        let dzdx = ((z1 - z0) * (y2 - y0) + (z2 - z0) * (y0 - y1)) / area;
-        let dzdy = ((z1 - z0) * (x0 - x2) + (z2 - z0) * (x1 - x0)) / area;
+        let dzdx = ((z1 - z0) * (y2 - y0) + (z2 - z0) * (y0 - y1)) * inv_area;
+        let dzdy = ((z1 - z0) * (x0 - x2) + (z2 - z0) * (x1 - x0)) * inv_area;
         let origin = z0 + dzdx * (x as f64 - x0) + dzdy * (y as f64 - y0);
         let step = step as f64;
         Self { origin: origin as f32, per_column: (dzdx * step) as f32, per_row: (dzdy * step) as f32 }
@@ -231,7 +236,9 @@ impl SampleSink for DepthSink<'_> {
         for (column, ((depth, slot), &inside)) in
             depths.iter_mut().zip(ids.iter_mut()).zip(covered).enumerate()
         {
-            let z = row_depth + per_column * column as f32;
+            // Clamped to the depth range here, so the resolve can copy depths as they are
+            // (rounding can put a sample at an edge a hair outside 0..=1).
+            let z = (row_depth + per_column * column as f32).clamp(0.0, 1.0);
             // Strictly nearer wins: on a tie the earlier triangle stays (submission order).
             let pass = (inside != 0) & (z < *depth);
             *depth = if pass { z } else { *depth };
