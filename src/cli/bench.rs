@@ -7,6 +7,7 @@ use std::time::Instant;
 use anyhow::Context;
 
 use gimbal::mesh::Mesh;
+use gimbal::raster::{Rendered, render_into};
 
 use super::view::ViewArgs;
 
@@ -34,12 +35,15 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
     let frame = args.view.frame(&mesh)?;
     let pool = args.view.thread_pool()?;
     let mut times_ms = Vec::with_capacity(args.frames as usize);
+    // One target for every frame, as an animation or a viewer would reuse it:
+    // the timings measure clearing and drawing, not page faults of fresh buffers.
+    let mut target = Rendered::new(frame.settings.width, frame.settings.height)?;
     pool.install(|| -> anyhow::Result<()> {
         for _ in 0..args.frames {
             let start = Instant::now();
-            let rendered = gimbal::raster::render(&frame).context("rendering")?;
+            render_into(&frame, &mut target).context("rendering")?;
             times_ms.push(start.elapsed().as_secs_f64() * 1e3);
-            std::hint::black_box(rendered);
+            std::hint::black_box(&target);
         }
         Ok(())
     })?;
