@@ -38,3 +38,25 @@ impl GoldenSettings {
             && !self.aa
     }
 }
+
+impl GoldenSettings {
+    /// The golden library's [`Tolerance`](crate::golden::Tolerance) for these
+    /// settings: the scene's threshold, pixel or ratio limit and AA flag.
+    ///
+    /// ```
+    /// use gimbal::golden::{Limit, Tolerance};
+    /// use gimbal::scene::GoldenSettings;
+    /// assert_eq!(GoldenSettings::default().tolerance(), Tolerance::EXACT);
+    /// let loose = GoldenSettings { max_diff_ratio: Some(0.01), reason: Some("why".into()), ..Default::default() };
+    /// assert_eq!(loose.tolerance().limit, Limit::MaxRatio(0.01));
+    /// ```
+    pub fn tolerance(&self) -> crate::golden::Tolerance {
+        use crate::golden::Limit;
+        // The guarantees above keep the ratio in 0..=1 and give at most one limit.
+        let limit = match (self.max_diff_pixels, self.max_diff_ratio) {
+            (_, Some(ratio)) => Limit::MaxRatio(ratio),
+            (pixels, None) => Limit::MaxPixels(pixels.unwrap_or(0)),
+        };
+        crate::golden::Tolerance { threshold: self.threshold, limit, ignore_anti_aliasing: self.aa }
+    }
+}
