@@ -56,6 +56,7 @@ fn example(name: &str) -> Option<&'static str> {
         "rotate-x" => "rotate-x 30deg",
         "rotate-y" => "rotate-y 0.5rad",
         "rotate-z" => "rotate-z -45deg",
+        "rotate-2d" => "rotate-2d 30deg about 1 -2",
         "euler" => "euler zyx 10deg 20deg 30deg intrinsic",
         "axis" => "axis 1 1 0 60deg through 1 2 3",
         "quat" => "quat 0 0 0.6 0.8",
@@ -91,6 +92,7 @@ fn op_names_are_exactly_issue_2s_vocabulary() {
         "rotate-x",
         "rotate-y",
         "rotate-z",
+        "rotate-2d", // issue 5: the lecture's 2D rotation, about the origin or a point
         "euler",
         "axis",
         "quat",

@@ -17,6 +17,8 @@ fn samples() -> Vec<String> {
         "rotate-x 30deg",
         "rotate-y -45deg",
         "rotate-z 0.5rad",
+        "rotate-2d 40deg",
+        "rotate-2d -30deg about 0.5 -0.25",
         "axis 1 2 3 40deg",
         "axis 1 1 0 60deg through 0.5 0 0",
         "quat 0.5 0.5 0.5 0.5",

@@ -23,7 +23,7 @@ Ops (one quoted argument each; angles carry a unit, 30deg or 0.5rad):
   translate X Y Z                scale S | scale X Y Z
   shear xy|xz|yx|yz|zx|zy S      reflect xy|xz|yz
   rotate-x|rotate-y|rotate-z A   euler ORDER A1 A2 A3 [extrinsic|intrinsic]
-  axis X Y Z A [through PX PY PZ]
+  axis X Y Z A [through PX PY PZ]  rotate-2d A [about PX PY]
   quat X Y Z W                   matrix M00 M01 ... M33 (row by row)
   perspective FOVY ASPECT NEAR FAR
   ortho LEFT RIGHT BOTTOM TOP NEAR FAR

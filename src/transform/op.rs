@@ -11,6 +11,7 @@
 //! | `reflect xy\|xz\|yz` | [`atomic::reflection`] through the plane |
 //! | `rotate-x A`, `rotate-y A`, `rotate-z A` | [`atomic::rotation_about`] |
 //! | `euler ORDER A1 A2 A3 [extrinsic\|intrinsic]` | [`Euler`]; A1 about ORDER's first letter; extrinsic by default |
+//! | `rotate-2d A [about PX PY]` | [`planar::rotation`] / [`planar::rotation_about_point`] in the xy plane ([`planar::embed_in_xy`]); z untouched |
 //! | `axis X Y Z A [through PX PY PZ]` | [`axis_angle::rotation_about_line`] |
 //! | `quat X Y Z W` | [`Quaternion`], scalar last; must be unit within [`QUAT_UNIT_TOLERANCE`] |
 //! | `matrix M00 M01 … M33` | sixteen numbers, row by row |
@@ -50,6 +51,7 @@ use super::axis_angle;
 use super::basis::Basis3;
 use super::euler::{Euler, Frame, Order};
 use super::general::mat4_from_rows;
+use super::planar;
 use super::projection;
 use super::quaternion::Quaternion;
 use super::{Axis, TransformError, ensure_finite, finite_matrix, trig};
@@ -63,6 +65,7 @@ pub const OP_NAMES: &[&str] = &[
     "rotate-x",
     "rotate-y",
     "rotate-z",
+    "rotate-2d",
     "euler",
     "axis",
     "quat",
@@ -91,6 +94,7 @@ pub fn usage(name: &str) -> Option<&'static str> {
         "rotate-x" => "rotate-x ANGLE",
         "rotate-y" => "rotate-y ANGLE",
         "rotate-z" => "rotate-z ANGLE",
+        "rotate-2d" => "rotate-2d ANGLE [about PX PY]",
         "euler" => "euler ORDER A1 A2 A3 [extrinsic|intrinsic]",
         "axis" => "axis X Y Z ANGLE [through PX PY PZ]",
         "quat" => "quat X Y Z W",
@@ -180,6 +184,14 @@ pub enum Op {
         /// The angle, radians.
         angle: f32,
     },
+    /// `rotate-2d A [about PX PY]`: the lecture's 2D rotation (about the
+    /// origin, or about the point P) acting on x and y, z untouched.
+    Rotate2d {
+        /// The angle, radians, counter-clockwise seen from +z.
+        angle: f32,
+        /// The centre of rotation in the xy plane (the origin when not given).
+        about: glam::Vec2,
+    },
     /// `euler ORDER A1 A2 A3 [extrinsic|intrinsic]`.
     Euler(Euler),
     /// `axis X Y Z A [through PX PY PZ]`.
@@ -246,6 +258,7 @@ impl Op {
             Op::Rotate { axis: Axis::X, .. } => "rotate-x",
             Op::Rotate { axis: Axis::Y, .. } => "rotate-y",
             Op::Rotate { axis: Axis::Z, .. } => "rotate-z",
+            Op::Rotate2d { .. } => "rotate-2d",
             Op::Euler(_) => "euler",
             Op::AxisAngle { .. } => "axis",
             Op::Quat(_) => "quat",
@@ -268,6 +281,11 @@ impl Op {
             Op::Shear { axes, factor } => atomic::shearing(axes.with_factor(*factor)),
             Op::Reflect(plane) => atomic::reflection(*plane),
             Op::Rotate { axis, angle } => atomic::rotation_about(*axis, *angle),
+            Op::Rotate2d { angle, about } => planar::embed_in_xy(if *about == glam::Vec2::ZERO {
+                planar::rotation(*angle)
+            } else {
+                planar::rotation_about_point(*angle, *about)
+            }),
             Op::Euler(euler) => euler.to_matrix(),
             Op::AxisAngle { axis, angle, through } => {
                 axis_angle::rotation_about_line(*axis, *angle, *through)?
@@ -312,6 +330,13 @@ impl fmt::Display for Op {
             Op::Shear { axes, factor } => write!(f, "{name} {} {factor}", axes.keyword()),
             Op::Reflect(plane) => write!(f, "{name} {}", plane_keyword(*plane)),
             Op::Rotate { angle, .. } => write!(f, "{name} {angle}rad"),
+            Op::Rotate2d { angle, about } => {
+                write!(f, "{name} {angle}rad")?;
+                if *about != glam::Vec2::ZERO {
+                    write!(f, " about {} {}", about.x, about.y)?;
+                }
+                Ok(())
+            }
             Op::Euler(e) => {
                 let [a, b, c] = e.angles;
                 write!(f, "{name} {} {a}rad {b}rad {c}rad {}", e.order, e.frame)
@@ -530,6 +555,7 @@ impl<'a> Words<'a> {
             "rotate-x" => self.parse_rotate(Axis::X),
             "rotate-y" => self.parse_rotate(Axis::Y),
             "rotate-z" => self.parse_rotate(Axis::Z),
+            "rotate-2d" => self.parse_rotate_2d(),
             "euler" => self.parse_euler(),
             "axis" => self.parse_axis(),
             "quat" => self.parse_quat(),
@@ -565,6 +591,18 @@ impl<'a> Words<'a> {
     fn parse_rotate(&self, axis: Axis) -> Result<Op, OpError> {
         self.expect_count(&[1])?;
         Ok(Op::Rotate { axis, angle: self.angle(0, "the angle")? })
+    }
+
+    fn parse_rotate_2d(&self) -> Result<Op, OpError> {
+        self.expect_count(&[1, 4])?;
+        let angle = self.angle(0, "the angle")?;
+        let about = if self.values.len() == 4 {
+            self.keyword(1, "the keyword `about`", &[("about", ())])?;
+            glam::Vec2::new(self.number(2, "PX")?, self.number(3, "PY")?)
+        } else {
+            glam::Vec2::ZERO
+        };
+        Ok(Op::Rotate2d { angle, about })
     }
 
     fn parse_euler(&self) -> Result<Op, OpError> {

@@ -9,7 +9,7 @@
 //! assert!((p - Vec2::new(0.0, 1.0)).length() < 1e-6);
 //! ```
 
-use glam::{Mat2, Mat3, Vec2};
+use glam::{Mat2, Mat3, Mat4, Vec2, Vec4};
 
 use super::{TransformError, trig};
 
@@ -39,6 +39,30 @@ pub fn rotation(phi: f32) -> Mat3 {
 /// ```
 pub fn rotation_about_point(phi: f32, p: Vec2) -> Mat3 {
     translation(p) * rotation(phi) * translation(-p)
+}
+
+/// The 2D homogeneous matrix `m` acting on the xy plane of 3D: x and y take
+/// `m`'s first two rows and columns, the homogeneous row and column go to
+/// the 4×4 form's fourth, and z passes through untouched (`z' = z`).
+///
+/// With `m = [a b tx; c d ty; g h i]` this is
+/// `[a b 0 tx; c d 0 ty; 0 0 1 0; g h 0 i]`, so a point `(x, y, z)` moves in
+/// x and y exactly as `(x, y)` does under `m`, at every depth.
+///
+/// ```
+/// use gimbal::transform::planar::{embed_in_xy, rotation_about_point};
+/// use glam::{Vec2, Vec3};
+/// let m2 = rotation_about_point(std::f32::consts::FRAC_PI_2, Vec2::new(1.0, 0.0));
+/// let m4 = embed_in_xy(m2);
+/// let p = m4.transform_point3(Vec3::new(2.0, 0.0, 7.0));
+/// // (2, 0) turns a quarter about (1, 0) to (1, 1); z stays 7.
+/// assert!((p - Vec3::new(1.0, 1.0, 7.0)).length() < 1e-6);
+/// ```
+pub fn embed_in_xy(m: Mat3) -> Mat4 {
+    // Column j of the 3×3 (x, y, homogeneous) becomes column 0, 1, 3 of the
+    // 4×4, its third entry going to row 3; column 2 (z) is the unit z axis.
+    let column = |c: glam::Vec3| Vec4::new(c.x, c.y, 0.0, c.z);
+    Mat4::from_cols(column(m.x_axis), column(m.y_axis), Vec4::Z, column(m.z_axis))
 }
 
 /// Translation by `t`: `[I t; 0 1]`.
