@@ -22,12 +22,7 @@ fn matrix(text: &str) -> Mat4 {
 fn about_the_origin_is_the_lecture_matrix_in_the_xy_block() {
     // 30°: cos = √3/2, sin = 1/2; rows x: [c, −s, 0, 0], y: [s, c, 0, 0], z and w untouched.
     let (s, c) = trig::sin_cos(trig::radians(30.0));
-    let expected = Mat4::from_cols(
-        Vec4::new(c, s, 0.0, 0.0),
-        Vec4::new(-s, c, 0.0, 0.0),
-        Vec4::Z,
-        Vec4::W,
-    );
+    let expected = Mat4::from_cols(Vec4::new(c, s, 0.0, 0.0), Vec4::new(-s, c, 0.0, 0.0), Vec4::Z, Vec4::W);
     assert_eq!(matrix("rotate-2d 30deg"), expected);
     assert!((c - 3f32.sqrt() / 2.0).abs() < 1e-7 && (s - 0.5).abs() < 1e-7);
     // The same rotation as rotate-z (glam as the oracle), z untouched.
