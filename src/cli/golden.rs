@@ -1,8 +1,9 @@
 //! `gimbal golden`: guard any renderer with golden images.
 //!
 //! `check` compares a folder of rendered PNGs with a folder of goldens by
-//! name and writes the HTML report; `bless` copies reviewed images into the
-//! golden folder. Neither needs gimbal's own renderer.
+//! name and writes the HTML report; `bless --from` copies reviewed images into
+//! the golden folder. Neither needs gimbal's own renderer. `run` and `bless`
+//! without `--from` render gimbal's own golden scenes (golden_scenes.rs).
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -29,8 +30,10 @@ pub struct GoldenArgs {
 pub enum GoldenCommand {
     /// Compare a folder of rendered PNGs with a folder of goldens, by file name.
     Check(CheckArgs),
-    /// Copy reviewed images into the golden folder (refused when CI is set).
+    /// Write goldens: render gimbal's golden scenes NAME…, or copy reviewed images with --from (refused when CI is set).
     Bless(BlessArgs),
+    /// Render gimbal's golden scenes and compare each with its golden (the golden suite from the command line).
+    Run(super::golden_scenes::RunArgs),
 }
 
 /// Arguments of `gimbal golden check`.
@@ -56,16 +59,23 @@ pub struct CheckArgs {
 
 /// Arguments of `gimbal golden bless`.
 #[derive(Debug, clap::Args)]
-#[command(after_help = "Copies FROM/NAME.png to TO/NAME.png atomically, after checking that it decodes, \
-and removes a stale TO/NAME.new.png. The images of a failing `gimbal golden check` are in \
-REPORT/actual/. Nothing is written unless every NAME is found and readable.")]
+#[command(after_help = "Without --from: renders SCENES/NAME.toml (the frame its [golden] table names) \
+and writes TO/NAME.png, e.g. `gimbal golden bless rotate_z shear_xy` after reviewing the report of \
+`gimbal golden run`.\n\
+With --from: copies FROM/NAME.png to TO/NAME.png atomically, after checking that it decodes. The \
+images of a failing `gimbal golden check` are in REPORT/actual/.\n\
+Either way a stale TO/NAME.new.png is removed, and nothing is written unless every NAME is found \
+and readable (or renders).")]
 pub struct BlessArgs {
-    /// The folder holding the reviewed images.
+    /// The folder holding the reviewed images; without it, the golden scenes are rendered.
     #[arg(long, value_name = "ACTUAL_DIR")]
-    pub from: PathBuf,
+    pub from: Option<PathBuf>,
     /// The golden folder to write into.
-    #[arg(long, value_name = "GOLDEN_DIR")]
+    #[arg(long, value_name = "GOLDEN_DIR", default_value = super::golden_scenes::DEFAULT_GOLDENS)]
     pub to: PathBuf,
+    /// The folder of golden scenes rendered when --from is not given.
+    #[arg(long, value_name = "DIR", default_value = super::golden_scenes::DEFAULT_SCENES, conflicts_with = "from")]
+    pub scenes: PathBuf,
     /// Names to bless (with or without `.png`).
     #[arg(value_name = "NAME", required = true)]
     pub names: Vec<String>,
@@ -75,7 +85,11 @@ pub struct BlessArgs {
 pub fn run(args: GoldenArgs) -> anyhow::Result<ExitCode> {
     Ok(match args.command {
         GoldenCommand::Check(args) => check(&args),
-        GoldenCommand::Bless(args) => bless(&args),
+        GoldenCommand::Bless(args) => match &args.from {
+            Some(from) => bless(from, &args),
+            None => super::golden_scenes::bless_rendered(&args.scenes, &args.to, &args.names),
+        },
+        GoldenCommand::Run(args) => super::golden_scenes::run(&args),
     })
 }
 
@@ -185,13 +199,13 @@ fn print_lists(args: &CheckArgs, pairing: &DirPairing) {
 }
 
 /// Checks every name first, so a typo writes nothing; then copies each file atomically.
-fn bless(args: &BlessArgs) -> ExitCode {
+fn bless(from: &Path, args: &BlessArgs) -> ExitCode {
     if ci_is_set(std::env::var("CI").ok().as_deref()) {
         return trouble("refusing to bless goldens in CI (the CI environment variable is set)");
     }
     let mut reviewed = Vec::new();
     for raw in &args.names {
-        match read_reviewed(&args.from, raw) {
+        match read_reviewed(from, raw) {
             Ok(found) => reviewed.push(found),
             Err(message) => return trouble(message),
         }

@@ -2,6 +2,7 @@
 
 mod diff;
 mod golden;
+mod golden_scenes;
 mod check;
 mod matrix;
 
