@@ -90,3 +90,43 @@ fn a_transposed_matrix_op_is_caught() {
         differing_pixels_after("general_p_row", matrix_op, &format!("matrix {}", transposed.join(" ")));
     assert!(count >= AT_LEAST, "{count}");
 }
+
+#[test]
+fn a_broken_scene_in_the_suite_is_named_and_reported_with_its_three_images() {
+    use gimbal::golden::{BlessMode, CaseOutcome, GoldenSuite};
+    // The real goldens of two scenes, copied, so the report goes to a scratch folder.
+    let goldens = tempfile::tempdir().unwrap();
+    let report = tempfile::tempdir().unwrap();
+    for name in ["rotate_z", "shear_xy"] {
+        let file = format!("{name}.png");
+        std::fs::copy(golden_dir().join(&file), goldens.path().join(&file)).unwrap();
+    }
+    let mut suite = GoldenSuite::new(goldens.path(), report.path(), BlessMode::Never);
+    let render = |name: &str, from: &str, to: &str| {
+        let path = scene_path(name);
+        let text = std::fs::read_to_string(&path).unwrap().replace(from, to);
+        render_golden(&Scene::parse(&path, &text).unwrap())
+    };
+    let good = suite.check_rendered("shear_xy", &gimbal::golden::Tolerance::EXACT, |n| render(n, "", ""));
+    assert!(good.passed(), "{good:?}");
+    let bad = suite.check_rendered("rotate_z", &gimbal::golden::Tolerance::EXACT, |n| {
+        render(n, "rotate-z 35deg", "rotate-z -35deg")
+    });
+    assert!(matches!(&bad, CaseOutcome::Failed(stats) if stats.differing_pixels >= AT_LEAST), "{bad:?}");
+    let failure = suite.finish().expect_err("a broken scene fails the run");
+    assert_eq!(failure.failing.iter().map(|(n, _)| n.as_str()).collect::<Vec<_>>(), ["rotate_z"]);
+    assert!(failure.to_string().contains("rotate_z: "), "{failure}");
+    let index = report.path().join("index.html");
+    let html = std::fs::read_to_string(&index).unwrap();
+    // Each image the report shows for the failing case exists beside it; the passing case shows none.
+    let sources: Vec<&str> = html.split("src=\"").skip(1).filter_map(|rest| rest.split('"').next()).collect();
+    // (The expected/actual toggle shows the first two again.)
+    let rotate: std::collections::BTreeSet<&str> =
+        sources.iter().copied().filter(|s| s.contains("rotate_z")).collect();
+    let three = ["actual/rotate_z.png", "diff/rotate_z.png", "expected/rotate_z.png"];
+    assert_eq!(rotate.iter().copied().collect::<Vec<_>>(), three, "{sources:?}");
+    for source in rotate {
+        assert!(report.path().join(source).is_file(), "{source} missing from the report");
+    }
+    assert!(!sources.iter().any(|s| s.contains("shear_xy")), "{sources:?}");
+}

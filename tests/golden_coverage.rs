@@ -230,3 +230,27 @@ fn the_feature_scenes_show_the_feature_their_name_claims() {
     // And a scene that does not cut its mesh is not counted as near-plane clipping.
     assert!(!features_of(&load(&scene_path("rotate_z"))).contains("near-plane clipping"));
 }
+
+#[test]
+fn every_golden_image_has_its_scene_and_none_awaits_review() {
+    let scenes: BTreeSet<String> = scene_paths().into_iter().map(|(name, _)| name).collect();
+    let dir = golden_dir();
+    let mut orphans = Vec::new();
+    let mut pending = Vec::new();
+    for entry in std::fs::read_dir(&dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display())) {
+        let file = entry.unwrap().file_name().to_string_lossy().into_owned();
+        if let Some(name) = file.strip_suffix(".new.png") {
+            pending.push(name.to_string());
+        } else if let Some(name) = file.strip_suffix(".png") {
+            if !scenes.contains(name) {
+                orphans.push(name.to_string());
+            }
+        }
+    }
+    assert!(orphans.is_empty(), "goldens without a scene in assets/scenes/golden/: {}", orphans.join(", "));
+    assert!(
+        pending.is_empty(),
+        "review copies awaiting a look (rename to NAME.png once right): {}",
+        pending.join(", ")
+    );
+}
