@@ -82,3 +82,43 @@ fn the_2d_rotation_about_the_origin_is_rotate_z() {
     let image = straight_rgba_from_pixmap(&render_golden(&scene).unwrap_or_else(|e| panic!("{e}")));
     assert_eq!(differing(&golden("rotate_2d_origin"), &image), 0);
 }
+
+#[test]
+fn the_near_plane_really_cuts_the_near_clip_golden() {
+    let path = scene_path("feature_near_clip");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(text.matches("near = 2.45").count(), 1);
+    let scene =
+        Scene::parse(&path, &text.replace("near = 2.45", "near = 0.1")).unwrap_or_else(|e| panic!("{e}"));
+    let uncut = straight_rgba_from_pixmap(&render_golden(&scene).unwrap_or_else(|e| panic!("{e}")));
+    assert!(differing(&golden("feature_near_clip"), &uncut) > 200);
+}
+
+#[test]
+fn each_feature_golden_differs_from_its_siblings() {
+    let groups: [&[&str]; 2] = [
+        &[
+            "feature_shading_unlit",
+            "feature_shading_flat",
+            "feature_shading_gouraud",
+            "feature_shading_phong",
+            "feature_shading_normals",
+        ],
+        &["feature_ssaa_1", "feature_ssaa_4", "feature_ssaa_16"],
+    ];
+    for group in groups {
+        for (i, a) in group.iter().enumerate() {
+            for b in &group[i + 1..] {
+                assert!(differing(&golden(a), &golden(b)) > 0, "{a} and {b} are the same image");
+            }
+        }
+    }
+    // Without its wireframe the F is another picture.
+    let path = scene_path("feature_wireframe");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{e}"));
+    let plain = text.replace("wireframe = true", "wireframe = false");
+    assert_ne!(plain, text);
+    let scene = Scene::parse(&path, &plain).unwrap_or_else(|e| panic!("{e}"));
+    let image = straight_rgba_from_pixmap(&render_golden(&scene).unwrap_or_else(|e| panic!("{e}")));
+    assert!(differing(&golden("feature_wireframe"), &image) > 200);
+}
