@@ -241,10 +241,10 @@ fn every_golden_image_has_its_scene_and_none_awaits_review() {
         let file = entry.unwrap().file_name().to_string_lossy().into_owned();
         if let Some(name) = file.strip_suffix(".new.png") {
             pending.push(name.to_string());
-        } else if let Some(name) = file.strip_suffix(".png") {
-            if !scenes.contains(name) {
-                orphans.push(name.to_string());
-            }
+        } else if let Some(name) = file.strip_suffix(".png")
+            && !scenes.contains(name)
+        {
+            orphans.push(name.to_string());
         }
     }
     assert!(orphans.is_empty(), "goldens without a scene in assets/scenes/golden/: {}", orphans.join(", "));
