@@ -4,6 +4,7 @@ mod bench;
 mod check;
 mod diff;
 mod golden;
+mod golden_scenes;
 mod matrix;
 mod render;
 mod values;
