@@ -124,6 +124,20 @@ impl Camera {
         Self::orbit(center, trig::radians(35.0), trig::radians(25.0), distance, projection)
     }
 
+    /// The near plane's distance, whichever the projection.
+    pub fn near(&self) -> f32 {
+        match self.projection {
+            Projection::Perspective { near, .. } | Projection::Orthographic { near, .. } => near,
+        }
+    }
+
+    /// The far plane's distance, whichever the projection.
+    pub fn far(&self) -> f32 {
+        match self.projection {
+            Projection::Perspective { far, .. } | Projection::Orthographic { far, .. } => far,
+        }
+    }
+
     /// World → view space.
     pub fn view(&self) -> Result<Mat4, TransformError> {
         frame::look_at(self.eye, self.target, self.up)

@@ -185,8 +185,8 @@ fn features_of(scene: &Scene) -> BTreeSet<String> {
         // The near plane cuts the mesh when some vertex is nearer than it and some farther.
         let depths: Vec<f32> =
             mesh.positions.iter().map(|&p| -(view * *world).transform_point3(p).z).collect();
-        let nearer = depths.iter().any(|&d| d < camera.near);
-        let farther = depths.iter().any(|&d| d > camera.near);
+        let nearer = depths.iter().any(|&d| d < camera.near());
+        let farther = depths.iter().any(|&d| d > camera.near());
         if nearer && farther {
             found.insert("near-plane clipping".to_string());
         }
