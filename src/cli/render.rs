@@ -11,11 +11,17 @@ use tiny_skia::Pixmap;
 use gimbal::atomic_write::write_atomically;
 use gimbal::color::LinearRgba;
 use gimbal::encode;
+use gimbal::mesh::Bounds;
 use gimbal::mesh::{LoadOptions, Mesh};
-use gimbal::overlay::{EdgeSelection, HiddenLines, LineStyle, WireframeStyle};
+use gimbal::overlay::{
+    Axes, EdgeSelection, Grid, HiddenLines, LineStyle, MAX_GRID_CELLS, Projector, WireframeStyle, draw_axes,
+    draw_grid,
+};
 use gimbal::pipeline::{self, Options, Raster, Surfaces, Wireframe};
+use gimbal::raster::Frame;
 use gimbal::raster::{Rendered, depth_image};
 use gimbal::scene::{Scene, parse_range};
+use glam::Vec3;
 
 use super::view::ViewArgs;
 
@@ -24,6 +30,7 @@ use super::view::ViewArgs;
 #[command(after_help = "Examples:
   gimbal render assets/meshes/letter_f.obj -o f.png
   gimbal render bunny.obj -o bunny.png --orbit 30,20,0.4 --shading flat --wireframe
+  gimbal render assets/meshes/airplane.obj -o plane.png --axes --grid
   gimbal render assets/scenes/demo.toml -o demo.png
   gimbal render assets/scenes/slerp_vs_lerp.toml --gif slerp.gif --sheet sheet.png")]
 pub struct RenderArgs {
@@ -53,6 +60,14 @@ pub struct RenderArgs {
     /// Surface algorithm: zbuffer, or painter (sorted anti-aliased paths, for low-poly figures).
     #[arg(long, value_name = "ALGORITHM", default_value = "zbuffer", value_parser = raster)]
     pub raster: Raster,
+
+    /// Meshes: draw the world axes (X red, Y green, Z blue) from the origin, sized to the mesh, hidden parts dashed.
+    #[arg(long)]
+    pub axes: bool,
+
+    /// Meshes: draw a ground grid under the mesh (the plane y = the mesh's lowest point).
+    #[arg(long)]
+    pub grid: bool,
 
     /// Also write the depth buffer as a 16-bit grayscale PNG (near is white).
     #[arg(long, value_name = "DEPTH.png")]
@@ -108,6 +123,12 @@ pub fn run(args: RenderArgs, matches: &clap::ArgMatches) -> anyhow::Result<ExitC
     let given = |id: &str| matches!(matches.value_source(id), Some(ValueSource::CommandLine));
     let is_scene = args.input.extension().is_some_and(|e| e.eq_ignore_ascii_case("toml"));
     if is_scene {
+        if let Some(flag) = ["axes", "grid"].iter().find(|id| given(id)) {
+            bail!(
+                "--{flag} applies to a mesh; in a scene such as {} add a `[[axes]]` or `[grid]` table",
+                args.input.display()
+            );
+        }
         if let Some(flag) = MESH_ONLY_FLAGS.iter().find(|id| given(id)) {
             bail!(
                 "--{flag} applies to a mesh; {} is a scene, whose camera, lights and materials are in the file",
@@ -154,9 +175,57 @@ fn render_mesh(args: &RenderArgs) -> anyhow::Result<ExitCode> {
     let frame = args.view.frame(&mesh)?;
     warn_if_camera_inside(&mesh, &frame);
     let options = overlay_options(args, vec![0]);
-    let rendered = args.view.thread_pool()?.install(|| pipeline::render_frame(&frame, &options))?;
+    let mut rendered = args.view.thread_pool()?.install(|| pipeline::render_frame(&frame, &options))?;
+    draw_mesh_figure(args, &frame, &mut rendered)?;
     write_outputs(args, output, &rendered)?;
     Ok(ExitCode::SUCCESS)
+}
+
+/// `--axes` and `--grid`: world axes from the origin that reach past the mesh,
+/// and a ground grid under it, both sized to the placed mesh's bounds.
+fn draw_mesh_figure(args: &RenderArgs, frame: &Frame, rendered: &mut Rendered) -> anyhow::Result<()> {
+    let (Some(bounds), Some(item)) = (frame.items.first().and_then(|i| i.mesh.bounds()), frame.items.first())
+    else {
+        return Ok(());
+    };
+    let bounds = bounds.transformed(&item.model);
+    let projector = Projector::for_pixmap(frame.projection * frame.view, &rendered.color)?;
+    let Rendered { color, depth } = rendered;
+    if args.grid {
+        let (grid, style) = ground_grid(&bounds);
+        draw_grid(color, Some(depth), &projector, &grid, &style)?;
+    }
+    if args.axes {
+        // Far enough out that each arrow's head clears the mesh around the origin.
+        let reach = bounds.min.abs().max(bounds.max.abs()).max_element() * 1.25;
+        let length = if reach > 0.0 && reach.is_finite() { reach } else { 1.0 };
+        draw_axes(color, Some(depth), &projector, &Axes { length, ..Axes::default() })?;
+    }
+    Ok(())
+}
+
+/// A grid on the plane of the mesh's lowest point, with a power-of-ten
+/// spacing that gives 2 to 20 cells across the mesh's largest side.
+fn ground_grid(bounds: &Bounds) -> (Grid, LineStyle) {
+    let side = bounds.largest_side();
+    let mut spacing = 1.0_f32;
+    // Bounded loops: a finite positive side reaches the range within ~80 steps each way.
+    while side.is_finite() && side > 0.0 && side / spacing >= 20.0 && spacing < 1e30 {
+        spacing *= 10.0;
+    }
+    while side.is_finite() && side > 0.0 && side / spacing < 2.0 && spacing > 1e-30 {
+        spacing /= 10.0;
+    }
+    let reach = Vec3::new(bounds.min.x, 0.0, bounds.min.z)
+        .abs()
+        .max(Vec3::new(bounds.max.x, 0.0, bounds.max.z).abs());
+    let half_cells =
+        ((reach.max_element() / spacing).ceil() as u32).saturating_add(1).min(MAX_GRID_CELLS / 2);
+    let mut grid = Grid::ground(half_cells, spacing);
+    grid.corner.y = bounds.min.y;
+    let style =
+        LineStyle { color: LinearRgba::opaque(Vec3::splat(0.45)), width: 1.0, hidden: HiddenLines::Removed };
+    (grid, style)
 }
 
 /// Near-plane clipping makes a camera inside the mesh render correctly, but the

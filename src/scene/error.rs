@@ -95,6 +95,15 @@ pub enum SceneError {
         #[source]
         source: crate::overlay::OverlayError,
     },
+    /// A figure overlay (`[[axes]]`, `[[arrow]]`, `[grid]`, `[[path]]`) could not be drawn.
+    #[error("frame {frame}: figure overlay: {source}")]
+    FigureOverlay {
+        /// The frame being rendered.
+        frame: u32,
+        /// What the overlay said.
+        #[source]
+        source: crate::overlay::OverlayError,
+    },
     /// A `--range` outside the animation.
     #[error(transparent)]
     Range(#[from] super::range::RangeError),

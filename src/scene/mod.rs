@@ -37,6 +37,7 @@ pub mod hierarchy;
 mod load;
 pub mod model;
 mod object;
+pub mod overlays;
 pub mod primitive;
 pub mod range;
 mod render;
@@ -77,6 +78,8 @@ pub struct Scene {
     animation: Option<Animation>,
     meshes: Vec<Mesh>,
     golden: GoldenSettings,
+    /// `[[axes]]`, `[[arrow]]`, `[grid]` and `[[path]]`, in file order.
+    overlays: Vec<overlays::SceneOverlay>,
 }
 
 impl Scene {
@@ -148,6 +151,12 @@ impl Scene {
         &self.golden
     }
 
+    /// The figure overlays (`[[axes]]`, `[[arrow]]`, `[grid]`, `[[path]]`) in
+    /// file order, drawn over every frame after the surfaces and wireframes.
+    pub fn overlays(&self) -> &[overlays::SceneOverlay] {
+        &self.overlays
+    }
+
     /// The loaded meshes that [`SceneObject::mesh`] indexes.
     pub fn meshes(&self) -> &[Mesh] {
         &self.meshes
@@ -170,7 +179,8 @@ impl Scene {
     }
 
     /// Renders frame `frame` (`0..frame_count()`): the rasterizer, then the
-    /// wireframe overlays of objects with `wireframe = true`.
+    /// wireframe overlays of objects with `wireframe = true`, then the figure
+    /// overlays ([`Scene::overlays`]).
     ///
     /// ```
     /// let scene = gimbal::scene::Scene::parse("s.toml", r##"

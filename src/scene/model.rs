@@ -29,6 +29,100 @@ pub struct SceneFile {
     pub animation: Option<Spanned<AnimationSpec>>,
     /// `[golden]`: how the golden suite uses this scene.
     pub golden: Option<Spanned<GoldenSpec>>,
+    /// `[[axes]]` figure overlays.
+    #[serde(default, rename = "axes")]
+    pub axes: Vec<Spanned<AxesSpec>>,
+    /// `[[arrow]]` figure overlays.
+    #[serde(default, rename = "arrow")]
+    pub arrows: Vec<Spanned<ArrowSpec>>,
+    /// `[grid]`: a ground grid.
+    pub grid: Option<Spanned<GridSpec>>,
+    /// `[[path]]` figure overlays (polylines).
+    #[serde(default, rename = "path")]
+    pub paths: Vec<Spanned<PathSpec>>,
+}
+
+/// `hidden = "removed" | "dashed" | "shown"`: overlay lines behind the surfaces.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum HiddenSpec {
+    /// Not drawn.
+    Removed,
+    /// Drawn dashed.
+    Dashed,
+    /// Drawn solid, as if nothing were in front.
+    Shown,
+}
+
+/// One `[[axes]]`: X, Y and Z arrows (red, green, blue) of the world or of an object's frame.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AxesSpec {
+    /// The object whose local frame the axes show; the world's when absent.
+    pub object: Option<Spanned<String>>,
+    /// Where the arrows start, in that frame (default the frame's origin).
+    pub origin: Option<Spanned<[f32; 3]>>,
+    /// Arrow length in that frame's units (default 1).
+    pub length: Option<Spanned<f32>>,
+    /// Stroke width in pixels (default 2).
+    pub width: Option<Spanned<f32>>,
+    /// Parts behind the surfaces (default `"dashed"`).
+    pub hidden: Option<HiddenSpec>,
+}
+
+/// One `[[arrow]]`: an arrow from `from` to `to`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ArrowSpec {
+    /// The object whose local frame `from` and `to` are in; the world's when absent.
+    pub object: Option<Spanned<String>>,
+    /// The tail.
+    pub from: Spanned<[f32; 3]>,
+    /// The head.
+    pub to: Spanned<[f32; 3]>,
+    /// `"#rrggbb"` or `"#rrggbbaa"` (sRGB), default black.
+    pub color: Option<Spanned<String>>,
+    /// Stroke width in pixels (default 2).
+    pub width: Option<Spanned<f32>>,
+    /// Parts behind the surfaces (default `"dashed"`).
+    pub hidden: Option<HiddenSpec>,
+}
+
+/// `[grid]`: a ground grid on the plane y = `height`, centred on the world's y axis.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GridSpec {
+    /// The plane's y (default 0).
+    pub height: Option<Spanned<f32>>,
+    /// Cells from the centre to each edge (default 5).
+    pub half_cells: Option<Spanned<u32>>,
+    /// Cell side in world units (default 1).
+    pub spacing: Option<Spanned<f32>>,
+    /// `"#rrggbb"` (sRGB), default `"#b4b4b4"`.
+    pub color: Option<Spanned<String>>,
+    /// Stroke width in pixels (default 1).
+    pub width: Option<Spanned<f32>>,
+    /// Parts behind the surfaces (default `"removed"`).
+    pub hidden: Option<HiddenSpec>,
+}
+
+/// One `[[path]]`: a polyline through `points`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PathSpec {
+    /// The object whose local frame the points are in; the world's when absent.
+    pub object: Option<Spanned<String>>,
+    /// At least two points.
+    pub points: Spanned<Vec<[f32; 3]>>,
+    /// Join the last point back to the first.
+    #[serde(default)]
+    pub closed: bool,
+    /// `"#rrggbb"` or `"#rrggbbaa"` (sRGB), default black.
+    pub color: Option<Spanned<String>>,
+    /// Stroke width in pixels (default 2).
+    pub width: Option<Spanned<f32>>,
+    /// Parts behind the surfaces (default `"dashed"`).
+    pub hidden: Option<HiddenSpec>,
 }
 
 /// `[golden]`.

@@ -1,10 +1,12 @@
 //! Rendering a scene frame: the pipeline (surfaces, then any wireframe the
 //! caller asks for), then the wireframe overlays of the objects whose scene
 //! entry says `wireframe = true` (drawn over the shaded image, hidden lines
-//! removed with the frame's depth buffer).
+//! removed with the frame's depth buffer), then the figure overlays in file
+//! order, depth-tested against the same buffer.
 
 use super::Scene;
 use super::error::SceneError;
+use super::overlays::draw_overlays;
 use crate::overlay::{WireframeStyle, draw_wireframe};
 use crate::pipeline::{self, Options, PipelineError};
 use crate::raster::Rendered;
@@ -25,6 +27,12 @@ pub(super) fn render_frame(scene: &Scene, index: u32, options: &Options) -> Resu
         let Rendered { color, depth } = &mut rendered;
         draw_wireframe(color, Some(depth), item.mesh, view_projection * item.model, &style)
             .map_err(|source| SceneError::Overlay { frame: index, source })?;
+    }
+    if !scene.overlays().is_empty() {
+        let world = scene.world_matrices(index)?;
+        let Rendered { color, depth } = &mut rendered;
+        draw_overlays(color, Some(depth), scene.overlays(), &world, view_projection)
+            .map_err(|source| SceneError::FigureOverlay { frame: index, source })?;
     }
     Ok(rendered)
 }

@@ -19,6 +19,7 @@ mod keys;
 mod lights;
 mod objects;
 mod output;
+mod overlays;
 mod parents;
 
 use animation::{animation, check_every_frame};
@@ -28,6 +29,7 @@ use golden::golden;
 use lights::lighting;
 use objects::{MeshCache, object};
 use output::output;
+use overlays::overlays;
 use parents::link_parents;
 
 /// The largest image side a scene may ask for: the rasterizer's limit.
@@ -52,6 +54,7 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
     let mut meshes = MeshCache::default();
     let objects = raw.objects.iter().map(|o| object(&ctx, o, &mut meshes)).collect::<Result<Vec<_>, _>>()?;
     let (objects, order) = link_parents(&ctx, &raw.objects, objects)?;
+    let overlays = overlays(&ctx, &raw, &objects)?;
     let animation = raw.animation.as_ref().map(|a| animation(&ctx, a, &objects)).transpose()?;
     if let (Some(spec), Some(animation)) = (&raw.animation, &animation) {
         check_every_frame(
@@ -74,5 +77,6 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
         order,
         animation,
         meshes: meshes.meshes,
+        overlays,
     })
 }
