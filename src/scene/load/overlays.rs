@@ -4,7 +4,7 @@ use glam::Vec3;
 use toml::Spanned;
 
 use super::context::{Ctx, suggestion};
-use crate::color::LinearRgba;
+use crate::color::{LinearRgba, srgb8_to_linear};
 use crate::overlay::{Axes, Grid, HiddenLines, LineStyle, MAX_GRID_CELLS};
 use crate::scene::error::SceneError;
 use crate::scene::model::{ArrowSpec, AxesSpec, GridSpec, HiddenSpec, PathSpec, SceneFile};
@@ -13,6 +13,8 @@ use crate::scene::overlays::{OverlayShape, SceneOverlay};
 
 /// Line width when none is given, in pixels, for arrows, axes and paths.
 const DEFAULT_WIDTH: f32 = 2.0;
+/// The grid's default sRGB grey, `#b4b4b4`: visible on white, quieter than the figure.
+const GRID_GREY: u8 = 0xb4;
 /// The most points a path may have (a figure, not a point cloud).
 const MAX_PATH_POINTS: usize = 100_000;
 
@@ -125,7 +127,7 @@ fn grid(ctx: &Ctx, spec: &GridSpec) -> Result<SceneOverlay, SceneError> {
     let mut grid = Grid::ground(half_cells, spacing);
     grid.corner.y = height;
     let style = LineStyle {
-        color: color(ctx, &spec.color, Vec3::splat(0.45))?,
+        color: color(ctx, &spec.color, Vec3::splat(srgb8_to_linear(GRID_GREY)))?,
         width: positive(ctx, &spec.width, "the grid width", 1.0)?,
         hidden: hidden(spec.hidden, HiddenLines::Removed),
     };
