@@ -263,6 +263,10 @@ width = 2.0
     let grid = Scene::parse("s.toml", above).unwrap().render(0).unwrap().color;
     assert_eq!(rgb(&grid, 10, 15), WHITE);
     assert_eq!(rgb(&grid, 15, 15), BLACK);
+    // Without `color`, the documented grey #b4b4b4.
+    let grey =
+        Scene::parse("s.toml", &above.replace("color = \"#ffffff\"\n", "")).unwrap().render(0).unwrap().color;
+    assert_eq!(rgb(&grey, 10, 15), [0xb4; 3]);
 }
 
 /// The error `text` (after the ortho header) gives, which must start with `s.toml:LINE:COL: `.

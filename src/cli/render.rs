@@ -162,7 +162,7 @@ fn overlay_options(args: &RenderArgs, items: Vec<usize>) -> Options {
     Options {
         raster: args.raster,
         surfaces: if args.wireframe_only { Surfaces::Hidden } else { Surfaces::Shown },
-        wireframe: draw_lines.then(|| Wireframe { items, style: WireframeStyle { line, edges } }),
+        wireframe: draw_lines.then_some(Wireframe { items, style: WireframeStyle { line, edges } }),
     }
 }
 
