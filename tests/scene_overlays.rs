@@ -394,3 +394,23 @@ fn render_axes_on_a_scene_points_to_the_axes_table() {
     assert!(stderr.contains("--axes applies to a mesh") && stderr.contains("[[axes]]"), "{stderr}");
     assert!(!out.exists());
 }
+
+#[test]
+fn change_of_basis_figure_shows_the_lectures_worked_point() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/figures/change_of_basis.toml");
+    let scene = Scene::load(&path).unwrap();
+    let index = |name: &str| scene.objects().iter().position(|o| o.name == name).unwrap();
+    let world = scene.world_matrices(0).unwrap();
+    let (parent, child) = (world[index("parent")], world[index("child")]);
+    // Child to parent: the lecture's p_uv = (−1, −1) is p_xy = (1, 3) (erratum 3's columns).
+    let child_to_parent = parent.inverse() * child;
+    assert!(
+        child_to_parent
+            .transform_point3(Vec3::new(-1.0, -1.0, 0.0))
+            .abs_diff_eq(Vec3::new(1.0, 3.0, 0.0), 1e-6)
+    );
+    // So the two purple arrows of the figure end at one world point.
+    let tip_in_child = child.transform_point3(Vec3::new(-1.0, -1.0, 0.0));
+    let tip_in_parent = parent.transform_point3(Vec3::new(1.0, 3.0, 0.0));
+    assert!(tip_in_child.abs_diff_eq(tip_in_parent, 1e-6), "{tip_in_child} vs {tip_in_parent}");
+}
