@@ -11,6 +11,7 @@ use std::path::Path;
 use std::process::{Command, Output};
 
 use gimbal::scene::Scene;
+use gimbal::scene::overlays::OverlayShape;
 use gimbal::transform::axis_angle::seven_steps;
 use glam::{Mat4, Vec3};
 use tiny_skia::Pixmap;
@@ -413,4 +414,17 @@ fn change_of_basis_figure_shows_the_lectures_worked_point() {
     let tip_in_child = child.transform_point3(Vec3::new(-1.0, -1.0, 0.0));
     let tip_in_parent = parent.transform_point3(Vec3::new(1.0, 3.0, 0.0));
     assert!(tip_in_child.abs_diff_eq(tip_in_parent, 1e-6), "{tip_in_child} vs {tip_in_parent}");
+}
+
+#[test]
+fn gimbal_lock_figure_puts_the_roll_axis_on_the_yaw_axis() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/figures/gimbal_lock_axes.toml");
+    let scene = Scene::load(&path).unwrap();
+    let plane = scene.world_matrices(0).unwrap()[0];
+    // The local z axis (roll) is the world's vertical (yaw), pointing down: the
+    // nose (−z) points up. The local x axis (pitch) stays horizontal.
+    assert!(plane.transform_vector3(Vec3::Z).abs_diff_eq(Vec3::NEG_Y, 1e-6), "{plane}");
+    assert!(plane.transform_vector3(Vec3::X).y.abs() < 1e-6);
+    // The figure draws both axes: one path in the world, one in the airplane's frame.
+    assert_eq!(scene.overlays().iter().filter(|o| matches!(o.shape, OverlayShape::Path { .. })).count(), 2);
 }
