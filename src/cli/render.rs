@@ -9,7 +9,7 @@ use clap::parser::ValueSource;
 use tiny_skia::Pixmap;
 
 use gimbal::atomic_write::write_atomically;
-use gimbal::color::LinearRgba;
+use gimbal::color::{LinearRgba, srgb8_to_linear};
 use gimbal::encode;
 use gimbal::mesh::Bounds;
 use gimbal::mesh::{LoadOptions, Mesh};
@@ -205,7 +205,8 @@ fn draw_mesh_figure(args: &RenderArgs, frame: &Frame, rendered: &mut Rendered) -
 }
 
 /// A grid on the plane of the mesh's lowest point, with a power-of-ten
-/// spacing that gives 2 to 20 cells across the mesh's largest side.
+/// spacing that gives 2 to 20 cells across the mesh's largest side, in the
+/// scene `[grid]`'s default grey `#b4b4b4`.
 fn ground_grid(bounds: &Bounds) -> (Grid, LineStyle) {
     let side = bounds.largest_side();
     let mut spacing = 1.0_f32;
@@ -223,8 +224,11 @@ fn ground_grid(bounds: &Bounds) -> (Grid, LineStyle) {
         ((reach.max_element() / spacing).ceil() as u32).saturating_add(1).min(MAX_GRID_CELLS / 2);
     let mut grid = Grid::ground(half_cells, spacing);
     grid.corner.y = bounds.min.y;
-    let style =
-        LineStyle { color: LinearRgba::opaque(Vec3::splat(0.45)), width: 1.0, hidden: HiddenLines::Removed };
+    let style = LineStyle {
+        color: LinearRgba::opaque(Vec3::splat(srgb8_to_linear(0xb4))),
+        width: 1.0,
+        hidden: HiddenLines::Removed,
+    };
     (grid, style)
 }
 
