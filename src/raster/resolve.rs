@@ -50,6 +50,17 @@ pub(crate) fn encode_pixel(average: Vec4) -> PremultipliedColorU8 {
     .unwrap_or(PremultipliedColorU8::TRANSPARENT)
 }
 
+/// The same pixel as `encode_pixel(rgb.extend(1.0))`, without its alpha work: with
+/// alpha exactly 1, `alpha8` is 255, `rgb / 1.0` is `rgb` bit for bit (NaN stays NaN,
+/// which encodes as 0 either way) and the 8-bit premultiply is the identity.
+#[inline]
+pub(crate) fn encode_opaque(rgb: glam::Vec3) -> PremultipliedColorU8 {
+    let encoder = &*SRGB8;
+    // Channels ≤ 255 = alpha, so this is always Some.
+    PremultipliedColorU8::from_rgba(encoder.encode(rgb.x), encoder.encode(rgb.y), encoder.encode(rgb.z), 255)
+        .unwrap_or(PremultipliedColorU8::TRANSPARENT)
+}
+
 /// Where one tile's pixels go: the tile row's slices of the color and depth images.
 pub(crate) struct TileOutput<'a> {
     /// Pixels of the tile row, `width` per row, starting at the tile row's top.
@@ -166,7 +177,7 @@ fn resolve_single(
                 let rgb = shader.shade(id, x, y);
                 if rgb != last_rgb {
                     last_rgb = rgb;
-                    last_pixel = encode_pixel(rgb.extend(1.0));
+                    last_pixel = encode_opaque(rgb);
                 }
                 shader.remember(id, last_pixel);
                 last_pixel

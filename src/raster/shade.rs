@@ -107,7 +107,10 @@ impl<'a> Shader<'a> {
     }
 
     /// Linear RGB of triangle `id` at fixed-point sample position `(x, y)`.
-    #[inline]
+    ///
+    /// Always inlined into the resolve loops: returned through memory, the `Vec3`
+    /// cost a store-forwarding stall per sample.
+    #[inline(always)]
     pub fn shade(&mut self, id: u32, x: i64, y: i64) -> Vec3 {
         if id != self.cached {
             self.load(id);
@@ -150,7 +153,8 @@ impl<'a> Shader<'a> {
         mix(p, c.normals).normalize_or_zero()
     }
 
-    /// Fills the cache for triangle `id`.
+    /// Fills the cache for triangle `id`; kept out of line so the per-sample path stays small.
+    #[inline(never)]
     fn load(&mut self, id: u32) {
         let frame = self.frame;
         let (chunk, t) = frame.triangle(id);
