@@ -42,8 +42,11 @@ struct TriangleCache<'a> {
 /// Shades the samples of one tile; owns its cache, so one per task.
 pub(crate) struct Shader<'a> {
     frame: &'a PreparedFrame<'a>,
-    cached: u32,
-    cache: TriangleCache<'a>,
+    /// `cached[s]`: the id whose data `cache[s]` holds, `EMPTY` for none; triangle
+    /// `id` lives in slot `id % CACHE_SLOTS`. A row of a tile crosses several
+    /// triangles and comes back to them on the next row: one slot reloaded each time.
+    cached: Vec<u32>,
+    cache: Vec<TriangleCache<'a>>,
     /// Direct-mapped memo of encoded pixels of constant-colored triangles, by id:
     /// rows of a tile cross the same triangles again and again.
     constant_pixels: [(u32, PremultipliedColorU8); CONSTANT_SLOTS],
@@ -51,6 +54,14 @@ pub(crate) struct Shader<'a> {
 
 /// Entries of the constant-pixel memo (a power of two).
 const CONSTANT_SLOTS: usize = 512;
+/// Triangles whose per-triangle data is kept at once (a power of two).
+const CACHE_SLOTS: usize = 128;
+
+/// The cache slot of triangle `id`.
+#[inline]
+fn slot(id: u32) -> usize {
+    id as usize % CACHE_SLOTS
+}
 
 /// Barycentric-weighted sum of three corner values.
 #[inline]
@@ -88,7 +99,12 @@ impl<'a> Shader<'a> {
             corner_terms: [LightTerms::default(); 3],
         };
         let constant_pixels = [(super::tile::EMPTY, PremultipliedColorU8::TRANSPARENT); CONSTANT_SLOTS];
-        Self { frame, cached: super::tile::EMPTY, cache, constant_pixels }
+        Self {
+            frame,
+            cached: vec![super::tile::EMPTY; CACHE_SLOTS],
+            cache: vec![cache; CACHE_SLOTS],
+            constant_pixels,
+        }
     }
 
     /// The memoised opaque pixel of triangle `id` if it is constant-colored and seen before.
@@ -101,7 +117,8 @@ impl<'a> Shader<'a> {
     /// Remembers the pixel of the last shaded triangle if it is constant-colored.
     #[inline]
     pub fn remember(&mut self, id: u32, pixel: PremultipliedColorU8) {
-        if self.cache.constant.is_some() {
+        // `shade(id, ..)` ran just before, so slot(id) holds `id`.
+        if self.cache[slot(id)].constant.is_some() {
             self.constant_pixels[id as usize % CONSTANT_SLOTS] = (id, pixel);
         }
     }
@@ -112,11 +129,14 @@ impl<'a> Shader<'a> {
     /// cost a store-forwarding stall per sample.
     #[inline(always)]
     pub fn shade(&mut self, id: u32, x: i64, y: i64) -> Vec3 {
-        if id != self.cached {
-            self.load(id);
-            self.cached = id;
+        let s = slot(id);
+        if self.cached[s] != id {
+            self.load(id, s);
+            self.cached[s] = id;
         }
-        let c = &self.cache;
+        // Everything `load` writes depends on `id` alone (fields a mode does not use
+        // may be stale), so a cached slot gives the same result as a fresh load.
+        let c = &self.cache[s];
         if let Some(color) = c.constant {
             return color;
         }
@@ -155,14 +175,14 @@ impl<'a> Shader<'a> {
 
     /// Fills the cache for triangle `id`; kept out of line so the per-sample path stays small.
     #[inline(never)]
-    fn load(&mut self, id: u32) {
+    fn load(&mut self, id: u32, s: usize) {
         let frame = self.frame;
         let (chunk, t) = frame.triangle(id);
         let item = &frame.items[t.item as usize];
         let mesh = item.mesh;
         let material = item.materials.get(t.material as usize).or(item.materials.last()).copied();
         // Invariant: `materials` always ends with the default material, so it is never empty.
-        let material = material.unwrap_or(self.cache.material);
+        let material = material.unwrap_or(self.cache[s].material);
         let base = 3 * t.triangle as usize;
         let source =
             [mesh.indices[base] as usize, mesh.indices[base + 1] as usize, mesh.indices[base + 2] as usize];
@@ -172,7 +192,7 @@ impl<'a> Shader<'a> {
             Corners::Clipped(slot) => chunk.setup.weights[slot as usize],
         };
         let corner = |values: [Vec3; 3]| weights.map(|w| mix(w.to_array(), values));
-        let c = &mut self.cache;
+        let c = &mut self.cache[s];
         c.x = t.x.map(i64::from);
         c.y = t.y.map(i64::from);
         c.inv_area = 1.0 / t.area2 as f32;
