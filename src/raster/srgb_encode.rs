@@ -10,7 +10,7 @@ use std::sync::LazyLock;
 
 use crate::color::linear_to_srgb8;
 
-/// Buckets of the coarse first guess over 0..1.
+/// Buckets of the coarse first guess over 0..1 (a power of two).
 const BUCKETS: usize = 4096;
 
 /// Thresholds and a coarse index for [`Srgb8Encoder::encode`].
@@ -56,8 +56,12 @@ impl Srgb8Encoder {
         if linear >= 1.0 {
             return 255;
         }
-        // 0 < linear < 1: the bucket index is < BUCKETS.
-        let mut code = self.guess[(linear * BUCKETS as f32) as usize];
+        // 0 < linear < 1: `linear · BUCKETS` is exact (a power of two) and in
+        // 0..BUCKETS, so the i32 conversion truncates it like a usize one would, and
+        // the mask changes nothing; both are far cheaper than the saturating f32 →
+        // usize cast and the bounds check.
+        let bucket = (linear * BUCKETS as f32) as i32 as usize & (BUCKETS - 1);
+        let mut code = self.guess[bucket];
         while code < 255 && linear >= self.threshold[usize::from(code) + 1] {
             code += 1;
         }
