@@ -238,7 +238,9 @@ impl SampleSink for DepthSink<'_> {
         {
             // Clamped to the depth range here, so the resolve can copy depths as they are
             // (rounding can put a sample at an edge a hair outside 0..=1).
-            let z = (row_depth + per_column * column as f32).clamp(0.0, 1.0);
+            // column < MAX_ROW: through i32 the same exact f32, and a conversion SSE
+            // vectorises (usize → f32 is not a single instruction).
+            let z = (row_depth + per_column * (column as i32) as f32).clamp(0.0, 1.0);
             // Strictly nearer wins: on a tie the earlier triangle stays (submission order).
             let pass = (inside != 0) & (z < *depth);
             *depth = if pass { z } else { *depth };
