@@ -230,21 +230,23 @@ pub(crate) const EMPTY: u32 = u32::MAX;
 impl SampleSink for DepthSink<'_> {
     #[inline]
     fn cover_row(&mut self, base: usize, covered: &[u32], row_depth: f32, per_column: f32, id: u32) {
-        let depths = &mut self.depth[base..base + covered.len()];
-        let ids = &mut self.ids[base..base + covered.len()];
-        // Branch-free selects so the loop vectorises.
-        for (column, ((depth, slot), &inside)) in
-            depths.iter_mut().zip(ids.iter_mut()).zip(covered).enumerate()
-        {
+        let n = covered.len();
+        let depths = &mut self.depth[base..base + n];
+        let ids = &mut self.ids[base..base + n];
+        // Selects written as bit masks (all ones where the sample passes): the same
+        // values as `if pass { z } else { old }`, and plain SSE2 and/andnot/or, so
+        // the loop vectorises with whole-vector stores instead of a store per lane.
+        for column in 0..n {
             // Clamped to the depth range here, so the resolve can copy depths as they are
             // (rounding can put a sample at an edge a hair outside 0..=1).
             // column < MAX_ROW: through i32 the same exact f32, and a conversion SSE
             // vectorises (usize → f32 is not a single instruction).
             let z = (row_depth + per_column * (column as i32) as f32).clamp(0.0, 1.0);
             // Strictly nearer wins: on a tie the earlier triangle stays (submission order).
-            let pass = (inside != 0) & (z < *depth);
-            *depth = if pass { z } else { *depth };
-            *slot = if pass { id } else { *slot };
+            let pass = (covered[column] != 0) & (z < depths[column]);
+            let keep = u32::from(pass).wrapping_sub(1); // 0 where it passes
+            depths[column] = f32::from_bits((z.to_bits() & !keep) | (depths[column].to_bits() & keep));
+            ids[column] = (id & !keep) | (ids[column] & keep);
         }
     }
 }
