@@ -164,24 +164,44 @@ fn resolve_single(
         let first_x = grid.sample_position(tile.x0);
         let ids_row = &ids[samples..samples + columns];
         let color_row = &mut out.color[pixels..pixels + columns];
-        for (column, (&id, color)) in ids_row.iter().zip(color_row.iter_mut()).enumerate() {
-            *color = if id == EMPTY {
-                background_pixel
+        let step = i64::from(grid.step);
+        let mut column = 0;
+        while column < columns {
+            let id = ids_row[column];
+            if id == EMPTY {
+                color_row[column] = background_pixel;
             } else if id == run_id {
-                run_pixel
+                color_row[column] = run_pixel;
             } else if let Some(pixel) = shader.memo(id) {
                 (run_id, run_pixel) = (id, pixel);
-                pixel
+                color_row[column] = pixel;
+            } else if shader.is_normals(id) {
+                // A span of one normals-mode triangle: four pixels at a time.
+                let mut end = column + 1;
+                while end < columns && ids_row[end] == id {
+                    end += 1;
+                }
+                for start in (column..end).step_by(4) {
+                    // Lanes past the span repeat its last pixel and are dropped.
+                    let x = [0, 1, 2, 3].map(|i| first_x + (start + i).min(end - 1) as i64 * step);
+                    let rgb = shader.normals4(id, x, y);
+                    for (color, rgb) in color_row[start..end.min(start + 4)].iter_mut().zip(rgb) {
+                        *color = encode_opaque(rgb);
+                    }
+                }
+                column = end;
+                continue;
             } else {
-                let x = first_x + column as i64 * i64::from(grid.step);
+                let x = first_x + column as i64 * step;
                 let rgb = shader.shade(id, x, y);
                 if rgb != last_rgb {
                     last_rgb = rgb;
                     last_pixel = encode_opaque(rgb);
                 }
                 shader.remember(id, last_pixel);
-                last_pixel
-            };
+                color_row[column] = last_pixel;
+            }
+            column += 1;
         }
     }
 }

@@ -8,7 +8,7 @@
 //! MTL format says) and is sampled only when the mesh has texture coordinates.
 //! Normals mode shows `(n + 1) / 2` of the unit world normal as a linear color.
 
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec4};
 use tiny_skia::PremultipliedColorU8;
 
 use super::Shading;
@@ -163,6 +163,49 @@ impl<'a> Shader<'a> {
             }
             Shading::Normals => (mix(w, c.normals).normalize_or_zero() + Vec3::ONE) * 0.5,
         }
+    }
+
+    /// Whether triangle `id` is shaded in normals mode; loads it, so
+    /// [`Shader::normals4`] may follow.
+    #[inline]
+    pub fn is_normals(&mut self, id: u32) -> bool {
+        let s = slot(id);
+        if self.cached[s] != id {
+            self.load(id, s);
+            self.cached[s] = id;
+        }
+        let c = &self.cache[s];
+        c.constant.is_none() && c.shading == Shading::Normals
+    }
+
+    /// [`Shader::shade`] of normals-mode triangle `id` (loaded by
+    /// [`Shader::is_normals`]) at four samples of row `y`, one pixel per lane.
+    ///
+    /// Lane by lane the very operations of the scalar path, in the same order
+    /// (`mix`, glam's `dot`, `length_recip`, `normalize_or_zero`'s test, `(n + 1)·½`);
+    /// SSE's packed add, multiply, divide and square root round exactly like the
+    /// scalar ones, so every lane is bit-identical to `shade(id, x[i], y)`. Only
+    /// the sqrt and division latencies now overlap four pixels.
+    #[inline]
+    pub fn normals4(&self, id: u32, x: [i64; 4], y: i64) -> [Vec3; 4] {
+        let c = &self.cache[slot(id)];
+        let [x0, x1, x2] = c.x;
+        let [y0, y1, y2] = c.y;
+        let e1 = x.map(|x| ((x0 - x2) * (y - y2) - (y0 - y2) * (x - x2)) as f32);
+        let e2 = x.map(|x| ((x1 - x0) * (y - y0) - (y1 - y0) * (x - x0)) as f32);
+        let b1 = Vec4::from_array(e1) * c.inv_area;
+        let b2 = Vec4::from_array(e2) * c.inv_area;
+        let b0 = Vec4::ONE - b1 - b2;
+        let p = [b0 * c.inv_w[0], b1 * c.inv_w[1], b2 * c.inv_w[2]];
+        let [n0, n1, n2] = c.normals;
+        let nx = p[0] * n0.x + p[1] * n1.x + p[2] * n2.x;
+        let ny = p[0] * n0.y + p[1] * n1.y + p[2] * n2.y;
+        let nz = p[0] * n0.z + p[1] * n1.z + p[2] * n2.z;
+        let rcp = Vec4::ONE / (nx * nx + ny * ny + nz * nz).sqrt();
+        let unit = rcp.is_finite_mask() & rcp.cmpgt(Vec4::ZERO);
+        let color = |n: Vec4| (Vec4::select(unit, n * rcp, Vec4::ZERO) + Vec4::ONE) * 0.5;
+        let (r, g, b) = (color(nx).to_array(), color(ny).to_array(), color(nz).to_array());
+        [0, 1, 2, 3].map(|i| Vec3::new(r[i], g[i], b[i]))
     }
 
     /// Like [`Shader::shade`] for normals mode only: the direction of the perspective-
