@@ -9,6 +9,7 @@
 
 use glam::{Mat4, Vec3, Vec4};
 
+use super::lanes::Vec3x4;
 use crate::light::{Light, Lighting};
 
 /// Where the viewer is, for the half vector.
@@ -114,6 +115,71 @@ impl LightSet {
     }
 }
 
+/// [`LightTerms`] of four pixels, one per lane.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct LightTerms4 {
+    /// Σ light · max(n·l, 0).
+    pub diffuse: Vec3x4,
+    /// Σ light · Ks · max(n·h, 0)^Ns.
+    pub specular: Vec3x4,
+}
+
+impl LightSet {
+    /// [`LightSet::terms`] of four pixels, lane by lane bit-identical: the same
+    /// operations in the same order, a light's contribution added only in the
+    /// lanes where `n·l > 0` (computed in all, kept by a select).
+    #[inline]
+    pub fn terms4(&self, position: Vec3x4, normal: Vec3x4, reflectance: &Reflectance) -> LightTerms4 {
+        let to_viewer = match self.viewer {
+            Viewer::Point(eye) => Vec3x4::splat(eye).sub(position).normalize_or_zero(),
+            Viewer::Direction(direction) => Vec3x4::splat(direction),
+        };
+        let mut terms = LightTerms4 { diffuse: Vec3x4::ZERO, specular: Vec3x4::ZERO };
+        for light in &self.lights {
+            let (to_light, color) = match *light {
+                PreparedLight::Directional { to_light, color } => (Vec3x4::splat(to_light), color),
+                PreparedLight::Point { position: at, color } => {
+                    (Vec3x4::splat(at).sub(position).normalize_or_zero(), color)
+                }
+            };
+            let n_dot_l = normal.dot(to_light);
+            let lit = n_dot_l.cmpgt(Vec4::ZERO);
+            let diffuse = terms.diffuse.add(Vec3x4::splat(color).scale(n_dot_l));
+            let half = to_light.add(to_viewer).normalize_or_zero();
+            // `f32::max(x, 0)` and `maxps(x, 0)` agree, NaN included (both give 0);
+            // they may differ only in the sign of a zero, which `power` keeps and
+            // the +0-started sums below erase.
+            let n_dot_h = normal.dot(half).max(Vec4::ZERO);
+            let lobe = power4(n_dot_h, reflectance.shininess);
+            // `color * Ks * p` is `(color * Ks) * p`.
+            let specular = terms.specular.add(Vec3x4::splat(color * reflectance.specular).scale(lobe));
+            terms.diffuse = Vec3x4::select(lit, diffuse, terms.diffuse);
+            terms.specular = Vec3x4::select(lit, specular, terms.specular);
+        }
+        terms
+    }
+}
+
+/// [`power`] of each lane.
+#[inline]
+fn power4(base: Vec4, exponent: f32) -> Vec4 {
+    if (0.0..=65536.0).contains(&exponent) && exponent == exponent.trunc() {
+        let mut n = exponent as u32;
+        let mut result = Vec4::ONE;
+        let mut square = base;
+        while n > 0 {
+            if n & 1 == 1 {
+                result *= square;
+            }
+            square *= square;
+            n >>= 1;
+        }
+        result
+    } else {
+        Vec4::from_array(base.to_array().map(|b| libm::powf(b, exponent)))
+    }
+}
+
 /// `base^exponent` for the specular lobe. Integer exponents (the usual `Ns`) use
 /// exact repeated squaring, deterministic and far cheaper than `powf`; others go
 /// through `libm::powf`.
@@ -152,6 +218,49 @@ mod tests {
             }
         }
         assert_eq!(power(0.5, 2.5), libm::powf(0.5, 2.5));
+    }
+
+    #[test]
+    fn four_lane_terms_are_the_scalar_terms_bit_for_bit() {
+        let lighting = Lighting {
+            ambient: Vec3::splat(0.1),
+            lights: vec![
+                Light::Directional { direction: Vec3::new(-0.5, -1.0, -0.7), color: Vec3::splat(0.85) },
+                Light::Point { position: Vec3::new(1.0, 2.0, 3.0), color: Vec3::new(0.3, 0.6, 0.9) },
+                // At a surface point: its direction normalises to zero.
+                Light::Point { position: Vec3::new(0.25, -0.5, 0.0), color: Vec3::ONE },
+            ],
+        };
+        let positions =
+            [Vec3::new(0.25, -0.5, 0.0), Vec3::new(-1.0, 0.3, 0.7), Vec3::ZERO, Vec3::new(3.0, 3.0, -3.0)];
+        let normals = [Vec3::Z, Vec3::new(0.6, 0.0, -0.8), Vec3::ZERO, Vec3::new(-0.48, 0.6, 0.64)];
+        let pack = |a: [Vec3; 4]| Vec3x4 {
+            x: Vec4::new(a[0].x, a[1].x, a[2].x, a[3].x),
+            y: Vec4::new(a[0].y, a[1].y, a[2].y, a[3].y),
+            z: Vec4::new(a[0].z, a[1].z, a[2].z, a[3].z),
+        };
+        let bits = |v: Vec3| v.to_array().map(f32::to_bits);
+        for viewer in [Viewer::Point(Vec3::new(0.0, 1.0, 3.0)), Viewer::Direction(Vec3::Y)] {
+            let set = LightSet::new(&lighting, viewer);
+            for shininess in [0.0, 1.0, 32.0, 7.5] {
+                let reflectance = Reflectance { specular: Vec3::new(0.5, 0.25, 1.0), shininess };
+                let four = set.terms4(pack(positions), pack(normals), &reflectance);
+                let (diffuse, specular) = (four.diffuse.lanes(), four.specular.lanes());
+                for i in 0..4 {
+                    let one = set.terms(positions[i], normals[i], &reflectance);
+                    assert_eq!(
+                        bits(diffuse[i]),
+                        bits(one.diffuse),
+                        "diffuse, lane {i}, {viewer:?}, Ns {shininess}"
+                    );
+                    assert_eq!(
+                        bits(specular[i]),
+                        bits(one.specular),
+                        "specular, lane {i}, {viewer:?}, Ns {shininess}"
+                    );
+                }
+            }
+        }
     }
 
     #[test]

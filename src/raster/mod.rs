@@ -46,6 +46,7 @@ mod clip;
 pub mod coverage;
 pub mod depth_image;
 mod grid;
+mod lanes;
 mod lights;
 pub mod painter;
 mod pool;

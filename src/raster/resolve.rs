@@ -11,7 +11,7 @@ use glam::Vec4;
 use tiny_skia::PremultipliedColorU8;
 
 use super::grid::SampleGrid;
-use super::shade::Shader;
+use super::shade::{Shader, SpanKind};
 use super::srgb_encode::SRGB8;
 use super::tile::{EMPTY, TileRect};
 use crate::color::LinearRgba;
@@ -175,8 +175,8 @@ fn resolve_single(
             } else if let Some(pixel) = shader.memo(id) {
                 (run_id, run_pixel) = (id, pixel);
                 color_row[column] = pixel;
-            } else if shader.is_normals(id) {
-                // A span of one normals-mode triangle: four pixels at a time.
+            } else if let kind @ (SpanKind::Normals | SpanKind::Phong) = shader.span_kind(id) {
+                // A span of one triangle: four pixels at a time.
                 let mut end = column + 1;
                 while end < columns && ids_row[end] == id {
                     end += 1;
@@ -184,7 +184,11 @@ fn resolve_single(
                 for start in (column..end).step_by(4) {
                     // Lanes past the span repeat its last pixel and are dropped.
                     let x = [0, 1, 2, 3].map(|i| first_x + (start + i).min(end - 1) as i64 * step);
-                    let rgb = shader.normals4(id, x, y);
+                    let rgb = if kind == SpanKind::Normals {
+                        shader.normals4(id, x, y)
+                    } else {
+                        shader.phong4(id, x, y)
+                    };
                     for (color, rgb) in color_row[start..end.min(start + 4)].iter_mut().zip(rgb) {
                         *color = encode_opaque(rgb);
                     }

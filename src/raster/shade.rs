@@ -12,6 +12,7 @@ use glam::{Vec2, Vec3, Vec4};
 use tiny_skia::PremultipliedColorU8;
 
 use super::Shading;
+use super::lanes::Vec3x4;
 use super::lights::{LightTerms, Reflectance};
 use super::prepare::{PreparedFrame, SurfaceMaterial};
 use super::setup::Corners;
@@ -37,6 +38,17 @@ struct TriangleCache<'a> {
     /// Flat: the face's terms; Gouraud: unused (see `corner_terms`).
     face_terms: LightTerms,
     corner_terms: [LightTerms; 3],
+}
+
+/// How [`resolve`](super::resolve) shades a span of one triangle's samples.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum SpanKind {
+    /// One sample at a time through [`Shader::shade`] (constant, flat, Gouraud, textured).
+    Scalar,
+    /// Four at a time through [`Shader::normals4`].
+    Normals,
+    /// Four at a time through [`Shader::phong4`].
+    Phong,
 }
 
 /// Shades the samples of one tile; owns its cache, so one per task.
@@ -165,17 +177,41 @@ impl<'a> Shader<'a> {
         }
     }
 
-    /// Whether triangle `id` is shaded in normals mode; loads it, so
-    /// [`Shader::normals4`] may follow.
+    /// Which four-pixel path, if any, shades triangle `id`; loads it, so
+    /// [`Shader::normals4`] or [`Shader::phong4`] may follow.
     #[inline]
-    pub fn is_normals(&mut self, id: u32) -> bool {
+    pub fn span_kind(&mut self, id: u32) -> SpanKind {
         let s = slot(id);
         if self.cached[s] != id {
             self.load(id, s);
             self.cached[s] = id;
         }
         let c = &self.cache[s];
-        c.constant.is_none() && c.shading == Shading::Normals
+        match c.shading {
+            _ if c.constant.is_some() => SpanKind::Scalar,
+            Shading::Normals => SpanKind::Normals,
+            Shading::Phong if !c.textured => SpanKind::Phong,
+            _ => SpanKind::Scalar,
+        }
+    }
+
+    /// [`Shader::shade`] of untextured Phong triangle `id` (see [`Shader::span_kind`])
+    /// at four samples of row `y`, one pixel per lane, each bit-identical to the
+    /// scalar path: the same operations in the same order (see [`Vec3x4`]).
+    #[inline]
+    pub fn phong4(&self, id: u32, x: [i64; 4], y: i64) -> [Vec3; 4] {
+        let c = &self.cache[slot(id)];
+        let [p0, p1, p2] = c.screen_weights_over_w4(x, y);
+        // perspective_weights: p · 1/(p0 + p1 + p2).
+        let inv_sum = Vec4::ONE / (p0 + p1 + p2);
+        let w = [p0 * inv_sum, p1 * inv_sum, p2 * inv_sum];
+        let normal = Vec3x4::mix(w, c.normals).normalize_or_zero();
+        let position = Vec3x4::mix(w, c.positions);
+        let terms = self.frame.lights.terms4(position, normal, &c.reflectance());
+        // lit: ambient·Ka + Kd·diffuse + specular, Kd the material's (untextured).
+        let ambient = Vec3x4::splat(c.ambient * c.material.ambient);
+        let diffuse = Vec3x4::splat(c.material.diffuse).mul(terms.diffuse);
+        ambient.add(diffuse).add(terms.specular).lanes()
     }
 
     /// [`Shader::shade`] of normals-mode triangle `id` (loaded by
@@ -189,14 +225,7 @@ impl<'a> Shader<'a> {
     #[inline]
     pub fn normals4(&self, id: u32, x: [i64; 4], y: i64) -> [Vec3; 4] {
         let c = &self.cache[slot(id)];
-        let [x0, x1, x2] = c.x;
-        let [y0, y1, y2] = c.y;
-        let e1 = x.map(|x| ((x0 - x2) * (y - y2) - (y0 - y2) * (x - x2)) as f32);
-        let e2 = x.map(|x| ((x1 - x0) * (y - y0) - (y1 - y0) * (x - x0)) as f32);
-        let b1 = Vec4::from_array(e1) * c.inv_area;
-        let b2 = Vec4::from_array(e2) * c.inv_area;
-        let b0 = Vec4::ONE - b1 - b2;
-        let p = [b0 * c.inv_w[0], b1 * c.inv_w[1], b2 * c.inv_w[2]];
+        let p = c.screen_weights_over_w4(x, y);
         let [n0, n1, n2] = c.normals;
         let nx = p[0] * n0.x + p[1] * n1.x + p[2] * n2.x;
         let ny = p[0] * n0.y + p[1] * n1.y + p[2] * n2.y;
@@ -294,6 +323,19 @@ impl TriangleCache<'_> {
         let p = self.screen_weights_over_w(x, y);
         let inv_sum = 1.0 / (p[0] + p[1] + p[2]);
         [p[0] * inv_sum, p[1] * inv_sum, p[2] * inv_sum]
+    }
+
+    /// [`TriangleCache::screen_weights_over_w`] of four samples of row `y`, one per lane.
+    #[inline]
+    fn screen_weights_over_w4(&self, x: [i64; 4], y: i64) -> [Vec4; 3] {
+        let [x0, x1, x2] = self.x;
+        let [y0, y1, y2] = self.y;
+        let e1 = x.map(|x| ((x0 - x2) * (y - y2) - (y0 - y2) * (x - x2)) as f32);
+        let e2 = x.map(|x| ((x1 - x0) * (y - y0) - (y1 - y0) * (x - x0)) as f32);
+        let b1 = Vec4::from_array(e1) * self.inv_area;
+        let b2 = Vec4::from_array(e2) * self.inv_area;
+        let b0 = Vec4::ONE - b1 - b2;
+        [b0 * self.inv_w[0], b1 * self.inv_w[1], b2 * self.inv_w[2]]
     }
 
     /// Screen-space barycentrics divided by each corner's w: proportional to the
