@@ -215,7 +215,7 @@ impl<'a> Shader<'a> {
     }
 
     /// [`Shader::shade`] of normals-mode triangle `id` (loaded by
-    /// [`Shader::is_normals`]) at four samples of row `y`, one pixel per lane.
+    /// [`Shader::span_kind`]) at four samples of row `y`, one pixel per lane.
     ///
     /// Lane by lane the very operations of the scalar path, in the same order
     /// (`mix`, glam's `dot`, `length_recip`, `normalize_or_zero`'s test, `(n + 1)·½`);
