@@ -11,7 +11,7 @@ use glam::Vec4;
 use tiny_skia::PremultipliedColorU8;
 
 use super::grid::SampleGrid;
-use super::shade::Shader;
+use super::shade::{Shader, SpanKind};
 use super::srgb_encode::SRGB8;
 use super::tile::{EMPTY, TileRect};
 use crate::color::LinearRgba;
@@ -48,6 +48,17 @@ pub(crate) fn encode_pixel(average: Vec4) -> PremultipliedColorU8 {
         alpha8 as u8,
     )
     .unwrap_or(PremultipliedColorU8::TRANSPARENT)
+}
+
+/// The same pixel as `encode_pixel(rgb.extend(1.0))`, without its alpha work: with
+/// alpha exactly 1, `alpha8` is 255, `rgb / 1.0` is `rgb` bit for bit (NaN stays NaN,
+/// which encodes as 0 either way) and the 8-bit premultiply is the identity.
+#[inline]
+pub(crate) fn encode_opaque(rgb: glam::Vec3) -> PremultipliedColorU8 {
+    let encoder = &*SRGB8;
+    // Channels ≤ 255 = alpha, so this is always Some.
+    PremultipliedColorU8::from_rgba(encoder.encode(rgb.x), encoder.encode(rgb.y), encoder.encode(rgb.z), 255)
+        .unwrap_or(PremultipliedColorU8::TRANSPARENT)
 }
 
 /// Where one tile's pixels go: the tile row's slices of the color and depth images.
@@ -153,24 +164,48 @@ fn resolve_single(
         let first_x = grid.sample_position(tile.x0);
         let ids_row = &ids[samples..samples + columns];
         let color_row = &mut out.color[pixels..pixels + columns];
-        for (column, (&id, color)) in ids_row.iter().zip(color_row.iter_mut()).enumerate() {
-            *color = if id == EMPTY {
-                background_pixel
+        let step = i64::from(grid.step);
+        let mut column = 0;
+        while column < columns {
+            let id = ids_row[column];
+            if id == EMPTY {
+                color_row[column] = background_pixel;
             } else if id == run_id {
-                run_pixel
+                color_row[column] = run_pixel;
             } else if let Some(pixel) = shader.memo(id) {
                 (run_id, run_pixel) = (id, pixel);
-                pixel
+                color_row[column] = pixel;
+            } else if let kind @ (SpanKind::Normals | SpanKind::Phong) = shader.span_kind(id) {
+                // A span of one triangle: four pixels at a time.
+                let mut end = column + 1;
+                while end < columns && ids_row[end] == id {
+                    end += 1;
+                }
+                for start in (column..end).step_by(4) {
+                    // Lanes past the span repeat its last pixel and are dropped.
+                    let x = [0, 1, 2, 3].map(|i| first_x + (start + i).min(end - 1) as i64 * step);
+                    let rgb = if kind == SpanKind::Normals {
+                        shader.normals4(id, x, y)
+                    } else {
+                        shader.phong4(id, x, y)
+                    };
+                    for (color, rgb) in color_row[start..end.min(start + 4)].iter_mut().zip(rgb) {
+                        *color = encode_opaque(rgb);
+                    }
+                }
+                column = end;
+                continue;
             } else {
-                let x = first_x + column as i64 * i64::from(grid.step);
+                let x = first_x + column as i64 * step;
                 let rgb = shader.shade(id, x, y);
                 if rgb != last_rgb {
                     last_rgb = rgb;
-                    last_pixel = encode_pixel(rgb.extend(1.0));
+                    last_pixel = encode_opaque(rgb);
                 }
                 shader.remember(id, last_pixel);
-                last_pixel
-            };
+                color_row[column] = last_pixel;
+            }
+            column += 1;
         }
     }
 }

@@ -8,10 +8,11 @@
 //! MTL format says) and is sampled only when the mesh has texture coordinates.
 //! Normals mode shows `(n + 1) / 2` of the unit world normal as a linear color.
 
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec4};
 use tiny_skia::PremultipliedColorU8;
 
 use super::Shading;
+use super::lanes::Vec3x4;
 use super::lights::{LightTerms, Reflectance};
 use super::prepare::{PreparedFrame, SurfaceMaterial};
 use super::setup::Corners;
@@ -39,11 +40,25 @@ struct TriangleCache<'a> {
     corner_terms: [LightTerms; 3],
 }
 
+/// How [`resolve`](super::resolve) shades a span of one triangle's samples.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum SpanKind {
+    /// One sample at a time through [`Shader::shade`] (constant, flat, Gouraud, textured).
+    Scalar,
+    /// Four at a time through [`Shader::normals4`].
+    Normals,
+    /// Four at a time through [`Shader::phong4`].
+    Phong,
+}
+
 /// Shades the samples of one tile; owns its cache, so one per task.
 pub(crate) struct Shader<'a> {
     frame: &'a PreparedFrame<'a>,
-    cached: u32,
-    cache: TriangleCache<'a>,
+    /// `cached[s]`: the id whose data `cache[s]` holds, `EMPTY` for none; triangle
+    /// `id` lives in slot `id % CACHE_SLOTS`. A row of a tile crosses several
+    /// triangles and comes back to them on the next row: one slot reloaded each time.
+    cached: Vec<u32>,
+    cache: Vec<TriangleCache<'a>>,
     /// Direct-mapped memo of encoded pixels of constant-colored triangles, by id:
     /// rows of a tile cross the same triangles again and again.
     constant_pixels: [(u32, PremultipliedColorU8); CONSTANT_SLOTS],
@@ -51,6 +66,14 @@ pub(crate) struct Shader<'a> {
 
 /// Entries of the constant-pixel memo (a power of two).
 const CONSTANT_SLOTS: usize = 512;
+/// Triangles whose per-triangle data is kept at once (a power of two).
+const CACHE_SLOTS: usize = 128;
+
+/// The cache slot of triangle `id`.
+#[inline]
+fn slot(id: u32) -> usize {
+    id as usize % CACHE_SLOTS
+}
 
 /// Barycentric-weighted sum of three corner values.
 #[inline]
@@ -88,7 +111,12 @@ impl<'a> Shader<'a> {
             corner_terms: [LightTerms::default(); 3],
         };
         let constant_pixels = [(super::tile::EMPTY, PremultipliedColorU8::TRANSPARENT); CONSTANT_SLOTS];
-        Self { frame, cached: super::tile::EMPTY, cache, constant_pixels }
+        Self {
+            frame,
+            cached: vec![super::tile::EMPTY; CACHE_SLOTS],
+            cache: vec![cache; CACHE_SLOTS],
+            constant_pixels,
+        }
     }
 
     /// The memoised opaque pixel of triangle `id` if it is constant-colored and seen before.
@@ -101,19 +129,26 @@ impl<'a> Shader<'a> {
     /// Remembers the pixel of the last shaded triangle if it is constant-colored.
     #[inline]
     pub fn remember(&mut self, id: u32, pixel: PremultipliedColorU8) {
-        if self.cache.constant.is_some() {
+        // `shade(id, ..)` ran just before, so slot(id) holds `id`.
+        if self.cache[slot(id)].constant.is_some() {
             self.constant_pixels[id as usize % CONSTANT_SLOTS] = (id, pixel);
         }
     }
 
     /// Linear RGB of triangle `id` at fixed-point sample position `(x, y)`.
-    #[inline]
+    ///
+    /// Always inlined into the resolve loops: returned through memory, the `Vec3`
+    /// cost a store-forwarding stall per sample.
+    #[inline(always)]
     pub fn shade(&mut self, id: u32, x: i64, y: i64) -> Vec3 {
-        if id != self.cached {
-            self.load(id);
-            self.cached = id;
+        let s = slot(id);
+        if self.cached[s] != id {
+            self.load(id, s);
+            self.cached[s] = id;
         }
-        let c = &self.cache;
+        // Everything `load` writes depends on `id` alone (fields a mode does not use
+        // may be stale), so a cached slot gives the same result as a fresh load.
+        let c = &self.cache[s];
         if let Some(color) = c.constant {
             return color;
         }
@@ -142,6 +177,66 @@ impl<'a> Shader<'a> {
         }
     }
 
+    /// Which four-pixel path, if any, shades triangle `id`; loads it, so
+    /// [`Shader::normals4`] or [`Shader::phong4`] may follow.
+    #[inline]
+    pub fn span_kind(&mut self, id: u32) -> SpanKind {
+        let s = slot(id);
+        if self.cached[s] != id {
+            self.load(id, s);
+            self.cached[s] = id;
+        }
+        let c = &self.cache[s];
+        match c.shading {
+            _ if c.constant.is_some() => SpanKind::Scalar,
+            Shading::Normals => SpanKind::Normals,
+            Shading::Phong if !c.textured => SpanKind::Phong,
+            _ => SpanKind::Scalar,
+        }
+    }
+
+    /// [`Shader::shade`] of untextured Phong triangle `id` (see [`Shader::span_kind`])
+    /// at four samples of row `y`, one pixel per lane, each bit-identical to the
+    /// scalar path: the same operations in the same order (see [`Vec3x4`]).
+    #[inline]
+    pub fn phong4(&self, id: u32, x: [i64; 4], y: i64) -> [Vec3; 4] {
+        let c = &self.cache[slot(id)];
+        let [p0, p1, p2] = c.screen_weights_over_w4(x, y);
+        // perspective_weights: p · 1/(p0 + p1 + p2).
+        let inv_sum = Vec4::ONE / (p0 + p1 + p2);
+        let w = [p0 * inv_sum, p1 * inv_sum, p2 * inv_sum];
+        let normal = Vec3x4::mix(w, c.normals).normalize_or_zero();
+        let position = Vec3x4::mix(w, c.positions);
+        let terms = self.frame.lights.terms4(position, normal, &c.reflectance());
+        // lit: ambient·Ka + Kd·diffuse + specular, Kd the material's (untextured).
+        let ambient = Vec3x4::splat(c.ambient * c.material.ambient);
+        let diffuse = Vec3x4::splat(c.material.diffuse).mul(terms.diffuse);
+        ambient.add(diffuse).add(terms.specular).lanes()
+    }
+
+    /// [`Shader::shade`] of normals-mode triangle `id` (loaded by
+    /// [`Shader::span_kind`]) at four samples of row `y`, one pixel per lane.
+    ///
+    /// Lane by lane the very operations of the scalar path, in the same order
+    /// (`mix`, glam's `dot`, `length_recip`, `normalize_or_zero`'s test, `(n + 1)·½`);
+    /// SSE's packed add, multiply, divide and square root round exactly like the
+    /// scalar ones, so every lane is bit-identical to `shade(id, x[i], y)`. Only
+    /// the sqrt and division latencies now overlap four pixels.
+    #[inline]
+    pub fn normals4(&self, id: u32, x: [i64; 4], y: i64) -> [Vec3; 4] {
+        let c = &self.cache[slot(id)];
+        let p = c.screen_weights_over_w4(x, y);
+        let [n0, n1, n2] = c.normals;
+        let nx = p[0] * n0.x + p[1] * n1.x + p[2] * n2.x;
+        let ny = p[0] * n0.y + p[1] * n1.y + p[2] * n2.y;
+        let nz = p[0] * n0.z + p[1] * n1.z + p[2] * n2.z;
+        let rcp = Vec4::ONE / (nx * nx + ny * ny + nz * nz).sqrt();
+        let unit = rcp.is_finite_mask() & rcp.cmpgt(Vec4::ZERO);
+        let color = |n: Vec4| (Vec4::select(unit, n * rcp, Vec4::ZERO) + Vec4::ONE) * 0.5;
+        let (r, g, b) = (color(nx).to_array(), color(ny).to_array(), color(nz).to_array());
+        [0, 1, 2, 3].map(|i| Vec3::new(r[i], g[i], b[i]))
+    }
+
     /// Like [`Shader::shade`] for normals mode only: the direction of the perspective-
     /// correct normal does not need the division by Σ b/w (a positive scale).
     #[inline]
@@ -150,15 +245,16 @@ impl<'a> Shader<'a> {
         mix(p, c.normals).normalize_or_zero()
     }
 
-    /// Fills the cache for triangle `id`.
-    fn load(&mut self, id: u32) {
+    /// Fills the cache for triangle `id`; kept out of line so the per-sample path stays small.
+    #[inline(never)]
+    fn load(&mut self, id: u32, s: usize) {
         let frame = self.frame;
         let (chunk, t) = frame.triangle(id);
         let item = &frame.items[t.item as usize];
         let mesh = item.mesh;
         let material = item.materials.get(t.material as usize).or(item.materials.last()).copied();
         // Invariant: `materials` always ends with the default material, so it is never empty.
-        let material = material.unwrap_or(self.cache.material);
+        let material = material.unwrap_or(self.cache[s].material);
         let base = 3 * t.triangle as usize;
         let source =
             [mesh.indices[base] as usize, mesh.indices[base + 1] as usize, mesh.indices[base + 2] as usize];
@@ -168,7 +264,7 @@ impl<'a> Shader<'a> {
             Corners::Clipped(slot) => chunk.setup.weights[slot as usize],
         };
         let corner = |values: [Vec3; 3]| weights.map(|w| mix(w.to_array(), values));
-        let c = &mut self.cache;
+        let c = &mut self.cache[s];
         c.x = t.x.map(i64::from);
         c.y = t.y.map(i64::from);
         c.inv_area = 1.0 / t.area2 as f32;
@@ -227,6 +323,19 @@ impl TriangleCache<'_> {
         let p = self.screen_weights_over_w(x, y);
         let inv_sum = 1.0 / (p[0] + p[1] + p[2]);
         [p[0] * inv_sum, p[1] * inv_sum, p[2] * inv_sum]
+    }
+
+    /// [`TriangleCache::screen_weights_over_w`] of four samples of row `y`, one per lane.
+    #[inline]
+    fn screen_weights_over_w4(&self, x: [i64; 4], y: i64) -> [Vec4; 3] {
+        let [x0, x1, x2] = self.x;
+        let [y0, y1, y2] = self.y;
+        let e1 = x.map(|x| ((x0 - x2) * (y - y2) - (y0 - y2) * (x - x2)) as f32);
+        let e2 = x.map(|x| ((x1 - x0) * (y - y0) - (y1 - y0) * (x - x0)) as f32);
+        let b1 = Vec4::from_array(e1) * self.inv_area;
+        let b2 = Vec4::from_array(e2) * self.inv_area;
+        let b0 = Vec4::ONE - b1 - b2;
+        [b0 * self.inv_w[0], b1 * self.inv_w[1], b2 * self.inv_w[2]]
     }
 
     /// Screen-space barycentrics divided by each corner's w: proportional to the
