@@ -1,15 +1,15 @@
 //! The z-buffer rasterizer: vertex stage, clip, setup, bin, tiles, shading, resolve.
 //!
 //! One frame goes through:
-//! 1. [`vertex`]: every vertex to clip space once; inside vertices straight to
-//!    snapped screen coordinates ([`viewport`]: pixel centres at +0.5, row 0 top,
+//! 1. `vertex.rs`: every vertex to clip space once; inside vertices straight to
+//!    snapped screen coordinates (`viewport.rs`: pixel centres at +0.5, row 0 top,
 //!    8 subpixel bits).
-//! 2. [`clip`]: triangles crossing `w > 0`, near, far or the guard band are clipped
+//! 2. `clip.rs`: triangles crossing `w > 0`, near, far or the guard band are clipped
 //!    in homogeneous clip space (Sutherland–Hodgman).
-//! 3. [`setup`]: integer winding, culling, sample bounding boxes.
-//! 4. [`bin`]: 64×64-pixel tiles, triangles in submission order.
-//! 5. [`tile`]: per tile, integer edge functions with the top-left rule, f32 depth
-//!    test and write; deferred [`shade`] of each visible sample; [`resolve`] of the
+//! 3. `setup.rs`: integer winding, culling, sample bounding boxes.
+//! 4. `bin.rs`: 64×64-pixel tiles, triangles in submission order.
+//! 5. `tile.rs`: per tile, integer edge functions with the top-left rule, f32 depth
+//!    test and write; deferred `shade.rs` of each visible sample; `resolve.rs` of the
 //!    samples into the Pixmap and the depth buffer.
 //!
 //! Tiles run in parallel on the current rayon pool; each tile row is owned by one
