@@ -2,19 +2,20 @@
 //! camera at (0, 1, 3) looking at the origin, vertical fov 45°, near 0.1, far 100
 //! (the same frames as ../shared/reference/compare_perf.py).
 //!
-//! Meshes are generated here, deterministically: a UV sphere of 3,968 triangles,
-//! a torus of 16,384 and a bumpy sphere of 1,000,000.
+//! Meshes are deterministic: the library's UV sphere (3,968 triangles) and torus
+//! (16,384), and a bumpy sphere of 1,000,000 generated here.
 
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use gimbal::light::Lighting;
-use gimbal::mesh::Mesh;
+use gimbal::mesh::{Mesh, primitives};
 use gimbal::raster::{Background, Cull, DrawItem, Frame, Rendered, Settings, Shading, Ssaa, render_into};
 use gimbal::transform::trig;
 use glam::{Mat4, Vec3};
 
-/// A closed surface over (longitude, latitude) with poles, like the reference generator.
+/// A closed surface over (longitude, latitude) with poles, like the reference
+/// generator's bumpy sphere (the library's primitives have no radius function).
 fn lat_long(segments: u32, rings: u32, radius: impl Fn(f32, f32) -> f32) -> Mesh {
     let point = |lon: f32, lat: f32| {
         let r = radius(lon, lat);
@@ -53,48 +54,9 @@ fn lat_long(segments: u32, rings: u32, radius: impl Fn(f32, f32) -> f32) -> Mesh
     for s in 0..segments {
         indices.extend([at(rings - 1, s), south, at(rings - 1, s + 1)]);
     }
-    with_normals(positions, indices)
-}
-
-fn torus(major: u32, minor: u32) -> Mesh {
-    let mut positions = Vec::new();
-    for i in 0..major {
-        let u = 2.0 * std::f32::consts::PI * i as f32 / major as f32;
-        for j in 0..minor {
-            let v = 2.0 * std::f32::consts::PI * j as f32 / minor as f32;
-            let ring = 1.0 + 0.35 * trig::cos(v);
-            positions.push(Vec3::new(ring * trig::cos(u), 0.35 * trig::sin(v), -ring * trig::sin(u)));
-        }
-    }
-    let at = |i: u32, j: u32| (i % major) * minor + j % minor;
-    let mut indices = Vec::new();
-    for i in 0..major {
-        for j in 0..minor {
-            indices.extend([
-                at(i, j),
-                at(i + 1, j),
-                at(i + 1, j + 1),
-                at(i, j),
-                at(i + 1, j + 1),
-                at(i, j + 1),
-            ]);
-        }
-    }
-    with_normals(positions, indices)
-}
-
-/// Area-weighted vertex normals.
-fn with_normals(positions: Vec<Vec3>, indices: Vec<u32>) -> Mesh {
-    let mut normals = vec![Vec3::ZERO; positions.len()];
-    for t in indices.chunks(3) {
-        let [a, b, c] = [t[0] as usize, t[1] as usize, t[2] as usize];
-        let n = (positions[b] - positions[a]).cross(positions[c] - positions[a]);
-        for i in [a, b, c] {
-            normals[i] += n;
-        }
-    }
-    let normals = normals.into_iter().map(|n| n.normalize_or_zero()).collect();
-    Mesh { positions, normals, indices, ..Default::default() }
+    let mut mesh = Mesh { positions, indices, ..Default::default() };
+    mesh.compute_smooth_normals();
+    mesh
 }
 
 fn frame(mesh: &Mesh, shading: Shading) -> Frame<'_> {
@@ -121,8 +83,8 @@ fn frame(mesh: &Mesh, shading: Shading) -> Frame<'_> {
 
 fn meshes() -> Vec<(&'static str, Mesh)> {
     vec![
-        ("sphere", lat_long(64, 32, |_, _| 1.0)),
-        ("torus", torus(128, 64)),
+        ("sphere", primitives::uv_sphere(64, 32).expect("valid sphere parameters")),
+        ("torus", primitives::torus(1.0, 0.35, 128, 64).expect("valid torus parameters")),
         (
             "bumpy_1m",
             lat_long(1000, 501, |lon, lat| 1.0 + 0.08 * trig::sin(12.0 * lon) * trig::sin(12.0 * lat)),

@@ -122,7 +122,7 @@ pub fn render_painter(frame: &Frame) -> Result<Pixmap, RenderError> {
     let mut pixmap =
         Pixmap::new(width, height).ok_or(RenderError::BadSize { width, height, max: MAX_SIDE })?;
     for (index, item) in frame.items.iter().enumerate() {
-        validate(index, item.mesh)?;
+        super::prepare::validate(index, item.mesh)?;
     }
     fill_background(&mut pixmap, frame.settings.background);
     let lights = LightSet::new(&frame.lighting, Viewer::of_camera(frame.view, frame.projection));
@@ -139,24 +139,6 @@ pub fn render_painter(frame: &Frame) -> Result<Pixmap, RenderError> {
     fills.sort_by(|a, b| a.view_depth.total_cmp(&b.view_depth));
     paint(&mut pixmap, &fills);
     Ok(pixmap)
-}
-
-/// Checks the mesh guarantees the painter indexes by (same rules as the z-buffer).
-fn validate(item: usize, mesh: &Mesh) -> Result<(), RenderError> {
-    let bad = |reason: String| Err(RenderError::InvalidMesh { item, reason });
-    let count = mesh.positions.len();
-    if !mesh.indices.len().is_multiple_of(3) {
-        return bad(format!("{} indices is not a multiple of 3", mesh.indices.len()));
-    }
-    if let Some(&max) = mesh.indices.iter().max()
-        && max as usize >= count
-    {
-        return bad(format!("index {max} is out of range for {count} vertices"));
-    }
-    if mesh.normals.len() != count {
-        return bad(format!("{} normals for {count} positions", mesh.normals.len()));
-    }
-    Ok(())
 }
 
 /// Fills every pixel with the background, encoded as the z-buffer's resolve does.

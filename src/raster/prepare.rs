@@ -96,8 +96,8 @@ pub(crate) fn pack_id(chunk: usize, local: u32) -> u32 {
     ((chunk as u32) << LOCAL_BITS) | local
 }
 
-/// Checks that a mesh keeps the guarantees the rasterizer indexes by.
-fn validate(item: usize, mesh: &Mesh) -> Result<(), RenderError> {
+/// Checks that a mesh keeps the guarantees the rasterizer (and the painter) index by.
+pub(crate) fn validate(item: usize, mesh: &Mesh) -> Result<(), RenderError> {
     let bad = |reason: String| Err(RenderError::InvalidMesh { item, reason });
     let count = mesh.positions.len();
     if !mesh.indices.len().is_multiple_of(3) {
