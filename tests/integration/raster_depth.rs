@@ -1,11 +1,9 @@
 //! Depth testing and determinism.
 
-mod raster_support;
-
+use crate::raster_support::*;
 use gimbal::light::Lighting;
 use gimbal::raster::{DrawItem, Frame, Shading, Ssaa, render};
 use glam::{Mat4, Vec3};
-use raster_support::*;
 
 fn colored<'a>(
     meshes: &[(&'a gimbal::mesh::Mesh, Vec3)],

@@ -2,13 +2,11 @@
 //! the lecture's equal constructions render the same pixels, and the pairs
 //! that must differ do.
 
-mod golden_support;
-
 use gimbal::golden::{Tolerance, compare, load_png, straight_rgba_from_pixmap};
 use gimbal::scene::Scene;
 use image::RgbaImage;
 
-use golden_support::{golden_dir, render_golden, scene_path};
+use crate::golden_support::{golden_dir, render_golden, scene_path};
 
 fn golden(name: &str) -> RgbaImage {
     load_png(&golden_dir().join(format!("{name}.png"))).unwrap_or_else(|e| panic!("{e}"))

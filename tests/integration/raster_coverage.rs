@@ -1,11 +1,9 @@
 //! Watertightness: shared edges and vertices cover every inside sample exactly once.
 
-mod raster_support;
-
+use crate::raster_support::*;
 use gimbal::raster::coverage::coverage_counts;
 use gimbal::raster::{Cull, Ssaa};
 use glam::{Mat4, Vec3};
-use raster_support::*;
 
 #[test]
 fn subdivided_quad_covers_exactly_what_two_triangles_cover() {

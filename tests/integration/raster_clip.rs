@@ -1,11 +1,9 @@
 //! Clipping: the near plane, geometry behind the camera, huge triangles, broken matrices.
 
-mod raster_support;
-
+use crate::raster_support::*;
 use gimbal::raster::coverage::coverage_counts;
 use gimbal::raster::{Ssaa, render};
 use glam::{Mat4, Vec2, Vec3, Vec4};
-use raster_support::*;
 
 /// Signed distances of point `p` to the edges of a convex polygon (screen space,
 /// either winding): positive inside. Returns the smallest.

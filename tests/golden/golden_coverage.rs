@@ -3,8 +3,6 @@
 //! renderer feature has a golden scene (and so a golden image, which
 //! tests/golden.rs demands). Each test fails naming what is missing.
 
-mod golden_support;
-
 use std::collections::BTreeSet;
 
 use gimbal::raster::{Shading, Ssaa};
@@ -12,7 +10,7 @@ use gimbal::scene::{Projection, Scene};
 use gimbal::transform::euler::{Frame, Order};
 use gimbal::transform::op::{OP_NAMES, Op};
 
-use golden_support::{golden_dir, scene_path, scene_paths};
+use crate::golden_support::{golden_dir, scene_path, scene_paths};
 
 /// Every op string in a scene file's `[[object]]` transforms, parsed.
 fn scene_ops(path: &std::path::Path) -> Vec<Op> {

@@ -13,6 +13,9 @@
 //! and fails; a blessing run always fails, so nothing passes silently.
 //! Blessing is refused when `CI` is set.
 
+mod golden_broken;
+mod golden_claims;
+mod golden_coverage;
 mod golden_support;
 
 use gimbal::golden::{GoldenSuite, Tolerance, suite::DEFAULT_REPORT_DIR};

@@ -1,16 +1,14 @@
 //! Shading modes on simple cases, and perspective-correct texture coordinates.
 
-mod raster_support;
-
 use std::sync::Arc;
 
+use crate::raster_support::*;
 use gimbal::color::linear_to_srgb8;
 use gimbal::light::{Light, Lighting};
 use gimbal::mesh::{Material, Mesh, Part};
 use gimbal::raster::{DrawItem, Frame, Shading, Ssaa, render};
 use gimbal::texture::{Texture, Wrap};
 use glam::{Mat4, Vec3, Vec4};
-use raster_support::*;
 
 fn single(
     mesh: &Mesh,

@@ -1,11 +1,9 @@
 //! Exact pixel bounds, the top-left fill rule and supersampled coverage, by hand.
 
-mod raster_support;
-
+use crate::raster_support::*;
 use gimbal::raster::coverage::coverage_counts;
 use gimbal::raster::{RenderError, Ssaa, render};
 use glam::{Mat4, Vec3};
-use raster_support::*;
 
 /// Pixels with count 1, as the inclusive rectangle they span (and checks it is full).
 fn covered_rect(counts: &[u32], width: usize) -> (usize, usize, usize, usize) {

@@ -5,12 +5,10 @@
 //! The same scene text unchanged must still match, so the failures come from
 //! the change alone.
 
-mod golden_support;
-
 use gimbal::golden::{compare, load_png, straight_rgba_from_pixmap};
 use gimbal::scene::Scene;
 
-use golden_support::{golden_dir, render_golden, scene_path};
+use crate::golden_support::{golden_dir, render_golden, scene_path};
 
 /// Renders golden scene `name` with `from` replaced by `to` in its text, and
 /// returns the differing-pixel count against golden/NAME.png.

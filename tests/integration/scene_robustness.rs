@@ -4,8 +4,8 @@
 use gimbal::scene::Scene;
 use proptest::prelude::*;
 
-const DEMO: &str = include_str!("../assets/scenes/demo.toml");
-const GIMBAL_LOCK: &str = include_str!("../assets/scenes/gimbal_lock.toml");
+const DEMO: &str = include_str!("../../assets/scenes/demo.toml");
+const GIMBAL_LOCK: &str = include_str!("../../assets/scenes/gimbal_lock.toml");
 
 /// Parses as if the scene were in assets/scenes, so primitive and mesh paths resolve.
 fn parse(text: &str) {

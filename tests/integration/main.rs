@@ -1,0 +1,40 @@
+//! Every integration test but the golden suite, in one binary: one module per
+//! area (transform, mesh, raster, overlay, scene, CLI), so a fresh clone links
+//! two test binaries instead of forty. Filter by module, e.g.
+//! `cargo test --test integration raster_clip`.
+
+mod raster_support;
+
+mod cli_matrix;
+mod cli_render;
+mod golden_cli;
+mod golden_cli_scenes;
+mod golden_diff;
+mod mesh_assets;
+mod mesh_load;
+mod mesh_primitives;
+mod ops;
+mod ops_planar;
+mod overlay;
+mod painter;
+mod raster_bounds;
+mod raster_clip;
+mod raster_coverage;
+mod raster_depth;
+mod raster_shading;
+mod scene_animation;
+mod scene_check_cli;
+mod scene_encode;
+mod scene_errors;
+mod scene_golden;
+mod scene_hierarchy;
+mod scene_ops;
+mod scene_overlays;
+mod scene_render;
+mod scene_robustness;
+mod transform_atomic;
+mod transform_axis;
+mod transform_basis;
+mod transform_euler;
+mod transform_general;
+mod transform_quat;
