@@ -56,24 +56,92 @@ use super::projection;
 use super::quaternion::Quaternion;
 use super::{Axis, TransformError, ensure_finite, finite_matrix, trig};
 
-/// Every op keyword, in the order of the vocabulary table above.
-pub const OP_NAMES: &[&str] = &[
-    "translate",
-    "scale",
-    "shear",
-    "reflect",
-    "rotate-x",
-    "rotate-y",
-    "rotate-z",
-    "rotate-2d",
-    "euler",
-    "axis",
-    "quat",
-    "matrix",
-    "perspective",
-    "ortho",
-    "basis",
+/// One op keyword: its name, the usage line error messages print, and its
+/// parser. [`OPS`] is the only place an op's keyword is written; the names,
+/// the usage lines, [`Op::name`] and the error suggestions all read it.
+pub struct OpSyntax {
+    /// The keyword, the op string's first word.
+    pub name: &'static str,
+    /// The usage line, as printed in error messages.
+    pub usage: &'static str,
+    parse: fn(&Words) -> Result<Op, OpError>,
+}
+
+const TRANSLATE: OpSyntax =
+    OpSyntax { name: "translate", usage: "translate X Y Z", parse: |w| w.parse_translate() };
+const SCALE: OpSyntax =
+    OpSyntax { name: "scale", usage: "scale S | scale X Y Z", parse: |w| w.parse_scale() };
+const SHEAR: OpSyntax =
+    OpSyntax { name: "shear", usage: "shear xy|xz|yx|yz|zx|zy S", parse: |w| w.parse_shear() };
+const REFLECT: OpSyntax =
+    OpSyntax { name: "reflect", usage: "reflect xy|xz|yz", parse: |w| w.parse_reflect() };
+const ROTATE_X: OpSyntax =
+    OpSyntax { name: "rotate-x", usage: "rotate-x ANGLE", parse: |w| w.parse_rotate(Axis::X) };
+const ROTATE_Y: OpSyntax =
+    OpSyntax { name: "rotate-y", usage: "rotate-y ANGLE", parse: |w| w.parse_rotate(Axis::Y) };
+const ROTATE_Z: OpSyntax =
+    OpSyntax { name: "rotate-z", usage: "rotate-z ANGLE", parse: |w| w.parse_rotate(Axis::Z) };
+const ROTATE_2D: OpSyntax =
+    OpSyntax { name: "rotate-2d", usage: "rotate-2d ANGLE [about PX PY]", parse: |w| w.parse_rotate_2d() };
+const EULER: OpSyntax = OpSyntax {
+    name: "euler",
+    usage: "euler ORDER A1 A2 A3 [extrinsic|intrinsic]",
+    parse: |w| w.parse_euler(),
+};
+const AXIS: OpSyntax =
+    OpSyntax { name: "axis", usage: "axis X Y Z ANGLE [through PX PY PZ]", parse: |w| w.parse_axis() };
+const QUAT: OpSyntax = OpSyntax { name: "quat", usage: "quat X Y Z W", parse: |w| w.parse_quat() };
+const MATRIX: OpSyntax = OpSyntax {
+    name: "matrix",
+    usage: "matrix M00 M01 ... M33 (16 numbers, row by row)",
+    parse: |w| w.parse_matrix(),
+};
+const PERSPECTIVE: OpSyntax = OpSyntax {
+    name: "perspective",
+    usage: "perspective FOVY ASPECT NEAR FAR",
+    parse: |w| w.parse_perspective(),
+};
+const ORTHO: OpSyntax =
+    OpSyntax { name: "ortho", usage: "ortho LEFT RIGHT BOTTOM TOP NEAR FAR", parse: |w| w.parse_ortho() };
+const BASIS: OpSyntax = OpSyntax {
+    name: "basis",
+    usage: "basis UX UY UZ VX VY VZ WX WY WZ [EX EY EZ]",
+    parse: |w| w.parse_basis(),
+};
+
+/// The whole vocabulary, in the order of the table above.
+pub const OPS: [OpSyntax; 15] = [
+    TRANSLATE,
+    SCALE,
+    SHEAR,
+    REFLECT,
+    ROTATE_X,
+    ROTATE_Y,
+    ROTATE_Z,
+    ROTATE_2D,
+    EULER,
+    AXIS,
+    QUAT,
+    MATRIX,
+    PERSPECTIVE,
+    ORTHO,
+    BASIS,
 ];
+
+/// Every op keyword, in the order of the vocabulary table above.
+pub const OP_NAMES: &[&str] = &{
+    let mut names = [""; OPS.len()];
+    let mut i = 0;
+    while i < OPS.len() {
+        names[i] = OPS[i].name;
+        i += 1;
+    }
+    names
+};
+
+fn syntax(name: &str) -> Option<&'static OpSyntax> {
+    OPS.iter().find(|op| op.name == name)
+}
 
 /// `quat X Y Z W` must satisfy `| |q| − 1 | ≤ QUAT_UNIT_TOLERANCE`: a
 /// non-unit quaternion is almost always a typo, so it is refused rather than
@@ -86,24 +154,7 @@ pub const QUAT_UNIT_TOLERANCE: f32 = 1e-4;
 /// assert_eq!(gimbal::transform::op::usage("translate"), Some("translate X Y Z"));
 /// ```
 pub fn usage(name: &str) -> Option<&'static str> {
-    Some(match name {
-        "translate" => "translate X Y Z",
-        "scale" => "scale S | scale X Y Z",
-        "shear" => "shear xy|xz|yx|yz|zx|zy S",
-        "reflect" => "reflect xy|xz|yz",
-        "rotate-x" => "rotate-x ANGLE",
-        "rotate-y" => "rotate-y ANGLE",
-        "rotate-z" => "rotate-z ANGLE",
-        "rotate-2d" => "rotate-2d ANGLE [about PX PY]",
-        "euler" => "euler ORDER A1 A2 A3 [extrinsic|intrinsic]",
-        "axis" => "axis X Y Z ANGLE [through PX PY PZ]",
-        "quat" => "quat X Y Z W",
-        "matrix" => "matrix M00 M01 ... M33 (16 numbers, row by row)",
-        "perspective" => "perspective FOVY ASPECT NEAR FAR",
-        "ortho" => "ortho LEFT RIGHT BOTTOM TOP NEAR FAR",
-        "basis" => "basis UX UY UZ VX VY VZ WX WY WZ [EX EY EZ]",
-        _ => return None,
-    })
+    syntax(name).map(|op| op.usage)
 }
 
 /// Which coordinate gains a multiple of which other in a one-factor shear:
@@ -250,23 +301,24 @@ pub struct OpError {
 impl Op {
     /// The op's keyword, one of [`OP_NAMES`].
     pub fn name(&self) -> &'static str {
-        match self {
-            Op::Translate(_) => "translate",
-            Op::Scale(_) => "scale",
-            Op::Shear { .. } => "shear",
-            Op::Reflect(_) => "reflect",
-            Op::Rotate { axis: Axis::X, .. } => "rotate-x",
-            Op::Rotate { axis: Axis::Y, .. } => "rotate-y",
-            Op::Rotate { axis: Axis::Z, .. } => "rotate-z",
-            Op::Rotate2d { .. } => "rotate-2d",
-            Op::Euler(_) => "euler",
-            Op::AxisAngle { .. } => "axis",
-            Op::Quat(_) => "quat",
-            Op::Matrix(_) => "matrix",
-            Op::Perspective { .. } => "perspective",
-            Op::Ortho { .. } => "ortho",
-            Op::Basis(_) => "basis",
-        }
+        let syntax = match self {
+            Op::Translate(_) => TRANSLATE,
+            Op::Scale(_) => SCALE,
+            Op::Shear { .. } => SHEAR,
+            Op::Reflect(_) => REFLECT,
+            Op::Rotate { axis: Axis::X, .. } => ROTATE_X,
+            Op::Rotate { axis: Axis::Y, .. } => ROTATE_Y,
+            Op::Rotate { axis: Axis::Z, .. } => ROTATE_Z,
+            Op::Rotate2d { .. } => ROTATE_2D,
+            Op::Euler(_) => EULER,
+            Op::AxisAngle { .. } => AXIS,
+            Op::Quat(_) => QUAT,
+            Op::Matrix(_) => MATRIX,
+            Op::Perspective { .. } => PERSPECTIVE,
+            Op::Ortho { .. } => ORTHO,
+            Op::Basis(_) => BASIS,
+        };
+        syntax.name
     }
 
     /// The op's matrix.
@@ -541,35 +593,26 @@ impl<'a> Words<'a> {
     }
 
     fn parse(&self) -> Result<Op, OpError> {
-        match self.name {
-            "translate" => {
-                self.expect_count(&[3])?;
-                Ok(Op::Translate(self.vec3(0, ["X", "Y", "Z"])?))
-            }
-            "scale" => self.parse_scale(),
-            "shear" => self.parse_shear(),
-            "reflect" => {
-                self.expect_count(&[1])?;
-                Ok(Op::Reflect(self.keyword(0, "a coordinate plane", &PLANES)?))
-            }
-            "rotate-x" => self.parse_rotate(Axis::X),
-            "rotate-y" => self.parse_rotate(Axis::Y),
-            "rotate-z" => self.parse_rotate(Axis::Z),
-            "rotate-2d" => self.parse_rotate_2d(),
-            "euler" => self.parse_euler(),
-            "axis" => self.parse_axis(),
-            "quat" => self.parse_quat(),
-            "matrix" => self.parse_matrix(),
-            "perspective" => self.parse_perspective(),
-            "ortho" => self.parse_ortho(),
-            "basis" => self.parse_basis(),
-            unknown => {
+        match syntax(self.name) {
+            Some(op) => (op.parse)(self),
+            None => {
+                let unknown = self.name;
                 let hint =
                     nearest(unknown, OP_NAMES).map(|n| format!("did you mean `{n}`? ")).unwrap_or_default();
                 Err(self
                     .error(format!("unknown op `{unknown}`; {hint}expected one of {}", OP_NAMES.join(", "))))
             }
         }
+    }
+
+    fn parse_translate(&self) -> Result<Op, OpError> {
+        self.expect_count(&[3])?;
+        Ok(Op::Translate(self.vec3(0, ["X", "Y", "Z"])?))
+    }
+
+    fn parse_reflect(&self) -> Result<Op, OpError> {
+        self.expect_count(&[1])?;
+        Ok(Op::Reflect(self.keyword(0, "a coordinate plane", &PLANES)?))
     }
 
     fn parse_scale(&self) -> Result<Op, OpError> {
