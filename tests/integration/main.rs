@@ -7,6 +7,7 @@ mod raster_support;
 
 mod cli_matrix;
 mod cli_render;
+mod docs_examples;
 mod golden_cli;
 mod golden_cli_scenes;
 mod golden_diff;
