@@ -66,8 +66,13 @@ pub struct Camera {
 }
 
 impl Camera {
-    /// The default vertical field of view for framed shots: 40°.
-    pub const DEFAULT_FOVY: f32 = 40.0 * std::f32::consts::PI / 180.0;
+    /// The default vertical field of view for framed shots, in degrees (what
+    /// the CLI's `--fov` takes).
+    pub const DEFAULT_FOVY_DEGREES: f32 = 40.0;
+    /// The default vertical field of view for framed shots: 40°, in radians,
+    /// converted exactly as every other angle is ([`trig::radians`]), so a
+    /// scene without `fov` and a CLI render without `--fov` get the same bits.
+    pub const DEFAULT_FOVY: f32 = trig::radians(Self::DEFAULT_FOVY_DEGREES);
 
     /// A camera on a sphere around `target`: `azimuth` turns about +Y starting from
     /// +Z towards +X, `elevation` lifts above the XZ plane (both radians), at `distance`.

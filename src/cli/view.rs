@@ -35,7 +35,7 @@ pub struct ViewArgs {
     pub orbit: Option<Vec3>,
 
     /// Vertical field of view, degrees.
-    #[arg(long, value_name = "DEG", default_value_t = 40.0, value_parser = values::positive)]
+    #[arg(long, value_name = "DEG", default_value_t = Camera::DEFAULT_FOVY_DEGREES, value_parser = values::positive)]
     pub fov: f32,
 
     /// Orthographic projection showing HEIGHT world units vertically, instead of perspective.

@@ -134,11 +134,6 @@ impl Pose {
         let s = self.scale.map_or(Mat4::IDENTITY, Mat4::from_scale);
         t * r * s
     }
-
-    /// Whether any property is animated.
-    pub fn is_animated(&self) -> bool {
-        self.translation.is_some() || self.rotation.is_some() || self.scale.is_some()
-    }
 }
 
 /// A validated `[animation]`.

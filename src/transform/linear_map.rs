@@ -100,18 +100,6 @@ pub(crate) fn normalized_columns_3d(u: Vec3, v: Vec3, w: Vec3) -> Option<(Mat3, 
         .then_some((m_hat, Vec3::new(u_length, v_length, w_length)))
 }
 
-/// Whether `u`, `v` are independent by the relative test of the module docs.
-/// Zero and non-finite vectors are not.
-pub fn independent_2d(u: Vec2, v: Vec2) -> bool {
-    normalized_columns_2d(u, v).is_some()
-}
-
-/// Whether `u`, `v`, `w` are independent by the relative test of the module
-/// docs. Zero and non-finite vectors are not.
-pub fn independent_3d(u: Vec3, v: Vec3, w: Vec3) -> bool {
-    normalized_columns_3d(u, v, w).is_some()
-}
-
 /// `M⁻¹` for `M = [u v]` as `D⁻¹ M̂⁻¹`, or `None` when dependent.
 pub(crate) fn inverse_of_columns_2d(u: Vec2, v: Vec2) -> Option<Mat2> {
     let (m_hat, lengths) = normalized_columns_2d(u, v)?;

@@ -33,12 +33,6 @@ pub fn acos(x: f32) -> f32 {
     libm::acosf(x.clamp(-1.0, 1.0))
 }
 
-/// Arc sine; the input is clamped to −1..=1 so rounding never yields NaN.
-#[inline]
-pub fn asin(x: f32) -> f32 {
-    libm::asinf(x.clamp(-1.0, 1.0))
-}
-
 /// Four-quadrant arc tangent of `y / x`.
 #[inline]
 pub fn atan2(y: f32, x: f32) -> f32 {
@@ -47,7 +41,7 @@ pub fn atan2(y: f32, x: f32) -> f32 {
 
 /// Degrees to radians.
 #[inline]
-pub fn radians(degrees: f32) -> f32 {
+pub const fn radians(degrees: f32) -> f32 {
     degrees * (std::f32::consts::PI / 180.0)
 }
 

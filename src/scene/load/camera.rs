@@ -48,7 +48,7 @@ pub(super) fn camera(ctx: &Ctx, spec: &CameraSpec, aspect: f32) -> Result<Camera
             }
             Projection::Orthographic { height, near, far }
         }
-        (None, None) => Projection::Perspective { fovy: crate::transform::trig::radians(40.0), near, far },
+        (None, None) => Projection::Perspective { fovy: Camera::DEFAULT_FOVY, near, far },
     };
     if matches!(projection, Projection::Perspective { .. }) && near <= 0.0 {
         return Err(ctx
