@@ -26,6 +26,7 @@ pub mod camera;
 pub mod color;
 pub mod encode;
 pub mod golden;
+pub mod keyword;
 pub mod light;
 pub mod mesh;
 pub mod overlay;

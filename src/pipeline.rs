@@ -24,6 +24,8 @@ pub enum Raster {
     Painter,
 }
 
+crate::keywords!(Raster, "raster algorithm", { "zbuffer" => Raster::ZBuffer, "painter" => Raster::Painter });
+
 /// Whether surfaces are drawn under the wireframe.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Surfaces {

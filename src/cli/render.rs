@@ -50,7 +50,7 @@ pub struct RenderArgs {
     pub wireframe_only: bool,
 
     /// Edges behind the surface: removed, dashed or shown.
-    #[arg(long, value_name = "MODE", default_value = "removed", value_parser = hidden_lines)]
+    #[arg(long, value_name = "MODE", default_value = "removed")]
     pub hidden_lines: HiddenLines,
 
     /// Only the outline edges (boundaries, creases over 30°, silhouettes) instead of every triangle edge.
@@ -58,7 +58,7 @@ pub struct RenderArgs {
     pub feature_edges: bool,
 
     /// Surface algorithm: zbuffer, or painter (sorted anti-aliased paths, for low-poly figures).
-    #[arg(long, value_name = "ALGORITHM", default_value = "zbuffer", value_parser = raster)]
+    #[arg(long, value_name = "ALGORITHM", default_value = "zbuffer")]
     pub raster: Raster,
 
     /// Meshes: draw the world axes (X red, Y green, Z blue) from the origin, sized to the mesh, hidden parts dashed.
@@ -95,23 +95,6 @@ pub struct RenderArgs {
 
     #[command(flatten)]
     pub view: ViewArgs,
-}
-
-fn hidden_lines(text: &str) -> Result<HiddenLines, String> {
-    match text {
-        "removed" => Ok(HiddenLines::Removed),
-        "dashed" => Ok(HiddenLines::Dashed),
-        "shown" => Ok(HiddenLines::Shown),
-        _ => Err(format!("expected removed, dashed or shown, got `{text}`")),
-    }
-}
-
-fn raster(text: &str) -> Result<Raster, String> {
-    match text {
-        "zbuffer" => Ok(Raster::ZBuffer),
-        "painter" => Ok(Raster::Painter),
-        _ => Err(format!("expected zbuffer or painter, got `{text}`")),
-    }
 }
 
 /// Flags that describe a mesh's camera and look; a scene file says these itself.

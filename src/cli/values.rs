@@ -1,4 +1,5 @@
-//! Parsers for the command line's value syntax: `X,Y,Z`, `WxH`, colors, enums.
+//! Parsers for the command line's value syntax: `X,Y,Z`, `WxH`, colors. Enums
+//! parse through their own `FromStr` ([`gimbal::keyword`]), as scene files do.
 //!
 //! Every parser names what it expected, so clap's message reads
 //! `invalid value '1,2' for '--eye <X,Y,Z>': expected three numbers X,Y,Z`.
@@ -6,7 +7,7 @@
 use glam::Vec3;
 
 use gimbal::color::LinearRgba;
-use gimbal::raster::{Background, Cull, Shading, Ssaa};
+use gimbal::raster::Background;
 
 /// `X,Y,Z`: three finite numbers separated by commas (negative values welcome).
 pub fn vec3(text: &str) -> Result<Vec3, String> {
@@ -52,38 +53,6 @@ pub fn background(text: &str) -> Result<Background, String> {
         return Ok(Background::Transparent);
     }
     color(text).map(Background::Color).map_err(|_| format!("expected `transparent` or #rrggbb, got `{text}`"))
-}
-
-/// `1`, `4` or `16`.
-pub fn ssaa(text: &str) -> Result<Ssaa, String> {
-    match text {
-        "1" => Ok(Ssaa::X1),
-        "4" => Ok(Ssaa::X4),
-        "16" => Ok(Ssaa::X16),
-        _ => Err(format!("expected 1, 4 or 16 samples per pixel, got `{text}`")),
-    }
-}
-
-/// `unlit`, `flat`, `gouraud`, `phong` or `normals`.
-pub fn shading(text: &str) -> Result<Shading, String> {
-    match text {
-        "unlit" => Ok(Shading::Unlit),
-        "flat" => Ok(Shading::Flat),
-        "gouraud" => Ok(Shading::Gouraud),
-        "phong" => Ok(Shading::Phong),
-        "normals" => Ok(Shading::Normals),
-        _ => Err(format!("expected unlit, flat, gouraud, phong or normals, got `{text}`")),
-    }
-}
-
-/// `back`, `front` or `none`.
-pub fn cull(text: &str) -> Result<Cull, String> {
-    match text {
-        "back" => Ok(Cull::Back),
-        "front" => Ok(Cull::Front),
-        "none" => Ok(Cull::None),
-        _ => Err(format!("expected back, front or none, got `{text}`")),
-    }
 }
 
 #[cfg(test)]

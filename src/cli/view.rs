@@ -55,7 +55,7 @@ pub struct ViewArgs {
     pub fit: bool,
 
     /// Surface shading: unlit, flat, gouraud, phong or normals.
-    #[arg(long, value_name = "MODE", default_value = "phong", value_parser = values::shading)]
+    #[arg(long, value_name = "MODE", default_value = "phong")]
     pub shading: Shading,
 
     /// Surface color, replacing the materials' diffuse color.
@@ -71,11 +71,11 @@ pub struct ViewArgs {
     pub background: Background,
 
     /// Samples per pixel: 1, 4 or 16.
-    #[arg(long, value_name = "N", default_value = "4", value_parser = values::ssaa)]
+    #[arg(long, value_name = "N", default_value = "4")]
     pub ssaa: Ssaa,
 
     /// Which faces to discard: back, front or none.
-    #[arg(long, value_name = "FACES", default_value = "back", value_parser = values::cull)]
+    #[arg(long, value_name = "FACES", default_value = "back")]
     pub cull: Cull,
 
     /// Worker threads [default: one per core].

@@ -17,6 +17,12 @@ pub enum HiddenLines {
     Shown,
 }
 
+crate::keywords!(HiddenLines, "hidden-line mode", {
+    "removed" => HiddenLines::Removed,
+    "dashed" => HiddenLines::Dashed,
+    "shown" => HiddenLines::Shown,
+});
+
 /// Color, width and hidden-line treatment of overlay lines.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LineStyle {

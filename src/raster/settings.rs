@@ -30,6 +30,16 @@ pub enum Cull {
     None,
 }
 
+crate::keywords!(Shading, "shading", {
+    "unlit" => Shading::Unlit,
+    "flat" => Shading::Flat,
+    "gouraud" => Shading::Gouraud,
+    "phong" => Shading::Phong,
+    "normals" => Shading::Normals,
+});
+
+crate::keywords!(Cull, "cull mode", { "back" => Cull::Back, "front" => Cull::Front, "none" => Cull::None });
+
 /// Samples per pixel.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Ssaa {
@@ -43,6 +53,19 @@ pub enum Ssaa {
 }
 
 impl Ssaa {
+    /// Every choice, fewest samples first.
+    pub const ALL: [Ssaa; 3] = [Ssaa::X1, Ssaa::X4, Ssaa::X16];
+
+    /// Samples per pixel: 1, 4 or 16.
+    pub fn samples(self) -> u32 {
+        self.per_axis() * self.per_axis()
+    }
+
+    /// The choice with `samples` samples per pixel, if there is one.
+    pub fn from_samples(samples: u32) -> Option<Ssaa> {
+        Self::ALL.into_iter().find(|ssaa| ssaa.samples() == samples)
+    }
+
     /// Samples along each axis of a pixel: 1, 2 or 4.
     pub fn per_axis(self) -> u32 {
         match self {
@@ -50,6 +73,18 @@ impl Ssaa {
             Ssaa::X4 => 2,
             Ssaa::X16 => 4,
         }
+    }
+}
+
+/// `1`, `4` or `16`, as `--ssaa` takes it.
+impl std::str::FromStr for Ssaa {
+    type Err = String;
+
+    fn from_str(text: &str) -> Result<Self, String> {
+        text.parse()
+            .ok()
+            .and_then(Ssaa::from_samples)
+            .ok_or_else(|| format!("expected 1, 4 or 16 samples per pixel, got `{text}`"))
     }
 }
 

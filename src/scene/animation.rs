@@ -26,6 +26,13 @@ pub enum Interpolation {
     Euler,
 }
 
+crate::keywords!(Interpolation, "interpolation", {
+    "slerp" => Interpolation::Slerp,
+    "nlerp" => Interpolation::Nlerp,
+    "lerp" => Interpolation::Lerp,
+    "euler" => Interpolation::Euler,
+});
+
 /// How time runs between two keys.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Timing {
@@ -35,6 +42,8 @@ pub enum Timing {
     /// Smoothstep `u²(3 − 2u)`: zero speed at both keys, symmetric about `u = ½`.
     EaseInOut,
 }
+
+crate::keywords!(Timing, "timing", { "linear" => Timing::Linear, "ease-in-out" => Timing::EaseInOut });
 
 impl Timing {
     /// Reshapes the local parameter `u ∈ [0, 1]`; 0 and 1 map to themselves exactly.

@@ -9,6 +9,10 @@
 use serde::Deserialize;
 use toml::Spanned;
 
+use crate::overlay::HiddenLines;
+use crate::raster::{Cull, Shading};
+use crate::scene::animation::{Interpolation, Timing};
+
 /// A whole scene file.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -42,18 +46,6 @@ pub struct SceneFile {
     pub paths: Vec<Spanned<PathSpec>>,
 }
 
-/// `hidden = "removed" | "dashed" | "shown"`: overlay lines behind the surfaces.
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
-#[serde(rename_all = "lowercase")]
-pub enum HiddenSpec {
-    /// Not drawn.
-    Removed,
-    /// Drawn dashed.
-    Dashed,
-    /// Drawn solid, as if nothing were in front.
-    Shown,
-}
-
 /// One `[[axes]]`: X, Y and Z arrows (red, green, blue) of the world or of an object's frame.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -67,7 +59,7 @@ pub struct AxesSpec {
     /// Stroke width in pixels (default 2).
     pub width: Option<Spanned<f32>>,
     /// Parts behind the surfaces (default `"dashed"`).
-    pub hidden: Option<HiddenSpec>,
+    pub hidden: Option<HiddenLines>,
 }
 
 /// One `[[arrow]]`: an arrow from `from` to `to`.
@@ -85,7 +77,7 @@ pub struct ArrowSpec {
     /// Stroke width in pixels (default 2).
     pub width: Option<Spanned<f32>>,
     /// Parts behind the surfaces (default `"dashed"`).
-    pub hidden: Option<HiddenSpec>,
+    pub hidden: Option<HiddenLines>,
 }
 
 /// `[grid]`: a ground grid on the plane y = `height`, centred on the world's y axis.
@@ -103,7 +95,7 @@ pub struct GridSpec {
     /// Stroke width in pixels (default 1).
     pub width: Option<Spanned<f32>>,
     /// Parts behind the surfaces (default `"removed"`).
-    pub hidden: Option<HiddenSpec>,
+    pub hidden: Option<HiddenLines>,
 }
 
 /// One `[[path]]`: a polyline through `points`.
@@ -122,7 +114,7 @@ pub struct PathSpec {
     /// Stroke width in pixels (default 2).
     pub width: Option<Spanned<f32>>,
     /// Parts behind the surfaces (default `"dashed"`).
-    pub hidden: Option<HiddenSpec>,
+    pub hidden: Option<HiddenLines>,
 }
 
 /// `[golden]`.
@@ -157,30 +149,17 @@ pub struct OutputSpec {
     pub ssaa: Option<Spanned<u32>>,
     /// Face culling.
     #[serde(default)]
-    pub cull: CullSpec,
+    pub cull: Cull,
 }
 
 impl Default for OutputSpec {
     fn default() -> Self {
-        Self { size: default_size(), background: None, ssaa: None, cull: CullSpec::default() }
+        Self { size: default_size(), background: None, ssaa: None, cull: Cull::default() }
     }
 }
 
 fn default_size() -> Spanned<[u32; 2]> {
     Spanned::new(0..0, [960, 540])
-}
-
-/// `cull = "back" | "front" | "none"`.
-#[derive(Debug, Clone, Copy, Default, Deserialize, PartialEq, Eq)]
-#[serde(rename_all = "lowercase")]
-pub enum CullSpec {
-    /// Discard back faces.
-    #[default]
-    Back,
-    /// Discard front faces.
-    Front,
-    /// Keep both.
-    None,
 }
 
 /// `[camera]`.
@@ -281,7 +260,7 @@ pub struct ObjectSpec {
     pub color: Option<Spanned<String>>,
     /// How the surface is shaded.
     #[serde(default)]
-    pub shading: ShadingSpec,
+    pub shading: Shading,
     /// Op strings, applied in the order listed.
     #[serde(default)]
     pub transform: Vec<Spanned<String>>,
@@ -290,23 +269,6 @@ pub struct ObjectSpec {
     /// Draw the triangle edges over the surface.
     #[serde(default)]
     pub wireframe: bool,
-}
-
-/// `shading = "unlit" | "flat" | "gouraud" | "phong" | "normals"`.
-#[derive(Debug, Clone, Copy, Default, Deserialize, PartialEq, Eq)]
-#[serde(rename_all = "lowercase")]
-pub enum ShadingSpec {
-    /// The material color.
-    Unlit,
-    /// Face normals.
-    Flat,
-    /// Lighting per vertex.
-    Gouraud,
-    /// Lighting per sample.
-    #[default]
-    Phong,
-    /// The normal as a color.
-    Normals,
 }
 
 /// `[animation]`.
@@ -336,10 +298,10 @@ pub struct TrackSpec {
     /// Which property the keys set.
     pub property: PropertySpec,
     /// How rotations move between keys (rotation tracks only).
-    pub interpolation: Option<Spanned<InterpolationSpec>>,
+    pub interpolation: Option<Spanned<Interpolation>>,
     /// How time runs between keys.
     #[serde(default)]
-    pub timing: TimingSpec,
+    pub timing: Timing,
     /// The keyframes, in increasing frame order.
     pub keys: Vec<Spanned<KeySpec>>,
 }
@@ -354,32 +316,6 @@ pub enum PropertySpec {
     Rotation,
     /// A per-axis scale `[x, y, z]` or a uniform scale.
     Scale,
-}
-
-/// `interpolation = "slerp" | "nlerp" | "lerp" | "euler"`.
-#[derive(Debug, Clone, Copy, Default, Deserialize, PartialEq, Eq)]
-#[serde(rename_all = "lowercase")]
-pub enum InterpolationSpec {
-    /// Spherical linear interpolation: constant angular speed.
-    #[default]
-    Slerp,
-    /// Normalized LERP along the shorter arc.
-    Nlerp,
-    /// The lecture's LERP: normalized, without the shortest-arc flip.
-    Lerp,
-    /// Each Euler angle interpolated on its own (keys must be Euler triples).
-    Euler,
-}
-
-/// `timing = "linear" | "ease-in-out"`.
-#[derive(Debug, Clone, Copy, Default, Deserialize, PartialEq, Eq)]
-#[serde(rename_all = "kebab-case")]
-pub enum TimingSpec {
-    /// Constant speed between keys.
-    #[default]
-    Linear,
-    /// Slow at each key, fastest half way (smoothstep).
-    EaseInOut,
 }
 
 /// One key: a frame number and exactly one value.

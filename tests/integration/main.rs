@@ -11,6 +11,7 @@ mod docs_examples;
 mod golden_cli;
 mod golden_cli_scenes;
 mod golden_diff;
+mod keywords;
 mod mesh_assets;
 mod mesh_load;
 mod mesh_primitives;

@@ -296,7 +296,12 @@ fn unknown_keys_and_bad_values_are_errors_with_their_place() {
         ),
         ("[grid]\nsize = 3\n", 2, 1, "unknown field `size`"),
         ("[[path]]\npoints = [[0, 0, 0], [1, 1, 1]]\nclose = true\n", 3, 1, "unknown field `close`"),
-        ("[[axes]]\nhidden = \"sometimes\"\n", 2, 10, "unknown variant `sometimes`"),
+        (
+            "[[axes]]\nhidden = \"sometimes\"\n",
+            2,
+            10,
+            "unknown hidden-line mode `sometimes`; expected one of removed, dashed, shown",
+        ),
         ("[[axes]]\nlength = -1.0\n", 2, 10, "the axes length must be > 0"),
         ("[[axes]]\nobject = \"nobody\"\n", 2, 10, "no object named `nobody`"),
         ("[[arrow]]\nfrom = [1, 2, 3]\nto = [1, 2, 3]\n", 3, 6, "equals its `from`"),

@@ -8,10 +8,10 @@ use super::MAX_FRAMES;
 use super::context::{Ctx, suggestion};
 use super::keys::{check_euler_keys, rotation_keys, vector_keys};
 use crate::camera::Camera;
-use crate::scene::animation::{Animation, Channel, Interpolation, Target, Timing, Track};
+use crate::scene::animation::{Animation, Channel, Interpolation, Target, Track};
 use crate::scene::camera_pose::posed;
 use crate::scene::error::SceneError;
-use crate::scene::model::{AnimationSpec, InterpolationSpec, PropertySpec, TimingSpec, TrackSpec};
+use crate::scene::model::{AnimationSpec, PropertySpec, TrackSpec};
 use crate::scene::object::SceneObject;
 
 pub(super) fn animation(
@@ -133,20 +133,12 @@ fn track(
         }
         previous = Some(frame);
     }
-    let timing = match track.timing {
-        TimingSpec::Linear => Timing::Linear,
-        TimingSpec::EaseInOut => Timing::EaseInOut,
-    };
+    let timing = track.timing;
     let channel = match track.property {
         PropertySpec::Translation => Channel::Translation(vector_keys(ctx, &track.keys, false)?),
         PropertySpec::Scale => Channel::Scale(vector_keys(ctx, &track.keys, true)?),
         PropertySpec::Rotation => {
-            let interpolation = match track.interpolation.as_ref().map(|i| *i.get_ref()).unwrap_or_default() {
-                InterpolationSpec::Slerp => Interpolation::Slerp,
-                InterpolationSpec::Nlerp => Interpolation::Nlerp,
-                InterpolationSpec::Lerp => Interpolation::Lerp,
-                InterpolationSpec::Euler => Interpolation::Euler,
-            };
+            let interpolation = track.interpolation.as_ref().map(|i| *i.get_ref()).unwrap_or_default();
             let keys = rotation_keys(ctx, &track.keys)?;
             if interpolation == Interpolation::Euler {
                 check_euler_keys(ctx, &track.keys, &keys)?;

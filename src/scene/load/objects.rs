@@ -8,9 +8,8 @@ use toml::Spanned;
 
 use super::context::{Ctx, suggestion};
 use crate::mesh::Mesh;
-use crate::raster::Shading;
 use crate::scene::error::SceneError;
-use crate::scene::model::{ObjectSpec, ShadingSpec};
+use crate::scene::model::ObjectSpec;
 use crate::scene::object::SceneObject;
 use crate::scene::primitive::{self, PRIMITIVE_NAMES};
 use crate::transform::op::Op;
@@ -79,7 +78,7 @@ pub(super) fn object(
         local,
         parent: None,
         color,
-        shading: shading(object.shading),
+        shading: object.shading,
         wireframe: object.wireframe,
     })
 }
@@ -121,16 +120,6 @@ fn mesh_primitive(
     meshes
         .get_or_load(format!("primitive:{which}"), || primitive::primitive(which).ok_or_else(unknown))
         .map_err(|message| ctx.error(primitive.span(), message))
-}
-
-fn shading(spec: ShadingSpec) -> Shading {
-    match spec {
-        ShadingSpec::Unlit => Shading::Unlit,
-        ShadingSpec::Flat => Shading::Flat,
-        ShadingSpec::Gouraud => Shading::Gouraud,
-        ShadingSpec::Phong => Shading::Phong,
-        ShadingSpec::Normals => Shading::Normals,
-    }
 }
 
 /// The object's ops composed in the listed order (`[A, B, C]` → `C·B·A`), each

@@ -3,9 +3,9 @@
 use super::MAX_SIDE;
 use super::context::Ctx;
 use crate::color::LinearRgba;
-use crate::raster::{Background, Cull, Settings, Ssaa};
+use crate::raster::{Background, Settings, Ssaa};
 use crate::scene::error::SceneError;
-use crate::scene::model::{CullSpec, OutputSpec};
+use crate::scene::model::OutputSpec;
 
 pub(super) fn output(ctx: &Ctx, spec: &OutputSpec) -> Result<Settings, SceneError> {
     let [width, height] = *spec.size.get_ref();
@@ -14,13 +14,12 @@ pub(super) fn output(ctx: &Ctx, spec: &OutputSpec) -> Result<Settings, SceneErro
             format!("image size {width}×{height} is not supported: each side must be 1..={MAX_SIDE}");
         return Err(ctx.error(spec.size.span(), message));
     }
-    let ssaa = match spec.ssaa.as_ref().map(|s| (*s.get_ref(), s.span())) {
-        None | Some((4, _)) => Ssaa::X4,
-        Some((1, _)) => Ssaa::X1,
-        Some((16, _)) => Ssaa::X16,
-        Some((n, span)) => {
-            return Err(ctx.error(span, format!("ssaa must be 1, 4 or 16 samples per pixel, got {n}")));
-        }
+    let ssaa = match &spec.ssaa {
+        None => Ssaa::default(),
+        Some(samples) => Ssaa::from_samples(*samples.get_ref()).ok_or_else(|| {
+            let message = format!("ssaa must be 1, 4 or 16 samples per pixel, got {}", samples.get_ref());
+            ctx.error(samples.span(), message)
+        })?,
     };
     let background = match &spec.background {
         None => Background::Transparent,
@@ -33,10 +32,5 @@ pub(super) fn output(ctx: &Ctx, spec: &OutputSpec) -> Result<Settings, SceneErro
             ctx.error(text.span(), message)
         })?),
     };
-    let cull = match spec.cull {
-        CullSpec::Back => Cull::Back,
-        CullSpec::Front => Cull::Front,
-        CullSpec::None => Cull::None,
-    };
-    Ok(Settings { width, height, ssaa, background, cull })
+    Ok(Settings { width, height, ssaa, background, cull: spec.cull })
 }

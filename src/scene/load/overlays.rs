@@ -7,7 +7,7 @@ use super::context::{Ctx, suggestion};
 use crate::color::{LinearRgba, srgb8_to_linear};
 use crate::overlay::{Axes, Grid, HiddenLines, LineStyle, MAX_GRID_CELLS};
 use crate::scene::error::SceneError;
-use crate::scene::model::{ArrowSpec, AxesSpec, GridSpec, HiddenSpec, PathSpec, SceneFile};
+use crate::scene::model::{ArrowSpec, AxesSpec, GridSpec, PathSpec, SceneFile};
 use crate::scene::object::SceneObject;
 use crate::scene::overlays::{OverlayShape, SceneOverlay};
 
@@ -39,15 +39,6 @@ pub(super) fn overlays(
     }
     placed.sort_by_key(|(start, _)| *start);
     Ok(placed.into_iter().map(|(_, overlay)| overlay).collect())
-}
-
-fn hidden(spec: Option<HiddenSpec>, default: HiddenLines) -> HiddenLines {
-    match spec {
-        None => default,
-        Some(HiddenSpec::Removed) => HiddenLines::Removed,
-        Some(HiddenSpec::Dashed) => HiddenLines::Dashed,
-        Some(HiddenSpec::Shown) => HiddenLines::Shown,
-    }
 }
 
 /// The index of the object named by `object = "..."`, `None` for the world frame.
@@ -86,7 +77,7 @@ fn axes(ctx: &Ctx, spec: &AxesSpec, objects: &[SceneObject]) -> Result<SceneOver
         origin,
         length: positive(ctx, &spec.length, "the axes length", 1.0)?,
         width: positive(ctx, &spec.width, "the axes width", DEFAULT_WIDTH)?,
-        hidden: hidden(spec.hidden, HiddenLines::Dashed),
+        hidden: spec.hidden.unwrap_or(HiddenLines::Dashed),
         ..Axes::default()
     };
     Ok(SceneOverlay { object, shape: OverlayShape::Axes(axes) })
@@ -105,7 +96,7 @@ fn arrow(ctx: &Ctx, spec: &ArrowSpec, objects: &[SceneObject]) -> Result<SceneOv
     let style = LineStyle {
         color: color(ctx, &spec.color, Vec3::ZERO)?,
         width: positive(ctx, &spec.width, "the arrow width", DEFAULT_WIDTH)?,
-        hidden: hidden(spec.hidden, HiddenLines::Dashed),
+        hidden: spec.hidden.unwrap_or(HiddenLines::Dashed),
     };
     Ok(SceneOverlay { object, shape: OverlayShape::Arrow { from, to, style } })
 }
@@ -129,7 +120,7 @@ fn grid(ctx: &Ctx, spec: &GridSpec) -> Result<SceneOverlay, SceneError> {
     let style = LineStyle {
         color: color(ctx, &spec.color, Vec3::splat(srgb8_to_linear(GRID_GREY)))?,
         width: positive(ctx, &spec.width, "the grid width", 1.0)?,
-        hidden: hidden(spec.hidden, HiddenLines::Removed),
+        hidden: spec.hidden.unwrap_or(HiddenLines::Removed),
     };
     Ok(SceneOverlay { object: None, shape: OverlayShape::Grid { grid, style } })
 }
@@ -155,7 +146,7 @@ fn path(ctx: &Ctx, spec: &PathSpec, objects: &[SceneObject]) -> Result<SceneOver
     let style = LineStyle {
         color: color(ctx, &spec.color, Vec3::ZERO)?,
         width: positive(ctx, &spec.width, "the path width", DEFAULT_WIDTH)?,
-        hidden: hidden(spec.hidden, HiddenLines::Dashed),
+        hidden: spec.hidden.unwrap_or(HiddenLines::Dashed),
     };
     Ok(SceneOverlay { object, shape: OverlayShape::Path { points, style } })
 }
