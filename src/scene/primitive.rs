@@ -1,11 +1,18 @@
 //! `primitive = "..."`: the built-in meshes a scene can name, with the same
-//! parameters as the meshes in assets/meshes/.
+//! parameters as the meshes in assets/meshes/ ([`primitives::NAMED`]).
 
 use crate::mesh::{Mesh, primitives};
 
-/// The names `primitive = "..."` accepts.
-pub const PRIMITIVE_NAMES: &[&str] =
-    &["cube", "textured_cube", "uv_sphere", "icosphere", "torus", "airplane", "arrow", "letter_f"];
+/// The names `primitive = "..."` accepts, in the order of [`primitives::NAMED`].
+pub const PRIMITIVE_NAMES: [&str; primitives::NAMED.len()] = {
+    let mut names = [""; primitives::NAMED.len()];
+    let mut i = 0;
+    while i < names.len() {
+        names[i] = primitives::NAMED[i].0;
+        i += 1;
+    }
+    names
+};
 
 /// The built-in mesh called `name`, `None` for an unknown name.
 ///
@@ -15,20 +22,9 @@ pub const PRIMITIVE_NAMES: &[&str] =
 /// assert!(gimbal::scene::primitive::primitive("teapot").is_none());
 /// ```
 pub fn primitive(name: &str) -> Option<Mesh> {
-    let mesh = match name {
-        "cube" => primitives::cube(),
-        "textured_cube" => primitives::textured_cube(),
-        // The resolutions of assets/meshes (the mesh helper's gen_assets); these
-        // parameters are in range, so the builders cannot fail here.
-        "uv_sphere" => primitives::uv_sphere(32, 16).ok()?,
-        "icosphere" => primitives::icosphere(3).ok()?,
-        "torus" => primitives::torus(1.0, 0.35, 48, 24).ok()?,
-        "airplane" => primitives::airplane(),
-        "arrow" => primitives::arrow(),
-        "letter_f" => primitives::letter_f(),
-        _ => return None,
-    };
-    Some(mesh)
+    // The shipped parameters are in range (the test below builds each), so
+    // the builders cannot fail here.
+    primitives::named(name)?.ok()
 }
 
 #[cfg(test)]
@@ -41,5 +37,6 @@ mod tests {
             let mesh = primitive(name).unwrap_or_else(|| panic!("{name}"));
             assert!(mesh.validate().is_ok(), "{name}");
         }
+        assert_eq!(PRIMITIVE_NAMES[0], "cube");
     }
 }

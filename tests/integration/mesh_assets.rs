@@ -12,17 +12,14 @@ fn asset(name: &str) -> PathBuf {
 
 #[test]
 fn every_mesh_asset_loads_as_its_primitive() {
-    let expected: [(&str, Mesh); 8] = [
-        ("cube", primitives::cube()),
-        ("uv_sphere", primitives::uv_sphere(32, 16).unwrap()),
-        ("icosphere", primitives::icosphere(3).unwrap()),
-        ("torus", primitives::torus(1.0, 0.35, 48, 24).unwrap()),
-        ("airplane", primitives::airplane()),
-        ("arrow", primitives::arrow()),
-        ("letter_f", primitives::letter_f()),
-        ("textured_cube", primitives::textured_cube()),
-    ];
-    for (name, primitive) in expected {
+    let shipped: Vec<String> = std::fs::read_dir(asset("meshes"))
+        .unwrap()
+        .filter_map(|entry| entry.unwrap().file_name().into_string().ok())
+        .filter_map(|file| file.strip_suffix(".obj").map(str::to_string))
+        .collect();
+    assert_eq!(shipped.len(), primitives::NAMED.len(), "assets/meshes holds {shipped:?}");
+    for (name, build) in primitives::NAMED {
+        let primitive = build().unwrap();
         let path = asset(&format!("meshes/{name}.obj"));
         let (loaded, report) = Mesh::load_obj_with(&path, &LoadOptions::default())
             .unwrap_or_else(|e| panic!("{name}: {e} (rerun `cargo run --example gen_assets`?)"));

@@ -64,6 +64,34 @@ fn check_count(
     }
 }
 
+/// Builds one named primitive with its shipped parameters.
+pub type Builder = fn() -> Result<Mesh, PrimitiveError>;
+
+/// The named primitives with the parameters of the meshes shipped in
+/// assets/meshes/: what a scene's `primitive = "NAME"` builds and what
+/// `examples/gen_assets.rs` writes as `NAME.obj`. The one list of them.
+pub const NAMED: [(&str, Builder); 8] = [
+    ("cube", || Ok(cube())),
+    ("textured_cube", || Ok(textured_cube())),
+    ("uv_sphere", || uv_sphere(32, 16)),
+    ("icosphere", || icosphere(3)),
+    ("torus", || torus(1.0, 0.35, 48, 24)),
+    ("airplane", || Ok(airplane())),
+    ("arrow", || Ok(arrow())),
+    ("letter_f", || Ok(letter_f())),
+];
+
+/// The named primitive `name` (see [`NAMED`]), `None` for an unknown name.
+///
+/// ```
+/// let f = gimbal::mesh::primitives::named("letter_f").unwrap().unwrap();
+/// assert!(f.triangle_count() > 0);
+/// assert!(gimbal::mesh::primitives::named("teapot").is_none());
+/// ```
+pub fn named(name: &str) -> Option<Result<Mesh, PrimitiveError>> {
+    NAMED.iter().find(|(known, _)| *known == name).map(|(_, build)| build())
+}
+
 impl Mesh {
     /// The cube −1..1 with the checkerboard texture on every face; see
     /// [`primitives::textured_cube`](textured_cube).
