@@ -9,6 +9,7 @@ use tiny_skia::{LineCap, LineJoin, Paint, PathBuilder, Pixmap, Stroke, StrokeDas
 
 use super::error::OverlayError;
 use super::occlusion::Occlusion;
+use super::pattern::LinePattern;
 use super::style::{HiddenLines, LineStyle};
 use crate::raster::DepthBuffer;
 
@@ -33,6 +34,10 @@ pub(crate) struct LineBatch<'a> {
     keep_hidden: bool,
     visible: PathBuilder,
     hidden: PathBuilder,
+    /// How the visible path is stroked.
+    pattern: LinePattern,
+    /// Where each path's current contour ends, when runs are joined into contours.
+    ends: Option<[Option<(f32, f32)>; 2]>,
 }
 
 impl<'a> LineBatch<'a> {
@@ -53,7 +58,21 @@ impl<'a> LineBatch<'a> {
             keep_hidden: hidden == HiddenLines::Dashed,
             visible: PathBuilder::new(),
             hidden: PathBuilder::new(),
+            pattern: LinePattern::Solid,
+            ends: None,
         })
+    }
+
+    /// Strokes the visible runs with `pattern`. A patterned batch joins runs that
+    /// meet end to start into one contour, so dashes flow along a polyline or an
+    /// arc cut into many short segments instead of restarting at each one.
+    /// (Solid batches keep one contour per run, as they always have.)
+    pub(crate) fn with_pattern(mut self, pattern: LinePattern) -> Self {
+        self.pattern = pattern;
+        if pattern != LinePattern::Solid {
+            self.ends = Some([None, None]);
+        }
+        self
     }
 
     /// Whether a screen point `(x, y, ndc_depth)` is in front of the surface (always, without a depth test).
@@ -88,13 +107,24 @@ impl<'a> LineBatch<'a> {
 
     /// Adds one run of constant visibility to its path (hidden runs only when dashed).
     fn emit(&mut self, from: Vec3, to: Vec3, visible: bool) {
-        let path = match (visible, self.keep_hidden) {
-            (true, _) => &mut self.visible,
-            (false, true) => &mut self.hidden,
+        let (path, which) = match (visible, self.keep_hidden) {
+            (true, _) => (&mut self.visible, 0),
+            (false, true) => (&mut self.hidden, 1),
             (false, false) => return,
         };
-        path.move_to(from.x, from.y);
-        path.line_to(to.x, to.y);
+        match &mut self.ends {
+            Some(ends) => {
+                if ends[which] != Some((from.x, from.y)) {
+                    path.move_to(from.x, from.y);
+                }
+                path.line_to(to.x, to.y);
+                ends[which] = Some((to.x, to.y));
+            }
+            None => {
+                path.move_to(from.x, from.y);
+                path.line_to(to.x, to.y);
+            }
+        }
     }
 
     /// Strokes the visible path solid and the hidden path dashed.
@@ -107,8 +137,12 @@ impl<'a> LineBatch<'a> {
             line_join: LineJoin::Round,
             ..Stroke::default()
         };
+        let visible = match self.pattern.dash(style.width) {
+            Some((dash, line_cap)) => Stroke { dash: Some(dash), line_cap, ..solid.clone() },
+            None => solid.clone(),
+        };
         if let Some(path) = self.visible.finish() {
-            pixmap.stroke_path(&path, &paint, &solid, Transform::identity(), None);
+            pixmap.stroke_path(&path, &paint, &visible, Transform::identity(), None);
         }
         let dash = StrokeDash::new(
             vec![

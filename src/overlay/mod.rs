@@ -33,19 +33,28 @@
 //! assert_eq!(pixmap.pixel(10, 5).unwrap().alpha(), 0);
 //! ```
 
+mod arc;
 mod clip;
 mod edges;
 mod error;
 mod line_batch;
 mod occlusion;
+mod pattern;
+mod point;
 mod primitives;
 mod projector;
 mod style;
 mod wireframe;
 
+pub use arc::{Arc, ArcHeads, draw_arc};
 pub use error::OverlayError;
 pub use occlusion::{DEPTH_BIAS, DEPTH_SLOPE_FACTOR};
-pub use primitives::{Axes, Grid, MAX_GRID_CELLS, draw_arrow, draw_axes, draw_grid, draw_polyline};
+pub use pattern::LinePattern;
+pub use point::{Dot, draw_dot};
+pub use primitives::{
+    Axes, Grid, MAX_GRID_CELLS, draw_arrow, draw_arrow_with, draw_axes, draw_axes_with, draw_grid, draw_grid_with,
+    draw_polyline, draw_polyline_with,
+};
 pub use projector::Projector;
 pub use style::{HiddenLines, LineStyle};
 pub use wireframe::{EdgeSelection, WireframeStyle, draw_frame_wireframe, draw_wireframe};

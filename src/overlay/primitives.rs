@@ -8,6 +8,7 @@ use tiny_skia::{FillRule, Paint, PathBuilder, Pixmap, Transform};
 
 use super::error::OverlayError;
 use super::line_batch::LineBatch;
+use super::pattern::LinePattern;
 use super::projector::Projector;
 use super::style::{HiddenLines, LineStyle};
 use crate::color::LinearRgba;
@@ -23,7 +24,7 @@ const HEAD_HALF_WIDTH_RATIO: f32 = 0.4;
 pub const MAX_GRID_CELLS: u32 = 4096;
 
 /// Checks that a point or vector is finite.
-fn finite(what: &'static str, v: Vec3) -> Result<(), OverlayError> {
+pub(super) fn finite(what: &'static str, v: Vec3) -> Result<(), OverlayError> {
     if v.is_finite() {
         Ok(())
     } else {
@@ -41,11 +42,23 @@ pub fn draw_polyline(
     points: &[Vec3],
     style: &LineStyle,
 ) -> Result<(), OverlayError> {
+    draw_polyline_with(pixmap, depth, projector, points, style, LinePattern::Solid)
+}
+
+/// [`draw_polyline`] with its visible part stroked in `pattern` (the dashes run on across joints).
+pub fn draw_polyline_with(
+    pixmap: &mut Pixmap,
+    depth: Option<&DepthBuffer>,
+    projector: &Projector,
+    points: &[Vec3],
+    style: &LineStyle,
+    pattern: LinePattern,
+) -> Result<(), OverlayError> {
     style.validate()?;
     for &point in points {
         finite("polyline point", point)?;
     }
-    let mut batch = LineBatch::new(pixmap, depth, style.hidden)?;
+    let mut batch = LineBatch::new(pixmap, depth, style.hidden)?.with_pattern(pattern);
     for pair in points.windows(2) {
         if let Some((start, end)) = projector.project_segment(pair[0], pair[1]) {
             batch.add(start, end);
@@ -85,18 +98,29 @@ pub fn draw_arrow(
     to: Vec3,
     style: &LineStyle,
 ) -> Result<(), OverlayError> {
+    draw_arrow_with(pixmap, depth, projector, from, to, style, LinePattern::Solid)
+}
+
+/// [`draw_arrow`] with its shaft stroked in `pattern` (the head stays filled).
+pub fn draw_arrow_with(
+    pixmap: &mut Pixmap,
+    depth: Option<&DepthBuffer>,
+    projector: &Projector,
+    from: Vec3,
+    to: Vec3,
+    style: &LineStyle,
+    pattern: LinePattern,
+) -> Result<(), OverlayError> {
     style.validate()?;
     finite("arrow start", from)?;
     finite("arrow end", to)?;
-    let mut batch = LineBatch::new(pixmap, depth, style.hidden)?;
+    let mut batch = LineBatch::new(pixmap, depth, style.hidden)?.with_pattern(pattern);
     let Some((start, end)) = projector.project_segment(from, to) else { return Ok(()) };
     let tip = projector.project_point(to).filter(|&tip| tip == end);
     let shaft = (end - start).truncate();
     let head = match tip {
         Some(tip) if shaft.length() > 0.0 => {
-            let length = (HEAD_LENGTH_WIDTHS * style.width)
-                .max(HEAD_LENGTH_MIN)
-                .min(HEAD_LENGTH_MAX_SHARE * shaft.length());
+            let length = head_length(style.width, shaft.length());
             let show = style.hidden == HiddenLines::Dashed || batch.is_visible(tip);
             show.then_some((tip, shaft / shaft.length(), length))
         }
@@ -115,8 +139,13 @@ pub fn draw_arrow(
     Ok(())
 }
 
+/// The arrowhead's length in pixels for a line `width` wide on a shaft `shaft` pixels long.
+pub(super) fn head_length(width: f32, shaft: f32) -> f32 {
+    (HEAD_LENGTH_WIDTHS * width).max(HEAD_LENGTH_MIN).min(HEAD_LENGTH_MAX_SHARE * shaft)
+}
+
 /// Fills the triangular arrowhead with its point at `tip`, pointing along unit `direction`.
-fn fill_head(pixmap: &mut Pixmap, style: &LineStyle, tip: Vec2, direction: Vec2, length: f32) {
+pub(super) fn fill_head(pixmap: &mut Pixmap, style: &LineStyle, tip: Vec2, direction: Vec2, length: f32) {
     let base = tip - direction * length;
     let side = direction.perp() * (length * HEAD_HALF_WIDTH_RATIO);
     let mut path = PathBuilder::new();
@@ -143,6 +172,8 @@ pub struct Axes {
     pub hidden: HiddenLines,
     /// Colors of the X, Y and Z arrows (linear RGB).
     pub colors: [LinearRgba; 3],
+    /// Which of the X, Y and Z arrows are drawn (a 2D figure leaves out Z).
+    pub drawn: [bool; 3],
 }
 
 impl Default for Axes {
@@ -154,6 +185,7 @@ impl Default for Axes {
             width: 2.0,
             hidden: HiddenLines::Dashed,
             colors: [LinearRgba::opaque(Vec3::X), LinearRgba::opaque(Vec3::Y), LinearRgba::opaque(Vec3::Z)],
+            drawn: [true; 3],
         }
     }
 }
@@ -179,14 +211,27 @@ pub fn draw_axes(
     projector: &Projector,
     axes: &Axes,
 ) -> Result<(), OverlayError> {
+    draw_axes_with(pixmap, depth, projector, axes, LinePattern::Solid)
+}
+
+/// [`draw_axes`] with the shafts stroked in `pattern`.
+pub fn draw_axes_with(
+    pixmap: &mut Pixmap,
+    depth: Option<&DepthBuffer>,
+    projector: &Projector,
+    axes: &Axes,
+    pattern: LinePattern,
+) -> Result<(), OverlayError> {
     finite("axes origin", axes.origin)?;
     if !(axes.length.is_finite() && axes.length > 0.0) {
         let got = axes.length.to_string();
         return Err(OverlayError::BadPrimitive { what: "axes length", expected: "finite and > 0", got });
     }
-    for (direction, color) in [Vec3::X, Vec3::Y, Vec3::Z].into_iter().zip(axes.colors) {
+    let arrows = [Vec3::X, Vec3::Y, Vec3::Z].into_iter().zip(axes.colors).zip(axes.drawn);
+    for ((direction, color), _) in arrows.filter(|(_, drawn)| *drawn) {
         let style = LineStyle { color, width: axes.width, hidden: axes.hidden };
-        draw_arrow(pixmap, depth, projector, axes.origin, axes.origin + direction * axes.length, &style)?;
+        let tip = axes.origin + direction * axes.length;
+        draw_arrow_with(pixmap, depth, projector, axes.origin, tip, &style, pattern)?;
     }
     Ok(())
 }
@@ -222,6 +267,27 @@ impl Grid {
             corner: Vec3::new(-half, 0.0, -half),
             step_u: Vec3::new(spacing, 0.0, 0.0),
             step_v: Vec3::new(0.0, 0.0, spacing),
+            cells_u: half_cells.saturating_mul(2),
+            cells_v: half_cells.saturating_mul(2),
+        }
+    }
+
+    /// A grid centred on `centre` in the plane spanned by the unit directions `u`
+    /// and `v`: `2 · half_cells` cells of side `spacing` along each.
+    ///
+    /// ```
+    /// use glam::Vec3;
+    /// // The xy plane (a 2D figure's grid): 4 × 4 cells of 0.5 from (−1, −1, 0).
+    /// let grid = gimbal::overlay::Grid::in_plane(Vec3::ZERO, Vec3::X, Vec3::Y, 2, 0.5);
+    /// assert_eq!(grid.corner, Vec3::new(-1.0, -1.0, 0.0));
+    /// assert_eq!((grid.step_v, grid.cells_v), (Vec3::new(0.0, 0.5, 0.0), 4));
+    /// ```
+    pub fn in_plane(centre: Vec3, u: Vec3, v: Vec3, half_cells: u32, spacing: f32) -> Self {
+        let half = half_cells as f32 * spacing;
+        Self {
+            corner: centre - (u + v) * half,
+            step_u: u * spacing,
+            step_v: v * spacing,
             cells_u: half_cells.saturating_mul(2),
             cells_v: half_cells.saturating_mul(2),
         }
@@ -267,9 +333,21 @@ pub fn draw_grid(
     grid: &Grid,
     style: &LineStyle,
 ) -> Result<(), OverlayError> {
+    draw_grid_with(pixmap, depth, projector, grid, style, LinePattern::Solid)
+}
+
+/// [`draw_grid`] with its lines stroked in `pattern`.
+pub fn draw_grid_with(
+    pixmap: &mut Pixmap,
+    depth: Option<&DepthBuffer>,
+    projector: &Projector,
+    grid: &Grid,
+    style: &LineStyle,
+    pattern: LinePattern,
+) -> Result<(), OverlayError> {
     style.validate()?;
     grid.validate()?;
-    let mut batch = LineBatch::new(pixmap, depth, style.hidden)?;
+    let mut batch = LineBatch::new(pixmap, depth, style.hidden)?.with_pattern(pattern);
     let span_u = grid.step_u * grid.cells_u as f32;
     let span_v = grid.step_v * grid.cells_v as f32;
     for i in 0..=grid.cells_u {
