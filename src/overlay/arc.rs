@@ -100,7 +100,11 @@ impl Arc {
             return Err(OverlayError::BadPrimitive { what: "arc radius", expected: "finite and > 0", got });
         }
         let nonzero = |what, v: Vec3| {
-            v.try_normalize().ok_or(OverlayError::BadPrimitive { what, expected: "nonzero", got: format!("{v}") })
+            v.try_normalize().ok_or(OverlayError::BadPrimitive {
+                what,
+                expected: "nonzero",
+                got: format!("{v}"),
+            })
         };
         let (from, to) = (nonzero("arc from", self.from)?, nonzero("arc to", self.to)?);
         let normal = match self.normal {
@@ -119,7 +123,11 @@ impl Arc {
         // Both directions projected into the plane perpendicular to the normal.
         let in_plane = |what, v: Vec3| {
             (v - normal * normal.dot(v)).try_normalize().filter(|p| p.is_finite()).ok_or(
-                OverlayError::BadPrimitive { what, expected: "not along the arc's normal", got: format!("{v}") },
+                OverlayError::BadPrimitive {
+                    what,
+                    expected: "not along the arc's normal",
+                    got: format!("{v}"),
+                },
             )
         };
         let (u, v) = (in_plane("arc from", from)?, in_plane("arc to", to)?);
@@ -130,7 +138,11 @@ impl Arc {
         }
         if angle >= std::f32::consts::TAU || angle <= 0.0 {
             let got = format!("{} and {}", self.from, self.to);
-            return Err(OverlayError::BadPrimitive { what: "arc from and to", expected: "different directions", got });
+            return Err(OverlayError::BadPrimitive {
+                what: "arc from and to",
+                expected: "different directions",
+                got,
+            });
         }
         Ok(ArcFrame { u, w, angle })
     }
@@ -226,7 +238,14 @@ mod tests {
 
     #[test]
     fn parallel_directions_without_a_normal_are_an_error() {
-        let arc = Arc { centre: Vec3::ZERO, from: Vec3::X, to: Vec3::NEG_X, radius: 1.0, normal: None, heads: ArcHeads::End };
+        let arc = Arc {
+            centre: Vec3::ZERO,
+            from: Vec3::X,
+            to: Vec3::NEG_X,
+            radius: 1.0,
+            normal: None,
+            heads: ArcHeads::End,
+        };
         let message = arc.angle().unwrap_err().to_string();
         assert!(message.contains("not parallel"), "{message}");
         let half_turn = Arc { normal: Some(Vec3::Z), ..arc };
@@ -235,7 +254,14 @@ mod tests {
 
     #[test]
     fn the_end_points_are_the_directions_scaled_by_the_radius() {
-        let arc = Arc { centre: Vec3::ONE, from: Vec3::X, to: Vec3::new(0.0, 0.0, 3.0), radius: 2.0, normal: None, heads: ArcHeads::End };
+        let arc = Arc {
+            centre: Vec3::ONE,
+            from: Vec3::X,
+            to: Vec3::new(0.0, 0.0, 3.0),
+            radius: 2.0,
+            normal: None,
+            heads: ArcHeads::End,
+        };
         let points = arc.points().unwrap();
         assert_eq!(points[0], Vec3::new(3.0, 1.0, 1.0));
         assert!((*points.last().unwrap() - Vec3::new(1.0, 1.0, 3.0)).length() < 1e-6);

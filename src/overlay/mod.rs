@@ -52,9 +52,11 @@ pub use occlusion::{DEPTH_BIAS, DEPTH_SLOPE_FACTOR};
 pub use pattern::LinePattern;
 pub use point::{Dot, draw_dot};
 pub use primitives::{
-    Axes, Grid, MAX_GRID_CELLS, draw_arrow, draw_arrow_with, draw_axes, draw_axes_with, draw_grid, draw_grid_with,
-    draw_polyline, draw_polyline_with,
+    Axes, Grid, MAX_GRID_CELLS, draw_arrow, draw_arrow_with, draw_axes, draw_axes_with, draw_grid,
+    draw_grid_with, draw_polyline, draw_polyline_with,
 };
 pub use projector::Projector;
 pub use style::{HiddenLines, LineStyle};
-pub use wireframe::{EdgeSelection, WireframeStyle, draw_frame_wireframe, draw_wireframe};
+pub use wireframe::{
+    EdgeSelection, WireframeStyle, draw_frame_wireframe, draw_wireframe, draw_wireframe_with,
+};

@@ -31,10 +31,8 @@ impl LinePattern {
     pub(crate) fn dash(self, width: f32) -> Option<(StrokeDash, LineCap)> {
         match self {
             Self::Solid => None,
-            Self::Dashed => {
-                StrokeDash::new(vec![DASH_ON_WIDTHS * width, DASH_OFF_WIDTHS * width], 0.0)
-                    .map(|dash| (dash, LineCap::Butt))
-            }
+            Self::Dashed => StrokeDash::new(vec![DASH_ON_WIDTHS * width, DASH_OFF_WIDTHS * width], 0.0)
+                .map(|dash| (dash, LineCap::Butt)),
             // A zero-length dash with a round cap is a dot as wide as the line.
             Self::Dotted => {
                 StrokeDash::new(vec![0.0, DOT_PERIOD_WIDTHS * width], 0.0).map(|dash| (dash, LineCap::Round))

@@ -6,6 +6,7 @@ use tiny_skia::Pixmap;
 use super::edges::{feature_edges, unique_edges};
 use super::error::OverlayError;
 use super::line_batch::LineBatch;
+use super::pattern::LinePattern;
 use super::projector::Projector;
 use super::style::LineStyle;
 use crate::mesh::Mesh;
@@ -83,9 +84,21 @@ pub fn draw_wireframe(
     model_view_projection: Mat4,
     style: &WireframeStyle,
 ) -> Result<(), OverlayError> {
+    draw_wireframe_with(pixmap, depth, mesh, model_view_projection, style, LinePattern::Solid)
+}
+
+/// [`draw_wireframe`] with the visible edges stroked in `pattern` (a dashed ghost's outline).
+pub fn draw_wireframe_with(
+    pixmap: &mut Pixmap,
+    depth: Option<&DepthBuffer>,
+    mesh: &Mesh,
+    model_view_projection: Mat4,
+    style: &WireframeStyle,
+    pattern: LinePattern,
+) -> Result<(), OverlayError> {
     style.line.validate()?;
     let projector = Projector::for_pixmap(model_view_projection, pixmap)?;
-    let mut batch = LineBatch::new(pixmap, depth, style.line.hidden)?;
+    let mut batch = LineBatch::new(pixmap, depth, style.line.hidden)?.with_pattern(pattern);
     let clip: Vec<Vec4> = mesh.positions.iter().map(|&p| projector.to_clip(p)).collect();
     let edges = match style.edges {
         EdgeSelection::All => unique_edges(mesh),

@@ -59,6 +59,7 @@ mod srgb_encode;
 pub mod stats;
 pub mod texture_sample;
 mod tile;
+pub mod translucent;
 mod vertex;
 pub mod viewport;
 

@@ -32,6 +32,9 @@ pub mod animation;
 mod build;
 pub mod camera_pose;
 mod error;
+pub mod figure;
+pub mod figure_model;
+mod figure_render;
 mod golden;
 pub mod hierarchy;
 mod load;
@@ -80,6 +83,8 @@ pub struct Scene {
     golden: GoldenSettings,
     /// `[[axes]]`, `[[arrow]]`, `[grid]` and `[[path]]`, in file order.
     overlays: Vec<overlays::SceneOverlay>,
+    /// Dots, arcs, planes, ghosts, 2D mode, theme and scale.
+    figure: figure::Figure,
 }
 
 impl Scene {

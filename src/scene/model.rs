@@ -9,6 +9,8 @@
 use serde::Deserialize;
 use toml::Spanned;
 
+pub use super::figure_model::{ArcSpec, FigureSpec, GhostSpec, PlaneSpec, PointSpec};
+
 /// A whole scene file.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -40,6 +42,20 @@ pub struct SceneFile {
     /// `[[path]]` figure overlays (polylines).
     #[serde(default, rename = "path")]
     pub paths: Vec<Spanned<PathSpec>>,
+    /// `[[point]]` dots.
+    #[serde(default, rename = "point")]
+    pub points: Vec<Spanned<PointSpec>>,
+    /// `[[arc]]` angle arcs.
+    #[serde(default, rename = "arc")]
+    pub arcs: Vec<Spanned<ArcSpec>>,
+    /// `[[plane]]` translucent rectangles.
+    #[serde(default, rename = "plane")]
+    pub planes: Vec<Spanned<PlaneSpec>>,
+    /// `[[ghost]]` other poses of objects.
+    #[serde(default, rename = "ghost")]
+    pub ghosts: Vec<Spanned<GhostSpec>>,
+    /// `[figure]`: 2D mode, theme, scale.
+    pub figure: Option<Spanned<FigureSpec>>,
 }
 
 /// `hidden = "removed" | "dashed" | "shown"`: overlay lines behind the surfaces.
@@ -68,6 +84,10 @@ pub struct AxesSpec {
     pub width: Option<Spanned<f32>>,
     /// Parts behind the surfaces (default `"dashed"`).
     pub hidden: Option<HiddenSpec>,
+    /// Which arrows: any of `x`, `y`, `z`, as `"xy"` (default `"xyz"`, `"xy"` in a 2D figure).
+    pub show: Option<Spanned<String>>,
+    /// `"solid"` (default), `"dashed"` or `"dotted"`.
+    pub dash: Option<Spanned<String>>,
 }
 
 /// One `[[arrow]]`: an arrow from `from` to `to`.
@@ -86,6 +106,8 @@ pub struct ArrowSpec {
     pub width: Option<Spanned<f32>>,
     /// Parts behind the surfaces (default `"dashed"`).
     pub hidden: Option<HiddenSpec>,
+    /// `"solid"` (default), `"dashed"` or `"dotted"`.
+    pub dash: Option<Spanned<String>>,
 }
 
 /// `[grid]`: a ground grid on the plane y = `height`, centred on the world's y axis.
@@ -104,6 +126,12 @@ pub struct GridSpec {
     pub width: Option<Spanned<f32>>,
     /// Parts behind the surfaces (default `"removed"`).
     pub hidden: Option<HiddenSpec>,
+    /// `"xz"` (default, the ground), `"xy"` or `"yz"`; `height` moves it along the third axis.
+    pub plane: Option<Spanned<String>>,
+    /// The object whose local frame the grid lies in; the world's when absent.
+    pub object: Option<Spanned<String>>,
+    /// `"solid"` (default), `"dashed"` or `"dotted"`.
+    pub dash: Option<Spanned<String>>,
 }
 
 /// One `[[path]]`: a polyline through `points`.
@@ -123,6 +151,8 @@ pub struct PathSpec {
     pub width: Option<Spanned<f32>>,
     /// Parts behind the surfaces (default `"dashed"`).
     pub hidden: Option<HiddenSpec>,
+    /// `"solid"` (default), `"dashed"` or `"dotted"`.
+    pub dash: Option<Spanned<String>>,
 }
 
 /// `[golden]`.
@@ -206,6 +236,10 @@ pub struct CameraSpec {
     /// Far clip distance.
     #[serde(default = "default_far")]
     pub far: Spanned<f32>,
+    /// Move the eye along its view direction (and size an orthographic view) so
+    /// every object and overlay fits the image.
+    #[serde(default)]
+    pub fit: bool,
 }
 
 impl Default for CameraSpec {
@@ -218,6 +252,7 @@ impl Default for CameraSpec {
             ortho: None,
             near: default_near(),
             far: default_far(),
+            fit: false,
         }
     }
 }

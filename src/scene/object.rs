@@ -18,6 +18,9 @@ pub struct SceneObject {
     pub parent: Option<usize>,
     /// Overrides the mesh's diffuse color (linear RGB).
     pub color: Option<Vec3>,
+    /// 1 for an opaque surface; below 1 (`color = "#rrggbbaa"`) the object is
+    /// drawn in the translucent pass, after the opaque ones, back to front.
+    pub opacity: f32,
     /// How its surface is shaded.
     pub shading: Shading,
     /// Whether its edges are drawn over the surface.

@@ -10,7 +10,8 @@ use glam::{Mat4, Vec3};
 use tiny_skia::Pixmap;
 
 use crate::overlay::{
-    Axes, Grid, LineStyle, OverlayError, Projector, draw_arrow, draw_axes, draw_grid, draw_polyline,
+    Axes, Grid, LinePattern, LineStyle, OverlayError, Projector, draw_arrow_with, draw_axes_with,
+    draw_grid_with, draw_polyline_with,
 };
 use crate::raster::DepthBuffer;
 
@@ -55,6 +56,8 @@ pub struct SceneOverlay {
     pub object: Option<usize>,
     /// What is drawn.
     pub shape: OverlayShape,
+    /// How its visible lines are stroked (`dash = ...`).
+    pub pattern: LinePattern,
 }
 
 /// Draws `overlays` in order over a rendered frame. `world` holds every object's
@@ -67,7 +70,7 @@ pub struct SceneOverlay {
 ///
 /// // Axes in the frame of object 0, which sits at x = 0.5 in NDC (identity camera).
 /// let axes = Axes { length: 0.3, hidden: HiddenLines::Shown, ..Axes::default() };
-/// let overlays = [SceneOverlay { object: Some(0), shape: OverlayShape::Axes(axes) }];
+/// let overlays = [SceneOverlay { object: Some(0), shape: OverlayShape::Axes(axes), pattern: Default::default() }];
 /// let mut pixmap = tiny_skia::Pixmap::new(40, 40).unwrap();
 /// let world = [Mat4::from_translation(Vec3::new(0.5, 0.0, 0.5))];
 /// draw_overlays(&mut pixmap, None, &overlays, &world, Mat4::IDENTITY).unwrap();
@@ -86,13 +89,18 @@ pub fn draw_overlays(
         // An index the loader checked; a missing one (never) falls back to the world frame.
         let model = overlay.object.and_then(|i| world.get(i)).copied().unwrap_or(Mat4::IDENTITY);
         let projector = Projector::for_pixmap(view_projection * model, pixmap)?;
+        let pattern = overlay.pattern;
         match &overlay.shape {
-            OverlayShape::Axes(axes) => draw_axes(pixmap, depth, &projector, axes)?,
+            OverlayShape::Axes(axes) => draw_axes_with(pixmap, depth, &projector, axes, pattern)?,
             OverlayShape::Arrow { from, to, style } => {
-                draw_arrow(pixmap, depth, &projector, *from, *to, style)?
+                draw_arrow_with(pixmap, depth, &projector, *from, *to, style, pattern)?
             }
-            OverlayShape::Grid { grid, style } => draw_grid(pixmap, depth, &projector, grid, style)?,
-            OverlayShape::Path { points, style } => draw_polyline(pixmap, depth, &projector, points, style)?,
+            OverlayShape::Grid { grid, style } => {
+                draw_grid_with(pixmap, depth, &projector, grid, style, pattern)?
+            }
+            OverlayShape::Path { points, style } => {
+                draw_polyline_with(pixmap, depth, &projector, points, style, pattern)?
+            }
         }
     }
     Ok(())

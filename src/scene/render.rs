@@ -2,24 +2,26 @@
 //! caller asks for), then the wireframe overlays of the objects whose scene
 //! entry says `wireframe = true` (drawn over the shaded image, hidden lines
 //! removed with the frame's depth buffer), then the figure overlays in file
-//! order, depth-tested against the same buffer.
+//! order, depth-tested against the same buffer. Translucent surfaces are blended
+//! in after the opaque ones, and the figure lines (dots, arcs, plane outlines,
+//! dashed ghosts) come last (`figure_render`).
 
 use super::Scene;
 use super::error::SceneError;
+use super::figure_render;
 use super::overlays::draw_overlays;
 use crate::overlay::{WireframeStyle, draw_wireframe};
-use crate::pipeline::{self, Options, PipelineError};
+use crate::pipeline::Options;
 use crate::raster::Rendered;
 
 /// Renders frame `index` of `scene` with `options`.
 pub(super) fn render_frame(scene: &Scene, index: u32, options: &Options) -> Result<Rendered, SceneError> {
     let frame = scene.frame(index)?;
-    let mut rendered = pipeline::render_frame(&frame, options).map_err(|error| match error {
-        PipelineError::Render(source) => SceneError::Render { frame: index, source },
-        PipelineError::Overlay(source) => SceneError::Overlay { frame: index, source },
-    })?;
+    let world = scene.world_matrices(index)?;
+    let mut rendered = figure_render::surfaces(scene, &frame, &world, index, options)?;
     let view_projection = frame.projection * frame.view;
-    let style = WireframeStyle::default();
+    let mut style = WireframeStyle::default();
+    style.line.width *= scene.figure.scale;
     let already_drawn = |i: &usize| options.wireframe.as_ref().is_some_and(|w| w.items.contains(i));
     for item in
         scene.wireframe_items().iter().filter(|i| !already_drawn(i)).filter_map(|&i| frame.items.get(i))
@@ -29,10 +31,10 @@ pub(super) fn render_frame(scene: &Scene, index: u32, options: &Options) -> Resu
             .map_err(|source| SceneError::Overlay { frame: index, source })?;
     }
     if !scene.overlays().is_empty() {
-        let world = scene.world_matrices(index)?;
         let Rendered { color, depth } = &mut rendered;
         draw_overlays(color, Some(depth), scene.overlays(), &world, view_projection)
             .map_err(|source| SceneError::FigureOverlay { frame: index, source })?;
     }
+    figure_render::lines(scene, &mut rendered, &world, view_projection, index)?;
     Ok(rendered)
 }

@@ -14,6 +14,7 @@ use super::model::SceneFile;
 mod animation;
 mod camera;
 mod context;
+mod figure;
 mod golden;
 mod keys;
 mod lights;
@@ -66,6 +67,7 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
         )?;
     }
     let frame_count = animation.as_ref().map_or(1, |a| a.frames);
+    let figure = figure::figure(&ctx, &raw, &objects, frame_count)?;
     let golden = raw.golden.as_ref().map(|g| golden(&ctx, g, frame_count)).transpose()?.unwrap_or_default();
     Ok(Scene {
         golden,
@@ -78,5 +80,6 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
         animation,
         meshes: meshes.meshes,
         overlays,
+        figure,
     })
 }

@@ -71,7 +71,8 @@ pub(super) fn object(
         (None, Some(primitive)) => Some(mesh_primitive(ctx, &name, primitive, meshes)?),
         (None, None) => None,
     };
-    let color = object.color.as_ref().map(|c| ctx.color(c)).transpose()?.map(|c| c.rgb);
+    let rgba = object.color.as_ref().map(|c| ctx.color(c)).transpose()?;
+    let (color, opacity) = (rgba.map(|c| c.rgb), rgba.map_or(1.0, |c| c.alpha));
     let local = transform(ctx, &name, &object.transform)?;
     Ok(SceneObject {
         name,
@@ -79,6 +80,7 @@ pub(super) fn object(
         local,
         parent: None,
         color,
+        opacity,
         shading: shading(object.shading),
         wireframe: object.wireframe,
     })
@@ -135,7 +137,7 @@ fn shading(spec: ShadingSpec) -> Shading {
 
 /// The object's ops composed in the listed order (`[A, B, C]` → `C·B·A`), each
 /// error pointing at its own op string.
-fn transform(ctx: &Ctx, name: &str, ops: &[Spanned<String>]) -> Result<Mat4, SceneError> {
+pub(super) fn transform(ctx: &Ctx, name: &str, ops: &[Spanned<String>]) -> Result<Mat4, SceneError> {
     let mut composed = Mat4::IDENTITY;
     for text in ops {
         let op: Op =

@@ -4,6 +4,7 @@ use glam::Vec3;
 use toml::Spanned;
 
 use super::context::{Ctx, suggestion};
+use super::figure::{axes_shown, grid_axes, pattern};
 use crate::color::{LinearRgba, srgb8_to_linear};
 use crate::overlay::{Axes, Grid, HiddenLines, LineStyle, MAX_GRID_CELLS};
 use crate::scene::error::SceneError;
@@ -26,13 +27,13 @@ pub(super) fn overlays(
 ) -> Result<Vec<SceneOverlay>, SceneError> {
     let mut placed: Vec<(usize, SceneOverlay)> = Vec::new();
     for spec in &raw.axes {
-        placed.push((spec.span().start, axes(ctx, spec.get_ref(), objects)?));
+        placed.push((spec.span().start, axes(ctx, raw, spec.get_ref(), objects)?));
     }
     for spec in &raw.arrows {
         placed.push((spec.span().start, arrow(ctx, spec.get_ref(), objects)?));
     }
     if let Some(spec) = &raw.grid {
-        placed.push((spec.span().start, grid(ctx, spec.get_ref())?));
+        placed.push((spec.span().start, grid(ctx, spec.get_ref(), objects)?));
     }
     for spec in &raw.paths {
         placed.push((spec.span().start, path(ctx, spec.get_ref(), objects)?));
@@ -41,7 +42,7 @@ pub(super) fn overlays(
     Ok(placed.into_iter().map(|(_, overlay)| overlay).collect())
 }
 
-fn hidden(spec: Option<HiddenSpec>, default: HiddenLines) -> HiddenLines {
+pub(super) fn hidden(spec: Option<HiddenSpec>, default: HiddenLines) -> HiddenLines {
     match spec {
         None => default,
         Some(HiddenSpec::Removed) => HiddenLines::Removed,
@@ -51,7 +52,7 @@ fn hidden(spec: Option<HiddenSpec>, default: HiddenLines) -> HiddenLines {
 }
 
 /// The index of the object named by `object = "..."`, `None` for the world frame.
-fn frame_of(
+pub(super) fn frame_of(
     ctx: &Ctx,
     table: &str,
     object: &Option<Spanned<String>>,
@@ -69,7 +70,12 @@ fn frame_of(
 }
 
 /// A finite number > 0, or `default` when absent.
-fn positive(ctx: &Ctx, value: &Option<Spanned<f32>>, what: &str, default: f32) -> Result<f32, SceneError> {
+pub(super) fn positive(
+    ctx: &Ctx,
+    value: &Option<Spanned<f32>>,
+    what: &str,
+    default: f32,
+) -> Result<f32, SceneError> {
     let Some(value) = value else { return Ok(default) };
     let x = ctx.number(value, what)?;
     if x > 0.0 { Ok(x) } else { Err(ctx.error(value.span(), format!("{what} must be > 0, got {x}"))) }
@@ -79,7 +85,12 @@ fn color(ctx: &Ctx, value: &Option<Spanned<String>>, default: Vec3) -> Result<Li
     value.as_ref().map_or(Ok(LinearRgba::opaque(default)), |c| ctx.color(c))
 }
 
-fn axes(ctx: &Ctx, spec: &AxesSpec, objects: &[SceneObject]) -> Result<SceneOverlay, SceneError> {
+fn axes(
+    ctx: &Ctx,
+    raw: &SceneFile,
+    spec: &AxesSpec,
+    objects: &[SceneObject],
+) -> Result<SceneOverlay, SceneError> {
     let object = frame_of(ctx, "axes", &spec.object, objects)?;
     let origin = spec.origin.as_ref().map_or(Ok(Vec3::ZERO), |o| ctx.vec3(o, "the axes origin"))?;
     let axes = Axes {
@@ -87,9 +98,11 @@ fn axes(ctx: &Ctx, spec: &AxesSpec, objects: &[SceneObject]) -> Result<SceneOver
         length: positive(ctx, &spec.length, "the axes length", 1.0)?,
         width: positive(ctx, &spec.width, "the axes width", DEFAULT_WIDTH)?,
         hidden: hidden(spec.hidden, HiddenLines::Dashed),
+        drawn: axes_shown(ctx, raw, &spec.show)?,
         ..Axes::default()
     };
-    Ok(SceneOverlay { object, shape: OverlayShape::Axes(axes) })
+    let pattern = pattern(ctx, &spec.dash)?;
+    Ok(SceneOverlay { object, shape: OverlayShape::Axes(axes), pattern })
 }
 
 fn arrow(ctx: &Ctx, spec: &ArrowSpec, objects: &[SceneObject]) -> Result<SceneOverlay, SceneError> {
@@ -107,10 +120,12 @@ fn arrow(ctx: &Ctx, spec: &ArrowSpec, objects: &[SceneObject]) -> Result<SceneOv
         width: positive(ctx, &spec.width, "the arrow width", DEFAULT_WIDTH)?,
         hidden: hidden(spec.hidden, HiddenLines::Dashed),
     };
-    Ok(SceneOverlay { object, shape: OverlayShape::Arrow { from, to, style } })
+    let pattern = pattern(ctx, &spec.dash)?;
+    Ok(SceneOverlay { object, shape: OverlayShape::Arrow { from, to, style }, pattern })
 }
 
-fn grid(ctx: &Ctx, spec: &GridSpec) -> Result<SceneOverlay, SceneError> {
+fn grid(ctx: &Ctx, spec: &GridSpec, objects: &[SceneObject]) -> Result<SceneOverlay, SceneError> {
+    let object = frame_of(ctx, "grid", &spec.object, objects)?;
     let height = spec.height.as_ref().map_or(Ok(0.0), |h| ctx.number(h, "the grid height"))?;
     let spacing = positive(ctx, &spec.spacing, "the grid spacing", 1.0)?;
     let half_cells = match &spec.half_cells {
@@ -124,14 +139,17 @@ fn grid(ctx: &Ctx, spec: &GridSpec) -> Result<SceneOverlay, SceneError> {
             n
         }
     };
-    let mut grid = Grid::ground(half_cells, spacing);
-    grid.corner.y = height;
+    // `height` moves the grid along the plane's normal: y for the ground, z for xy, x for yz.
+    let (u, v) = grid_axes(ctx, &spec.plane)?;
+    let normal = u.cross(v).abs();
+    let grid = Grid::in_plane(normal * height, u, v, half_cells, spacing);
     let style = LineStyle {
         color: color(ctx, &spec.color, Vec3::splat(srgb8_to_linear(GRID_GREY)))?,
         width: positive(ctx, &spec.width, "the grid width", 1.0)?,
         hidden: hidden(spec.hidden, HiddenLines::Removed),
     };
-    Ok(SceneOverlay { object: None, shape: OverlayShape::Grid { grid, style } })
+    let pattern = pattern(ctx, &spec.dash)?;
+    Ok(SceneOverlay { object, shape: OverlayShape::Grid { grid, style }, pattern })
 }
 
 fn path(ctx: &Ctx, spec: &PathSpec, objects: &[SceneObject]) -> Result<SceneOverlay, SceneError> {
@@ -157,5 +175,6 @@ fn path(ctx: &Ctx, spec: &PathSpec, objects: &[SceneObject]) -> Result<SceneOver
         width: positive(ctx, &spec.width, "the path width", DEFAULT_WIDTH)?,
         hidden: hidden(spec.hidden, HiddenLines::Dashed),
     };
-    Ok(SceneOverlay { object, shape: OverlayShape::Path { points, style } })
+    let pattern = pattern(ctx, &spec.dash)?;
+    Ok(SceneOverlay { object, shape: OverlayShape::Path { points, style }, pattern })
 }

@@ -1,0 +1,336 @@
+//! `[[point]]`, `[[arc]]`, `[[plane]]`, `[[ghost]]` and `[figure]`: figure primitives, checked.
+
+use glam::{Mat4, Vec3};
+use toml::Spanned;
+
+use super::context::{Ctx, suggestion};
+use super::objects::transform;
+use super::overlays::{frame_of, hidden, positive};
+use crate::color::LinearRgba;
+use crate::mesh::Mesh;
+use crate::overlay::{Arc, ArcHeads, Dot, HiddenLines, LinePattern, LineStyle};
+use crate::scene::error::SceneError;
+use crate::scene::figure::{
+    Figure, FigureMode, FigureOverlay, FigurePlane, FigureShape, Ghost, GhostLook, GhostPose, Theme,
+};
+use crate::scene::figure_model::{ArcSpec, GhostSpec, PlaneSpec, PointSpec};
+use crate::scene::model::SceneFile;
+use crate::scene::object::SceneObject;
+
+/// A dot's diameter when none is given, in points.
+const DEFAULT_DOT: f32 = 8.0;
+/// An arc's stroke width when none is given, in points.
+const DEFAULT_ARC_WIDTH: f32 = 2.0;
+/// A plane outline's and a dashed ghost's width when none is given, in points.
+const DEFAULT_THIN: f32 = 1.5;
+/// A plane's fill when none is given: blue at 30 %.
+const DEFAULT_PLANE: &str = "#4a90d94d";
+/// A translucent ghost's opacity when none is given.
+const DEFAULT_GHOST_OPACITY: f32 = 0.3;
+/// The largest `scale` accepted (a 16384-pixel side is the rasterizer's limit anyway).
+const MAX_SCALE: f32 = 16.0;
+
+/// `dash = "solid" | "dashed" | "dotted"`, solid when absent.
+pub(super) fn pattern(ctx: &Ctx, value: &Option<Spanned<String>>) -> Result<LinePattern, SceneError> {
+    let Some(value) = value else { return Ok(LinePattern::Solid) };
+    LinePattern::parse(value.get_ref()).ok_or_else(|| {
+        let hint = suggestion(value.get_ref(), ["solid", "dashed", "dotted"]);
+        ctx.error(
+            value.span(),
+            format!("dash must be \"solid\", \"dashed\" or \"dotted\", got `{}`{hint}", value.get_ref()),
+        )
+    })
+}
+
+/// `show = "xy"`: which of the axes' X, Y and Z arrows are drawn; without it all
+/// three, or X and Y in a 2D figure.
+pub(super) fn axes_shown(
+    ctx: &Ctx,
+    raw: &SceneFile,
+    show: &Option<Spanned<String>>,
+) -> Result<[bool; 3], SceneError> {
+    let Some(show) = show else {
+        let flat =
+            raw.figure.as_ref().and_then(|f| f.get_ref().mode.as_ref()).is_some_and(|m| m.get_ref() == "2d");
+        return Ok([true, true, !flat]);
+    };
+    let text = show.get_ref();
+    let valid = !text.is_empty() && text.chars().all(|c| "xyz".contains(c));
+    if !valid {
+        return Err(ctx
+            .error(show.span(), format!("show lists the axes to draw, as \"xy\" or \"xyz\", got `{text}`")));
+    }
+    Ok([text.contains('x'), text.contains('y'), text.contains('z')])
+}
+
+/// A grid's plane, `"xz"` (the ground) when absent.
+pub(super) fn grid_axes(ctx: &Ctx, plane: &Option<Spanned<String>>) -> Result<(Vec3, Vec3), SceneError> {
+    plane.as_ref().map_or(Ok((Vec3::X, Vec3::Z)), |name| named_plane(ctx, name))
+}
+
+/// The figure settings and primitives of the file; `frames` is the animation's frame count.
+pub(super) fn figure(
+    ctx: &Ctx,
+    raw: &SceneFile,
+    objects: &[SceneObject],
+    frames: u32,
+) -> Result<Figure, SceneError> {
+    let spec = raw.figure.as_ref().map(|f| f.get_ref());
+    let mode = match spec.and_then(|f| f.mode.as_ref()) {
+        None => FigureMode::ThreeD,
+        Some(m) if m.get_ref() == "3d" => FigureMode::ThreeD,
+        Some(m) if m.get_ref() == "2d" => FigureMode::TwoD,
+        Some(m) => {
+            return Err(ctx.error(m.span(), format!("mode must be \"3d\" or \"2d\", got `{}`", m.get_ref())));
+        }
+    };
+    let theme = match spec.and_then(|f| f.theme.as_ref()) {
+        None => Theme::Light,
+        Some(t) => Theme::parse(t.get_ref()).ok_or_else(|| {
+            ctx.error(t.span(), format!("theme must be \"light\" or \"dark\", got `{}`", t.get_ref()))
+        })?,
+    };
+    let scale = match spec.and_then(|f| f.scale.as_ref()) {
+        None => 1.0,
+        Some(s) => {
+            let x = ctx.number(s, "the figure scale")?;
+            if !(x > 0.0 && x <= MAX_SCALE) {
+                return Err(
+                    ctx.error(s.span(), format!("scale must be within 0..={MAX_SCALE} (and > 0), got {x}"))
+                );
+            }
+            x
+        }
+    };
+    let fit = raw.camera.fit || (mode == FigureMode::TwoD && raw.camera.ortho.is_none());
+    let mut figure = Figure { mode, theme, scale, fit, ..Figure::default() };
+    for spec in &raw.points {
+        figure.overlays.push(point(ctx, spec.get_ref(), objects)?);
+    }
+    for spec in &raw.arcs {
+        figure.overlays.push(arc(ctx, spec.get_ref(), objects)?);
+    }
+    for spec in &raw.planes {
+        let (surface, outline) = plane(ctx, spec.get_ref(), objects)?;
+        figure.planes.push(surface);
+        figure.overlays.extend(outline);
+    }
+    for spec in &raw.ghosts {
+        figure.ghosts.push(ghost(ctx, spec.get_ref(), objects, frames)?);
+    }
+    Ok(figure)
+}
+
+fn color_or(
+    ctx: &Ctx,
+    value: &Option<Spanned<String>>,
+    default: LinearRgba,
+) -> Result<LinearRgba, SceneError> {
+    value.as_ref().map_or(Ok(default), |c| ctx.color(c))
+}
+
+const INK: LinearRgba = LinearRgba { rgb: Vec3::ZERO, alpha: 1.0 };
+
+fn point(ctx: &Ctx, spec: &PointSpec, objects: &[SceneObject]) -> Result<FigureOverlay, SceneError> {
+    let object = frame_of(ctx, "point", &spec.object, objects)?;
+    let style = LineStyle {
+        color: color_or(ctx, &spec.color, INK)?,
+        width: positive(ctx, &spec.size, "the point size", DEFAULT_DOT)?,
+        hidden: hidden(spec.hidden, HiddenLines::Removed),
+    };
+    let dot = Dot { position: ctx.vec3(&spec.at, "the point's `at`")?, style };
+    Ok(FigureOverlay { object, shape: FigureShape::Dot(dot) })
+}
+
+fn arc(ctx: &Ctx, spec: &ArcSpec, objects: &[SceneObject]) -> Result<FigureOverlay, SceneError> {
+    let object = frame_of(ctx, "arc", &spec.object, objects)?;
+    let heads = match spec.heads.as_ref().map(|h| (h.get_ref().as_str(), h.span())) {
+        None | Some(("end", _)) => ArcHeads::End,
+        Some(("both", _)) => ArcHeads::Both,
+        Some(("none", _)) => ArcHeads::None,
+        Some((other, span)) => {
+            return Err(
+                ctx.error(span, format!("heads must be \"end\", \"both\" or \"none\", got `{other}`"))
+            );
+        }
+    };
+    let arc = Arc {
+        centre: spec.center.as_ref().map_or(Ok(Vec3::ZERO), |c| ctx.vec3(c, "the arc's `center`"))?,
+        from: ctx.vec3(&spec.from, "the arc's `from`")?,
+        to: ctx.vec3(&spec.to, "the arc's `to`")?,
+        radius: positive(ctx, &spec.radius, "the arc radius", 1.0)?,
+        normal: spec.normal.as_ref().map(|n| ctx.vec3(n, "the arc's `normal`")).transpose()?,
+        heads,
+    };
+    // The geometry is checked here so a bad arc fails at load, pointing at its directions.
+    if let Err(e) = arc.angle() {
+        let span = spec.normal.as_ref().map_or(spec.to.span(), |n| n.span());
+        return Err(ctx.error(span, format!("[[arc]]: {e}")));
+    }
+    let style = LineStyle {
+        color: color_or(ctx, &spec.color, INK)?,
+        width: positive(ctx, &spec.width, "the arc width", DEFAULT_ARC_WIDTH)?,
+        hidden: hidden(spec.hidden, HiddenLines::Dashed),
+    };
+    let pattern = pattern(ctx, &spec.dash)?;
+    Ok(FigureOverlay { object, shape: FigureShape::Arc { arc, style, pattern } })
+}
+
+/// The unit edge directions of a plane: from `plane = "xy"`, or from `u` and `v`.
+fn plane_axes(ctx: &Ctx, spec: &PlaneSpec) -> Result<(Vec3, Vec3), SceneError> {
+    match (&spec.plane, &spec.u, &spec.v) {
+        (Some(name), None, None) => named_plane(ctx, name),
+        (None, Some(u), Some(v)) => {
+            let (u, v) = (ctx.vec3(u, "the plane's `u`")?, ctx.vec3(v, "the plane's `v`")?);
+            let normal = u.cross(v);
+            match (u.try_normalize(), normal.length() > 1e-6 * u.length() * v.length()) {
+                (Some(unit_u), true) => Ok((unit_u, normal.cross(u).normalize())),
+                _ => Err(ctx.error(
+                    spec.v.as_ref().map_or(0..0, |v| v.span()),
+                    format!("the plane's `u` {u} and `v` {v} must be nonzero and not parallel"),
+                )),
+            }
+        }
+        (None, None, None) => Ok((Vec3::X, Vec3::Z)),
+        (Some(name), _, _) => {
+            Err(ctx.error(name.span(), "give either `plane` or both `u` and `v`, not both"))
+        }
+        (None, Some(given), None) | (None, None, Some(given)) => {
+            Err(ctx.error(given.span(), "a plane's `u` and `v` come together: give both, or `plane`"))
+        }
+    }
+}
+
+/// `"xy"`, `"yz"` or `"xz"` as two unit directions (right-handed: u × v is the plane's normal +z, +x, −y).
+pub(super) fn named_plane(ctx: &Ctx, name: &Spanned<String>) -> Result<(Vec3, Vec3), SceneError> {
+    match name.get_ref().as_str() {
+        "xy" => Ok((Vec3::X, Vec3::Y)),
+        "yz" => Ok((Vec3::Y, Vec3::Z)),
+        "xz" => Ok((Vec3::X, Vec3::Z)),
+        other => {
+            Err(ctx.error(name.span(), format!("plane must be \"xy\", \"yz\" or \"xz\", got `{other}`")))
+        }
+    }
+}
+
+fn plane(
+    ctx: &Ctx,
+    spec: &PlaneSpec,
+    objects: &[SceneObject],
+) -> Result<(FigurePlane, Option<FigureOverlay>), SceneError> {
+    let object = frame_of(ctx, "plane", &spec.object, objects)?;
+    let (u, v) = plane_axes(ctx, spec)?;
+    let centre = spec.center.as_ref().map_or(Ok(Vec3::ZERO), |c| ctx.vec3(c, "the plane's `center`"))?;
+    let [width, height] = match &spec.size {
+        None => [4.0, 4.0],
+        Some(size) => {
+            let [w, h] = *size.get_ref();
+            if !(w.is_finite() && h.is_finite() && w > 0.0 && h > 0.0) {
+                return Err(ctx.error(
+                    size.span(),
+                    format!("the plane's size must be two numbers > 0, got [{w}, {h}]"),
+                ));
+            }
+            [w, h]
+        }
+    };
+    let fill = match &spec.color {
+        None => LinearRgba::parse_hex(DEFAULT_PLANE).unwrap_or(INK),
+        Some(c) => ctx.color(c)?,
+    };
+    let (half_u, half_v) = (u * width * 0.5, v * height * 0.5);
+    let corners = [
+        centre - half_u - half_v,
+        centre + half_u - half_v,
+        centre + half_u + half_v,
+        centre - half_u + half_v,
+    ];
+    let surface = FigurePlane {
+        object,
+        mesh: two_sided_quad(corners, u.cross(v)),
+        color: fill.rgb,
+        opacity: fill.alpha,
+    };
+    let outline_color = match &spec.outline {
+        Some(text) if text.get_ref() == "none" => None,
+        Some(text) => Some(ctx.color(text)?),
+        None => Some(LinearRgba::opaque(fill.rgb)),
+    };
+    let outline = match outline_color {
+        None => None,
+        Some(color) => {
+            let style = LineStyle {
+                color,
+                width: positive(ctx, &spec.width, "the plane outline width", DEFAULT_THIN)?,
+                hidden: HiddenLines::Dashed,
+            };
+            let points = vec![corners[0], corners[1], corners[2], corners[3], corners[0]];
+            let pattern = pattern(ctx, &spec.dash)?;
+            Some(FigureOverlay { object, shape: FigureShape::Path { points, style, pattern } })
+        }
+    };
+    Ok((surface, outline))
+}
+
+/// The rectangle `corners` (counter-clockwise about `normal`) as two triangles facing
+/// each way, so back-face culling keeps exactly one side in view.
+fn two_sided_quad(corners: [Vec3; 4], normal: Vec3) -> Mesh {
+    let mut positions = corners.to_vec();
+    positions.extend_from_slice(&corners);
+    let mut normals = vec![normal; 4];
+    normals.extend(std::iter::repeat_n(-normal, 4));
+    Mesh { positions, normals, indices: vec![0, 1, 2, 0, 2, 3, 4, 6, 5, 4, 7, 6], ..Mesh::default() }
+}
+
+fn ghost(ctx: &Ctx, spec: &GhostSpec, objects: &[SceneObject], frames: u32) -> Result<Ghost, SceneError> {
+    let object = frame_of(ctx, "ghost", &Some(spec.object.clone()), objects)?.unwrap_or_default();
+    let name = spec.object.get_ref();
+    if objects.get(object).is_none_or(|o| o.mesh.is_none()) {
+        return Err(ctx.error(spec.object.span(), format!("[[ghost]]: object `{name}` has no mesh to draw")));
+    }
+    let pose = match (&spec.transform, &spec.frame) {
+        (Some(_), Some(frame)) => {
+            return Err(ctx.error(frame.span(), "a ghost takes `transform` or `frame`, not both"));
+        }
+        (_, Some(frame)) => {
+            let f = *frame.get_ref();
+            if f >= frames {
+                return Err(ctx.error(
+                    frame.span(),
+                    format!("frame {f} is out of range: the scene has {frames} frame(s)"),
+                ));
+            }
+            GhostPose::Frame(f)
+        }
+        (Some(ops), None) => GhostPose::Local(transform(ctx, name, ops)?),
+        (None, None) => GhostPose::Local(Mat4::IDENTITY),
+    };
+    let look = match spec.style.as_ref().map(|s| (s.get_ref().as_str(), s.span())) {
+        None | Some(("translucent", _)) => {
+            let opacity = match &spec.opacity {
+                None => DEFAULT_GHOST_OPACITY,
+                Some(value) => {
+                    let x = ctx.number(value, "the ghost opacity")?;
+                    if !(0.0..=1.0).contains(&x) {
+                        return Err(ctx.error(value.span(), format!("opacity must be within 0..=1, got {x}")));
+                    }
+                    x
+                }
+            };
+            let color = spec.color.as_ref().map(|c| ctx.color(c)).transpose()?.map(|c| c.rgb);
+            GhostLook::Translucent { color, opacity }
+        }
+        Some(("dashed", _)) => GhostLook::Dashed(LineStyle {
+            color: color_or(ctx, &spec.color, INK)?,
+            width: positive(ctx, &spec.width, "the ghost width", DEFAULT_THIN)?,
+            hidden: HiddenLines::Shown,
+        }),
+        Some((other, span)) => {
+            return Err(ctx.error(
+                span,
+                format!("a ghost's style must be \"translucent\" or \"dashed\", got `{other}`"),
+            ));
+        }
+    };
+    Ok(Ghost { object, pose, look })
+}
