@@ -59,7 +59,7 @@ pub(super) fn frame(scene: &Scene, frame: u32) -> Result<Frame<'_>, SceneError> 
             Some(DrawItem { mesh, model, shading: object.shading, color: object.color })
         })
         .collect();
-    let settings = scene.settings;
+    let settings = super::figure_style::output_settings(scene);
     let aspect = settings.width as f32 / settings.height as f32;
     let camera_error =
         |e: crate::transform::TransformError| frame_error(scene, frame, format!("the camera: {e}"));

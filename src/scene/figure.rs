@@ -10,7 +10,6 @@
 use glam::{Mat4, Vec3};
 use tiny_skia::Pixmap;
 
-use crate::color::LinearRgba;
 use crate::mesh::Mesh;
 use crate::overlay::{
     Arc, Dot, EdgeSelection, LinePattern, LineStyle, OverlayError, Projector, draw_arc, draw_dot,
@@ -132,7 +131,7 @@ pub struct Ghost {
 }
 
 /// Everything figure-specific about a scene.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct Figure {
     /// 3D or flat.
     pub mode: FigureMode,
@@ -142,6 +141,8 @@ pub struct Figure {
     pub scale: f32,
     /// `[camera] fit = true` (always on in 2D mode without an `ortho` height).
     pub fit: bool,
+    /// A transparent background whatever the theme (`--transparent`).
+    pub transparent: bool,
     /// Dots, arcs and plane outlines, in file order (points, then arcs, then planes).
     pub overlays: Vec<FigureOverlay>,
     /// Translucent planes.
@@ -150,9 +151,25 @@ pub struct Figure {
     pub ghosts: Vec<Ghost>,
 }
 
-/// The ink of a light figure (black) and what [`Theme::Dark`] draws instead.
+impl Default for Figure {
+    /// A 3D, light, scale-1 figure with no primitives.
+    fn default() -> Self {
+        Self {
+            mode: FigureMode::ThreeD,
+            theme: Theme::Light,
+            scale: 1.0,
+            fit: false,
+            transparent: false,
+            overlays: Vec::new(),
+            planes: Vec::new(),
+            ghosts: Vec::new(),
+        }
+    }
+}
+
+/// What [`Theme::Dark`] draws instead of the light theme's black ink (linear, about sRGB `#f2f2f2`).
 pub(crate) const DARK_INK: Vec3 = Vec3::new(0.89, 0.89, 0.89);
-/// The dark theme's background, sRGB `#202124` in linear RGB (approximately).
+/// The dark theme's background, sRGB `#202124`.
 pub(crate) const DARK_BACKGROUND: [u8; 3] = [0x20, 0x21, 0x24];
 
 /// Draws the figure's line drawings over a frame. `world` holds every object's
@@ -183,11 +200,3 @@ pub fn draw_figure_overlays(
 /// The edges a dashed ghost draws: the outline, not the triangulation.
 pub(crate) const GHOST_EDGES: EdgeSelection =
     EdgeSelection::Feature { crease_angle: EdgeSelection::DEFAULT_CREASE_ANGLE };
-
-/// `color` with the dark theme's substitutions: black ink becomes near-white.
-pub(crate) fn themed(color: LinearRgba, theme: Theme) -> LinearRgba {
-    match theme {
-        Theme::Dark if color.rgb == Vec3::ZERO => LinearRgba { rgb: DARK_INK, alpha: color.alpha },
-        _ => color,
-    }
-}

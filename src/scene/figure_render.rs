@@ -10,6 +10,7 @@ use glam::Mat4;
 use super::Scene;
 use super::error::SceneError;
 use super::figure::{GHOST_EDGES, Ghost, GhostLook, GhostPose, draw_figure_overlays};
+use super::figure_style::{styled, styled_figure_overlays};
 use crate::overlay::{LinePattern, WireframeStyle, draw_wireframe, draw_wireframe_with};
 use crate::pipeline::{self, Options, PipelineError, Surfaces};
 use crate::raster::translucent::{TranslucentItem, composite_translucent};
@@ -118,12 +119,13 @@ pub(super) fn lines(
             continue;
         };
         let model = ghost_model(scene, ghost, world)?;
+        let line = styled(&line, scene.figure.scale, scene.figure.theme);
         let style = WireframeStyle { line, edges: GHOST_EDGES };
         let Rendered { color, depth } = rendered;
         draw_wireframe_with(color, Some(depth), mesh, view_projection * model, &style, LinePattern::Dashed)
             .map_err(overlay_error)?;
     }
+    let overlays = styled_figure_overlays(&scene.figure.overlays, scene.figure.scale, scene.figure.theme);
     let Rendered { color, depth } = rendered;
-    draw_figure_overlays(color, Some(depth), &scene.figure.overlays, world, view_projection)
-        .map_err(overlay_error)
+    draw_figure_overlays(color, Some(depth), &overlays, world, view_projection).map_err(overlay_error)
 }

@@ -33,8 +33,10 @@ mod build;
 pub mod camera_pose;
 mod error;
 pub mod figure;
+mod figure_camera;
 pub mod figure_model;
 mod figure_render;
+mod figure_style;
 mod golden;
 pub mod hierarchy;
 mod load;
@@ -223,6 +225,10 @@ impl Scene {
     /// as `gimbal render --size` does. The size is checked when a frame renders.
     pub fn set_settings(&mut self, settings: Settings) {
         self.settings = settings;
+        // A fitted camera depends on the aspect ratio; the fit itself succeeded at load.
+        if self.figure.fit {
+            let _ = self.frame_camera();
+        }
     }
 
     /// How many objects have a mesh, i.e. how many items [`Scene::frame`] draws.

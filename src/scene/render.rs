@@ -9,6 +9,7 @@
 use super::Scene;
 use super::error::SceneError;
 use super::figure_render;
+use super::figure_style::styled_overlays;
 use super::overlays::draw_overlays;
 use crate::overlay::{WireframeStyle, draw_wireframe};
 use crate::pipeline::Options;
@@ -31,8 +32,9 @@ pub(super) fn render_frame(scene: &Scene, index: u32, options: &Options) -> Resu
             .map_err(|source| SceneError::Overlay { frame: index, source })?;
     }
     if !scene.overlays().is_empty() {
+        let overlays = styled_overlays(scene.overlays(), scene.figure.scale, scene.figure.theme);
         let Rendered { color, depth } = &mut rendered;
-        draw_overlays(color, Some(depth), scene.overlays(), &world, view_projection)
+        draw_overlays(color, Some(depth), &overlays, &world, view_projection)
             .map_err(|source| SceneError::FigureOverlay { frame: index, source })?;
     }
     figure_render::lines(scene, &mut rendered, &world, view_projection, index)?;

@@ -69,7 +69,7 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
     let frame_count = animation.as_ref().map_or(1, |a| a.frames);
     let figure = figure::figure(&ctx, &raw, &objects, frame_count)?;
     let golden = raw.golden.as_ref().map(|g| golden(&ctx, g, frame_count)).transpose()?.unwrap_or_default();
-    Ok(Scene {
+    let mut scene = Scene {
         golden,
         path: path.to_path_buf(),
         settings,
@@ -81,5 +81,7 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
         meshes: meshes.meshes,
         overlays,
         figure,
-    })
+    };
+    scene.frame_camera()?;
+    Ok(scene)
 }
