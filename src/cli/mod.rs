@@ -3,6 +3,7 @@
 mod bench;
 mod check;
 mod diff;
+mod figure_flags;
 mod golden;
 mod golden_scenes;
 mod matrix;

@@ -9,20 +9,18 @@ use clap::parser::ValueSource;
 use tiny_skia::Pixmap;
 
 use gimbal::atomic_write::write_atomically;
-use gimbal::color::{LinearRgba, srgb8_to_linear};
+use gimbal::color::LinearRgba;
 use gimbal::encode;
-use gimbal::mesh::Bounds;
 use gimbal::mesh::{LoadOptions, Mesh};
 use gimbal::overlay::{
-    Axes, EdgeSelection, Grid, HiddenLines, LineStyle, MAX_GRID_CELLS, Projector, WireframeStyle, draw_axes,
-    draw_grid,
+    EdgeSelection, HiddenLines, LineStyle, Projector, WireframeStyle, draw_axes, draw_grid,
 };
 use gimbal::pipeline::{self, Options, Raster, Surfaces, Wireframe};
 use gimbal::raster::Frame;
 use gimbal::raster::{Rendered, depth_image};
 use gimbal::scene::{Scene, parse_range};
-use glam::Vec3;
 
+use super::figure_flags::{FigureArgs, MeshFigure};
 use super::view::ViewArgs;
 
 /// Arguments of `gimbal render`.
@@ -95,6 +93,9 @@ pub struct RenderArgs {
 
     #[command(flatten)]
     pub view: ViewArgs,
+
+    #[command(flatten)]
+    pub figure: FigureArgs,
 }
 
 fn hidden_lines(text: &str) -> Result<HiddenLines, String> {
@@ -115,8 +116,21 @@ fn raster(text: &str) -> Result<Raster, String> {
 }
 
 /// Flags that describe a mesh's camera and look; a scene file says these itself.
-const MESH_ONLY_FLAGS: &[&str] =
-    &["eye", "target", "up", "orbit", "fov", "ortho", "near", "far", "fit", "shading", "color", "light"];
+/// (`--fit` on a scene frames its objects and overlays instead: see `render_scene`.)
+const MESH_ONLY_FLAGS: &[&str] = &[
+    "eye",
+    "target",
+    "up",
+    "orbit",
+    "fov",
+    "ortho",
+    "near",
+    "far",
+    "shading",
+    "color",
+    "light",
+    "grid_spacing",
+];
 
 /// Renders a mesh or a scene; `matches` tells which flags the user typed.
 pub fn run(args: RenderArgs, matches: &clap::ArgMatches) -> anyhow::Result<ExitCode> {
@@ -157,8 +171,9 @@ fn overlay_options(args: &RenderArgs, items: Vec<usize>) -> Options {
     };
     // Lines over a shaded surface read best dark; a line drawing on its own gets
     // a darker grey than the usual black so dashed hidden lines stay legible.
-    let color = LinearRgba::opaque(glam::Vec3::splat(if args.wireframe_only { 0.02 } else { 0.0 }));
-    let line = LineStyle { color, width: 1.0, hidden: args.hidden_lines };
+    let ink = args.figure.ink(glam::Vec3::splat(if args.wireframe_only { 0.02 } else { 0.0 }));
+    let line =
+        LineStyle { color: LinearRgba::opaque(ink), width: args.figure.scale(), hidden: args.hidden_lines };
     Options {
         raster: args.raster,
         surfaces: if args.wireframe_only { Surfaces::Hidden } else { Surfaces::Shown },
@@ -172,64 +187,47 @@ fn render_mesh(args: &RenderArgs) -> anyhow::Result<ExitCode> {
     for warning in &report.warnings {
         eprintln!("warning: {warning}");
     }
-    let frame = args.view.frame(&mesh)?;
+    let mut frame = args.view.frame(&mesh)?;
+    let figure = mesh_figure(args, &frame);
+    if let (Some(figure), Some(bounds)) = (&figure, placed_bounds(&frame)) {
+        figure.frame(&args.view, &mut frame, &bounds)?;
+    }
+    args.figure.apply_to_frame(&mut frame)?;
     warn_if_camera_inside(&mesh, &frame);
     let options = overlay_options(args, vec![0]);
     let mut rendered = args.view.thread_pool()?.install(|| pipeline::render_frame(&frame, &options))?;
-    draw_mesh_figure(args, &frame, &mut rendered)?;
+    if let Some(figure) = &figure {
+        draw_mesh_figure(figure, &frame, &mut rendered)?;
+    }
     write_outputs(args, output, &rendered)?;
     Ok(ExitCode::SUCCESS)
 }
 
-/// `--axes` and `--grid`: world axes from the origin that reach past the mesh,
-/// and a ground grid under it, both sized to the placed mesh's bounds.
-fn draw_mesh_figure(args: &RenderArgs, frame: &Frame, rendered: &mut Rendered) -> anyhow::Result<()> {
-    let (Some(bounds), Some(item)) = (frame.items.first().and_then(|i| i.mesh.bounds()), frame.items.first())
-    else {
-        return Ok(());
-    };
-    let bounds = bounds.transformed(&item.model);
-    let projector = Projector::for_pixmap(frame.projection * frame.view, &rendered.color)?;
-    let Rendered { color, depth } = rendered;
-    if args.grid {
-        let (grid, style) = ground_grid(&bounds);
-        draw_grid(color, Some(depth), &projector, &grid, &style)?;
-    }
-    if args.axes {
-        // Far enough out that each arrow's head clears the mesh around the origin.
-        let reach = bounds.min.abs().max(bounds.max.abs()).max_element() * 1.25;
-        let length = if reach > 0.0 && reach.is_finite() { reach } else { 1.0 };
-        draw_axes(color, Some(depth), &projector, &Axes { length, ..Axes::default() })?;
-    }
-    Ok(())
+/// The placed mesh's bounds (its first item, world space).
+fn placed_bounds(frame: &Frame) -> Option<gimbal::mesh::Bounds> {
+    let item = frame.items.first()?;
+    Some(item.mesh.bounds()?.transformed(&item.model))
 }
 
-/// A grid on the plane of the mesh's lowest point, with a power-of-ten
-/// spacing that gives 2 to 20 cells across the mesh's largest side, in the
-/// scene `[grid]`'s default grey `#b4b4b4`.
-fn ground_grid(bounds: &Bounds) -> (Grid, LineStyle) {
-    let side = bounds.largest_side();
-    let mut spacing = 1.0_f32;
-    // Bounded loops: a finite positive side reaches the range within ~80 steps each way.
-    while side.is_finite() && side > 0.0 && side / spacing >= 20.0 && spacing < 1e30 {
-        spacing *= 10.0;
+/// `--axes` and `--grid`, sized to the placed mesh; `None` when neither is asked.
+fn mesh_figure(args: &RenderArgs, frame: &Frame) -> Option<MeshFigure> {
+    if !(args.axes || args.grid) {
+        return None;
     }
-    while side.is_finite() && side > 0.0 && side / spacing < 2.0 && spacing > 1e-30 {
-        spacing /= 10.0;
+    Some(MeshFigure::new(&placed_bounds(frame)?, args.axes, args.grid, &args.figure))
+}
+
+/// Draws `--grid` and then `--axes` over the rendered mesh, hidden parts as their styles say.
+fn draw_mesh_figure(figure: &MeshFigure, frame: &Frame, rendered: &mut Rendered) -> anyhow::Result<()> {
+    let projector = Projector::for_pixmap(frame.projection * frame.view, &rendered.color)?;
+    let Rendered { color, depth } = rendered;
+    if let Some((grid, style)) = &figure.grid {
+        draw_grid(color, Some(depth), &projector, grid, style)?;
     }
-    let reach = Vec3::new(bounds.min.x, 0.0, bounds.min.z)
-        .abs()
-        .max(Vec3::new(bounds.max.x, 0.0, bounds.max.z).abs());
-    let half_cells =
-        ((reach.max_element() / spacing).ceil() as u32).saturating_add(1).min(MAX_GRID_CELLS / 2);
-    let mut grid = Grid::ground(half_cells, spacing);
-    grid.corner.y = bounds.min.y;
-    let style = LineStyle {
-        color: LinearRgba::opaque(Vec3::splat(srgb8_to_linear(0xb4))),
-        width: 1.0,
-        hidden: HiddenLines::Removed,
-    };
-    (grid, style)
+    if let Some(axes) = &figure.axes {
+        draw_axes(color, Some(depth), &projector, axes)?;
+    }
+    Ok(())
 }
 
 /// Near-plane clipping makes a camera inside the mesh render correctly, but the
@@ -257,6 +255,7 @@ fn write_outputs(args: &RenderArgs, output: &Path, rendered: &Rendered) -> anyho
 
 fn render_scene(args: &RenderArgs, given: &dyn Fn(&str) -> bool) -> anyhow::Result<ExitCode> {
     let mut scene = Scene::load(&args.input)?;
+    let fit = given("fit");
     let mut settings = *scene.settings();
     if given("size") {
         (settings.width, settings.height) = args.view.size;
@@ -271,6 +270,7 @@ fn render_scene(args: &RenderArgs, given: &dyn Fn(&str) -> bool) -> anyhow::Resu
         settings.cull = args.view.cull;
     }
     scene.set_settings(settings);
+    args.figure.apply_to_scene(&mut scene, fit)?;
 
     let range = match &args.range {
         Some(text) => parse_range(text)?,

@@ -17,6 +17,8 @@ use crate::overlay::{
 };
 use crate::raster::DepthBuffer;
 
+pub use super::figure_camera::{FIT_SHARE, fitted as fit_camera_to_points};
+
 /// Whether a figure is drawn in perspective space or flat.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum FigureMode {

@@ -176,28 +176,64 @@ fn figure_points(shape: &FigureShape) -> Vec<Vec3> {
     }
 }
 
-/// `camera` moved (same direction and up) so that `points` fit; `None` without points.
-pub(crate) fn fitted(camera: &Camera, points: &[Vec3], aspect: f32) -> Option<Camera> {
+/// `camera` moved (same direction and up) so that `points` fit, as the module
+/// describes; `None` without points or with a degenerate camera.
+///
+/// ```
+/// use gimbal::camera::{Camera, Projection};
+/// use gimbal::scene::figure::fit_camera_to_points;
+/// use glam::Vec3;
+/// let camera = Camera { eye: Vec3::new(0.0, 0.0, 50.0), target: Vec3::ZERO, up: Vec3::Y,
+///     projection: Projection::Orthographic { height: 1.0, near: 0.1, far: 100.0 } };
+/// let fitted = fit_camera_to_points(&camera, &[Vec3::new(-2.0, -1.0, 0.0), Vec3::new(2.0, 1.0, 0.0)], 1.0).unwrap();
+/// // 4 units wide on a square image: the height holds 4 / 0.85.
+/// let Projection::Orthographic { height, .. } = fitted.projection else { panic!() };
+/// assert!((height - 4.0 / 0.85).abs() < 1e-5);
+/// ```
+pub fn fitted(camera: &Camera, points: &[Vec3], aspect: f32) -> Option<Camera> {
     let (first, rest) = points.split_first()?;
     let (min, max) = rest.iter().fold((*first, *first), |(lo, hi), &p| (lo.min(p), hi.max(p)));
-    let centre = (min + max) * 0.5;
     let back = (camera.eye - camera.target).try_normalize()?;
     let right = camera.up.cross(back).try_normalize()?;
     let up = back.cross(right);
-    let local: Vec<Vec3> = points
+    // Room in front of the nearest point for the near plane, whatever the content's size.
+    let pad = ((max - min).length() * 0.05).max(1e-3);
+    let mut centre = (min + max) * 0.5;
+    // A few rounds of centring: the first distance is for the box centre; each round
+    // moves the centre sideways to the middle of what the image shows, so the
+    // margins come out even (perspective makes the near side of a box look bigger).
+    for _ in 0..CENTRING_ROUNDS {
+        let (distance, projection) =
+            fit_distance(camera.projection, &basis_coords(points, centre, right, up, back), aspect, pad);
+        let shift = screen_middle(projection, &basis_coords(points, centre, right, up, back), distance);
+        centre += right * shift.x + up * shift.y;
+    }
+    let local = basis_coords(points, centre, right, up, back);
+    let (distance, projection) = fit_distance(camera.projection, &local, aspect, pad);
+    Some(Camera { eye: centre + back * distance, target: centre, up: camera.up, projection })
+}
+
+/// Rounds of re-centring in [`fitted`].
+const CENTRING_ROUNDS: usize = 3;
+
+/// The points in the camera basis about `centre`: (right, up, back).
+fn basis_coords(points: &[Vec3], centre: Vec3, right: Vec3, up: Vec3, back: Vec3) -> Vec<Vec3> {
+    points
         .iter()
         .map(|&p| {
             let d = p - centre;
             Vec3::new(d.dot(right), d.dot(up), d.dot(back))
         })
-        .collect();
+        .collect()
+}
+
+/// The eye distance (along `back` from the centre) and the projection that hold every point.
+fn fit_distance(projection: Projection, local: &[Vec3], aspect: f32, pad: f32) -> (f32, Projection) {
     let (z_min, z_max) = local.iter().fold((0.0_f32, 0.0_f32), |(lo, hi), p| (lo.min(p.z), hi.max(p.z)));
-    // Room in front of the nearest point for the near plane, whatever the content's size.
-    let pad = ((max - min).length() * 0.05).max(1e-3);
-    let (distance, projection) = match camera.projection {
+    match projection {
         Projection::Perspective { fovy, .. } => {
             let tan_y = trig::tan(fovy * 0.5) * FIT_SHARE;
-            let tan_x = trig::tan(fovy * 0.5) * aspect * FIT_SHARE;
+            let tan_x = tan_y * aspect;
             let needed = local
                 .iter()
                 .map(|p| p.z + (p.x.abs() / tan_x).max(p.y.abs() / tan_y))
@@ -212,6 +248,18 @@ pub(crate) fn fitted(camera: &Camera, points: &[Vec3], aspect: f32) -> Option<Ca
             let distance = z_max + 2.0 * pad;
             (distance, Projection::Orthographic { height, near: pad, far: distance - z_min + pad })
         }
+    }
+}
+
+/// How far (right, up, in world units at the centre's depth) the middle of the
+/// points' image lies from the image centre.
+fn screen_middle(projection: Projection, local: &[Vec3], distance: f32) -> glam::Vec2 {
+    let on_screen = |p: &Vec3| match projection {
+        // Tangents of the angle off the view axis, scaled back to the centre's depth.
+        Projection::Perspective { .. } => glam::Vec2::new(p.x, p.y) / (distance - p.z) * distance,
+        Projection::Orthographic { .. } => glam::Vec2::new(p.x, p.y),
     };
-    Some(Camera { eye: centre + back * distance, target: centre, up: camera.up, projection })
+    let Some(first) = local.first().map(on_screen) else { return glam::Vec2::ZERO };
+    let (lo, hi) = local.iter().map(on_screen).fold((first, first), |(lo, hi), s| (lo.min(s), hi.max(s)));
+    (lo + hi) * 0.5
 }
