@@ -418,3 +418,27 @@ fn render_flags_scale_theme_and_transparent_apply_to_a_scene() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(!Path::new(&out("x.png")).exists());
 }
+
+/// The ```toml blocks of the docs' "Figure primitives" section.
+fn documented_figures() -> Vec<String> {
+    let docs = include_str!("../docs/scene-format.md");
+    let start = docs.find("## Figure primitives").expect("the section exists");
+    let section = &docs[start..];
+    let section = &section[..section[3..].find("\n## ").map_or(section.len(), |end| end + 3)];
+    section.split("```toml\n").skip(1).filter_map(|block| block.split("```").next()).map(str::to_owned).collect()
+}
+
+#[test]
+fn every_figure_primitive_example_in_the_docs_renders_something() {
+    let examples = documented_figures();
+    assert!(examples.len() >= 6, "found {} examples", examples.len());
+    for example in examples {
+        let scene = Scene::parse("docs.toml", &example).unwrap_or_else(|e| panic!("{e}\n{example}"));
+        let image = scene.render(0).unwrap().color;
+        let first = image.pixels()[0];
+        assert!(image.pixels().iter().any(|&p| p != first), "blank image for\n{example}");
+        // Every documented figure is framed: nothing touches the border.
+        let background = [first.red(), first.green(), first.blue()];
+        assert!(border_is_clear(&image, background), "touches the border:\n{example}");
+    }
+}
