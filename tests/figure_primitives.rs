@@ -425,7 +425,12 @@ fn documented_figures() -> Vec<String> {
     let start = docs.find("## Figure primitives").expect("the section exists");
     let section = &docs[start..];
     let section = &section[..section[3..].find("\n## ").map_or(section.len(), |end| end + 3)];
-    section.split("```toml\n").skip(1).filter_map(|block| block.split("```").next()).map(str::to_owned).collect()
+    section
+        .split("```toml\n")
+        .skip(1)
+        .filter_map(|block| block.split("```").next())
+        .map(str::to_owned)
+        .collect()
 }
 
 #[test]
