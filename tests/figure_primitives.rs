@@ -447,3 +447,44 @@ fn every_figure_primitive_example_in_the_docs_renders_something() {
         assert!(border_is_clear(&image, background), "touches the border:\n{example}");
     }
 }
+
+#[test]
+fn translucent_figures_are_byte_identical_on_one_thread_and_many() {
+    let source = r##"
+[output]
+size = [200, 150]
+background = "#ffffff"
+[camera]
+eye = [3, 2, 5]
+fit = true
+[[object]]
+name = "f"
+primitive = "letter_f"
+color = "#e07a2fcc"
+[[object]]
+name = "box"
+primitive = "cube"
+transform = ["scale 0.4", "translate 0 0 -1.5"]
+[[plane]]
+plane = "xy"
+size = [3, 3]
+[[ghost]]
+object = "f"
+transform = ["rotate-y 60deg"]
+[[arc]]
+from = [1, 0, 0]
+to = [0, 0, -1]
+radius = 1.8
+dash = "dashed"
+"##;
+    let scene = Scene::parse("threads.toml", source).unwrap();
+    let on = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| scene.render(0).unwrap().color)
+    };
+    let single = on(1);
+    assert_eq!(single.data(), on(4).data());
+    // The translucent pass really ran: an opaque F gives another picture.
+    let opaque = Scene::parse("threads.toml", &source.replace("#e07a2fcc", "#e07a2f")).unwrap();
+    assert_ne!(single.data(), opaque.render(0).unwrap().color.data());
+}

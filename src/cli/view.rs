@@ -50,7 +50,8 @@ pub struct ViewArgs {
     #[arg(long, value_name = "F", value_parser = values::positive)]
     pub far: Option<f32>,
 
-    /// Scale and move the mesh into the unit box centred at the origin first.
+    /// Meshes: scale and move the mesh into the unit box centred at the origin first.
+    /// Scenes: move the camera so every object and overlay fits (as `[camera] fit = true`).
     #[arg(long)]
     pub fit: bool,
 
