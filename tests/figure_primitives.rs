@@ -488,3 +488,87 @@ dash = "dashed"
     let opaque = Scene::parse("threads.toml", &source.replace("#e07a2fcc", "#e07a2f")).unwrap();
     assert_ne!(single.data(), opaque.render(0).unwrap().color.data());
 }
+
+#[test]
+fn render_mesh_with_axes_and_grid_frames_both() {
+    let dir = tempfile::tempdir().unwrap();
+    let mesh = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/meshes/airplane.obj");
+    let out = dir.path().join("plane.png");
+    let run = |extra: &[&str]| {
+        let args = [
+            &[
+                "render",
+                mesh.to_str().unwrap(),
+                "-o",
+                out.to_str().unwrap(),
+                "--size",
+                "240x180",
+                "--background",
+                "#ffffff",
+            ],
+            extra,
+        ]
+        .concat();
+        let output = gimbal(&args);
+        assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+        let image = image::open(&out).unwrap().to_rgba8();
+        let (w, h) = image.dimensions();
+        let border =
+            (0..w).flat_map(|x| [(x, 0), (x, h - 1)]).chain((0..h).flat_map(|y| [(0, y), (w - 1, y)]));
+        let clear = border.into_iter().all(|(x, y)| image.get_pixel(x, y).0 == [255, 255, 255, 255]);
+        let grey_lines =
+            image.pixels().filter(|p| p.0[0] == p.0[1] && p.0[1] == p.0[2] && p.0[0] < 240).count();
+        (clear, grey_lines)
+    };
+    let (clear, grid_pixels) = run(&["--axes", "--grid"]);
+    assert!(clear, "the axes and the grid stay inside the image");
+    // A finer fixed spacing draws more grid lines, still inside.
+    let (clear_fine, fine_pixels) = run(&["--axes", "--grid", "--grid-spacing", "0.25"]);
+    assert!(clear_fine);
+    assert!(fine_pixels > grid_pixels * 3 / 2, "{fine_pixels} vs {grid_pixels}");
+}
+
+#[test]
+fn a_ghost_at_an_animation_frame_shows_that_frames_pose() {
+    // 160 pixels for 8 units, the origin at (80, 80). The track moves the box in its
+    // own frame, inside its `scale 0.5`: its centre goes from x = −1 to x = 1.
+    let source = r##"
+[output]
+size = [160, 160]
+background = "#ffffff"
+ssaa = 1
+[camera]
+ortho = 8
+[figure]
+mode = "2d"
+[[object]]
+name = "box"
+primitive = "cube"
+shading = "unlit"
+color = "#000000"
+transform = ["scale 0.5"]
+[[ghost]]
+object = "box"
+frame = 0
+style = "dashed"
+width = 2
+[animation]
+frames = 3
+[[animation.track]]
+target = "box"
+property = "translation"
+keys = [{ frame = 0, value = [-2, 0, 0] }, { frame = 2, value = [2, 0, 0] }]
+"##;
+    let scene = Scene::parse("ghost.toml", source).unwrap();
+    let last = scene.render(2).unwrap().color;
+    // The box at frame 2 covers x 0.5..1.5: pixels 90..110.
+    assert_eq!(rgb(&last, 100, 80), [0; 3]);
+    assert_eq!(rgb(&last, 60, 80), [255; 3], "no box where the ghost is");
+    // Its frame-0 ghost is the outline of x −1.5..−0.5, y −0.5..0.5: the left edge is the
+    // boundary of columns 49 and 50, dashed (4 widths on, 3 off), its inside empty.
+    let edge: Vec<bool> =
+        (70..90).map(|y| rgb(&last, 50, y)[0] < 128 || rgb(&last, 49, y)[0] < 128).collect();
+    assert!(edge.iter().filter(|&&d| d).count() >= 8 && edge.iter().any(|&d| !d), "a dashed edge: {edge:?}");
+    // At frame 0 the box itself is there.
+    assert_eq!(rgb(&scene.render(0).unwrap().color, 60, 80), [0; 3]);
+}
