@@ -10,7 +10,7 @@ use gimbal::mesh::Bounds;
 use gimbal::overlay::{Axes, Grid, HiddenLines, LineStyle, MAX_GRID_CELLS};
 use gimbal::raster::{Background, Frame};
 use gimbal::scene::Scene;
-use gimbal::scene::figure::{Theme, fit_camera_to_points};
+use gimbal::scene::figure::{Theme, fit_camera_to_points, themed_color};
 
 use super::values;
 use super::view::ViewArgs;
@@ -87,9 +87,9 @@ impl FigureArgs {
         Ok(())
     }
 
-    /// The ink of lines over a mesh: black, or near-white in the dark theme.
+    /// A line color as the theme draws it (the scene's rule: greys mirrored in the dark theme).
     pub fn ink(&self, light: Vec3) -> Vec3 {
-        if self.theme == Some(Theme::Dark) && light.max_element() < 0.1 { Vec3::splat(0.89) } else { light }
+        themed_color(LinearRgba::opaque(light), self.theme.unwrap_or_default()).rgb
     }
 }
 
@@ -115,9 +115,7 @@ impl MeshFigure {
         let grid = grid.then(|| {
             let (grid, mut style) = ground_grid(bounds, flags.grid_spacing);
             style.width *= scale;
-            if flags.theme == Some(Theme::Dark) {
-                style.color = LinearRgba::opaque(Vec3::splat(srgb8_to_linear(0x4a)));
-            }
+            style.color = LinearRgba::opaque(flags.ink(style.color.rgb));
             (grid, style)
         });
         Self { axes, grid }

@@ -18,6 +18,7 @@ use crate::overlay::{
 use crate::raster::DepthBuffer;
 
 pub use super::figure_camera::{FIT_SHARE, fitted as fit_camera_to_points};
+pub use super::figure_style::themed as themed_color;
 
 /// Whether a figure is drawn in perspective space or flat.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -36,7 +37,7 @@ pub enum Theme {
     /// Black ink on the scene's background.
     #[default]
     Light,
-    /// Near-white ink on a dark grey background.
+    /// A dark grey background; neutral greys mirrored, so black ink is near-white.
     Dark,
 }
 
@@ -169,8 +170,6 @@ impl Default for Figure {
     }
 }
 
-/// What [`Theme::Dark`] draws instead of the light theme's black ink (linear, about sRGB `#f2f2f2`).
-pub(crate) const DARK_INK: Vec3 = Vec3::new(0.89, 0.89, 0.89);
 /// The dark theme's background, sRGB `#202124`.
 pub(crate) const DARK_BACKGROUND: [u8; 3] = [0x20, 0x21, 0x24];
 

@@ -1,5 +1,5 @@
 //! A figure's theme and scale applied to what is drawn: line widths and dot sizes
-//! times the scale, the light theme's black ink turned near-white in the dark theme,
+//! times the scale, neutral greys mirrored in the dark theme (black ink near-white),
 //! and the image size and background of the output.
 //!
 //! The scene keeps the values as written; each frame draws styled copies, so
@@ -9,29 +9,35 @@
 use glam::Vec3;
 
 use super::Scene;
-use super::figure::{DARK_BACKGROUND, DARK_INK, FigureOverlay, FigureShape, Theme};
+use super::figure::{DARK_BACKGROUND, FigureOverlay, FigureShape, Theme};
 use super::overlays::{OverlayShape, SceneOverlay};
-use crate::color::{LinearRgba, srgb8_to_linear};
+use crate::color::{LinearRgba, linear_to_srgb8, srgb8_to_linear};
 use crate::overlay::LineStyle;
 use crate::raster::{Background, Settings};
 
-/// The ground grid's light grey (`#b4b4b4`) and the darker grey the dark theme draws it in (`#4a4a4a`).
-const LIGHT_GRID: u8 = 0xb4;
-const DARK_GRID: u8 = 0x4a;
+/// The lightest grey the dark theme draws, sRGB `#f2f2f2`: its ink, a touch softer than white.
+const DARK_INK_CODE: u8 = 0xf2;
 
-/// `color` as the theme draws it: in the dark theme black becomes near-white and
-/// the grid's light grey a dark grey; everything else is kept.
-pub(crate) fn themed(color: LinearRgba, theme: Theme) -> LinearRgba {
-    if theme == Theme::Light {
+/// `color` as the theme draws it. In the dark theme a neutral grey (red, green
+/// and blue equal) is mirrored in sRGB, code `c` becoming `255 − c` (at most
+/// `#f2f2f2`): black ink turns near-white, a dark grey light, the grid's light
+/// grey dark. Colored lines are kept.
+///
+/// ```
+/// use gimbal::color::LinearRgba;
+/// use gimbal::scene::figure::{Theme, themed_color};
+/// let black = LinearRgba::opaque(glam::Vec3::ZERO);
+/// let ink = themed_color(black, Theme::Dark);
+/// assert_eq!(gimbal::color::linear_to_srgb8(ink.rgb.x), 0xf2);
+/// assert_eq!(themed_color(black, Theme::Light), black);
+/// ```
+pub fn themed(color: LinearRgba, theme: Theme) -> LinearRgba {
+    let LinearRgba { rgb, alpha } = color;
+    if theme == Theme::Light || rgb.x != rgb.y || rgb.y != rgb.z {
         return color;
     }
-    if color.rgb == Vec3::ZERO {
-        LinearRgba { rgb: DARK_INK, alpha: color.alpha }
-    } else if color.rgb == Vec3::splat(srgb8_to_linear(LIGHT_GRID)) {
-        LinearRgba { rgb: Vec3::splat(srgb8_to_linear(DARK_GRID)), alpha: color.alpha }
-    } else {
-        color
-    }
+    let mirrored = (255 - linear_to_srgb8(rgb.x)).min(DARK_INK_CODE);
+    LinearRgba { rgb: Vec3::splat(srgb8_to_linear(mirrored)), alpha }
 }
 
 /// `style` scaled and themed.
