@@ -376,6 +376,13 @@ fn bad_figure_keys_name_their_place() {
         ("[figure]\ntheme = \"sepia\"\n", "theme must be", 2),
         ("[[ghost]]\nobject = \"nobody\"\n", "no object named", 2),
         ("[[axes]]\nshow = \"xq\"\n", "show lists the axes", 2),
+        (
+            "[[object]]\nname = \"f\"\nprimitive = \"cube\"\n[[ghost]]\nobject = \"f\"\nframe = 3\n",
+            "out of range",
+            6,
+        ),
+        ("[output]\nsize = [2000, 100]\n[figure]\nscale = 10\n", "at most 16384", 4),
+        ("[[arc]]\nfrom = [1, 0, 0]\nto = [0, 1, 0]\nradius = -1\n", "must be > 0", 4),
     ];
     for (source, expected, line) in cases {
         let message = Scene::parse("bad.toml", source).unwrap_err().to_string();

@@ -74,6 +74,7 @@ pub(super) fn figure(
     raw: &SceneFile,
     objects: &[SceneObject],
     frames: u32,
+    size: [u32; 2],
 ) -> Result<Figure, SceneError> {
     let spec = raw.figure.as_ref().map(|f| f.get_ref());
     let mode = match spec.and_then(|f| f.mode.as_ref()) {
@@ -98,6 +99,15 @@ pub(super) fn figure(
                 return Err(
                     ctx.error(s.span(), format!("scale must be within 0..={MAX_SCALE} (and > 0), got {x}"))
                 );
+            }
+            let largest = size[0].max(size[1]) as f32 * x;
+            if largest > super::MAX_SIDE as f32 {
+                let message = format!(
+                    "scale {x} makes the image's {}-pixel side {largest}; each side must be at most {}",
+                    size[0].max(size[1]),
+                    super::MAX_SIDE
+                );
+                return Err(ctx.error(s.span(), message));
             }
             x
         }

@@ -67,7 +67,7 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
         )?;
     }
     let frame_count = animation.as_ref().map_or(1, |a| a.frames);
-    let figure = figure::figure(&ctx, &raw, &objects, frame_count)?;
+    let figure = figure::figure(&ctx, &raw, &objects, frame_count, [settings.width, settings.height])?;
     let golden = raw.golden.as_ref().map(|g| golden(&ctx, g, frame_count)).transpose()?.unwrap_or_default();
     let mut scene = Scene {
         golden,
