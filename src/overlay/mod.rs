@@ -1,5 +1,6 @@
 //! 2D vector drawing over a rendered frame with tiny-skia: wireframes, axes,
-//! arrows, grids and polylines.
+//! arrows, grids in any plane, polylines, dots ([`draw_dot`]) and angle arcs
+//! ([`draw_arc`]), each solid, dashed or dotted ([`LinePattern`]).
 //!
 //! Every drawing here starts in 3D: points go through a matrix into clip space
 //! ([`Projector`]), each segment is clipped against the near and far planes
