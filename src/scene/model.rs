@@ -9,6 +9,7 @@
 use serde::Deserialize;
 use toml::Spanned;
 
+pub use super::figure_model::{ArcSpec, FigureSpec, GhostSpec, PlaneSpec, PointSpec};
 use crate::overlay::HiddenLines;
 use crate::raster::{Cull, Shading};
 use crate::scene::animation::{Interpolation, Timing};
@@ -44,6 +45,20 @@ pub struct SceneFile {
     /// `[[path]]` figure overlays (polylines).
     #[serde(default, rename = "path")]
     pub paths: Vec<Spanned<PathSpec>>,
+    /// `[[point]]` dots.
+    #[serde(default, rename = "point")]
+    pub points: Vec<Spanned<PointSpec>>,
+    /// `[[arc]]` angle arcs.
+    #[serde(default, rename = "arc")]
+    pub arcs: Vec<Spanned<ArcSpec>>,
+    /// `[[plane]]` translucent rectangles.
+    #[serde(default, rename = "plane")]
+    pub planes: Vec<Spanned<PlaneSpec>>,
+    /// `[[ghost]]` other poses of objects.
+    #[serde(default, rename = "ghost")]
+    pub ghosts: Vec<Spanned<GhostSpec>>,
+    /// `[figure]`: 2D mode, theme, scale.
+    pub figure: Option<Spanned<FigureSpec>>,
 }
 
 /// One `[[axes]]`: X, Y and Z arrows (red, green, blue) of the world or of an object's frame.
@@ -60,6 +75,10 @@ pub struct AxesSpec {
     pub width: Option<Spanned<f32>>,
     /// Parts behind the surfaces (default `"dashed"`).
     pub hidden: Option<HiddenLines>,
+    /// Which arrows: any of `x`, `y`, `z`, as `"xy"` (default `"xyz"`, `"xy"` in a 2D figure).
+    pub show: Option<Spanned<String>>,
+    /// `"solid"` (default), `"dashed"` or `"dotted"`.
+    pub dash: Option<Spanned<String>>,
 }
 
 /// One `[[arrow]]`: an arrow from `from` to `to`.
@@ -78,6 +97,8 @@ pub struct ArrowSpec {
     pub width: Option<Spanned<f32>>,
     /// Parts behind the surfaces (default `"dashed"`).
     pub hidden: Option<HiddenLines>,
+    /// `"solid"` (default), `"dashed"` or `"dotted"`.
+    pub dash: Option<Spanned<String>>,
 }
 
 /// `[grid]`: a ground grid on the plane y = `height`, centred on the world's y axis.
@@ -96,6 +117,12 @@ pub struct GridSpec {
     pub width: Option<Spanned<f32>>,
     /// Parts behind the surfaces (default `"removed"`).
     pub hidden: Option<HiddenLines>,
+    /// `"xz"` (default, the ground), `"xy"` or `"yz"`; `height` moves it along the third axis.
+    pub plane: Option<Spanned<String>>,
+    /// The object whose local frame the grid lies in; the world's when absent.
+    pub object: Option<Spanned<String>>,
+    /// `"solid"` (default), `"dashed"` or `"dotted"`.
+    pub dash: Option<Spanned<String>>,
 }
 
 /// One `[[path]]`: a polyline through `points`.
@@ -115,6 +142,8 @@ pub struct PathSpec {
     pub width: Option<Spanned<f32>>,
     /// Parts behind the surfaces (default `"dashed"`).
     pub hidden: Option<HiddenLines>,
+    /// `"solid"` (default), `"dashed"` or `"dotted"`.
+    pub dash: Option<Spanned<String>>,
 }
 
 /// `[golden]`.
@@ -185,6 +214,10 @@ pub struct CameraSpec {
     /// Far clip distance.
     #[serde(default = "default_far")]
     pub far: Spanned<f32>,
+    /// Move the eye along its view direction (and size an orthographic view) so
+    /// every object and overlay fits the image.
+    #[serde(default)]
+    pub fit: bool,
 }
 
 impl Default for CameraSpec {
@@ -197,6 +230,7 @@ impl Default for CameraSpec {
             ortho: None,
             near: default_near(),
             far: default_far(),
+            fit: false,
         }
     }
 }

@@ -8,6 +8,7 @@ mod raster_support;
 mod cli_matrix;
 mod cli_render;
 mod docs_examples;
+mod figure_primitives;
 mod golden_cli;
 mod golden_cli_scenes;
 mod golden_diff;
