@@ -86,8 +86,9 @@ impl Texture {
     /// ```
     pub fn load(path: &std::path::Path) -> Result<Texture, TextureError> {
         let error = |source| TextureError::Load { path: path.to_path_buf(), source };
-        let image = image::ImageReader::open(path)
-            .map_err(|e| error(image::ImageError::IoError(e)))?
+        let bytes = crate::input_file::read_limited(path, crate::input_file::MAX_IMAGE_BYTES)
+            .map_err(|e| error(image::ImageError::IoError(e)))?;
+        let image = image::ImageReader::new(std::io::Cursor::new(bytes))
             .with_guessed_format()
             .map_err(|e| error(image::ImageError::IoError(e)))?
             .decode()

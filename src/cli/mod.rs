@@ -7,6 +7,7 @@ mod golden;
 mod golden_scenes;
 mod matrix;
 mod render;
+mod render_outputs;
 mod values;
 mod view;
 

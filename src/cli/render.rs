@@ -6,11 +6,8 @@ use std::process::ExitCode;
 
 use anyhow::{Context, bail};
 use clap::parser::ValueSource;
-use tiny_skia::Pixmap;
 
-use gimbal::atomic_write::write_atomically;
 use gimbal::color::{LinearRgba, srgb8_to_linear};
-use gimbal::encode;
 use gimbal::mesh::Bounds;
 use gimbal::mesh::{LoadOptions, Mesh};
 use gimbal::overlay::{
@@ -19,10 +16,11 @@ use gimbal::overlay::{
 };
 use gimbal::pipeline::{self, Options, Raster, Surfaces, Wireframe};
 use gimbal::raster::Frame;
-use gimbal::raster::{Rendered, depth_image};
+use gimbal::raster::Rendered;
 use gimbal::scene::{Scene, parse_range};
 use glam::Vec3;
 
+use super::render_outputs::{self, Outputs};
 use super::view::ViewArgs;
 
 /// Arguments of `gimbal render`.
@@ -167,17 +165,19 @@ fn overlay_options(args: &RenderArgs, items: Vec<usize>) -> Options {
 }
 
 fn render_mesh(args: &RenderArgs) -> anyhow::Result<ExitCode> {
-    let output = output_path(args)?;
+    output_path(args)?;
     let (mesh, report) = Mesh::load_obj_with(&args.input, &LoadOptions::default())?;
     for warning in &report.warnings {
         eprintln!("warning: {warning}");
     }
+    let mut outputs = Outputs::open(args, &render_outputs::plan(args, &report.files))?;
     let frame = args.view.frame(&mesh)?;
     warn_if_camera_inside(&mesh, &frame);
     let options = overlay_options(args, vec![0]);
     let mut rendered = args.view.thread_pool()?.install(|| pipeline::render_frame(&frame, &options))?;
     draw_mesh_figure(args, &frame, &mut rendered)?;
-    write_outputs(args, output, &rendered)?;
+    outputs.write_still(&rendered)?;
+    outputs.commit()?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -246,15 +246,6 @@ fn warn_if_camera_inside(mesh: &Mesh, frame: &gimbal::raster::Frame) {
     }
 }
 
-fn write_outputs(args: &RenderArgs, output: &Path, rendered: &Rendered) -> anyhow::Result<()> {
-    encode::write_png(output, &rendered.color)?;
-    if let Some(depth_path) = &args.depth_out {
-        let bytes = depth_image::encode_png(&rendered.depth).context("encoding the depth image")?;
-        write_atomically(depth_path, &bytes)?;
-    }
-    Ok(())
-}
-
 fn render_scene(args: &RenderArgs, given: &dyn Fn(&str) -> bool) -> anyhow::Result<ExitCode> {
     let mut scene = Scene::load(&args.input)?;
     let mut settings = *scene.settings();
@@ -276,62 +267,26 @@ fn render_scene(args: &RenderArgs, given: &dyn Fn(&str) -> bool) -> anyhow::Resu
         Some(text) => parse_range(text)?,
         None => 0..scene.frame_count(),
     };
-    let animated = args.frames.is_some() || args.gif.is_some() || args.apng.is_some() || args.sheet.is_some();
+    let animated = Outputs::wants_every_frame(args);
     if !animated && args.output.is_none() {
         bail!("no output: give -o OUT.png, or --frames DIR, --gif, --apng or --sheet for an animation");
     }
-    let options = overlay_options(args, (0..scene.drawn_object_count()).collect());
+    gimbal::scene::check_range(&range, scene.frame_count())?;
     let pool = args.view.thread_pool()?;
-    let frames = pool.install(|| render_scene_frames(&scene, range.clone(), &options))?;
-
-    if let Some(output) = &args.output {
-        write_outputs(args, output, &frames.first_rendered)?;
-    }
-    let fps = scene.fps();
-    if let Some(dir) = &args.frames {
-        std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-        let paths = encode::write_frames(dir, range.start, &frames.images)?;
-        eprintln!("wrote {} frames to {}", paths.len(), dir.display());
-    }
-    if let Some(path) = &args.gif {
-        encode::write_gif(path, &frames.images, fps)?;
-    }
-    if let Some(path) = &args.apng {
-        encode::write_apng(path, &frames.images, fps)?;
-    }
-    if let Some(path) = &args.sheet {
-        let labels: Vec<u32> = range.clone().collect();
-        let columns = (frames.images.len() as f64).sqrt().ceil() as u32;
-        encode::write_png(path, &encode::contact_sheet(&frames.images, &labels, columns.max(1))?)?;
+    let mut outputs = Outputs::open(args, &render_outputs::plan(args, scene.input_files()))?;
+    let options = overlay_options(args, (0..scene.drawn_object_count()).collect());
+    // `-o` alone needs only the first frame of the range.
+    let range = if animated { range } else { range.start..range.start.saturating_add(1) };
+    let progress = progress_bar(range.len() as u64);
+    pool.install(|| {
+        let render = |index| Ok(scene.render_with(index, &options)?);
+        outputs.write_animation(range, scene.fps(), render, || progress.inc(1))
+    })?;
+    progress.finish_and_clear();
+    if let Some((dir, count)) = outputs.commit()? {
+        eprintln!("wrote {count} frames to {}", dir.display());
     }
     Ok(ExitCode::SUCCESS)
-}
-
-/// The rendered frames of a range: every color image, and the first frame whole
-/// (color and depth) for `-o` and `--depth-out`.
-struct SceneFrames {
-    images: Vec<Pixmap>,
-    first_rendered: Rendered,
-}
-
-fn render_scene_frames(
-    scene: &Scene,
-    range: std::ops::Range<u32>,
-    options: &Options,
-) -> anyhow::Result<SceneFrames> {
-    gimbal::scene::check_range(&range, scene.frame_count())?;
-    let progress = progress_bar(range.len() as u64);
-    let mut images = Vec::with_capacity(range.len());
-    let mut first_rendered = None;
-    for index in range {
-        let rendered = scene.render_with(index, options)?;
-        images.push(rendered.color.clone());
-        first_rendered.get_or_insert(rendered);
-        progress.inc(1);
-    }
-    progress.finish_and_clear();
-    let first_rendered = first_rendered.context("the frame range is empty")?;
-    Ok(SceneFrames { images, first_rendered })
 }
 
 /// A progress bar on a terminal for multi-frame renders; silent otherwise.

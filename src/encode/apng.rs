@@ -1,6 +1,7 @@
 //! Animated PNG through the png crate's APNG support: lossless, with full
 //! alpha, every frame stored whole (no frame-difference tricks to go wrong).
 
+use std::io::Write;
 use std::path::Path;
 
 use png::{BitDepth, BlendOp, ColorType, DisposeOp, Encoder, SrgbRenderingIntent};
@@ -20,14 +21,45 @@ use crate::atomic_write::write_atomically;
 /// ```
 pub fn encode_apng(frames: &[Pixmap], fps: f32) -> Result<Vec<u8>, EncodeError> {
     let (width, height) = check_frames(frames)?;
-    check_fps(fps)?;
-    let format_error = |e: png::EncodingError| EncodeError::Format { format: "APNG", message: e.to_string() };
     let count = u32::try_from(frames.len())
         .map_err(|_| EncodeError::Format { format: "APNG", message: "too many frames".into() })?;
-    let (numerator, denominator) = frame_delay(fps);
     let mut bytes = Vec::new();
-    {
-        let mut encoder = Encoder::new(&mut bytes, width, height);
+    let mut stream = ApngStream::new(&mut bytes, width, height, count, fps)?;
+    for frame in frames {
+        stream.add(frame)?;
+    }
+    stream.finish()?;
+    Ok(bytes)
+}
+
+/// A looping APNG of a known number of frames, written frame by frame so an
+/// animation of any length takes the memory of one frame.
+///
+/// ```
+/// let frame = tiny_skia::Pixmap::new(4, 3).unwrap();
+/// let mut bytes = Vec::new();
+/// let mut apng = gimbal::encode::apng::ApngStream::new(&mut bytes, 4, 3, 2, 24.0).unwrap();
+/// apng.add(&frame).unwrap();
+/// apng.add(&frame).unwrap();
+/// apng.finish().unwrap();
+/// assert_eq!(bytes, gimbal::encode::encode_apng(&[frame.clone(), frame], 24.0).unwrap());
+/// ```
+pub struct ApngStream<W: Write> {
+    writer: png::Writer<W>,
+    width: u32,
+    height: u32,
+    added: usize,
+}
+
+impl<W: Write> ApngStream<W> {
+    /// Starts an APNG of `count` frames of `width`×`height` at `fps` in `out`.
+    pub fn new(out: W, width: u32, height: u32, count: u32, fps: f32) -> Result<Self, EncodeError> {
+        check_fps(fps)?;
+        if count == 0 {
+            return Err(EncodeError::NoFrames);
+        }
+        let (numerator, denominator) = frame_delay(fps);
+        let mut encoder = Encoder::new(out, width, height);
         encoder.set_color(ColorType::Rgba);
         encoder.set_depth(BitDepth::Eight);
         encoder.set_source_srgb(SrgbRenderingIntent::Perceptual);
@@ -35,13 +67,34 @@ pub fn encode_apng(frames: &[Pixmap], fps: f32) -> Result<Vec<u8>, EncodeError> 
         encoder.set_frame_delay(numerator, denominator).map_err(format_error)?;
         encoder.set_dispose_op(DisposeOp::Background).map_err(format_error)?;
         encoder.set_blend_op(BlendOp::Source).map_err(format_error)?;
-        let mut writer = encoder.write_header().map_err(format_error)?;
-        for frame in frames {
-            writer.write_image_data(&straight_rgba(frame)).map_err(format_error)?;
-        }
-        writer.finish().map_err(format_error)?;
+        let writer = encoder.write_header().map_err(format_error)?;
+        Ok(ApngStream { writer, width, height, added: 0 })
     }
-    Ok(bytes)
+
+    /// Encodes and writes the next frame.
+    pub fn add(&mut self, frame: &Pixmap) -> Result<(), EncodeError> {
+        if (frame.width(), frame.height()) != (self.width, self.height) {
+            return Err(EncodeError::SizeMismatch {
+                index: self.added,
+                width: frame.width(),
+                height: frame.height(),
+                expected_width: self.width,
+                expected_height: self.height,
+            });
+        }
+        self.writer.write_image_data(&straight_rgba(frame)).map_err(format_error)?;
+        self.added += 1;
+        Ok(())
+    }
+
+    /// Writes the end of the file; fails if fewer frames were added than announced.
+    pub fn finish(self) -> Result<(), EncodeError> {
+        self.writer.finish().map_err(format_error)
+    }
+}
+
+fn format_error(e: png::EncodingError) -> EncodeError {
+    EncodeError::Format { format: "APNG", message: e.to_string() }
 }
 
 /// Writes `frames` as a looping APNG at `fps`, atomically.

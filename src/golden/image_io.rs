@@ -49,13 +49,31 @@ pub enum ImageError {
 /// assert!(gimbal::golden::load_png(&dir.path().join("none.png")).is_err());
 /// ```
 pub fn load_png(path: &Path) -> Result<RgbaImage, ImageError> {
-    let bytes = std::fs::read(path).map_err(|source| match source.kind() {
-        std::io::ErrorKind::NotFound => ImageError::Missing { path: path.to_path_buf() },
-        _ => ImageError::Read { path: path.to_path_buf(), source },
-    })?;
-    let decoded = image::load_from_memory_with_format(&bytes, ImageFormat::Png)
-        .map_err(|source| ImageError::Decode { path: path.to_path_buf(), source })?;
+    let bytes =
+        crate::input_file::read_limited(path, crate::input_file::MAX_IMAGE_BYTES).map_err(|source| {
+            match source.kind() {
+                std::io::ErrorKind::NotFound if !path.is_symlink() => {
+                    ImageError::Missing { path: path.to_path_buf() }
+                }
+                _ => ImageError::Read { path: path.to_path_buf(), source },
+            }
+        })?;
+    let mut reader = image::ImageReader::with_format(std::io::Cursor::new(bytes), ImageFormat::Png);
+    reader.limits(decode_limits());
+    let decoded =
+        reader.decode().map_err(|source| ImageError::Decode { path: path.to_path_buf(), source })?;
     Ok(decoded.into_rgba8())
+}
+
+/// The decoder's memory limit: room for a 16-bit RGBA image of
+/// [`MAX_SIDE`](crate::raster::viewport::MAX_SIDE)² pixels, so anything gimbal
+/// can render (16384 × 16384) can be compared; the image crate's default of
+/// 512 MiB stops at about 11585².
+pub fn decode_limits() -> image::Limits {
+    let side = u64::from(crate::raster::viewport::MAX_SIDE);
+    let mut limits = image::Limits::default();
+    limits.max_alloc = Some(side * side * 8);
+    limits
 }
 
 /// Encodes straight RGBA8 as a well-compressed PNG (goldens live in the repository).

@@ -46,6 +46,8 @@ pub struct LoadReport {
     pub warnings: Vec<String>,
     /// Triangles of zero area, kept in the mesh.
     pub degenerate_triangles: usize,
+    /// Every file that was read: the OBJ, its MTL libraries and their textures.
+    pub files: Vec<PathBuf>,
 }
 
 /// Materials gathered while tobj calls back for each `mtllib`.
@@ -54,6 +56,8 @@ struct MaterialState {
     materials: Vec<Material>,
     warnings: Vec<String>,
     error: Option<MeshError>,
+    /// The libraries and textures read.
+    files: Vec<PathBuf>,
 }
 
 impl Mesh {
@@ -88,8 +92,8 @@ impl Mesh {
     /// assert!(report.warnings[0].contains("quad.obj:1"));
     /// ```
     pub fn load_obj_with(path: &Path, options: &LoadOptions) -> Result<(Mesh, LoadReport), MeshError> {
-        let bytes =
-            std::fs::read(path).map_err(|source| MeshError::Io { path: path.to_path_buf(), source })?;
+        let bytes = crate::input_file::read_limited(path, crate::input_file::MAX_OBJ_BYTES)
+            .map_err(|source| MeshError::Io { path: path.to_path_buf(), source })?;
         let line_error = |(line, problem)| MeshError::Line { path: path.to_path_buf(), line, problem };
         let text = scan::utf8(&bytes).map_err(line_error)?;
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
@@ -97,8 +101,10 @@ impl Mesh {
         if scan.triangles == 0 {
             return Err(MeshError::Empty { path: path.to_path_buf() });
         }
-        let (models, state) = parse_with_tobj(path, text, &scan)?;
-        let mut report = LoadReport { warnings: state.warnings, degenerate_triangles: 0 };
+        let (models, mut state) = parse_with_tobj(path, text, &scan)?;
+        let mut files = vec![path.to_path_buf()];
+        files.append(&mut state.files);
+        let mut report = LoadReport { warnings: state.warnings, degenerate_triangles: 0, files };
         warn_unknown_materials(path, &scan, &state.materials, &mut report.warnings);
         let mut mesh = assemble(path, models, state.materials, &mut report.warnings)?;
         apply_normal_mode(&mut mesh, options.normals, path, &mut report.warnings);
@@ -161,7 +167,7 @@ fn load_library(obj: &Path, line: usize, library: &Path, state: &mut MaterialSta
     if state.error.is_some() {
         return nothing();
     }
-    let bytes = match std::fs::read(library) {
+    let bytes = match crate::input_file::read_limited(library, crate::input_file::MAX_MTL_BYTES) {
         Ok(bytes) => bytes,
         Err(error) => {
             state.warnings.push(format!(
@@ -172,6 +178,7 @@ fn load_library(obj: &Path, line: usize, library: &Path, state: &mut MaterialSta
             return nothing();
         }
     };
+    state.files.push(library.to_path_buf());
     let checked = scan::utf8(&bytes)
         .map(|text| text.strip_prefix('\u{feff}').unwrap_or(text))
         .and_then(|text| scan::scan_mtl(text).map(|()| text));
@@ -186,7 +193,7 @@ fn load_library(obj: &Path, line: usize, library: &Path, state: &mut MaterialSta
         Ok((materials, names)) => {
             let folder = library.parent().unwrap_or(Path::new(""));
             for material in &materials {
-                let converted = convert_material(material, folder, library, &mut state.warnings);
+                let converted = convert_material(material, folder, library, state);
                 state.materials.push(converted);
             }
             Ok((materials, names))
@@ -203,7 +210,7 @@ fn convert_material(
     material: &tobj::Material,
     folder: &Path,
     library: &Path,
-    warnings: &mut Vec<String>,
+    state: &mut MaterialState,
 ) -> Material {
     let fallback = Material::default();
     let color = |value: Option<[f32; 3]>, default: Vec3| value.map_or(default, Vec3::from_array);
@@ -217,7 +224,7 @@ fn convert_material(
         diffuse_texture: material
             .diffuse_texture
             .as_deref()
-            .and_then(|name| load_texture(name, folder, library, &material.name, warnings).map(Arc::new)),
+            .and_then(|name| load_texture(name, folder, library, &material.name, state).map(Arc::new)),
     }
 }
 
@@ -227,8 +234,9 @@ fn load_texture(
     folder: &Path,
     library: &Path,
     material: &str,
-    warnings: &mut Vec<String>,
+    state: &mut MaterialState,
 ) -> Option<Texture> {
+    let warnings = &mut state.warnings;
     // `map_Kd -o 1 1 tex.png`: options are not supported; the file name comes last.
     let file = if name.starts_with('-') {
         warnings.push(format!("{}: map_Kd options of material `{material}` are ignored", library.display()));
@@ -238,7 +246,10 @@ fn load_texture(
     };
     let texture_path: PathBuf = folder.join(file);
     match Texture::load(&texture_path) {
-        Ok(texture) => Some(texture),
+        Ok(texture) => {
+            state.files.push(texture_path);
+            Some(texture)
+        }
         Err(error) => {
             warnings.push(format!(
                 "{}: material `{material}` is drawn without its map_Kd: {error}",

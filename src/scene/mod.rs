@@ -80,6 +80,8 @@ pub struct Scene {
     golden: GoldenSettings,
     /// `[[axes]]`, `[[arrow]]`, `[grid]` and `[[path]]`, in file order.
     overlays: Vec<overlays::SceneOverlay>,
+    /// The scene file and every mesh, library and texture file it read.
+    input_files: Vec<PathBuf>,
 }
 
 impl Scene {
@@ -102,6 +104,12 @@ impl Scene {
     /// The scene file.
     pub fn path(&self) -> &Path {
         &self.path
+    }
+
+    /// The scene file and every file its meshes were read from (OBJ, MTL,
+    /// textures): the files an output must not overwrite.
+    pub fn input_files(&self) -> &[PathBuf] {
+        &self.input_files
     }
 
     /// Frames in the scene: the animation's frame count, 1 for a still.

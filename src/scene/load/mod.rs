@@ -39,7 +39,7 @@ pub const MAX_FRAMES: u32 = 100_000;
 
 /// Reads and validates the scene file at `path`.
 pub(super) fn load(path: &Path) -> Result<Scene, SceneError> {
-    let source = std::fs::read_to_string(path)
+    let source = crate::input_file::read_text_limited(path, crate::input_file::MAX_SCENE_BYTES)
         .map_err(|source| SceneError::Read { path: path.to_path_buf(), source })?;
     parse(path, &source)
 }
@@ -76,6 +76,7 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
         objects,
         order,
         animation,
+        input_files: std::iter::once(path.to_path_buf()).chain(meshes.files).collect(),
         meshes: meshes.meshes,
         overlays,
     })

@@ -20,6 +20,8 @@ use crate::transform::op::Op;
 pub(super) struct MeshCache {
     pub(super) meshes: Vec<Mesh>,
     by_key: HashMap<String, usize>,
+    /// Every file the meshes were read from (OBJ, MTL, textures).
+    pub(super) files: Vec<PathBuf>,
 }
 
 impl MeshCache {
@@ -101,9 +103,18 @@ fn mesh_file(
     }
     let key =
         format!("file:{}", std::fs::canonicalize(&resolved).unwrap_or_else(|_| resolved.clone()).display());
-    meshes
-        .get_or_load(key, || Mesh::load_obj(&resolved).map_err(|e| e.to_string()))
-        .map_err(|e| ctx.error(path.span(), format!("object `{name}`: {e}")))
+    let mut files = Vec::new();
+    let load = || match Mesh::load_obj_with(&resolved, &crate::mesh::LoadOptions::default()) {
+        Ok((mesh, report)) => {
+            files = report.files;
+            Ok(mesh)
+        }
+        Err(error) => Err(error.to_string()),
+    };
+    let index =
+        meshes.get_or_load(key, load).map_err(|e| ctx.error(path.span(), format!("object `{name}`: {e}")))?;
+    meshes.files.append(&mut files);
+    Ok(index)
 }
 
 fn mesh_primitive(
