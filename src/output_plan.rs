@@ -128,6 +128,19 @@ fn is_character_device(_: &std::fs::Metadata) -> bool {
     false
 }
 
+/// Whether two paths name one file or folder (the same device and inode, or
+/// the same canonical path), following symbolic links.
+///
+/// ```
+/// let dir = tempfile::tempdir().unwrap();
+/// std::fs::create_dir(dir.path().join("a")).unwrap();
+/// assert!(gimbal::output_plan::same_file(&dir.path().join("a"), &dir.path().join("a/../a/")));
+/// assert!(!gimbal::output_plan::same_file(&dir.path().join("a"), dir.path()));
+/// ```
+pub fn same_file(a: &Path, b: &Path) -> bool {
+    FileId::of(a).same_file(&FileId::of(b))
+}
+
 #[derive(Debug)]
 struct Entry {
     label: String,
@@ -177,6 +190,7 @@ impl OutputPlan {
 
     /// Checks every destination and every pair of files; nothing is written.
     pub fn check(&self) -> Result<(), PlanError> {
+        self.check_overlaps()?;
         for output in &self.outputs {
             destination(&output.path)
                 .map_err(|source| PlanError::Destination { flag: output.label.clone(), source })?;
@@ -184,6 +198,11 @@ impl OutputPlan {
         for dir in &self.frame_dirs {
             check_frames_folder(dir)?;
         }
+        Ok(())
+    }
+
+    /// No output over an input, no two outputs on one file.
+    fn check_overlaps(&self) -> Result<(), PlanError> {
         let inputs: Vec<(&Entry, FileId)> = self.inputs.iter().map(|e| (e, FileId::of(&e.path))).collect();
         let outputs: Vec<(&Entry, FileId)> = self.outputs.iter().map(|e| (e, FileId::of(&e.path))).collect();
         for (i, (output, id)) in outputs.iter().enumerate() {

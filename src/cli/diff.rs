@@ -4,6 +4,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use gimbal::golden::{DiffStats, Limit, Tolerance, compare, diff_image, image_io::write_png, load_png};
+use gimbal::output_plan::OutputPlan;
 
 /// Exit code for "different", as `cmp` and `diff` use it.
 pub const DIFFERENT: u8 = 1;
@@ -87,6 +88,15 @@ pub fn trouble(message: impl std::fmt::Display) -> ExitCode {
 /// Runs `gimbal diff`.
 pub fn run(args: DiffArgs) -> anyhow::Result<ExitCode> {
     let tolerance = args.tolerance.tolerance();
+    if let Some(out) = &args.out {
+        let mut plan = OutputPlan::default();
+        plan.input("the expected image", &args.expected);
+        plan.input("the actual image", &args.actual);
+        plan.output("--out", out);
+        if let Err(error) = plan.check() {
+            return Ok(trouble(error));
+        }
+    }
     let expected = match load_png(&args.expected) {
         Ok(image) => image,
         Err(error) => return Ok(trouble(format_args!("expected image: {error}"))),

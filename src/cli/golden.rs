@@ -14,6 +14,7 @@ use gimbal::golden::{
     CaseName, CaseStatus, DirPairing, ImageError, Report, ReportCase, Tolerance, compare, diff_image,
     load_png, pair_dirs,
 };
+use gimbal::output_plan::same_file;
 use image::RgbaImage;
 
 use super::diff::{DIFFERENT, ToleranceArgs, trouble};
@@ -94,6 +95,9 @@ pub fn run(args: GoldenArgs) -> anyhow::Result<ExitCode> {
 }
 
 fn check(args: &CheckArgs) -> ExitCode {
+    if let Some(message) = report_over_inputs(args) {
+        return trouble(message);
+    }
     let pairing = match pair_dirs(&args.actual_dir, &args.golden_dir) {
         Ok(pairing) => pairing,
         Err(error) => return trouble(error),
@@ -116,6 +120,22 @@ fn check(args: &CheckArgs) -> ExitCode {
     println!("{}", report.summary_line());
     println!("report: {}", index.display());
     if report.has_failures() { ExitCode::from(DIFFERENT) } else { ExitCode::SUCCESS }
+}
+
+/// The report's folders (REPORT and its expected/, actual/ and diff/) must not
+/// be either folder under comparison: the report's copies would overwrite them.
+fn report_over_inputs(args: &CheckArgs) -> Option<String> {
+    let report_dirs = ["", "expected", "actual", "diff"].map(|sub| args.report.join(sub));
+    for (what, input) in [("ACTUAL_DIR", &args.actual_dir), ("GOLDEN_DIR", &args.golden_dir)] {
+        if let Some(dir) = report_dirs.iter().find(|dir| same_file(dir, input)) {
+            return Some(format!(
+                "--report {} would write into {} ({what}): refusing to overwrite the images under comparison; pick another report folder",
+                args.report.display(),
+                dir.display()
+            ));
+        }
+    }
+    None
 }
 
 /// Compares every pair and adds it to the report, printing the ones that did not pass.

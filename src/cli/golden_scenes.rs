@@ -64,7 +64,10 @@ pub fn run(args: &RunArgs) -> ExitCode {
     let filter = args.filter.as_ref().map_or(BlessMode::All, |f| BlessMode::Matching(vec![f.clone()]));
     let found = match scenes(&args.scenes, &filter) {
         Ok(found) if found.is_empty() => {
-            return trouble(format!("no scene in {} matches {:?}", args.scenes.display(), args.filter));
+            return trouble(match &args.filter {
+                Some(filter) => format!("no scene in {} matches `{filter}`", args.scenes.display()),
+                None => format!("no scene (NAME.toml) in {}", args.scenes.display()),
+            });
         }
         Ok(found) => found,
         Err(message) => return trouble(message),
