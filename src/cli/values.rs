@@ -41,6 +41,19 @@ pub fn size(text: &str) -> Result<(u32, u32), String> {
     Ok((side(w).ok_or_else(bad)?, side(h).ok_or_else(bad)?))
 }
 
+/// The most worker threads `--threads` may ask for: far past any machine's
+/// useful parallelism, well below what exhausts the system's thread limit.
+pub const MAX_THREADS: usize = 256;
+
+/// A thread count, 1..=[`MAX_THREADS`].
+pub fn threads(text: &str) -> Result<usize, String> {
+    let bad = || format!("expected a thread count from 1 to {MAX_THREADS}, got `{text}`");
+    match text.trim().parse::<u64>() {
+        Ok(count) if (1..=MAX_THREADS as u64).contains(&count) => Ok(count as usize),
+        _ => Err(bad()),
+    }
+}
+
 /// `#rrggbb` or `#rrggbbaa`.
 pub fn color(text: &str) -> Result<LinearRgba, String> {
     LinearRgba::parse_hex(text).map_err(|e| e.to_string())

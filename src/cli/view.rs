@@ -78,8 +78,8 @@ pub struct ViewArgs {
     #[arg(long, value_name = "FACES", default_value = "back", value_parser = values::cull)]
     pub cull: Cull,
 
-    /// Worker threads [default: one per core].
-    #[arg(long, value_name = "N")]
+    /// Worker threads, 1..=256 [default: one per core].
+    #[arg(long, value_name = "N", value_parser = values::threads)]
     pub threads: Option<usize>,
 }
 
@@ -181,9 +181,6 @@ impl ViewArgs {
     pub fn thread_pool(&self) -> anyhow::Result<rayon::ThreadPool> {
         let mut builder = rayon::ThreadPoolBuilder::new();
         if let Some(threads) = self.threads {
-            if threads == 0 {
-                bail!("--threads must be at least 1");
-            }
             builder = builder.num_threads(threads);
         }
         builder.build().context("starting worker threads")

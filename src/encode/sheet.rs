@@ -70,7 +70,7 @@ impl SheetLayout {
     /// use gimbal::encode::sheet::SheetLayout;
     /// let small = SheetLayout::new(4, 960, 540, 0).unwrap();
     /// assert_eq!((small.columns, small.cell_width, small.cell_height), (2, 960, 540));
-    /// // 1,000 frames of 960×540 would need 30852×18116 pixels: the cells shrink to fit 16384.
+    /// // 1,000 frames of 960×540 would need 30852×17988 pixels: the cells shrink to fit 16384.
     /// let big = SheetLayout::new(1000, 960, 540, 0).unwrap();
     /// assert_eq!((big.columns, big.cell_width, big.cell_height), (32, 507, 285));
     /// assert!(big.size().0 <= 16384 && big.size().1 <= 16384);
@@ -88,13 +88,21 @@ impl SheetLayout {
             return Ok(natural);
         }
         let rows = count.div_ceil(columns);
+        // The room a cell has along one side once the gaps (and labels) are taken out.
         let room = |cells: u32, per_cell_extra: u32| {
             let gaps = u64::from(cells) * u64::from(GAP + per_cell_extra) + u64::from(GAP);
-            (u64::from(MAX_SHEET_SIDE).saturating_sub(gaps) / u64::from(cells)) as f64
+            u64::from(MAX_SHEET_SIDE).saturating_sub(gaps) / u64::from(cells)
         };
-        let scale = (room(columns, 0) / f64::from(width)).min(room(rows, LABEL_HEIGHT) / f64::from(height));
-        let cell_width = (f64::from(width) * scale).floor() as u32;
-        let cell_height = (f64::from(height) * scale).floor() as u32;
+        let (room_width, room_height) = (room(columns, 0), room(rows, LABEL_HEIGHT));
+        let (width64, height64) = (u64::from(width), u64::from(height));
+        // One uniform scale, set by the tighter side; integer arithmetic so the
+        // tighter side fills its room exactly.
+        let (cell_width, cell_height) = if room_width * height64 <= room_height * width64 {
+            (room_width, height64 * room_width / width64)
+        } else {
+            (width64 * room_height / height64, room_height)
+        };
+        let (cell_width, cell_height) = (cell_width as u32, cell_height as u32);
         if cell_width < MIN_CELL_SIDE || cell_height < MIN_CELL_SIDE {
             return Err(EncodeError::Format {
                 format: "contact sheet",
@@ -219,5 +227,5 @@ fn too_big() -> EncodeError {
 
 /// The smallest column count whose grid is at least as wide as it is tall (in cells).
 fn square_columns(count: u32) -> u32 {
-    (1..=count).find(|c| c * c >= count).unwrap_or(1)
+    (1..=count).find(|&c| u64::from(c) * u64::from(c) >= u64::from(count)).unwrap_or(1)
 }

@@ -63,6 +63,7 @@ mod vertex;
 pub mod viewport;
 
 pub use grid::TILE_PIXELS;
+pub use prepare::{CHUNK_TRIANGLES, MAX_DRAW_CHUNKS, draw_chunks};
 pub use settings::{Background, Cull, Settings, Shading, Ssaa};
 pub use viewport::{ScreenPoint, Viewport};
 
@@ -143,10 +144,19 @@ pub enum RenderError {
         /// What is wrong.
         reason: String,
     },
-    /// More triangles than sample ids can address.
-    #[error("too many triangles in one frame: at most {max} are supported")]
+    /// More draw chunks than sample ids can address: each draw item takes one
+    /// chunk per started [`CHUNK_TRIANGLES`] of its triangles, so the limit is
+    /// [`MAX_DRAW_CHUNKS`] objects of up to 4096 triangles each, fewer for bigger ones.
+    #[error(
+        "too many objects in one frame: {items} objects take {chunks} draw chunks (one per started {} triangles of each object), at most {max} are supported",
+        CHUNK_TRIANGLES
+    )]
     TooManyTriangles {
-        /// The largest triangle count accepted.
+        /// Draw items in the frame.
+        items: usize,
+        /// The chunks they take.
+        chunks: usize,
+        /// The most chunks a frame may take ([`MAX_DRAW_CHUNKS`]).
         max: usize,
     },
 }

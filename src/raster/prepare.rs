@@ -18,14 +18,28 @@ use super::{Frame, RenderError, Shading};
 use crate::mesh::Mesh;
 use crate::texture::Texture;
 
-/// Source triangles per chunk.
-pub(crate) const CHUNK_TRIANGLES: usize = 4096;
+/// Source triangles per draw chunk: every draw item takes one chunk per started 4096 triangles.
+pub const CHUNK_TRIANGLES: usize = 4096;
 /// Bits of a sample id holding the chunk-local triangle index: a chunk holds at most
 /// `CHUNK_TRIANGLES · (MAX_POLYGON − 2) = 32768` set-up triangles.
 pub(crate) const LOCAL_BITS: u32 = 15;
 const _: () = assert!(CHUNK_TRIANGLES * (super::clip::MAX_POLYGON - 2) <= 1 << LOCAL_BITS);
-/// Chunks addressable by a `u32` id that is never `EMPTY` (`u32::MAX`).
-const MAX_CHUNKS: usize = (u32::MAX >> LOCAL_BITS) as usize;
+/// Draw chunks one frame may take: those addressable by a `u32` sample id that
+/// is never `EMPTY` (`u32::MAX`), 131071.
+pub const MAX_DRAW_CHUNKS: usize = (u32::MAX >> LOCAL_BITS) as usize;
+
+/// The draw chunks meshes of these triangle counts take in one frame.
+///
+/// ```
+/// use gimbal::raster::{CHUNK_TRIANGLES, draw_chunks};
+/// assert_eq!(draw_chunks([1, CHUNK_TRIANGLES, CHUNK_TRIANGLES + 1]), 4);
+/// ```
+pub fn draw_chunks(triangle_counts: impl IntoIterator<Item = usize>) -> usize {
+    triangle_counts
+        .into_iter()
+        .map(|triangles| triangles.div_ceil(CHUNK_TRIANGLES))
+        .fold(0, usize::saturating_add)
+}
 
 /// A chunk's set-up triangles and their bins.
 #[derive(Debug, Default)]
@@ -145,10 +159,9 @@ pub(crate) fn prepare<'a>(frame: &Frame<'a>) -> Result<PreparedFrame<'a>, Render
     for (index, item) in frame.items.iter().enumerate() {
         validate(index, item.mesh)?;
     }
-    let chunk_count: usize =
-        frame.items.iter().map(|i| i.mesh.triangle_count().div_ceil(CHUNK_TRIANGLES)).sum();
-    if chunk_count > MAX_CHUNKS {
-        return Err(RenderError::TooManyTriangles { max: MAX_CHUNKS * CHUNK_TRIANGLES });
+    let chunks = draw_chunks(frame.items.iter().map(|i| i.mesh.triangle_count()));
+    if chunks > MAX_DRAW_CHUNKS {
+        return Err(RenderError::TooManyTriangles { items: frame.items.len(), chunks, max: MAX_DRAW_CHUNKS });
     }
     let items: Vec<PreparedItem> = frame.items.iter().map(prepare_item).collect();
     let view_projection = frame.projection * frame.view;

@@ -27,7 +27,7 @@ use camera::camera;
 use context::Ctx;
 use golden::golden;
 use lights::lighting;
-use objects::{MeshCache, object};
+use objects::{MeshCache, check_draw_chunks, object};
 use output::output;
 use overlays::overlays;
 use parents::link_parents;
@@ -53,6 +53,7 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
     let lighting = lighting(&ctx, &raw.lights)?;
     let mut meshes = MeshCache::default();
     let objects = raw.objects.iter().map(|o| object(&ctx, o, &mut meshes)).collect::<Result<Vec<_>, _>>()?;
+    check_draw_chunks(&ctx, &raw.objects, &objects, &meshes.meshes)?;
     let (objects, order) = link_parents(&ctx, &raw.objects, objects)?;
     let overlays = overlays(&ctx, &raw, &objects)?;
     let animation = raw.animation.as_ref().map(|a| animation(&ctx, a, &objects)).transpose()?;

@@ -94,9 +94,11 @@ fn mesh_file(
 ) -> Result<usize, SceneError> {
     let written = path.get_ref();
     let resolved = scene_folder(ctx.file).join(written);
-    if !resolved.is_file() {
+    if let Err(problem) = crate::input_file::regular_file(&resolved) {
+        let problem = problem.to_string();
+        let problem = problem.strip_prefix("it ").unwrap_or(&problem);
         let message = format!(
-            "object `{name}`: mesh `{written}` does not exist (mesh paths are relative to the scene file's folder, so this is {})",
+            "object `{name}`: mesh `{written}` {problem} (mesh paths are relative to the scene file's folder, so this is {})",
             resolved.display()
         );
         return Err(ctx.error(path.span(), message));
@@ -165,4 +167,35 @@ fn transform(ctx: &Ctx, name: &str, ops: &[Spanned<String>]) -> Result<Mat4, Sce
         return Err(ctx.error(at, message));
     }
     Ok(composed)
+}
+
+/// What the rasterizer will refuse, said at load time so `gimbal check` agrees
+/// with `gimbal render`: every drawn object takes one draw chunk per started
+/// 4096 triangles, and a frame holds at most [`MAX_DRAW_CHUNKS`](crate::raster::MAX_DRAW_CHUNKS).
+pub(super) fn check_draw_chunks(
+    ctx: &Ctx,
+    specs: &[Spanned<ObjectSpec>],
+    objects: &[SceneObject],
+    meshes: &[Mesh],
+) -> Result<(), SceneError> {
+    use crate::raster::{CHUNK_TRIANGLES, MAX_DRAW_CHUNKS, draw_chunks};
+    let triangles = |o: &SceneObject| o.mesh.and_then(|m| meshes.get(m)).map_or(0, Mesh::triangle_count);
+    let chunks = draw_chunks(objects.iter().map(triangles));
+    if chunks <= MAX_DRAW_CHUNKS {
+        return Ok(());
+    }
+    let drawn = objects.iter().filter(|o| o.mesh.is_some()).count();
+    // Point at the first object past the limit.
+    let mut running = 0usize;
+    let first_over = objects.iter().position(|o| {
+        running = running.saturating_add(draw_chunks([triangles(o)]));
+        running > MAX_DRAW_CHUNKS
+    });
+    let at = first_over.and_then(|i| specs.get(i)).map_or(0..0, Spanned::span);
+    Err(ctx.error(
+        at,
+        format!(
+            "too many objects: {drawn} drawn objects take {chunks} draw chunks (one per started {CHUNK_TRIANGLES} triangles of each object), at most {MAX_DRAW_CHUNKS} fit in one frame"
+        ),
+    ))
 }
