@@ -29,6 +29,7 @@ pub mod golden;
 pub mod input_file;
 pub mod light;
 pub mod mesh;
+pub mod number;
 pub mod output_plan;
 pub mod overlay;
 pub mod pipeline;

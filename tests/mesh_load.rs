@@ -76,10 +76,13 @@ fn malformed_vertex_lines_name_their_line() {
 
 #[test]
 fn nan_and_infinite_values_are_rejected_with_their_line() {
-    for (text, bad) in [("nan", "nan"), ("inf", "inf"), ("-infinity", "-infinity"), ("1e39", "1e39")] {
+    for (text, bad) in [("nan", "nan"), ("inf", "inf"), ("-infinity", "-infinity")] {
         let problem = line_problem(&format!("{TRIANGLE}v 0 {text} 0\nf 1 2 3\n"), 4);
         assert_eq!(problem, LineProblem::NotFinite { keyword: "v".into(), text: bad.into() });
     }
+    // A finite decimal past f32 is out of range, not "not finite".
+    let problem = line_problem(&format!("{TRIANGLE}v 0 1e39 0\nf 1 2 3\n"), 4);
+    assert_eq!(problem, LineProblem::OutOfF32Range { keyword: "v".into(), text: "1e39".into() });
     assert!(matches!(line_problem("vt 0 NaN\n", 1), LineProblem::NotFinite { .. }));
     assert!(matches!(line_problem("vn 0 0 inf\n", 1), LineProblem::NotFinite { .. }));
     // Finite numbers whose quotient by w overflows.
@@ -117,7 +120,7 @@ fn bad_face_indices_name_their_line_and_element() {
     // Huge indices must not overflow anything (tobj would multiply them).
     assert_eq!(
         line_problem(&format!("{TRIANGLE}vt 0 0\nf 1/9223372036854775807 2/1 3/1\n"), 5),
-        out_of_range("texture coordinate", i64::MAX, 1)
+        LineProblem::IndexTooLarge { element: "texture coordinate", text: "9223372036854775807".into() }
     );
 }
 
@@ -130,7 +133,7 @@ fn malformed_faces_name_their_line() {
     assert_eq!(line_problem(&format!("{TRIANGLE}f /1 2 3\n"), 4), bad("/1"));
     assert_eq!(
         line_problem(&format!("{TRIANGLE}f 1 2 99999999999999999999\n"), 4),
-        bad("99999999999999999999")
+        LineProblem::IndexTooLarge { element: "vertex", text: "99999999999999999999".into() }
     );
     assert_eq!(
         line_problem(&format!("{TRIANGLE}vt 0 0\nf 1/1 2/1 3/1\nf 1 2 3\n"), 6),

@@ -293,7 +293,7 @@ fn bad_numbers_name_the_word_and_the_coordinate() {
     assert_error("translate 1 x 3", &["`x` is not a number", "expected Y", "translate X Y Z"]);
     assert_error("translate 1 2 nan", &["`nan` is not a finite number", "expected Z"]);
     assert_error("scale inf", &["`inf` is not a finite number"]);
-    assert_error("scale 1e39", &["`1e39` is not a finite number"]);
+    assert_error("scale 1e39", &["`1e39` is out of range for f32"]);
     assert_error("matrix 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 one", &["`one` is not a number", "M33"]);
 }
 

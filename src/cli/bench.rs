@@ -31,6 +31,12 @@ pub struct BenchArgs {
 
 /// Loads the mesh once, renders `--frames` frames and reports milliseconds per frame.
 pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
+    if args.mesh.extension().is_some_and(|e| e.eq_ignore_ascii_case("toml")) {
+        anyhow::bail!(
+            "gimbal bench takes a mesh (.obj); {} is a scene: time one of its meshes, or render it with gimbal render",
+            args.mesh.display()
+        );
+    }
     let mesh = Mesh::load_obj(&args.mesh)?;
     let frame = args.view.frame(&mesh)?;
     let pool = args.view.thread_pool()?;

@@ -171,7 +171,7 @@ fn render_mesh(args: &RenderArgs) -> anyhow::Result<ExitCode> {
         eprintln!("warning: {warning}");
     }
     let mut outputs = Outputs::open(args, &render_outputs::plan(args, &report.files))?;
-    let frame = args.view.frame(&mesh)?;
+    let frame = args.view.frame(&mesh).with_context(|| args.input.display().to_string())?;
     warn_if_camera_inside(&mesh, &frame);
     let options = overlay_options(args, vec![0]);
     let mut rendered = args.view.thread_pool()?.install(|| pipeline::render_frame(&frame, &options))?;

@@ -6,6 +6,7 @@
 use glam::Vec3;
 
 use gimbal::color::LinearRgba;
+use gimbal::number::{NumberProblem, parse_f32};
 use gimbal::raster::{Background, Cull, Shading, Ssaa};
 
 /// `X,Y,Z`: three finite numbers separated by commas (negative values welcome).
@@ -19,10 +20,31 @@ pub fn vec3(text: &str) -> Result<Vec3, String> {
 
 /// A finite number (Rust's parser alone would accept `nan` and `inf`).
 pub fn number(text: &str) -> Result<f32, String> {
-    match text.trim().parse::<f32>() {
-        Ok(value) if value.is_finite() => Ok(value),
-        _ => Err(format!("expected a finite number, got `{text}`")),
+    match parse_f32(text) {
+        Ok(value) => Ok(value),
+        Err(NumberProblem::OutOfRange) => Err(format!("`{text}` is out of range for f32 (at most ±3.4e38)")),
+        Err(_) => Err(format!("expected a finite number, got `{text}`")),
     }
+}
+
+/// A vertical field of view in degrees, strictly between 0 and 180 (as a scene's `fov`).
+pub fn fov(text: &str) -> Result<f32, String> {
+    match number(text)? {
+        degrees if degrees > 0.0 && degrees < 180.0 => Ok(degrees),
+        _ => Err(format!("expected degrees between 0 and 180 (exclusive), got `{text}`")),
+    }
+}
+
+/// `X,Y,Z` that is not the zero vector (a direction).
+pub fn direction(text: &str) -> Result<Vec3, String> {
+    let v = vec3(text)?;
+    if v == Vec3::ZERO {
+        return Err(format!("a direction must not be zero, got `{text}`"));
+    }
+    if !v.length_squared().is_finite() {
+        return Err(format!("the direction `{text}` is too long to normalize in f32"));
+    }
+    Ok(v)
 }
 
 /// A positive finite number.

@@ -35,11 +35,11 @@ pub struct ViewArgs {
     pub orbit: Option<Vec3>,
 
     /// Vertical field of view, degrees.
-    #[arg(long, value_name = "DEG", default_value_t = 40.0, value_parser = values::positive)]
+    #[arg(long, value_name = "DEG", default_value_t = 40.0, value_parser = values::fov)]
     pub fov: f32,
 
     /// Orthographic projection showing HEIGHT world units vertically, instead of perspective.
-    #[arg(long, value_name = "HEIGHT", value_parser = values::positive)]
+    #[arg(long, value_name = "HEIGHT", value_parser = values::positive, conflicts_with = "fov")]
     pub ortho: Option<f32>,
 
     /// Near plane distance [default: 0.1 with an explicit camera, fitted to the mesh otherwise].
@@ -63,7 +63,7 @@ pub struct ViewArgs {
     pub color: Option<gimbal::color::LinearRgba>,
 
     /// Direction TOWARDS a directional key light, replacing the default lights.
-    #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true, value_parser = values::vec3)]
+    #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true, value_parser = values::direction)]
     pub light: Option<Vec3>,
 
     /// Background: `transparent` or a color.
@@ -164,7 +164,8 @@ impl ViewArgs {
         // Load guarantees a non-empty mesh; an empty one built in code is framed as a point.
         let bounds =
             mesh.bounds().map_or(Bounds { min: Vec3::ZERO, max: Vec3::ZERO }, |b| b.transformed(&model));
-        let camera = self.camera(bounds.min, bounds.max)?;
+        let camera =
+            self.camera(bounds.min, bounds.max).map_err(|error| too_large_to_frame(error, &bounds))?;
         let view = camera.view().context("the camera")?;
         let projection = camera.projection_matrix(self.aspect()).context("the projection")?;
         let item = DrawItem { mesh, model, shading: self.shading, color: self.color.map(|c| c.rgb) };
@@ -185,4 +186,19 @@ impl ViewArgs {
         }
         builder.build().context("starting worker threads")
     }
+}
+
+/// Coordinates so large that framing overflows f32 get that said, with the
+/// largest coordinate, instead of the camera's own complaint (an infinite distance).
+fn too_large_to_frame(error: anyhow::Error, bounds: &Bounds) -> anyhow::Error {
+    let largest = bounds.min.abs().max(bounds.max.abs()).max_element();
+    let extent = (bounds.max - bounds.min).length();
+    // Framing squares distances, so past about 1e19 it leaves f32's range.
+    if !extent.is_finite() || largest > 1e18 {
+        return anyhow::anyhow!(
+            "coordinates too large to frame: the largest |coordinate| is {largest:e} (framing works up to about 1e18); \
+             scale the mesh down, or give --fit"
+        );
+    }
+    error
 }

@@ -88,6 +88,20 @@ pub enum LineProblem {
         /// The offending text.
         text: String,
     },
+    /// A finite decimal too large for `f32` (`1e39`), which would become infinite.
+    OutOfF32Range {
+        /// The statement keyword.
+        keyword: String,
+        /// The offending text.
+        text: String,
+    },
+    /// A face index too large for the loader's 32-bit indices.
+    IndexTooLarge {
+        /// `vertex`, `texture coordinate` or `normal`.
+        element: &'static str,
+        /// The index as written.
+        text: String,
+    },
     /// `v x y z w` with `w = 0`.
     ZeroW,
     /// A number outside the range the statement allows (negative `Ns`, `d` above 1...).
@@ -152,6 +166,12 @@ impl fmt::Display for LineProblem {
             }
             LineProblem::NotFinite { keyword, text } => {
                 write!(f, "`{keyword}` value `{text}` is not a finite number")
+            }
+            LineProblem::OutOfF32Range { keyword, text } => {
+                write!(f, "`{keyword}` value `{text}` is out of range for f32 (at most ±3.4e38)")
+            }
+            LineProblem::IndexTooLarge { element, text } => {
+                write!(f, "{element} index `{text}` is too large: indices are 32-bit, at most {}", u32::MAX)
             }
             LineProblem::ZeroW => write!(f, "`v` has w = 0, which would divide by zero"),
             LineProblem::OutOfRange { keyword, value, allowed } => {

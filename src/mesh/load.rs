@@ -109,6 +109,7 @@ impl Mesh {
         let mut mesh = assemble(path, models, state.materials, &mut report.warnings)?;
         apply_normal_mode(&mut mesh, options.normals, path, &mut report.warnings);
         report.degenerate_triangles = mesh.degenerate_triangle_count();
+        warn_scan_findings(path, &scan, &mesh, &mut report);
         Ok((mesh, report))
     }
 }
@@ -257,6 +258,26 @@ fn load_texture(
             ));
             None
         }
+    }
+}
+
+/// Warns about keywords the OBJ format does not have (once each, at their
+/// first line) and about a mesh with nothing to draw, every triangle of zero area.
+fn warn_scan_findings(path: &Path, scan: &scan::ObjScan, mesh: &Mesh, report: &mut LoadReport) {
+    for (line, keyword, lines) in &scan.unknown_keywords {
+        let more = if *lines > 1 { format!(" ({lines} lines)") } else { String::new() };
+        report.warnings.push(format!(
+            "{}:{line}: `{keyword}` is not an OBJ keyword; the line is ignored{more}",
+            path.display()
+        ));
+    }
+    if report.degenerate_triangles == mesh.triangle_count() {
+        report.warnings.push(format!(
+            "{}:{}: every triangle has zero area (all {} are degenerate, the first face is on this line): nothing will be drawn",
+            path.display(),
+            scan.first_face_line.unwrap_or(0),
+            mesh.triangle_count()
+        ));
     }
 }
 

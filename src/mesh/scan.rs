@@ -24,7 +24,55 @@ pub(crate) struct ObjScan {
     pub usemtls: Vec<(usize, String)>,
     /// Triangles the faces will make once fanned.
     pub triangles: usize,
+    /// The line of the first `f`.
+    pub first_face_line: Option<usize>,
+    /// `(first line, keyword, lines)` of each keyword the OBJ format does not have.
+    pub unknown_keywords: Vec<(usize, String, usize)>,
 }
+
+/// Every statement keyword of the OBJ format, including the free-form and
+/// display ones gimbal ignores; anything else is unknown and warned about.
+const OBJ_KEYWORDS: &[&str] = &[
+    "v",
+    "vt",
+    "vn",
+    "vp",
+    "f",
+    "l",
+    "p",
+    "o",
+    "g",
+    "s",
+    "mg",
+    "mtllib",
+    "usemtl",
+    "cstype",
+    "deg",
+    "bmat",
+    "step",
+    "curv",
+    "curv2",
+    "surf",
+    "parm",
+    "trim",
+    "hole",
+    "scrv",
+    "sp",
+    "end",
+    "con",
+    "bevel",
+    "c_interp",
+    "d_interp",
+    "lod",
+    "shadow_obj",
+    "trace_obj",
+    "ctech",
+    "stech",
+    "maplib",
+    "usemap",
+    "call",
+    "csh",
+];
 
 /// Which attribute indices the face vertices of this file carry, set by the first one.
 #[derive(Debug, Clone, Copy)]
@@ -90,10 +138,17 @@ fn scan_obj_line(
             check_floats(keyword, &Values::gather(words), &[3], "3")?;
             counts.normals += 1;
         }
-        "f" => scan.triangles += check_face(number, words, counts)?,
+        "f" => {
+            scan.triangles += check_face(number, words, counts)?;
+            scan.first_face_line.get_or_insert(number);
+        }
         "mtllib" => scan.mtllibs.push((number, required_name(line, keyword)?)),
         "usemtl" => scan.usemtls.push((number, required_name(line, keyword)?)),
-        _ => {}
+        known if OBJ_KEYWORDS.contains(&known) => {}
+        unknown => match scan.unknown_keywords.iter_mut().find(|(_, k, _)| k == unknown) {
+            Some((_, _, lines)) => *lines += 1,
+            None => scan.unknown_keywords.push((number, unknown.to_string(), 1)),
+        },
     }
     Ok(())
 }
@@ -190,6 +245,9 @@ pub(crate) fn finite_float(keyword: &str, text: &str) -> Result<f32, LineProblem
         .parse()
         .map_err(|_| LineProblem::NotANumber { keyword: keyword.to_string(), text: text.to_string() })?;
     if !value.is_finite() {
+        if crate::number::non_finite_problem(text) == crate::number::NumberProblem::OutOfRange {
+            return Err(LineProblem::OutOfF32Range { keyword: keyword.to_string(), text: text.to_string() });
+        }
         return Err(LineProblem::NotFinite { keyword: keyword.to_string(), text: text.to_string() });
     }
     Ok(value)
@@ -247,6 +305,10 @@ fn check_index(
     bad: &dyn Fn() -> LineProblem,
 ) -> Result<(), LineProblem> {
     let Some(text) = text else { return Ok(()) };
+    let digits = text.strip_prefix('-').unwrap_or(text);
+    if !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit()) && digits.parse::<u32>().is_err() {
+        return Err(LineProblem::IndexTooLarge { element, text: text.to_string() });
+    }
     let index: i64 = text.parse().map_err(|_| bad())?;
     let defined_i64 = i64::try_from(defined).unwrap_or(i64::MAX);
     match index {

@@ -482,6 +482,12 @@ impl<'a> Words<'a> {
             self.error(format!("`{word}` is not a number; expected {what} (`{}`)", self.usage()))
         })?;
         if !value.is_finite() {
+            if crate::number::non_finite_problem(word) == crate::number::NumberProblem::OutOfRange {
+                return Err(self.error(format!(
+                    "`{word}` is out of range for f32 (at most ±3.4e38); expected {what} (`{}`)",
+                    self.usage()
+                )));
+            }
             return Err(self.error(format!(
                 "`{word}` is not a finite number; expected {what} as a finite number (`{}`)",
                 self.usage()
@@ -523,6 +529,13 @@ impl<'a> Words<'a> {
             ))
         })?;
         let radians = to_radians(value);
+        if !radians.is_finite()
+            && crate::number::non_finite_problem(number) == crate::number::NumberProblem::OutOfRange
+        {
+            return Err(self.error(format!(
+                "the angle `{word}` is out of range for f32 (at most ±3.4e38); expected {what}"
+            )));
+        }
         if !radians.is_finite() {
             return Err(self.error(format!("the angle `{word}` is not finite; expected {what}")));
         }

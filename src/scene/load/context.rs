@@ -38,21 +38,25 @@ impl Ctx<'_> {
     /// A finite vector, or an error naming it.
     pub(super) fn vec3(&self, value: &Spanned<[f32; 3]>, what: &str) -> Result<Vec3, SceneError> {
         let v = Vec3::from_array(*value.get_ref());
-        if v.is_finite() {
-            Ok(v)
-        } else {
-            Err(self.error(value.span(), format!("{what} must be finite, got {v}")))
-        }
+        if v.is_finite() { Ok(v) } else { Err(self.non_finite(value.span(), what, &v.to_string())) }
     }
 
     /// A finite number, or an error naming it.
     pub(super) fn number(&self, value: &Spanned<f32>, what: &str) -> Result<f32, SceneError> {
         let x = *value.get_ref();
-        if x.is_finite() {
-            Ok(x)
-        } else {
-            Err(self.error(value.span(), format!("{what} must be finite, got {x}")))
+        if x.is_finite() { Ok(x) } else { Err(self.non_finite(value.span(), what, &x.to_string())) }
+    }
+
+    /// A value that became NaN or infinite: written as such (`inf`, `nan`), or a
+    /// decimal too large for f32 (`1e308`), which TOML reads as a finite f64.
+    fn non_finite(&self, span: Range<usize>, what: &str, shown: &str) -> SceneError {
+        let written = self.source.get(span.clone()).unwrap_or_default();
+        if crate::number::non_finite_problem(written) == crate::number::NumberProblem::OutOfRange {
+            let written = written.trim();
+            return self
+                .error(span, format!("{what}: `{written}` is out of range for f32 (at most ±3.4e38)"));
         }
+        self.error(span, format!("{what} must be finite, got {shown}"))
     }
 
     pub(super) fn color(&self, value: &Spanned<String>) -> Result<LinearRgba, SceneError> {

@@ -44,7 +44,22 @@ pub(super) fn link_parents(
     let order = evaluation_order(&parents).map_err(|cycle| {
         let names: Vec<&str> = cycle.iter().map(|&i| objects[i].name.as_str()).collect();
         let span = specs[cycle[0]].get_ref().parent.as_ref().map_or(0..0, |p| p.span());
-        ctx.error(span, format!("parent cycle: {} (each object's parent is the next)", names.join(" → ")))
+        ctx.error(span, format!("parent cycle: {} (each object's parent is the next)", cycle_summary(&names)))
     })?;
     Ok((objects, order))
+}
+
+/// The most names a cycle is spelled out with; a longer one shows its ends.
+const CYCLE_NAMES_SHOWN: usize = 8;
+
+/// `a → b → c → a`, or for a long cycle `a → b → c → d → … (9994 more) … → y → z → a (10000 objects)`.
+/// `cycle` starts and ends with the same object.
+fn cycle_summary(cycle: &[&str]) -> String {
+    let objects = cycle.len().saturating_sub(1);
+    if objects <= CYCLE_NAMES_SHOWN {
+        return cycle.join(" → ");
+    }
+    let (head, tail) = (&cycle[..4], &cycle[cycle.len() - 3..]);
+    let hidden = cycle.len() - head.len() - tail.len();
+    format!("{} → … ({hidden} more) … → {} ({objects} objects)", head.join(" → "), tail.join(" → "))
 }
