@@ -57,25 +57,48 @@ const MAX_LINK_HOPS: usize = 40;
 /// ```
 pub fn destination(path: &Path) -> Result<Destination, WriteError> {
     let error = |source| WriteError { path: path.to_path_buf(), source };
-    let target = follow_links(path).map_err(error)?;
-    match std::fs::metadata(&target) {
-        Ok(metadata) if metadata.is_file() => {}
-        Ok(metadata) if metadata.is_dir() => {
-            return Err(error(io::Error::new(io::ErrorKind::IsADirectory, "it is a directory, not a file")));
+    // The kernel's view first: it also follows /proc's magic links (/dev/stdout).
+    match std::fs::metadata(path) {
+        Ok(metadata) if metadata.is_file() => {
+            let target = follow_links(path).map_err(error)?;
+            // A link the chain cannot spell out (/proc/self/fd/1 to a redirected file)
+            // is written through rather than renamed over something else.
+            if same_inode(&std::fs::metadata(&target).ok(), &metadata) {
+                Ok(Destination::Replace(target))
+            } else {
+                Ok(Destination::WriteThrough(path.to_path_buf()))
+            }
         }
-        Ok(metadata) if writes_through(&metadata) => return Ok(Destination::WriteThrough(target)),
+        Ok(metadata) if metadata.is_dir() => {
+            Err(error(io::Error::new(io::ErrorKind::IsADirectory, "it is a directory, not a file")))
+        }
+        Ok(metadata) if writes_through(&metadata) => Ok(Destination::WriteThrough(path.to_path_buf())),
         Ok(metadata) => {
             let kind = crate::input_file::kind_of(&metadata);
-            return Err(error(io::Error::new(
+            Err(error(io::Error::new(
                 io::ErrorKind::InvalidInput,
                 format!("it is {kind}, which gimbal does not write to"),
-            )));
+            )))
         }
-        Err(missing) if missing.kind() == io::ErrorKind::NotFound => {}
-        Err(other) => return Err(error(other)),
+        Err(missing) if missing.kind() == io::ErrorKind::NotFound => {
+            // Nothing there yet, or a dangling link: the file is made where the links end.
+            let target = follow_links(path).map_err(error)?;
+            check_folder(&folder_of(&target)).map_err(error)?;
+            Ok(Destination::Replace(target))
+        }
+        Err(other) => Err(error(other)),
     }
-    check_folder(&folder_of(&target)).map_err(error)?;
-    Ok(Destination::Replace(target))
+}
+
+#[cfg(unix)]
+fn same_inode(a: &Option<std::fs::Metadata>, b: &std::fs::Metadata) -> bool {
+    use std::os::unix::fs::MetadataExt;
+    a.as_ref().is_some_and(|a| (a.dev(), a.ino()) == (b.dev(), b.ino()))
+}
+
+#[cfg(not(unix))]
+fn same_inode(a: &Option<std::fs::Metadata>, _: &std::fs::Metadata) -> bool {
+    a.is_some()
 }
 
 /// The path `path` ends at after following every symbolic link: a file, a
@@ -154,7 +177,10 @@ impl PendingFile {
         let error = |source| WriteError { path: path.to_path_buf(), source };
         match destination(path)? {
             Destination::WriteThrough(device) => {
-                let file = std::fs::OpenOptions::new().write(true).open(device).map_err(error)?;
+                // Truncate a regular file reached through a magic link; a device ignores it.
+                let is_file = std::fs::metadata(&device).is_ok_and(|m| m.is_file());
+                let file =
+                    std::fs::OpenOptions::new().write(true).truncate(is_file).open(device).map_err(error)?;
                 Ok(PendingFile {
                     path: path.to_path_buf(),
                     writer: BufWriter::new(file),

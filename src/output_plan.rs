@@ -82,7 +82,8 @@ impl FileId {
     fn of(path: &Path) -> FileId {
         let resolved = follow_links(path).unwrap_or_else(|_| path.to_path_buf());
         let canonical = std::fs::canonicalize(&resolved).unwrap_or_else(|_| canonical_new(&resolved));
-        let metadata = std::fs::metadata(&resolved).ok();
+        // The kernel follows every link, /proc's magic ones (/dev/stdout) included.
+        let metadata = std::fs::metadata(path).ok();
         FileId {
             canonical,
             inode: metadata.as_ref().and_then(inode),

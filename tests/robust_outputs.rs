@@ -76,6 +76,16 @@ fn dev_null_stays_a_device() {
 }
 
 #[test]
+fn dev_stdout_takes_the_png() {
+    let dir = workspace(1);
+    let output = render(dir.path(), &["-o", "/dev/stdout"]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert!(output.stdout.starts_with(PNG_MAGIC), "stdout holds {} bytes, not a PNG", output.stdout.len());
+    let image = image::load_from_memory(&output.stdout).unwrap();
+    assert_eq!((image.width(), image.height()), (32, 24));
+}
+
+#[test]
 fn dev_full_fails_with_no_space_and_stays_a_device() {
     let dir = workspace(1);
     let output = render(dir.path(), &["-o", "/dev/full"]);
