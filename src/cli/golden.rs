@@ -252,10 +252,12 @@ fn read_reviewed(from: &Path, raw: &str) -> Result<(CaseName, Vec<u8>), String> 
     let stem = raw.strip_suffix(".png").unwrap_or(raw);
     let name = CaseName::new(stem).map_err(|e| e.to_string())?;
     let source = from.join(name.file_name());
-    let bytes = std::fs::read(&source).map_err(|e| match e.kind() {
-        std::io::ErrorKind::NotFound => ImageError::Missing { path: source.clone() }.to_string(),
-        _ => ImageError::Read { path: source.clone(), source: e }.to_string(),
-    })?;
+    let bytes = gimbal::input_file::read_limited(&source, gimbal::input_file::MAX_IMAGE_BYTES).map_err(
+        |e| match e.kind() {
+            std::io::ErrorKind::NotFound => ImageError::Missing { path: source.clone() }.to_string(),
+            _ => ImageError::Read { path: source.clone(), source: e }.to_string(),
+        },
+    )?;
     image::load_from_memory_with_format(&bytes, image::ImageFormat::Png)
         .map_err(|e| ImageError::Decode { path: source.clone(), source: e }.to_string())?;
     Ok((name, bytes))

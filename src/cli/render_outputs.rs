@@ -139,7 +139,7 @@ impl Outputs {
             apng.finish().context("--apng")?;
         }
         if let (Some(sheet), Some(file)) = (sheet, &mut self.sheet) {
-            write_bytes(file, &png_bytes(&sheet.finish())?)?;
+            encode::write_png_consuming(sheet.finish(), file).context("--sheet")?;
         }
         Ok(())
     }

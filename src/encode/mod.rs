@@ -127,6 +127,32 @@ pub fn write_frames(dir: &Path, first: u32, frames: &[Pixmap]) -> Result<Vec<Pat
         .collect()
 }
 
+/// Encodes a pixmap as PNG into `out` without copying it: the pixmap is
+/// demultiplied in place and consumed. The bytes are exactly those of
+/// tiny-skia's `Pixmap::encode_png`, which needs a second, demultiplied copy
+/// of the image; for a contact sheet of up to 16384² pixels that copy is a
+/// gigabyte.
+///
+/// ```
+/// let mut pixmap = tiny_skia::Pixmap::new(3, 2).unwrap();
+/// pixmap.fill(tiny_skia::Color::from_rgba8(10, 200, 30, 128));
+/// let expected = pixmap.encode_png().unwrap();
+/// let mut bytes = Vec::new();
+/// gimbal::encode::write_png_consuming(pixmap, &mut bytes).unwrap();
+/// assert_eq!(bytes, expected);
+/// ```
+pub fn write_png_consuming(pixmap: Pixmap, out: impl std::io::Write) -> Result<(), EncodeError> {
+    let format_error = |e: png::EncodingError| EncodeError::Format { format: "PNG", message: e.to_string() };
+    let (width, height) = (pixmap.width(), pixmap.height());
+    let straight = pixmap.take_demultiplied();
+    let mut encoder = png::Encoder::new(out, width, height);
+    encoder.set_color(png::ColorType::Rgba);
+    encoder.set_depth(png::BitDepth::Eight);
+    let mut writer = encoder.write_header().map_err(format_error)?;
+    writer.write_image_data(&straight).map_err(format_error)?;
+    writer.finish().map_err(format_error)
+}
+
 /// Writes one frame as a PNG (8-bit sRGB with alpha), atomically.
 pub fn write_png(path: &Path, pixmap: &Pixmap) -> Result<(), EncodeError> {
     let bytes =
