@@ -8,6 +8,7 @@ mod golden;
 mod golden_scenes;
 mod matrix;
 mod render;
+mod render_outputs;
 mod values;
 mod view;
 

@@ -87,6 +87,8 @@ pub struct Scene {
     overlays: Vec<overlays::SceneOverlay>,
     /// Dots, arcs, planes, ghosts, 2D mode, theme and scale.
     figure: figure::Figure,
+    /// The scene file and every mesh, library and texture file it read.
+    input_files: Vec<PathBuf>,
 }
 
 impl Scene {
@@ -109,6 +111,12 @@ impl Scene {
     /// The scene file.
     pub fn path(&self) -> &Path {
         &self.path
+    }
+
+    /// The scene file and every file its meshes were read from (OBJ, MTL,
+    /// textures): the files an output must not overwrite.
+    pub fn input_files(&self) -> &[PathBuf] {
+        &self.input_files
     }
 
     /// Frames in the scene: the animation's frame count, 1 for a still.

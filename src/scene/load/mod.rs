@@ -28,7 +28,7 @@ use camera::camera;
 use context::Ctx;
 use golden::golden;
 use lights::lighting;
-use objects::{MeshCache, object};
+use objects::{MeshCache, check_draw_chunks, object};
 use output::output;
 use overlays::overlays;
 use parents::link_parents;
@@ -40,7 +40,7 @@ pub const MAX_FRAMES: u32 = 100_000;
 
 /// Reads and validates the scene file at `path`.
 pub(super) fn load(path: &Path) -> Result<Scene, SceneError> {
-    let source = std::fs::read_to_string(path)
+    let source = crate::input_file::read_text_limited(path, crate::input_file::MAX_SCENE_BYTES)
         .map_err(|source| SceneError::Read { path: path.to_path_buf(), source })?;
     parse(path, &source)
 }
@@ -54,6 +54,7 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
     let lighting = lighting(&ctx, &raw.lights)?;
     let mut meshes = MeshCache::default();
     let objects = raw.objects.iter().map(|o| object(&ctx, o, &mut meshes)).collect::<Result<Vec<_>, _>>()?;
+    check_draw_chunks(&ctx, &raw.objects, &objects, &meshes.meshes)?;
     let (objects, order) = link_parents(&ctx, &raw.objects, objects)?;
     let overlays = overlays(&ctx, &raw, &objects)?;
     let animation = raw.animation.as_ref().map(|a| animation(&ctx, a, &objects)).transpose()?;
@@ -78,6 +79,7 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
         objects,
         order,
         animation,
+        input_files: std::iter::once(path.to_path_buf()).chain(meshes.files).collect(),
         meshes: meshes.meshes,
         overlays,
         figure,

@@ -19,6 +19,8 @@ use crate::transform::op::Op;
 pub(super) struct MeshCache {
     pub(super) meshes: Vec<Mesh>,
     by_key: HashMap<String, usize>,
+    /// Every file the meshes were read from (OBJ, MTL, textures).
+    pub(super) files: Vec<PathBuf>,
 }
 
 impl MeshCache {
@@ -93,18 +95,29 @@ fn mesh_file(
 ) -> Result<usize, SceneError> {
     let written = path.get_ref();
     let resolved = scene_folder(ctx.file).join(written);
-    if !resolved.is_file() {
+    if let Err(problem) = crate::input_file::regular_file(&resolved) {
+        let problem = problem.to_string();
+        let problem = problem.strip_prefix("it ").unwrap_or(&problem);
         let message = format!(
-            "object `{name}`: mesh `{written}` does not exist (mesh paths are relative to the scene file's folder, so this is {})",
+            "object `{name}`: mesh `{written}` {problem} (mesh paths are relative to the scene file's folder, so this is {})",
             resolved.display()
         );
         return Err(ctx.error(path.span(), message));
     }
     let key =
         format!("file:{}", std::fs::canonicalize(&resolved).unwrap_or_else(|_| resolved.clone()).display());
-    meshes
-        .get_or_load(key, || Mesh::load_obj(&resolved).map_err(|e| e.to_string()))
-        .map_err(|e| ctx.error(path.span(), format!("object `{name}`: {e}")))
+    let mut files = Vec::new();
+    let load = || match Mesh::load_obj_with(&resolved, &crate::mesh::LoadOptions::default()) {
+        Ok((mesh, report)) => {
+            files = report.files;
+            Ok(mesh)
+        }
+        Err(error) => Err(error.to_string()),
+    };
+    let index =
+        meshes.get_or_load(key, load).map_err(|e| ctx.error(path.span(), format!("object `{name}`: {e}")))?;
+    meshes.files.append(&mut files);
+    Ok(index)
 }
 
 fn mesh_primitive(
@@ -145,4 +158,35 @@ pub(super) fn transform(ctx: &Ctx, name: &str, ops: &[Spanned<String>]) -> Resul
         return Err(ctx.error(at, message));
     }
     Ok(composed)
+}
+
+/// What the rasterizer will refuse, said at load time so `gimbal check` agrees
+/// with `gimbal render`: every drawn object takes one draw chunk per started
+/// 4096 triangles, and a frame holds at most [`MAX_DRAW_CHUNKS`](crate::raster::MAX_DRAW_CHUNKS).
+pub(super) fn check_draw_chunks(
+    ctx: &Ctx,
+    specs: &[Spanned<ObjectSpec>],
+    objects: &[SceneObject],
+    meshes: &[Mesh],
+) -> Result<(), SceneError> {
+    use crate::raster::{CHUNK_TRIANGLES, MAX_DRAW_CHUNKS, draw_chunks};
+    let triangles = |o: &SceneObject| o.mesh.and_then(|m| meshes.get(m)).map_or(0, Mesh::triangle_count);
+    let chunks = draw_chunks(objects.iter().map(triangles));
+    if chunks <= MAX_DRAW_CHUNKS {
+        return Ok(());
+    }
+    let drawn = objects.iter().filter(|o| o.mesh.is_some()).count();
+    // Point at the first object past the limit.
+    let mut running = 0usize;
+    let first_over = objects.iter().position(|o| {
+        running = running.saturating_add(draw_chunks([triangles(o)]));
+        running > MAX_DRAW_CHUNKS
+    });
+    let at = first_over.and_then(|i| specs.get(i)).map_or(0..0, Spanned::span);
+    Err(ctx.error(
+        at,
+        format!(
+            "too many objects: {drawn} drawn objects take {chunks} draw chunks (one per started {CHUNK_TRIANGLES} triangles of each object), at most {MAX_DRAW_CHUNKS} fit in one frame"
+        ),
+    ))
 }
