@@ -75,7 +75,7 @@ impl Texture {
         Ok(Texture { width, height, texels, wrap })
     }
 
-    /// Loads an image file (PNG, JPEG or GIF) as a texture with [`Wrap::Repeat`], the OBJ default.
+    /// Loads an image file (PNG, JPEG, GIF, TGA or BMP) as a texture with [`Wrap::Repeat`], the OBJ default.
     ///
     /// The image is taken as 8-bit sRGB with straight alpha (deeper images are reduced to
     /// 8 bits first) and decoded to linear RGB as [`Texture::from_rgba8`] does.

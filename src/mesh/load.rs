@@ -7,13 +7,13 @@
 //! The rules it follows are documented on the [`crate::mesh`] module.
 
 use std::cell::RefCell;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Arc;
 
 use glam::{Vec2, Vec3};
 
 use super::error::MeshError;
-use super::scan;
+use super::{decode, find_file, scan};
 use super::{Material, Mesh, Part};
 use crate::texture::Texture;
 
@@ -91,14 +91,16 @@ impl Mesh {
         let bytes =
             std::fs::read(path).map_err(|source| MeshError::Io { path: path.to_path_buf(), source })?;
         let line_error = |(line, problem)| MeshError::Line { path: path.to_path_buf(), line, problem };
-        let text = scan::utf8(&bytes).map_err(line_error)?;
-        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let decoded = decode::decode(&bytes, path);
+        let text: &str = &decoded.text;
         let scan = scan::scan_obj(text).map_err(line_error)?;
         if scan.triangles == 0 {
             return Err(MeshError::Empty { path: path.to_path_buf() });
         }
         let (models, state) = parse_with_tobj(path, text, &scan)?;
-        let mut report = LoadReport { warnings: state.warnings, degenerate_triangles: 0 };
+        let mut warnings: Vec<String> = decoded.warning.into_iter().collect();
+        warnings.extend(state.warnings);
+        let mut report = LoadReport { warnings, degenerate_triangles: 0 };
         warn_unknown_materials(path, &scan, &state.materials, &mut report.warnings);
         let mut mesh = assemble(path, models, state.materials, &mut report.warnings)?;
         apply_normal_mode(&mut mesh, options.normals, path, &mut report.warnings);
@@ -121,15 +123,16 @@ fn parse_with_tobj(
     let result = tobj::load_obj_buf(&mut tobj_text.as_bytes(), &options, |library| {
         let line =
             scan.mtllibs.iter().find(|(_, name)| Path::new(name) == library).map_or(0, |(line, _)| *line);
-        let whole = folder.join(library);
+        let whole = library.to_string_lossy();
         // `mtllib a.mtl b.mtl` names two libraries; tobj passes the whole text as one name.
-        let several =
-            library.to_str().filter(|names| names.split_whitespace().nth(1).is_some() && !whole.is_file());
+        let several = Some(&*whole).filter(|names| {
+            names.split_whitespace().nth(1).is_some() && !find_file::find_file(&folder, names).path.is_file()
+        });
         match several {
             Some(names) => names.split_whitespace().try_fold(Default::default(), |merged, name| {
-                concatenate(merged, load_library(path, line, &folder.join(name), &mut state.borrow_mut()))
+                concatenate(merged, load_library(path, line, &folder, name, &mut state.borrow_mut()))
             }),
-            None => load_library(path, line, &whole, &mut state.borrow_mut()),
+            None => load_library(path, line, &folder, &whole, &mut state.borrow_mut()),
         }
     });
     let mut state = state.into_inner();
@@ -156,11 +159,26 @@ fn concatenate((mut materials, mut names): Library, next: tobj::MTLLoadResult) -
 
 /// tobj's `mtllib` callback: reads, checks and converts one library. The tobj
 /// materials it returns line up one-to-one with those appended to `state.materials`.
-fn load_library(obj: &Path, line: usize, library: &Path, state: &mut MaterialState) -> tobj::MTLLoadResult {
+fn load_library(
+    obj: &Path,
+    line: usize,
+    folder: &Path,
+    name: &str,
+    state: &mut MaterialState,
+) -> tobj::MTLLoadResult {
     let nothing = || Ok((Vec::new(), Default::default()));
     if state.error.is_some() {
         return nothing();
     }
+    let found = find_file::find_file(folder, name);
+    if let Some(substitute) = &found.substitute {
+        state.warnings.push(format!(
+            "{}:{line}: material library `{name}` does not exist as written; using {}",
+            obj.display(),
+            substitute.display()
+        ));
+    }
+    let library = found.path.as_path();
     let bytes = match std::fs::read(library) {
         Ok(bytes) => bytes,
         Err(error) => {
@@ -172,16 +190,13 @@ fn load_library(obj: &Path, line: usize, library: &Path, state: &mut MaterialSta
             return nothing();
         }
     };
-    let checked = scan::utf8(&bytes)
-        .map(|text| text.strip_prefix('\u{feff}').unwrap_or(text))
-        .and_then(|text| scan::scan_mtl(text).map(|()| text));
-    let text = match checked {
-        Ok(text) => text,
-        Err((line, problem)) => {
-            state.error = Some(MeshError::Line { path: library.to_path_buf(), line, problem });
-            return nothing();
-        }
-    };
+    let decoded = decode::decode(&bytes, library);
+    state.warnings.extend(decoded.warning);
+    let text: &str = &decoded.text;
+    if let Err((line, problem)) = scan::scan_mtl(text) {
+        state.error = Some(MeshError::Line { path: library.to_path_buf(), line, problem });
+        return nothing();
+    }
     match tobj::load_mtl_buf(&mut scan::mtl_for_tobj(text).as_bytes()) {
         Ok((materials, names)) => {
             let folder = library.parent().unwrap_or(Path::new(""));
@@ -236,8 +251,15 @@ fn load_texture(
     } else {
         name
     };
-    let texture_path: PathBuf = folder.join(file);
-    match Texture::load(&texture_path) {
+    let found = find_file::find_file(folder, file);
+    if let Some(substitute) = &found.substitute {
+        warnings.push(format!(
+            "{}: map_Kd `{file}` of material `{material}` does not exist as written; using {}",
+            library.display(),
+            substitute.display()
+        ));
+    }
+    match Texture::load(&found.path) {
         Ok(texture) => Some(texture),
         Err(error) => {
             warnings.push(format!(
@@ -256,6 +278,12 @@ fn warn_unknown_materials(
     materials: &[Material],
     warnings: &mut Vec<String>,
 ) {
+    for line in &scan.unnamed_usemtls {
+        warnings.push(format!(
+            "{}:{line}: `usemtl` without a name; the faces after it use the default material",
+            path.display()
+        ));
+    }
     for (line, name) in &scan.usemtls {
         if !materials.iter().any(|material| &material.name == name) {
             warnings.push(format!(

@@ -45,7 +45,9 @@
 //! ```
 
 mod bounds;
+mod decode;
 mod error;
+mod find_file;
 mod load;
 mod normals;
 pub mod primitives;

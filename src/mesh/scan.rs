@@ -22,6 +22,8 @@ pub(crate) struct ObjScan {
     pub mtllibs: Vec<(usize, String)>,
     /// `(line, material name as tobj reads it)` for each `usemtl`.
     pub usemtls: Vec<(usize, String)>,
+    /// Lines of `usemtl` statements without a name: the default material follows.
+    pub unnamed_usemtls: Vec<usize>,
     /// Triangles the faces will make once fanned.
     pub triangles: usize,
 }
@@ -48,14 +50,6 @@ pub(crate) fn numbered_lines(text: &str) -> impl Iterator<Item = (usize, &str)> 
     let body = text.strip_suffix('\n').unwrap_or(text);
     let lines = if text.is_empty() { None } else { Some(body.split('\n')) };
     lines.into_iter().flatten().enumerate().map(|(i, line)| (i + 1, line.strip_suffix('\r').unwrap_or(line)))
-}
-
-/// Checks `bytes` is UTF-8, naming the first line that is not.
-pub(crate) fn utf8(bytes: &[u8]) -> Result<&str, LineError> {
-    std::str::from_utf8(bytes).map_err(|error| {
-        let line = bytes[..error.valid_up_to()].iter().filter(|&&b| b == b'\n').count() + 1;
-        (line, LineProblem::NotUtf8)
-    })
 }
 
 /// Scans OBJ text, returning what the loader needs or the first bad line.
@@ -92,7 +86,10 @@ fn scan_obj_line(
         }
         "f" => scan.triangles += check_face(number, words, counts)?,
         "mtllib" => scan.mtllibs.push((number, required_name(line, keyword)?)),
-        "usemtl" => scan.usemtls.push((number, required_name(line, keyword)?)),
+        "usemtl" => match name_after(line, keyword) {
+            "" => scan.unnamed_usemtls.push(number),
+            name => scan.usemtls.push((number, name.to_string())),
+        },
         _ => {}
     }
     Ok(())
@@ -267,6 +264,10 @@ fn has_inline_comment(line: &str) -> bool {
     line.find('#').is_some_and(|at| !line[..at].trim().is_empty())
 }
 
+/// What a `usemtl` without a name becomes for tobj (which rejects an empty name): a
+/// name no MTL defines (it holds a NUL), so the faces after it get the default material.
+pub(crate) const UNNAMED_MATERIAL: &str = "\u{0}unnamed";
+
 /// The text tobj should parse: inline comments cut off, names after `mtllib`, `usemtl`,
 /// `o` and `g` written as `keyword name`, `l` (polyline) lines blanked
 /// (tobj would otherwise fan a 3-point polyline into a triangle), and `v` colors
@@ -283,6 +284,9 @@ pub(crate) fn text_for_tobj(text: &str) -> Cow<'_, str> {
             }
             // tobj takes these names from after the line's first *space* and would
             // misread `\tusemtl red` or `usemtl\tred`: give it `keyword name`.
+            Some("usemtl") if name_after(statement, "usemtl").is_empty() => {
+                Some(format!("usemtl {UNNAMED_MATERIAL}"))
+            }
             Some(keyword @ ("mtllib" | "usemtl" | "o" | "g")) => {
                 let canonical = format!("{keyword} {}", name_after(statement, keyword));
                 (canonical != line).then_some(canonical)
