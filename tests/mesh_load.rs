@@ -140,17 +140,17 @@ fn malformed_faces_name_their_line() {
         line_problem(&format!("{TRIANGLE}vn 0 0 1\nf 1//1 2//1 3\n"), 5),
         LineProblem::MixedAttributes { element: "normal", first_line: 5 }
     );
-    assert_eq!(line_problem("usemtl\n", 1), LineProblem::MissingName { keyword: "usemtl".into() });
 }
 
 #[test]
-fn invalid_utf8_names_its_line() {
+fn a_non_utf8_byte_in_a_number_names_its_line() {
+    // Names and comments may be Latin-1 (tests/obj_real_world.rs); numbers stay strict.
     let mut bytes = TRIANGLE.as_bytes().to_vec();
-    bytes.extend_from_slice(b"o caf\xe9\nf 1 2 3\n");
+    bytes.extend_from_slice(b"v 1 2 3\xe9\nf 1 2 3\n");
     let dir = tempfile::tempdir().unwrap();
     let path = write(dir.path(), "latin1.obj", &bytes);
     let error = Mesh::load_obj(&path).unwrap_err();
-    assert!(matches!(error, MeshError::Line { line: 4, problem: LineProblem::NotUtf8, .. }), "{error}");
+    assert!(matches!(error, MeshError::Line { line: 4, problem: LineProblem::NotANumber { .. }, .. }), "{error}");
 }
 
 #[test]

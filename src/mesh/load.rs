@@ -1,8 +1,9 @@
 //! Loading Wavefront OBJ (with MTL materials) through tobj.
 //!
 //! The file is checked line by line first ([`super::scan`]) so that every error names
-//! its line; tobj then parses it with `triangulate` (polygons fan from their first
-//! vertex) and `single_index` (one index per distinct `v/vt/vn` triple).
+//! its line; tobj then parses it with `single_index` (one index per distinct
+//! `v/vt/vn` triple) and polygons are triangulated here ([`triangulate`]: convex ones
+//! fan from their first vertex as tobj would, concave ones are ear-clipped).
 //!
 //! The rules it follows are documented on the [`crate::mesh`] module.
 
@@ -13,7 +14,7 @@ use std::sync::Arc;
 use glam::{Vec2, Vec3};
 
 use super::error::MeshError;
-use super::{decode, find_file, scan};
+use super::{decode, find_file, scan, triangulate};
 use super::{Material, Mesh, Part};
 use crate::texture::Texture;
 
@@ -118,7 +119,7 @@ fn parse_with_tobj(
     let folder = path.parent().unwrap_or(Path::new("")).to_path_buf();
     let state = RefCell::new(MaterialState::default());
     let options =
-        tobj::LoadOptions { triangulate: true, single_index: true, ignore_points: true, ignore_lines: true };
+        tobj::LoadOptions { triangulate: false, single_index: true, ignore_points: true, ignore_lines: true };
     let tobj_text = scan::text_for_tobj(text);
     let result = tobj::load_obj_buf(&mut tobj_text.as_bytes(), &options, |library| {
         let line =
@@ -320,11 +321,12 @@ fn assemble(
         if has_normals {
             mesh.normals.extend(source.normals.chunks_exact(3).map(Vec3::from_slice));
         }
-        for &index in &source.indices {
+        let triangles = triangles_of(source);
+        for &index in &triangles {
             mesh.indices.push(index.checked_add(offset).ok_or_else(|| too_many(path))?);
         }
         let material = source.material_id.filter(|&id| id < mesh.materials.len());
-        let triangle_count = u32::try_from(source.indices.len() / 3).map_err(|_| too_many(path))?;
+        let triangle_count = u32::try_from(triangles.len() / 3).map_err(|_| too_many(path))?;
         mesh.parts.push(Part { name: model.name, first_triangle, triangle_count, material });
     }
     u32::try_from(mesh.positions.len()).map_err(|_| too_many(path))?;
@@ -336,6 +338,26 @@ fn assemble(
         warnings.push(format!("{}: texture coordinates are incomplete and were dropped", path.display()));
     }
     Ok(mesh)
+}
+
+/// A tobj model's faces (loaded without tobj's fan) as triangles: see [`triangulate`].
+fn triangles_of(source: &tobj::Mesh) -> Vec<u32> {
+    if source.face_arities.is_empty() {
+        return source.indices.clone(); // all triangles already
+    }
+    let mut triangles = Vec::with_capacity(source.indices.len() * 3);
+    let (mut start, mut corners, mut local) = (0, Vec::new(), Vec::new());
+    for &arity in &source.face_arities {
+        // Invariant: tobj's arities add up to its index count.
+        let face = &source.indices[start..start + arity as usize];
+        start += arity as usize;
+        corners.clear();
+        corners.extend(face.iter().map(|&i| Vec3::from_slice(&source.positions[3 * i as usize..])));
+        local.clear();
+        triangulate::triangulate(&corners, &mut local);
+        triangles.extend(local.iter().map(|&k| face[k]));
+    }
+    triangles
 }
 
 fn too_many(path: &Path) -> MeshError {

@@ -52,6 +52,7 @@ mod load;
 mod normals;
 pub mod primitives;
 mod scan;
+mod triangulate;
 mod validate;
 mod write;
 
