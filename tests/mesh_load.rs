@@ -150,12 +150,15 @@ fn a_non_utf8_byte_in_a_number_names_its_line() {
     let dir = tempfile::tempdir().unwrap();
     let path = write(dir.path(), "latin1.obj", &bytes);
     let error = Mesh::load_obj(&path).unwrap_err();
-    assert!(matches!(error, MeshError::Line { line: 4, problem: LineProblem::NotANumber { .. }, .. }), "{error}");
+    assert!(
+        matches!(error, MeshError::Line { line: 4, problem: LineProblem::NotANumber { .. }, .. }),
+        "{error}"
+    );
 }
 
 #[test]
 fn files_without_triangles_are_empty_errors() {
-    for text in ["", "# nothing\n", TRIANGLE, "v 0 0 0\nl 1 1\n"] {
+    for text in ["", "# nothing\n", TRIANGLE] {
         let dir = tempfile::tempdir().unwrap();
         let path = write(dir.path(), "empty.obj", text);
         let error = Mesh::load_obj(&path).unwrap_err();
@@ -189,12 +192,15 @@ fn crlf_comments_polygons_and_every_face_form_load() {
 
 #[test]
 fn odd_but_valid_statements_are_handled() {
-    // Byte-order mark, vertex colors (ignored), w (divided), polylines and points (ignored).
+    // Byte-order mark, vertex colors on only some vertices (ignored, with a warning),
+    // w (divided), a polyline and a point (kept as lines and points, not faces).
     let text = "\u{feff}v 0 0 0 1 0 0\nv 2 0 0 2\nv 0 1 0 0 0 1\nl 1 2 3\np 1\ns off\nf 1 2 3\n";
     let (mesh, report) = load_text(text).unwrap();
-    assert_eq!(mesh.positions, [Vec3::ZERO, Vec3::X, Vec3::Y]);
+    assert_eq!(mesh.positions[..3], [Vec3::ZERO, Vec3::X, Vec3::Y]);
     assert_eq!(mesh.triangle_count(), 1, "the 3-point polyline is not a triangle");
-    assert!(report.warnings.is_empty());
+    assert_eq!((mesh.lines.len(), mesh.points.len(), mesh.colors.len()), (2, 1, 0));
+    assert_eq!(report.warnings.len(), 1, "{:?}", report.warnings);
+    assert!(report.warnings[0].contains("only 2 of 3 vertices have a color"));
 }
 
 #[test]

@@ -128,8 +128,10 @@ mod tests {
     #[test]
     fn utf16_both_byte_orders() {
         let text = "v 1 2 3\n# \u{e9}\n";
-        let le: Vec<u8> = [0xfeff_u16].into_iter().chain(text.encode_utf16()).flat_map(u16::to_le_bytes).collect();
-        let be: Vec<u8> = [0xfeff_u16].into_iter().chain(text.encode_utf16()).flat_map(u16::to_be_bytes).collect();
+        let le: Vec<u8> =
+            [0xfeff_u16].into_iter().chain(text.encode_utf16()).flat_map(u16::to_le_bytes).collect();
+        let be: Vec<u8> =
+            [0xfeff_u16].into_iter().chain(text.encode_utf16()).flat_map(u16::to_be_bytes).collect();
         assert_eq!(decoded(&le), (text.to_string(), None));
         assert_eq!(decoded(&be), (text.to_string(), None));
     }

@@ -109,6 +109,15 @@ pub enum LineProblem {
         /// How many it has.
         found: usize,
     },
+    /// An `l` with fewer than two vertices or a `p` with none.
+    TooFewElementVertices {
+        /// `l` or `p`.
+        keyword: String,
+        /// 2 for `l`, 1 for `p`.
+        needed: usize,
+        /// How many it has.
+        found: usize,
+    },
     /// Index 0: OBJ indices start at 1 (negative ones count back from the last element).
     ZeroIndex {
         /// "vertex", "texture coordinate" or "normal".
@@ -162,6 +171,9 @@ impl fmt::Display for LineProblem {
             }
             LineProblem::TooFewFaceVertices { found } => {
                 write!(f, "a face needs at least 3 vertices, found {found}")
+            }
+            LineProblem::TooFewElementVertices { keyword, needed, found } => {
+                write!(f, "`{keyword}` needs at least {needed} vertices, found {found}")
             }
             LineProblem::ZeroIndex { element } => {
                 write!(f, "{element} index 0: OBJ indices start at 1 (or count back from -1)")

@@ -14,8 +14,8 @@ use std::sync::Arc;
 use glam::{Vec2, Vec3};
 
 use super::error::MeshError;
-use super::{decode, find_file, scan, triangulate};
 use super::{Material, Mesh, Part};
+use super::{decode, elements, find_file, scan, triangulate};
 use crate::texture::Texture;
 
 /// Where vertex normals come from.
@@ -95,19 +95,38 @@ impl Mesh {
         let decoded = decode::decode(&bytes, path);
         let text: &str = &decoded.text;
         let scan = scan::scan_obj(text).map_err(line_error)?;
-        if scan.triangles == 0 {
+        if scan.triangles == 0 && scan.elements.is_empty() {
             return Err(MeshError::Empty { path: path.to_path_buf() });
         }
-        let (models, state) = parse_with_tobj(path, text, &scan)?;
         let mut warnings: Vec<String> = decoded.warning.into_iter().collect();
+        let colored = vertex_colors_usable(path, &scan, &mut warnings);
+        let (models, state) = parse_with_tobj(path, text, &scan, colored)?;
         warnings.extend(state.warnings);
         let mut report = LoadReport { warnings, degenerate_triangles: 0 };
         warn_unknown_materials(path, &scan, &state.materials, &mut report.warnings);
         let mut mesh = assemble(path, models, state.materials, &mut report.warnings)?;
         apply_normal_mode(&mut mesh, options.normals, path, &mut report.warnings);
+        elements::append_elements(&mut mesh, text, &scan.elements, colored, path)?;
+        if mesh.triangle_count() == 0 && mesh.lines.is_empty() && mesh.points.is_empty() {
+            return Err(MeshError::Empty { path: path.to_path_buf() });
+        }
         report.degenerate_triangles = mesh.degenerate_triangle_count();
         Ok((mesh, report))
     }
+}
+
+/// Whether the file's vertex colors can be used: every `v` must have one (tobj fails
+/// otherwise, and a mesh half black would not be what the author meant); warns if not.
+fn vertex_colors_usable(path: &Path, scan: &scan::ObjScan, warnings: &mut Vec<String>) -> bool {
+    let colored = scan.colored_positions;
+    if colored > 0 && colored < scan.positions {
+        warnings.push(format!(
+            "{}: only {colored} of {} vertices have a color (`v x y z r g b`); vertex colors are ignored",
+            path.display(),
+            scan.positions
+        ));
+    }
+    colored > 0 && colored == scan.positions
 }
 
 /// Runs tobj over the checked text, loading MTL libraries through our own callback.
@@ -115,12 +134,13 @@ fn parse_with_tobj(
     path: &Path,
     text: &str,
     scan: &scan::ObjScan,
+    colored: bool,
 ) -> Result<(Vec<tobj::Model>, MaterialState), MeshError> {
     let folder = path.parent().unwrap_or(Path::new("")).to_path_buf();
     let state = RefCell::new(MaterialState::default());
     let options =
         tobj::LoadOptions { triangulate: false, single_index: true, ignore_points: true, ignore_lines: true };
-    let tobj_text = scan::text_for_tobj(text);
+    let tobj_text = scan::text_for_tobj(text, colored);
     let result = tobj::load_obj_buf(&mut tobj_text.as_bytes(), &options, |library| {
         let line =
             scan.mtllibs.iter().find(|(_, name)| Path::new(name) == library).map_or(0, |(line, _)| *line);
@@ -309,6 +329,7 @@ fn assemble(
     };
     let has_uvs = all_have(2, |mesh| &mesh.texcoords);
     let has_normals = all_have(3, |mesh| &mesh.normals);
+    let has_colors = all_have(3, |mesh| &mesh.vertex_color);
     let mut mesh = Mesh { materials, ..Mesh::default() };
     for model in models {
         let offset = u32::try_from(mesh.positions.len()).map_err(|_| too_many(path))?;
@@ -321,6 +342,10 @@ fn assemble(
         if has_normals {
             mesh.normals.extend(source.normals.chunks_exact(3).map(Vec3::from_slice));
         }
+        if has_colors {
+            let rgb = source.vertex_color.chunks_exact(3).map(|c| [c[0], c[1], c[2]]);
+            mesh.colors.extend(rgb.map(elements::file_color_to_linear));
+        }
         let triangles = triangles_of(source);
         for &index in &triangles {
             mesh.indices.push(index.checked_add(offset).ok_or_else(|| too_many(path))?);
@@ -330,9 +355,6 @@ fn assemble(
         mesh.parts.push(Part { name: model.name, first_triangle, triangle_count, material });
     }
     u32::try_from(mesh.positions.len()).map_err(|_| too_many(path))?;
-    if mesh.triangle_count() == 0 {
-        return Err(MeshError::Empty { path: path.to_path_buf() });
-    }
     if !mesh.uvs.is_empty() && mesh.uvs.len() != mesh.positions.len() {
         mesh.uvs.clear();
         warnings.push(format!("{}: texture coordinates are incomplete and were dropped", path.display()));

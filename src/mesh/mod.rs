@@ -46,6 +46,7 @@
 
 mod bounds;
 mod decode;
+mod elements;
 mod error;
 mod find_file;
 mod load;
@@ -73,9 +74,11 @@ use crate::texture::Texture;
 /// UVs share one index, as the rasterizer wants them).
 ///
 /// # Guarantees
-/// - `normals.len() == positions.len()`; `uvs` is empty or as long as `positions`.
+/// - `normals.len() == positions.len()`; `uvs` and `colors` are empty or as long as
+///   `positions`.
 /// - `indices.len()` is a multiple of 3 and every index is `< positions.len()`.
-/// - every position, normal and UV is finite.
+/// - every index of `lines` and `points` is `< positions.len()` too.
+/// - every position, normal, UV and color is finite.
 /// - `parts` cover `0..triangle_count()` in order without overlap.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Mesh {
@@ -85,8 +88,16 @@ pub struct Mesh {
     pub normals: Vec<Vec3>,
     /// Texture coordinates, OBJ convention (v = 0 at the bottom of the image).
     pub uvs: Vec<Vec2>,
+    /// Linear RGB vertex colors (OBJ `v x y z r g b`), the diffuse color where no
+    /// material or draw color overrides it; empty when the mesh has none.
+    pub colors: Vec<Vec3>,
     /// Three indices per triangle, counter-clockwise seen from the front.
     pub indices: Vec<u32>,
+    /// Line segments (from OBJ `l` polylines), two vertex indices each: drawn as
+    /// depth-tested 1-pixel lines.
+    pub lines: Vec<[u32; 2]>,
+    /// Points (from OBJ `p`), one vertex index each: drawn as depth-tested dots.
+    pub points: Vec<u32>,
     /// Named runs of triangles (OBJ objects and groups) with their material.
     pub parts: Vec<Part>,
     /// Materials referenced by `parts`.

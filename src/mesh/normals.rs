@@ -102,7 +102,10 @@ impl Mesh {
             positions: Vec::with_capacity(corners),
             normals: Vec::with_capacity(corners),
             uvs: Vec::with_capacity(if self.uvs.is_empty() { 0 } else { corners }),
+            colors: Vec::with_capacity(if self.colors.is_empty() { 0 } else { corners }),
             indices: (0..corners as u32).collect(),
+            lines: Vec::with_capacity(self.lines.len()),
+            points: Vec::with_capacity(self.points.len()),
             parts: self.parts.clone(),
             materials: self.materials.clone(),
         };
@@ -113,13 +116,38 @@ impl Mesh {
             for k in 0..3 {
                 let vertex = self.indices[3 * t + k] as usize;
                 flat.positions.push(self.positions[vertex]);
-                flat.normals.push(normal);
-                if !self.uvs.is_empty() {
-                    flat.uvs.push(self.uvs.get(vertex).copied().unwrap_or(Vec2::ZERO));
-                }
+                flat.copy_attributes(self, vertex, normal);
             }
         }
+        // Lines and points have no face normal: each end keeps its own vertex, copied.
+        for segment in &self.lines {
+            let copied = segment.map(|vertex| flat.copy_vertex(self, vertex as usize));
+            flat.lines.push(copied);
+        }
+        for &vertex in &self.points {
+            let copied = flat.copy_vertex(self, vertex as usize);
+            flat.points.push(copied);
+        }
         flat
+    }
+
+    /// Appends vertex `vertex` of `source` (position, normal, UV, color) and returns its index.
+    fn copy_vertex(&mut self, source: &Mesh, vertex: usize) -> u32 {
+        let index = self.positions.len() as u32;
+        self.positions.push(source.positions[vertex]);
+        self.copy_attributes(source, vertex, source.normals.get(vertex).copied().unwrap_or(FALLBACK_NORMAL));
+        index
+    }
+
+    /// Pushes `normal` and vertex `vertex`'s UV and color (where `source` has them).
+    fn copy_attributes(&mut self, source: &Mesh, vertex: usize, normal: Vec3) {
+        self.normals.push(normal);
+        if !source.uvs.is_empty() {
+            self.uvs.push(source.uvs.get(vertex).copied().unwrap_or(Vec2::ZERO));
+        }
+        if !source.colors.is_empty() {
+            self.colors.push(source.colors.get(vertex).copied().unwrap_or(Vec3::ONE));
+        }
     }
 
     /// Normalizes normals read from a file. Normals already unit to within 1e-6 in

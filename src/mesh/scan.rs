@@ -24,8 +24,23 @@ pub(crate) struct ObjScan {
     pub usemtls: Vec<(usize, String)>,
     /// Lines of `usemtl` statements without a name: the default material follows.
     pub unnamed_usemtls: Vec<usize>,
+    /// How many `v` statements there are.
+    pub positions: usize,
+    /// How many of them carry a color (`v x y z r g b`).
+    pub colored_positions: usize,
+    /// Every `l` polyline and `p` point statement, in file order.
+    pub elements: Vec<Element>,
     /// Triangles the faces will make once fanned.
     pub triangles: usize,
+}
+
+/// An `l` or `p` statement: 0-based position indices, resolved (negative ones counted back).
+#[derive(Debug)]
+pub(crate) struct Element {
+    /// `true` for `l` (consecutive vertices joined), `false` for `p` (separate dots).
+    pub polyline: bool,
+    /// Position indices, in order.
+    pub vertices: Vec<u32>,
 }
 
 /// Which attribute indices the face vertices of this file carry, set by the first one.
@@ -59,6 +74,7 @@ pub(crate) fn scan_obj(text: &str) -> Result<ObjScan, LineError> {
     for (number, line) in numbered_lines(text) {
         scan_obj_line(number, line, &mut scan, &mut counts).map_err(|problem| (number, problem))?;
     }
+    scan.positions = counts.positions;
     Ok(scan)
 }
 
@@ -73,8 +89,10 @@ fn scan_obj_line(
     let Some(keyword) = words.next() else { return Ok(()) };
     match keyword {
         "v" => {
-            check_position(&Values::gather(words))?;
+            let values = Values::gather(words);
+            check_position(&values)?;
             counts.positions += 1;
+            scan.colored_positions += usize::from(values.total == 6);
         }
         "vt" => {
             check_floats(keyword, &Values::gather(words), &[2, 3], "2 or 3")?;
@@ -85,6 +103,7 @@ fn scan_obj_line(
             counts.normals += 1;
         }
         "f" => scan.triangles += check_face(number, words, counts)?,
+        "l" | "p" => scan.elements.push(check_element(keyword, words, counts.positions)?),
         "mtllib" => scan.mtllibs.push((number, required_name(line, keyword)?)),
         "usemtl" => match name_after(line, keyword) {
             "" => scan.unnamed_usemtls.push(number),
@@ -212,6 +231,35 @@ fn check_face<'a>(
     Ok(found - 2)
 }
 
+/// Checks an `l` (at least two vertices) or `p` (at least one) statement. Only the
+/// position index of each `v/vt` is used; texture coordinates of lines mean nothing here.
+fn check_element<'a>(
+    keyword: &str,
+    words: impl Iterator<Item = &'a str>,
+    positions: usize,
+) -> Result<Element, LineProblem> {
+    let mut vertices = Vec::new();
+    for text in words {
+        if text.ends_with('\\') {
+            return Err(LineProblem::LineContinuation);
+        }
+        let bad = || LineProblem::BadFaceVertex { text: text.to_string() };
+        let position = text.split('/').next().filter(|p| !p.is_empty()).ok_or_else(bad)?;
+        check_index(Some(position), "vertex", positions, &bad)?;
+        let index: i64 = position.parse().map_err(|_| bad())?;
+        // In range by the check: 1..=positions or −positions..=−1.
+        let zero_based = if index > 0 { index - 1 } else { positions as i64 + index };
+        vertices.push(u32::try_from(zero_based).map_err(|_| bad())?);
+    }
+    let polyline = keyword == "l";
+    let needed = if polyline { 2 } else { 1 };
+    if vertices.len() < needed {
+        let keyword = keyword.to_string();
+        return Err(LineProblem::TooFewElementVertices { keyword, needed, found: vertices.len() });
+    }
+    Ok(Element { polyline, vertices })
+}
+
 /// Checks one `v`, `v/vt`, `v//vn` or `v/vt/vn` against the elements defined so far.
 fn check_face_vertex(number: usize, text: &str, counts: &mut ObjCounts) -> Result<(), LineProblem> {
     let bad = || LineProblem::BadFaceVertex { text: text.to_string() };
@@ -270,16 +318,17 @@ pub(crate) const UNNAMED_MATERIAL: &str = "\u{0}unnamed";
 
 /// The text tobj should parse: inline comments cut off, names after `mtllib`, `usemtl`,
 /// `o` and `g` written as `keyword name`, `l` (polyline) lines blanked
-/// (tobj would otherwise fan a 3-point polyline into a triangle), and `v` colors
-/// dropped (gimbal does not use them, and a file where only some vertices have one
-/// makes tobj fail). Line numbers are preserved. Expects the byte-order mark removed.
-pub(crate) fn text_for_tobj(text: &str) -> Cow<'_, str> {
+/// (tobj would otherwise fan a 3-point polyline into a triangle; the loader reads
+/// them from [`ObjScan::elements`]), and `v` colors dropped unless `keep_colors` (a
+/// file where only some vertices have one makes tobj fail). Line numbers are
+/// preserved. Expects the byte-order mark removed.
+pub(crate) fn text_for_tobj(text: &str, keep_colors: bool) -> Cow<'_, str> {
     let rewritten = |line: &str| -> Option<String> {
         let statement = without_comment(line);
         let mut words = statement.split_whitespace();
         match words.next() {
             Some("l") => Some(String::new()),
-            Some("v") if words.clone().count() == 6 => {
+            Some("v") if !keep_colors && words.clone().count() == 6 => {
                 Some(format!("v {}", words.take(3).collect::<Vec<_>>().join(" ")))
             }
             // tobj takes these names from after the line's first *space* and would

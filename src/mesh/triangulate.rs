@@ -127,7 +127,8 @@ mod tests {
     #[test]
     fn a_concave_l_keeps_its_area_and_winding() {
         // An L of three unit squares: a fan from corner 0 would cover the notch.
-        let l = [(0., 0.), (2., 0.), (2., 1.), (1., 1.), (1., 2.), (0., 2.)].map(|(x, y)| Vec3::new(x, y, 0.0));
+        let l =
+            [(0., 0.), (2., 0.), (2., 1.), (1., 1.), (1., 2.), (0., 2.)].map(|(x, y)| Vec3::new(x, y, 0.0));
         let t = triangles(&l);
         assert_eq!(t.len(), 12);
         assert_eq!(area(&l, &t), 3.0);

@@ -47,6 +47,16 @@ impl Mesh {
         if let Some(i) = self.uvs.iter().position(|uv| !uv.is_finite()) {
             return fail(format!("uv {i} is not finite"));
         }
+        if !self.colors.is_empty() && self.colors.len() != vertices {
+            return fail(format!("{} colors for {vertices} positions", self.colors.len()));
+        }
+        if let Some(i) = self.colors.iter().position(|c| !c.is_finite()) {
+            return fail(format!("color {i} is not finite"));
+        }
+        let mut element_indices = self.lines.iter().flatten().chain(&self.points);
+        if let Some(index) = element_indices.find(|&&i| i as usize >= vertices) {
+            return fail(format!("line or point index {index} is not below {vertices}"));
+        }
         if let Some(i) = self.normals.iter().position(|n| !is_unit(*n)) {
             return fail(format!("normal {i} = {} is not unit", self.normals[i]));
         }

@@ -11,6 +11,8 @@
 //! 5. `tile.rs`: per tile, integer edge functions with the top-left rule, f32 depth
 //!    test and write; deferred `shade.rs` of each visible sample; `resolve.rs` of the
 //!    samples into the Pixmap and the depth buffer.
+//! 6. `elements.rs`: the meshes' lines and points (OBJ `l`, `p`), depth-tested
+//!    against the resolved depth, one thread, in submission order.
 //!
 //! Tiles run in parallel on the current rayon pool; each tile row is owned by one
 //! task and nothing is accumulated across tasks, so the bytes do not depend on the
@@ -45,6 +47,7 @@ mod bin;
 mod clip;
 pub mod coverage;
 pub mod depth_image;
+mod elements;
 mod grid;
 mod lanes;
 mod lights;
@@ -236,6 +239,10 @@ pub fn render_into(frame: &Frame, target: &mut Rendered) -> Result<(), RenderErr
                 }
             },
         );
+    if frame.items.iter().any(|item| !item.mesh.lines.is_empty() || !item.mesh.points.is_empty()) {
+        let viewport = Viewport::new(width, height)?;
+        elements::draw(&frame.items, frame.projection * frame.view, &viewport, target);
+    }
     Ok(())
 }
 

@@ -17,7 +17,9 @@
 //! 4. one flat color: the z-buffer's flat shading (ambient·Ka + Lambert +
 //!    Blinn-Phong specular with the world-space face normal at the centroid,
 //!    two-sided), for every lit mode; `Unlit` is the diffuse color, `Normals`
-//!    the face normal. Textures and vertex normals are not used.
+//!    the face normal. The diffuse color is the draw item's `color`, else the
+//!    part's material `Kd`, else the mean of the three vertex colors (linear), else
+//!    the default material's. Textures and vertex normals are not used.
 //!
 //! Then all triangles are sorted by **mean view depth**, the mean of the
 //! three corners' view-space z, farthest first, with a stable sort: ties keep
@@ -193,8 +195,12 @@ fn collect_item(
         let Some((screen, on_edge, len)) = clip_to_screen(clip, viewport, guard) else { continue };
         let view_z = object.map(|p| model_view.transform_point3(p).z);
         let world = object.map(|p| item.model.project_point3(p));
+        let diffuse = item
+            .color
+            .or_else(|| material.map(|m| m.diffuse))
+            .unwrap_or_else(|| mean_vertex_color(mesh, corners).unwrap_or(default_material.diffuse));
         let material = material.unwrap_or(&default_material);
-        let color = face_color(item, material, world, front, mirrored, lights);
+        let color = face_color(item, material, diffuse, world, front, mirrored, lights);
         // `+ 0.0` makes −0.0 and 0.0 one key.
         let key = object.map(|p| p.to_array().map(|c| (c + 0.0).to_bits()));
         for k in 0..3 {
@@ -286,16 +292,23 @@ fn clip_to_screen(
     Some((screen, on_edge, polygon.len))
 }
 
-/// The triangle's one color, linear RGB (see the module docs for the modes).
+/// The mean of a triangle's three vertex colors (linear), if the mesh has colors.
+fn mean_vertex_color(mesh: &Mesh, corners: &[u32]) -> Option<Vec3> {
+    let color = |k: usize| mesh.colors.get(corners[k] as usize).copied();
+    Some((color(0)? + color(1)? + color(2)?) * (1.0 / 3.0))
+}
+
+/// The triangle's one color, linear RGB (see the module docs for the modes), with
+/// `diffuse` the draw color, the material's `Kd` or the mean vertex color.
 fn face_color(
     item: &DrawItem,
     material: &Material,
+    diffuse: Vec3,
     world: [Vec3; 3],
     front: bool,
     mirrored: bool,
     lights: &LightSet,
 ) -> Vec3 {
-    let diffuse = item.color.unwrap_or(material.diffuse);
     // The winding normal points outwards unless the model mirrors; lit modes are
     // two-sided, so a triangle seen from behind is lit on its back.
     let outward = (world[1] - world[0]).cross(world[2] - world[0]).normalize_or_zero()

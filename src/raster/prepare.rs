@@ -66,6 +66,8 @@ pub(crate) struct PreparedItem<'a> {
     pub shading: Shading,
     /// The mesh's materials, then the default one; indexed by `SetupTriangle::material`.
     pub materials: Vec<SurfaceMaterial<'a>>,
+    /// The mesh has vertex colors and no draw color overrides them.
+    pub vertex_colored: bool,
 }
 
 /// A frame ready for the tiles.
@@ -114,6 +116,12 @@ pub(crate) fn validate(item: usize, mesh: &Mesh) -> Result<(), RenderError> {
     if !mesh.uvs.is_empty() && mesh.uvs.len() != count {
         return bad(format!("{} texture coordinates for {count} positions", mesh.uvs.len()));
     }
+    if !mesh.colors.is_empty() && mesh.colors.len() != count {
+        return bad(format!("{} vertex colors for {count} positions", mesh.colors.len()));
+    }
+    if let Some(&index) = mesh.lines.iter().flatten().chain(&mesh.points).find(|&&i| i as usize >= count) {
+        return bad(format!("line or point index {index} is out of range for {count} vertices"));
+    }
     Ok(())
 }
 
@@ -135,6 +143,7 @@ fn prepare_item<'a>(item: &super::DrawItem<'a>) -> PreparedItem<'a> {
         mirrored: linear.determinant() < 0.0,
         shading: item.shading,
         materials,
+        vertex_colored: item.color.is_none() && !item.mesh.colors.is_empty(),
     }
 }
 

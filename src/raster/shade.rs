@@ -31,13 +31,28 @@ struct TriangleCache<'a> {
     /// The final color when it is the same over the whole triangle.
     constant: Option<Vec3>,
     material: SurfaceMaterial<'a>,
+    /// Where the diffuse color comes from, chosen once per triangle.
+    diffuse: DiffuseSource,
     textured: bool,
     positions: [Vec3; 3],
+    /// Linear vertex colors at the corners, for [`DiffuseSource::Vertex`].
+    colors: [Vec3; 3],
     normals: [Vec3; 3],
     uvs: [Vec2; 3],
     /// Flat: the face's terms; Gouraud: unused (see `corner_terms`).
     face_terms: LightTerms,
     corner_terms: [LightTerms; 3],
+}
+
+/// The diffuse color of a triangle's samples.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum DiffuseSource {
+    /// The material's `Kd` (or the draw item's color).
+    Material,
+    /// `Kd` times the `map_Kd` texture.
+    Texture,
+    /// The mesh's vertex colors, interpolated perspective-correctly in linear light.
+    Vertex,
 }
 
 /// How [`resolve`](super::resolve) shades a span of one triangle's samples.
@@ -103,8 +118,10 @@ impl<'a> Shader<'a> {
             ambient: frame.lights.ambient,
             constant: None,
             material,
+            diffuse: DiffuseSource::Material,
             textured: false,
             positions: [Vec3::ZERO; 3],
+            colors: [Vec3::ZERO; 3],
             normals: [Vec3::ZERO; 3],
             uvs: [Vec2::ZERO; 3],
             face_terms: LightTerms::default(),
@@ -190,7 +207,7 @@ impl<'a> Shader<'a> {
         match c.shading {
             _ if c.constant.is_some() => SpanKind::Scalar,
             Shading::Normals => SpanKind::Normals,
-            Shading::Phong if !c.textured => SpanKind::Phong,
+            Shading::Phong if c.diffuse == DiffuseSource::Material => SpanKind::Phong,
             _ => SpanKind::Scalar,
         }
     }
@@ -272,11 +289,23 @@ impl<'a> Shader<'a> {
         c.shading = item.shading;
         c.material = material;
         c.textured = material.texture.is_some() && !mesh.uvs.is_empty();
+        // Vertex colors are the diffuse color where nothing overrides them: no draw
+        // color and no material of its own (the default one, last in the list).
+        let vertex_colored = item.vertex_colored && t.material as usize + 1 >= item.materials.len();
+        c.diffuse = match () {
+            _ if c.textured => DiffuseSource::Texture,
+            _ if vertex_colored => DiffuseSource::Vertex,
+            _ => DiffuseSource::Material,
+        };
         c.constant = None;
         if c.textured {
             let uv = source.map(|i| mesh.uvs[i]);
             c.uvs = weights.map(|w| mix(w.to_array(), uv));
         }
+        if c.diffuse == DiffuseSource::Vertex {
+            c.colors = corner(source.map(|i| mesh.colors[i]));
+        }
+        let constant_color = c.diffuse == DiffuseSource::Material;
         let needs_positions = matches!(item.shading, Shading::Flat | Shading::Gouraud | Shading::Phong);
         let needs_normals = matches!(item.shading, Shading::Gouraud | Shading::Phong | Shading::Normals);
         let world = if needs_positions {
@@ -295,14 +324,14 @@ impl<'a> Shader<'a> {
         }
         let reflectance = c.reflectance();
         match item.shading {
-            Shading::Unlit if !c.textured => c.constant = Some(material.diffuse),
+            Shading::Unlit if constant_color => c.constant = Some(material.diffuse),
             Shading::Flat => {
                 let mirror = if item.mirrored { -1.0 } else { 1.0 };
                 let face =
                     (world[1] - world[0]).cross(world[2] - world[0]).normalize_or_zero() * (mirror * side);
                 let centroid = (c.positions[0] + c.positions[1] + c.positions[2]) * (1.0 / 3.0);
                 c.face_terms = frame.lights.terms(centroid, face, &reflectance);
-                if !c.textured {
+                if constant_color {
                     c.constant = Some(c.lit(material.diffuse, c.face_terms));
                 }
             }
@@ -354,10 +383,11 @@ impl TriangleCache<'_> {
 
     #[inline]
     fn diffuse_at(&self, w: [f32; 3]) -> Vec3 {
-        match self.material.texture {
-            Some(texture) if self.textured => {
+        match (self.diffuse, self.material.texture) {
+            (DiffuseSource::Texture, Some(texture)) => {
                 self.material.diffuse * sample_bilinear(texture, mix(w, self.uvs)).truncate()
             }
+            (DiffuseSource::Vertex, _) => mix(w, self.colors),
             _ => self.material.diffuse,
         }
     }

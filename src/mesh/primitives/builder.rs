@@ -112,6 +112,7 @@ impl Builder {
             indices,
             parts: self.parts,
             materials: self.materials,
+            ..Mesh::default()
         }
     }
 }
