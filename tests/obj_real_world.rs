@@ -81,7 +81,8 @@ fn a_latin1_byte_in_a_number_is_still_an_error_naming_its_line() {
     let dir = tempfile::tempdir().unwrap();
     let path = write(dir.path(), "bad.obj", b"v 0 0 0\nv 1 0 0\nv 0 1\xe9 0\nf 1 2 3\n");
     let error = Mesh::load_obj(&path).unwrap_err().to_string();
-    assert!(error.starts_with(&format!("{}:3: ", path.display())), "{error}");
+    // Read as Latin-1, the line is still refused for what matters: its number.
+    assert_eq!(error, format!("{}:3: `v` expects numbers, found `1\u{e9}`", path.display()));
 }
 
 #[test]
@@ -317,13 +318,17 @@ fn vertex_colors_are_interpolated_in_linear_light() {
 }
 
 #[test]
-fn a_material_overrides_vertex_colors() {
+fn a_material_overrides_vertex_colors_only_where_a_part_has_one() {
     let dir = tempfile::tempdir().unwrap();
     write(dir.path(), "m.mtl", "newmtl green\nKd 0 1 0\n");
-    let text = "mtllib m.mtl\nv -1 -1 -1 1 0 0\nv 1 -1 -1 1 0 0\nv -1 1 -1 1 0 0\nusemtl green\nf 1 2 3\n";
+    // Two triangles of red vertices: the lower left one under `usemtl green`, the
+    // upper right one after a `usemtl` naming nothing, so with the default material.
+    let vertices = "v -1 -1 -1 1 0 0\nv 1 -1 -1 1 0 0\nv -1 1 -1 1 0 0\nv 1 1 -1 1 0 0\n";
+    let text = format!("mtllib m.mtl\n{vertices}usemtl green\nf 1 2 3\nusemtl nothing\nf 2 4 3\n");
     let (mesh, _) = load(&write(dir.path(), "m.obj", text));
     let image = render(&frame(vec![unlit(&mesh, Mat4::IDENTITY, None)], 16)).unwrap().color;
-    assert_eq!(rgb(&image, 2, 13), [0, 255, 0]);
+    assert_eq!(rgb(&image, 2, 13), [0, 255, 0], "the material's Kd");
+    assert_eq!(rgb(&image, 13, 2), [255, 0, 0], "the vertex colors");
 }
 
 /// World x or y of the centre of pixel column / row `i` in a 20-pixel frame (row 0 on top).
