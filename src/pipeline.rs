@@ -8,7 +8,7 @@
 
 use tiny_skia::Pixmap;
 
-use crate::overlay::{OverlayError, WireframeStyle, draw_wireframe};
+use crate::overlay::{OverlayError, WireframeStyle, draw_vertex_colored_wireframe, draw_wireframe};
 use crate::raster::painter::render_painter;
 use crate::raster::{Frame, RenderError, Rendered, render};
 
@@ -104,7 +104,14 @@ pub fn render_frame(frame: &Frame, options: &Options) -> Result<Rendered, Pipeli
         let view_projection = frame.projection * frame.view;
         for item in wireframe.items.iter().filter_map(|&i| frame.items.get(i)) {
             let Rendered { color, depth } = &mut rendered;
-            draw_wireframe(color, Some(depth), item.mesh, view_projection * item.model, &wireframe.style)?;
+            let model_view_projection = view_projection * item.model;
+            // A line drawing alone shows vertex colors on its edges; over surfaces, the
+            // style's one color keeps the lines apart from the colored faces.
+            let draw = match options.surfaces {
+                Surfaces::Hidden => draw_vertex_colored_wireframe,
+                Surfaces::Shown => draw_wireframe,
+            };
+            draw(color, Some(depth), item.mesh, model_view_projection, &wireframe.style)?;
         }
     }
     Ok(rendered)

@@ -411,3 +411,36 @@ fn only_a_file_with_nothing_to_draw_is_empty() {
     let error = Mesh::load_obj(&write(dir.path(), "l.obj", "v 0 0 0\nl 1\n")).unwrap_err().to_string();
     assert!(error.ends_with("l.obj:2: `l` needs at least 2 vertices, found 1"), "{error}");
 }
+
+#[test]
+fn a_line_drawing_of_a_vertex_colored_mesh_colors_its_edges() {
+    use gimbal::overlay::{HiddenLines, LineStyle, WireframeStyle};
+    use gimbal::pipeline::{Options, Surfaces, Wireframe, render_frame};
+    // Red corners below (rows at y = 9.5 of a 20-pixel frame), a blue one on top.
+    let text = format!(
+        "v {} {} -1 1 0 0\nv {} {} -1 1 0 0\nv {} {} -1 0 0 1\nf 1 2 3\n",
+        x_of(2.0),
+        y_of(9.0),
+        x_of(17.0),
+        y_of(9.0),
+        x_of(2.0),
+        y_of(2.0)
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let (mesh, _) = load(&write(dir.path(), "wire.obj", text));
+    let line = LineStyle { width: 1.0, hidden: HiddenLines::Removed, ..LineStyle::default() };
+    let options = Options {
+        surfaces: Surfaces::Hidden,
+        wireframe: Some(Wireframe {
+            items: vec![0],
+            style: WireframeStyle { line, ..WireframeStyle::default() },
+        }),
+        ..Options::default()
+    };
+    let image = render_frame(&frame(vec![unlit(&mesh, Mat4::IDENTITY, None)], 20), &options).unwrap().color;
+    // The bottom edge joins two red ends, along the centres of row 9: red.
+    assert_eq!(rgb(&image, 10, 9), [255, 0, 0]);
+    // The left edge joins red and blue: their mean in linear light, (188, 0, 188).
+    let half = linear_to_srgb8(0.5);
+    assert_eq!(rgb(&image, 2, 5), [half, 0, half]);
+}

@@ -48,4 +48,6 @@ pub use occlusion::{DEPTH_BIAS, DEPTH_SLOPE_FACTOR};
 pub use primitives::{Axes, Grid, MAX_GRID_CELLS, draw_arrow, draw_axes, draw_grid, draw_polyline};
 pub use projector::Projector;
 pub use style::{HiddenLines, LineStyle};
-pub use wireframe::{EdgeSelection, WireframeStyle, draw_frame_wireframe, draw_wireframe};
+pub use wireframe::{
+    EdgeSelection, WireframeStyle, draw_frame_wireframe, draw_vertex_colored_wireframe, draw_wireframe,
+};

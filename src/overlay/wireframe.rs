@@ -1,6 +1,9 @@
 //! Mesh edges as anti-aliased strokes, with hidden lines removed or dashed.
 
-use glam::{Mat4, Vec4};
+use std::collections::BTreeMap;
+use std::collections::btree_map::Entry;
+
+use glam::{Mat4, Vec3, Vec4};
 use tiny_skia::Pixmap;
 
 use super::edges::{feature_edges, unique_edges};
@@ -8,6 +11,7 @@ use super::error::OverlayError;
 use super::line_batch::LineBatch;
 use super::projector::Projector;
 use super::style::LineStyle;
+use crate::color::{LinearRgba, linear_to_srgb8, srgb8_to_linear};
 use crate::mesh::Mesh;
 use crate::raster::{DepthBuffer, Frame};
 use crate::transform::trig;
@@ -87,22 +91,90 @@ pub fn draw_wireframe(
     let projector = Projector::for_pixmap(model_view_projection, pixmap)?;
     let mut batch = LineBatch::new(pixmap, depth, style.line.hidden)?;
     let clip: Vec<Vec4> = mesh.positions.iter().map(|&p| projector.to_clip(p)).collect();
-    let edges = match style.edges {
-        EdgeSelection::All => unique_edges(mesh),
-        EdgeSelection::Feature { crease_angle } => {
-            if !(0.0..=std::f32::consts::PI).contains(&crease_angle) {
-                return Err(OverlayError::BadCreaseAngle { angle: crease_angle });
-            }
-            feature_edges(mesh, &clip, trig::cos(crease_angle))
-        }
-    };
-    for [a, b] in edges {
+    for [a, b] in selected_edges(mesh, &clip, style)? {
         if let Some((start, end)) = projector.project_clip_segment(clip[a as usize], clip[b as usize]) {
             batch.add(start, end);
         }
     }
     batch.stroke(pixmap, &style.line);
     Ok(())
+}
+
+/// Like [`draw_wireframe`], but each edge of a mesh with vertex colors
+/// ([`Mesh::colors`]) is drawn in the mean of its two ends' colors (linear light,
+/// then 8-bit sRGB), with the style's width, alpha and hidden-line treatment. Edges
+/// of one color are stroked as one path (so joints are not blended twice), colors
+/// in order of their sRGB codes, so the result is deterministic. A mesh without
+/// vertex colors is drawn exactly as [`draw_wireframe`] draws it. This is what a
+/// line drawing (`gimbal render --wireframe-only`) of a scanned, vertex-colored
+/// mesh wants.
+///
+/// ```
+/// use gimbal::color::LinearRgba;
+/// use gimbal::mesh::Mesh;
+/// use gimbal::overlay::{HiddenLines, LineStyle, WireframeStyle, draw_vertex_colored_wireframe};
+/// use glam::{Mat4, Vec3};
+///
+/// let mesh = Mesh {
+///     positions: vec![Vec3::new(-0.9, -0.9, 0.5), Vec3::new(0.9, -0.9, 0.5), Vec3::new(-0.9, 0.9, 0.5)],
+///     normals: vec![Vec3::Z; 3],
+///     colors: vec![Vec3::X, Vec3::X, Vec3::Z],
+///     indices: vec![0, 1, 2],
+///     ..Mesh::default()
+/// };
+/// let mut pixmap = tiny_skia::Pixmap::new(10, 10).unwrap();
+/// let line = LineStyle { color: LinearRgba::opaque(Vec3::ONE), width: 1.0, hidden: HiddenLines::Shown };
+/// let style = WireframeStyle { line, ..WireframeStyle::default() };
+/// draw_vertex_colored_wireframe(&mut pixmap, None, &mesh, Mat4::IDENTITY, &style).unwrap();
+/// // The bottom edge joins two red corners: red.
+/// let bottom = pixmap.pixel(5, 9).unwrap();
+/// assert_eq!((bottom.red(), bottom.green(), bottom.blue()), (255, 0, 0));
+/// ```
+pub fn draw_vertex_colored_wireframe(
+    pixmap: &mut Pixmap,
+    depth: Option<&DepthBuffer>,
+    mesh: &Mesh,
+    model_view_projection: Mat4,
+    style: &WireframeStyle,
+) -> Result<(), OverlayError> {
+    if mesh.colors.len() != mesh.positions.len() {
+        return draw_wireframe(pixmap, depth, mesh, model_view_projection, style);
+    }
+    style.line.validate()?;
+    let projector = Projector::for_pixmap(model_view_projection, pixmap)?;
+    let clip: Vec<Vec4> = mesh.positions.iter().map(|&p| projector.to_clip(p)).collect();
+    let mut by_color: BTreeMap<[u8; 3], LineBatch> = BTreeMap::new();
+    for [a, b] in selected_edges(mesh, &clip, style)? {
+        let Some((start, end)) = projector.project_clip_segment(clip[a as usize], clip[b as usize]) else {
+            continue;
+        };
+        let mean = (mesh.colors[a as usize] + mesh.colors[b as usize]) * 0.5;
+        let key = mean.to_array().map(linear_to_srgb8);
+        let batch = match by_color.entry(key) {
+            Entry::Occupied(entry) => entry.into_mut(),
+            Entry::Vacant(entry) => entry.insert(LineBatch::new(pixmap, depth, style.line.hidden)?),
+        };
+        batch.add(start, end);
+    }
+    for (key, batch) in by_color {
+        let rgb = Vec3::from_array(key.map(srgb8_to_linear));
+        let line = LineStyle { color: LinearRgba { rgb, alpha: style.line.color.alpha }, ..style.line };
+        batch.stroke(pixmap, &line);
+    }
+    Ok(())
+}
+
+/// The edges `style` selects, as vertex index pairs.
+fn selected_edges(mesh: &Mesh, clip: &[Vec4], style: &WireframeStyle) -> Result<Vec<[u32; 2]>, OverlayError> {
+    Ok(match style.edges {
+        EdgeSelection::All => unique_edges(mesh),
+        EdgeSelection::Feature { crease_angle } => {
+            if !(0.0..=std::f32::consts::PI).contains(&crease_angle) {
+                return Err(OverlayError::BadCreaseAngle { angle: crease_angle });
+            }
+            feature_edges(mesh, clip, trig::cos(crease_angle))
+        }
+    })
 }
 
 /// Draws the wireframe of every item of `frame` (each with `projection · view · model`),
