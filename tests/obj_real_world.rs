@@ -444,3 +444,29 @@ fn a_line_drawing_of_a_vertex_colored_mesh_colors_its_edges() {
     let half = linear_to_srgb8(0.5);
     assert_eq!(rgb(&image, 2, 5), [half, 0, half]);
 }
+
+#[test]
+fn colors_lines_and_points_survive_write_obj() {
+    let text = "v 0 0 0 1 0 0\nv 1 0 0 0 0.5 0\nv 0 1 0 0 0 1\nv 2 2 2 1 1 1\nf 1 2 3\nl 1 4\np 4\n";
+    let dir = tempfile::tempdir().unwrap();
+    let (mesh, _) = load(&write(dir.path(), "in.obj", text));
+    let path = dir.path().join("out.obj");
+    mesh.write_obj(&path).unwrap();
+    let (again, report) = load(&path);
+    assert!(report.warnings.is_empty(), "{:?}", report.warnings);
+    let rendered = |mesh: &Mesh| {
+        let item = unlit(
+            mesh,
+            Mat4::from_translation(Vec3::new(-0.5, -0.5, -1.0)) * Mat4::from_scale(Vec3::splat(0.5)),
+            None,
+        );
+        render(&frame(vec![item], 32)).unwrap().color
+    };
+    let image = rendered(&again);
+    assert_eq!(rendered(&mesh).data(), image.data(), "the same image from the written file");
+    // Placed at −0.5..0 (pixels 8..16) and the point (2, 2, 2) at pixel (24, 8), z = 0.
+    assert_eq!(rgb(&image, 24, 8), [255, 255, 255], "the point, white");
+    let [r, g, b] = rgb(&image, 8, 23);
+    // One sixteenth of green and blue mixed in (linear) lifts their sRGB codes to ~50.
+    assert!(r == 255 && g < 80 && b < 80, "the red corner: {:?}", [r, g, b]);
+}

@@ -120,8 +120,13 @@ impl Mesh {
         if !self.materials.is_empty() {
             let _ = writeln!(out, "mtllib {library}");
         }
-        for p in &self.positions {
-            let _ = writeln!(out, "v {} {} {}", p.x, p.y, p.z);
+        let colors = (self.colors.len() == self.positions.len()).then_some(&self.colors);
+        for (i, p) in self.positions.iter().enumerate() {
+            let _ = match colors.map(|c| c[i].to_array().map(crate::color::linear_to_srgb)) {
+                // sRGB-encoded, as the loader reads vertex colors.
+                Some([r, g, b]) => writeln!(out, "v {} {} {} {r} {g} {b}", p.x, p.y, p.z),
+                None => writeln!(out, "v {} {} {}", p.x, p.y, p.z),
+            };
         }
         for uv in &self.uvs {
             let _ = writeln!(out, "vt {} {}", uv.x, uv.y);
@@ -144,6 +149,12 @@ impl Mesh {
                 }
                 out.push('\n');
             }
+        }
+        for [a, b] in &self.lines {
+            let _ = writeln!(out, "l {} {}", a + 1, b + 1);
+        }
+        for point in &self.points {
+            let _ = writeln!(out, "p {}", point + 1);
         }
         out
     }
