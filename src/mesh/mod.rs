@@ -3,8 +3,13 @@
 //! # Loading OBJ
 //!
 //! [`Mesh::load_obj`] checks the file line by line first, so every error names its file
-//! and line, then parses it with tobj (`triangulate`: polygons fan from their first
-//! vertex; `single_index`: one vertex per distinct `v/vt/vn` triple). The rules:
+//! and line, then parses it with tobj (`single_index`: one vertex per distinct
+//! `v/vt/vn` triple). `docs/obj-support.md` lists every statement. The rules:
+//! - Text is UTF-8 (a byte-order mark is skipped), or UTF-16 when it starts with a
+//!   UTF-16 byte-order mark; a line that is not valid UTF-8 is read as Latin-1, with
+//!   one warning per file. Numbers and keywords stay strict.
+//! - Polygons convex in their best-fit plane fan from their first vertex (as tobj
+//!   would); concave ones are ear-clipped, keeping their winding.
 //! - Each run of faces under one `o`/`g` name and one `usemtl` becomes a [`Part`], in
 //!   file order (faces before any `o`/`g` form the part `unnamed_object`). Parts do not
 //!   share vertices.
@@ -12,13 +17,18 @@
 //!   indices count back from the last one). Every face vertex of a file carries a `vt`
 //!   index, or none does; the same for `vn`.
 //! - `#` starts a comment anywhere on a line (tobj alone would read `v 1 2 3 # note`
-//!   as a vertex with too many values). A leading byte-order mark is skipped.
-//! - `l` (polyline) and `p` (point) statements are ignored; vertex colors are ignored.
+//!   as a vertex with too many values).
+//! - `l` (polyline) and `p` (point) statements become [`Mesh::lines`] and
+//!   [`Mesh::points`], their vertices appended after the triangles' ones.
+//! - Vertex colors (`v x y z r g b`, sRGB-encoded) become [`Mesh::colors`] (linear)
+//!   when every vertex has one; otherwise they are dropped with a warning.
 //! - `\` line continuations are not supported (tobj does not join lines): an error.
 //! - `mtllib` may name several libraries, separated by spaces (a single file whose name
 //!   contains spaces is preferred when it exists).
-//! - A missing or unreadable `.mtl` file, a `usemtl` naming no loaded material and a
-//!   `map_Kd` image that cannot be decoded are *tolerated*: the part falls back to
+//! - Referenced files (`mtllib`, `map_Kd`) may use `\` as a separator; a name missing
+//!   as written is looked up ignoring case, then without its folder, with a warning.
+//! - A missing or unreadable `.mtl` file, a `usemtl` naming no loaded material (or no
+//!   name at all) and a `map_Kd` image that cannot be decoded are *tolerated*: the part falls back to
 //!   [`Material::default`] (or the material loses its texture) and the loader returns a
 //!   warning in [`LoadReport::warnings`], naming the file and line. A *malformed* MTL
 //!   line is an error, like a malformed OBJ line.

@@ -12,7 +12,9 @@
 //!
 //! The best-fit plane's normal is Newell's: `Σ (yᵢ − yᵢ₊₁)(zᵢ + zᵢ₊₁)` and its cyclic
 //! permutations, the polygon's vector area, which points along the counter-clockwise
-//! normal even when the polygon is not quite planar.
+//! normal even when the polygon is not quite planar. The plane's axes `u`, `v` are an
+//! orthonormal basis aligned with it, as in the lecture's *General case for
+//! constructing coordinate system* (`w` the normal, `u ⊥ w`, `v = w × u`).
 
 use glam::{DVec2, DVec3, Vec3};
 

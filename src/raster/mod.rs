@@ -85,7 +85,8 @@ pub struct DrawItem<'a> {
     pub model: Mat4,
     /// How its surface is shaded.
     pub shading: Shading,
-    /// Replaces the mesh's material diffuse color (linear RGB) when set.
+    /// Replaces the diffuse color of the mesh's materials and its vertex colors
+    /// (linear RGB) when set.
     pub color: Option<Vec3>,
 }
 

@@ -6,7 +6,11 @@
 //! its normal flipped. The material's opacity `d` and texture alpha are ignored:
 //! surfaces are opaque, alpha is coverage only. `map_Kd` multiplies `Kd` (as the
 //! MTL format says) and is sampled only when the mesh has texture coordinates.
-//! Normals mode shows `(n + 1) / 2` of the unit world normal as a linear color.
+//! A mesh's vertex colors are the diffuse color of triangles whose part has no
+//! material of its own when the draw item sets no color, interpolated like every
+//! attribute (perspective-correct, linear light). Where the diffuse color comes from
+//! is chosen once per triangle, in `load`: triangles of one color keep their
+//! constant-color and four-wide Phong paths. Normals mode shows `(n + 1) / 2` of the unit world normal as a linear color.
 
 use glam::{Vec2, Vec3, Vec4};
 use tiny_skia::PremultipliedColorU8;
