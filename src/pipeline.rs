@@ -100,6 +100,12 @@ pub fn render_frame(frame: &Frame, options: &Options) -> Result<Rendered, Pipeli
         (Surfaces::Shown, Raster::ZBuffer) => {}
         (Surfaces::Shown, Raster::Painter) => rendered.color = render_painter(frame)?,
     }
+    if options.surfaces == Surfaces::Hidden || options.raster == Raster::Painter {
+        // The meshes' own lines and points (OBJ `l`, `p`) are part of a line drawing
+        // and of a painter's figure too: drawn again over the new color, against the
+        // z-buffer's depth (where they already are, so they pass where they showed).
+        crate::raster::draw_lines_and_points(frame, &mut rendered)?;
+    }
     if let Some(wireframe) = &options.wireframe {
         let view_projection = frame.projection * frame.view;
         for item in wireframe.items.iter().filter_map(|&i| frame.items.get(i)) {

@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 use gimbal::color::{linear_to_srgb8, srgb_to_linear};
 use gimbal::light::Lighting;
 use gimbal::mesh::{LoadOptions, LoadReport, Mesh};
+use gimbal::pipeline::{Options, Raster, Surfaces, Wireframe, render_frame};
 use gimbal::raster::painter::render_painter;
 use gimbal::raster::{Background, DrawItem, Frame, Settings, Shading, Ssaa, render};
 use glam::{Mat4, Vec3};
@@ -369,6 +370,13 @@ fn lines_and_points_are_drawn_at_their_pixels_and_depth_tested() {
         .collect();
     drawn.sort();
     assert_eq!(drawn, expected);
+    // A line drawing and the painter's image show the same path.
+    for (surfaces, raster) in [(Surfaces::Hidden, Raster::ZBuffer), (Surfaces::Shown, Raster::Painter)] {
+        let options = Options { surfaces, raster, wireframe: None };
+        let other =
+            render_frame(&frame(vec![unlit(&mesh, Mat4::IDENTITY, white)], 20), &options).unwrap().color;
+        assert_eq!(other.data(), image.data(), "{surfaces:?} {raster:?}");
+    }
 
     // A red square nearer the eye (z = −0.5) over the right half hides what is behind it.
     let square = "v 0 -1 -0.5\nv 1 -1 -0.5\nv 1 1 -0.5\nv 0 1 -0.5\nf 1 2 3 4\n";
@@ -415,7 +423,6 @@ fn only_a_file_with_nothing_to_draw_is_empty() {
 #[test]
 fn a_line_drawing_of_a_vertex_colored_mesh_colors_its_edges() {
     use gimbal::overlay::{HiddenLines, LineStyle, WireframeStyle};
-    use gimbal::pipeline::{Options, Surfaces, Wireframe, render_frame};
     // Red corners below (rows at y = 9.5 of a 20-pixel frame), a blue one on top.
     let text = format!(
         "v {} {} -1 1 0 0\nv {} {} -1 1 0 0\nv {} {} -1 0 0 1\nf 1 2 3\n",

@@ -151,6 +151,33 @@ mod tests {
     }
 
     #[test]
+    fn odd_polygons_never_panic_and_name_only_their_corners() {
+        // Seeded pseudo-random polygons: self-intersecting, repeated corners, values
+        // from 1e-30 to 1e30, all corners equal.
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let scales = [1e-30, 1.0, 1e30];
+        for round in 0..2000 {
+            let n = 4 + (next() % 12) as usize;
+            let scale = scales[round % scales.len()];
+            let corners: Vec<Vec3> = (0..n)
+                .map(|_| {
+                    let v = next();
+                    let c = |shift: u32| ((v >> shift) % 5) as f32 - 2.0;
+                    Vec3::new(c(0), c(8), if round % 2 == 0 { 0.0 } else { c(16) }) * scale
+                })
+                .collect();
+            let t = triangles(&corners);
+            assert!(t.len().is_multiple_of(3) && t.iter().all(|&i| i < n), "{corners:?}: {t:?}");
+        }
+    }
+
+    #[test]
     fn points_on_a_line_fan() {
         let line = [Vec3::ZERO, Vec3::X, Vec3::X * 2.0, Vec3::X * 3.0];
         assert_eq!(triangles(&line), [0, 1, 2, 0, 2, 3]);

@@ -241,9 +241,31 @@ pub fn render_into(frame: &Frame, target: &mut Rendered) -> Result<(), RenderErr
             },
         );
     if frame.items.iter().any(|item| !item.mesh.lines.is_empty() || !item.mesh.points.is_empty()) {
-        let viewport = Viewport::new(width, height)?;
-        elements::draw(&frame.items, frame.projection * frame.view, &viewport, target);
+        draw_lines_and_points(frame, target)?;
     }
+    Ok(())
+}
+
+/// Draws the lines and points ([`Mesh::lines`], [`Mesh::points`]) of `frame`'s items
+/// into `target`, depth-tested against `target.depth`: what [`render_into`] does after
+/// the triangles. For redrawing them over another image of the same frame (a line
+/// drawing, the painter's output) with the depth [`render`] returned.
+///
+/// # Errors
+/// [`RenderError::BadSize`] when `target` is not the frame's size,
+/// [`RenderError::InvalidMesh`] for an index out of range.
+pub fn draw_lines_and_points(frame: &Frame, target: &mut Rendered) -> Result<(), RenderError> {
+    let (width, height) = (frame.settings.width, frame.settings.height);
+    let viewport = Viewport::new(width, height)?;
+    let sized = |w: u32, h: u32| w == width && h == height;
+    if !sized(target.color.width(), target.color.height()) || !sized(target.depth.width, target.depth.height)
+    {
+        return Err(RenderError::BadSize { width, height, max: viewport::MAX_SIDE });
+    }
+    for (index, item) in frame.items.iter().enumerate() {
+        prepare::validate(index, item.mesh)?;
+    }
+    elements::draw(&frame.items, frame.projection * frame.view, &viewport, target);
     Ok(())
 }
 
