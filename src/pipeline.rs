@@ -8,7 +8,7 @@
 
 use tiny_skia::Pixmap;
 
-use crate::overlay::{OverlayError, WireframeStyle, draw_wireframe};
+use crate::overlay::{OverlayError, WireframeStyle, draw_vertex_colored_wireframe, draw_wireframe};
 use crate::raster::painter::render_painter;
 use crate::raster::{Frame, RenderError, Rendered, render};
 
@@ -102,11 +102,24 @@ pub fn render_frame(frame: &Frame, options: &Options) -> Result<Rendered, Pipeli
         (Surfaces::Shown, Raster::ZBuffer) => {}
         (Surfaces::Shown, Raster::Painter) => rendered.color = render_painter(frame)?,
     }
+    if options.surfaces == Surfaces::Hidden || options.raster == Raster::Painter {
+        // The meshes' own lines and points (OBJ `l`, `p`) are part of a line drawing
+        // and of a painter's figure too: drawn again over the new color, against the
+        // z-buffer's depth (where they already are, so they pass where they showed).
+        crate::raster::draw_lines_and_points(frame, &mut rendered)?;
+    }
     if let Some(wireframe) = &options.wireframe {
         let view_projection = frame.projection * frame.view;
         for item in wireframe.items.iter().filter_map(|&i| frame.items.get(i)) {
             let Rendered { color, depth } = &mut rendered;
-            draw_wireframe(color, Some(depth), item.mesh, view_projection * item.model, &wireframe.style)?;
+            let model_view_projection = view_projection * item.model;
+            // A line drawing alone shows vertex colors on its edges; over surfaces, the
+            // style's one color keeps the lines apart from the colored faces.
+            let draw = match options.surfaces {
+                Surfaces::Hidden => draw_vertex_colored_wireframe,
+                Surfaces::Shown => draw_wireframe,
+            };
+            draw(color, Some(depth), item.mesh, model_view_projection, &wireframe.style)?;
         }
     }
     Ok(rendered)

@@ -75,7 +75,7 @@ impl Texture {
         Ok(Texture { width, height, texels, wrap })
     }
 
-    /// Loads an image file (PNG, JPEG or GIF) as a texture with [`Wrap::Repeat`], the OBJ default.
+    /// Loads an image file (PNG, JPEG, GIF, TGA or BMP) as a texture with [`Wrap::Repeat`], the OBJ default.
     ///
     /// The image is taken as 8-bit sRGB with straight alpha (deeper images are reduced to
     /// 8 bits first) and decoded to linear RGB as [`Texture::from_rgba8`] does.
@@ -88,7 +88,12 @@ impl Texture {
         let error = |source| TextureError::Load { path: path.to_path_buf(), source };
         let bytes = crate::input_file::read_limited(path, crate::input_file::MAX_IMAGE_BYTES)
             .map_err(|e| error(image::ImageError::IoError(e)))?;
-        let image = image::ImageReader::new(std::io::Cursor::new(bytes))
+        let mut reader = image::ImageReader::new(std::io::Cursor::new(bytes));
+        // TGA has no magic bytes: the extension names it, as image::open would.
+        if let Ok(format) = image::ImageFormat::from_path(path) {
+            reader.set_format(format);
+        }
+        let image = reader
             .with_guessed_format()
             .map_err(|e| error(image::ImageError::IoError(e)))?
             .decode()

@@ -1,8 +1,9 @@
 //! Loading Wavefront OBJ (with MTL materials) through tobj.
 //!
 //! The file is checked line by line first ([`super::scan`]) so that every error names
-//! its line; tobj then parses it with `triangulate` (polygons fan from their first
-//! vertex) and `single_index` (one index per distinct `v/vt/vn` triple).
+//! its line; tobj then parses it with `single_index` (one index per distinct
+//! `v/vt/vn` triple) and polygons are triangulated here ([`triangulate`]: convex ones
+//! fan from their first vertex as tobj would, concave ones are ear-clipped).
 //!
 //! The rules it follows are documented on the [`crate::mesh`] module.
 
@@ -13,8 +14,8 @@ use std::sync::Arc;
 use glam::{Vec2, Vec3};
 
 use super::error::MeshError;
-use super::scan;
 use super::{Material, Mesh, Part};
+use super::{decode, elements, find_file, scan, triangulate};
 use crate::texture::Texture;
 
 /// Where vertex normals come from.
@@ -95,23 +96,44 @@ impl Mesh {
         let bytes = crate::input_file::read_limited(path, crate::input_file::MAX_OBJ_BYTES)
             .map_err(|source| MeshError::Io { path: path.to_path_buf(), source })?;
         let line_error = |(line, problem)| MeshError::Line { path: path.to_path_buf(), line, problem };
-        let text = scan::utf8(&bytes).map_err(line_error)?;
-        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let decoded = decode::decode(&bytes, path);
+        let text: &str = &decoded.text;
         let scan = scan::scan_obj(text).map_err(line_error)?;
-        if scan.triangles == 0 {
+        if scan.triangles == 0 && scan.elements.is_empty() {
             return Err(MeshError::Empty { path: path.to_path_buf() });
         }
-        let (models, mut state) = parse_with_tobj(path, text, &scan)?;
+        let mut warnings: Vec<String> = decoded.warning.into_iter().collect();
+        let colored = vertex_colors_usable(path, &scan, &mut warnings);
+        let (models, mut state) = parse_with_tobj(path, text, &scan, colored)?;
+        warnings.append(&mut state.warnings);
         let mut files = vec![path.to_path_buf()];
         files.append(&mut state.files);
-        let mut report = LoadReport { warnings: state.warnings, degenerate_triangles: 0, files };
+        let mut report = LoadReport { warnings, degenerate_triangles: 0, files };
         warn_unknown_materials(path, &scan, &state.materials, &mut report.warnings);
         let mut mesh = assemble(path, models, state.materials, &mut report.warnings)?;
         apply_normal_mode(&mut mesh, options.normals, path, &mut report.warnings);
+        elements::append_elements(&mut mesh, text, &scan.elements, colored, path)?;
+        if mesh.triangle_count() == 0 && mesh.lines.is_empty() && mesh.points.is_empty() {
+            return Err(MeshError::Empty { path: path.to_path_buf() });
+        }
         report.degenerate_triangles = mesh.degenerate_triangle_count();
         warn_scan_findings(path, &scan, &mesh, &mut report);
         Ok((mesh, report))
     }
+}
+
+/// Whether the file's vertex colors can be used: every `v` must have one (tobj fails
+/// otherwise, and a mesh half black would not be what the author meant); warns if not.
+fn vertex_colors_usable(path: &Path, scan: &scan::ObjScan, warnings: &mut Vec<String>) -> bool {
+    let colored = scan.colored_positions;
+    if colored > 0 && colored < scan.positions {
+        warnings.push(format!(
+            "{}: only {colored} of {} vertices have a color (`v x y z r g b`); vertex colors are ignored",
+            path.display(),
+            scan.positions
+        ));
+    }
+    colored > 0 && colored == scan.positions
 }
 
 /// Runs tobj over the checked text, loading MTL libraries through our own callback.
@@ -119,24 +141,26 @@ fn parse_with_tobj(
     path: &Path,
     text: &str,
     scan: &scan::ObjScan,
+    colored: bool,
 ) -> Result<(Vec<tobj::Model>, MaterialState), MeshError> {
     let folder = path.parent().unwrap_or(Path::new("")).to_path_buf();
     let state = RefCell::new(MaterialState::default());
     let options =
-        tobj::LoadOptions { triangulate: true, single_index: true, ignore_points: true, ignore_lines: true };
-    let tobj_text = scan::text_for_tobj(text);
+        tobj::LoadOptions { triangulate: false, single_index: true, ignore_points: true, ignore_lines: true };
+    let tobj_text = scan::text_for_tobj(text, colored);
     let result = tobj::load_obj_buf(&mut tobj_text.as_bytes(), &options, |library| {
         let line =
             scan.mtllibs.iter().find(|(_, name)| Path::new(name) == library).map_or(0, |(line, _)| *line);
-        let whole = folder.join(library);
+        let whole = library.to_string_lossy();
         // `mtllib a.mtl b.mtl` names two libraries; tobj passes the whole text as one name.
-        let several =
-            library.to_str().filter(|names| names.split_whitespace().nth(1).is_some() && !whole.is_file());
+        let several = Some(&*whole).filter(|names| {
+            names.split_whitespace().nth(1).is_some() && !find_file::find_file(&folder, names).path.is_file()
+        });
         match several {
             Some(names) => names.split_whitespace().try_fold(Default::default(), |merged, name| {
-                concatenate(merged, load_library(path, line, &folder.join(name), &mut state.borrow_mut()))
+                concatenate(merged, load_library(path, line, &folder, name, &mut state.borrow_mut()))
             }),
-            None => load_library(path, line, &whole, &mut state.borrow_mut()),
+            None => load_library(path, line, &folder, &whole, &mut state.borrow_mut()),
         }
     });
     let mut state = state.into_inner();
@@ -163,11 +187,26 @@ fn concatenate((mut materials, mut names): Library, next: tobj::MTLLoadResult) -
 
 /// tobj's `mtllib` callback: reads, checks and converts one library. The tobj
 /// materials it returns line up one-to-one with those appended to `state.materials`.
-fn load_library(obj: &Path, line: usize, library: &Path, state: &mut MaterialState) -> tobj::MTLLoadResult {
+fn load_library(
+    obj: &Path,
+    line: usize,
+    folder: &Path,
+    name: &str,
+    state: &mut MaterialState,
+) -> tobj::MTLLoadResult {
     let nothing = || Ok((Vec::new(), Default::default()));
     if state.error.is_some() {
         return nothing();
     }
+    let found = find_file::find_file(folder, name);
+    if let Some(substitute) = &found.substitute {
+        state.warnings.push(format!(
+            "{}:{line}: material library `{name}` does not exist as written; using {}",
+            obj.display(),
+            substitute.display()
+        ));
+    }
+    let library = found.path.as_path();
     let bytes = match crate::input_file::read_limited(library, crate::input_file::MAX_MTL_BYTES) {
         Ok(bytes) => bytes,
         Err(error) => {
@@ -180,16 +219,13 @@ fn load_library(obj: &Path, line: usize, library: &Path, state: &mut MaterialSta
         }
     };
     state.files.push(library.to_path_buf());
-    let checked = scan::utf8(&bytes)
-        .map(|text| text.strip_prefix('\u{feff}').unwrap_or(text))
-        .and_then(|text| scan::scan_mtl(text).map(|()| text));
-    let text = match checked {
-        Ok(text) => text,
-        Err((line, problem)) => {
-            state.error = Some(MeshError::Line { path: library.to_path_buf(), line, problem });
-            return nothing();
-        }
-    };
+    let decoded = decode::decode(&bytes, library);
+    state.warnings.extend(decoded.warning);
+    let text: &str = &decoded.text;
+    if let Err((line, problem)) = scan::scan_mtl(text) {
+        state.error = Some(MeshError::Line { path: library.to_path_buf(), line, problem });
+        return nothing();
+    }
     match tobj::load_mtl_buf(&mut scan::mtl_for_tobj(text).as_bytes()) {
         Ok((materials, names)) => {
             let folder = library.parent().unwrap_or(Path::new(""));
@@ -245,10 +281,17 @@ fn load_texture(
     } else {
         name
     };
-    let texture_path: PathBuf = folder.join(file);
-    match Texture::load(&texture_path) {
+    let found = find_file::find_file(folder, file);
+    if let Some(substitute) = &found.substitute {
+        warnings.push(format!(
+            "{}: map_Kd `{file}` of material `{material}` does not exist as written; using {}",
+            library.display(),
+            substitute.display()
+        ));
+    }
+    match Texture::load(&found.path) {
         Ok(texture) => {
-            state.files.push(texture_path);
+            state.files.push(found.path);
             Some(texture)
         }
         Err(error) => {
@@ -271,7 +314,7 @@ fn warn_scan_findings(path: &Path, scan: &scan::ObjScan, mesh: &Mesh, report: &m
             path.display()
         ));
     }
-    if report.degenerate_triangles == mesh.triangle_count() {
+    if mesh.triangle_count() > 0 && report.degenerate_triangles == mesh.triangle_count() {
         report.warnings.push(format!(
             "{}:{}: every triangle has zero area (all {} are degenerate, the first face is on this line): nothing will be drawn",
             path.display(),
@@ -288,6 +331,12 @@ fn warn_unknown_materials(
     materials: &[Material],
     warnings: &mut Vec<String>,
 ) {
+    for line in &scan.unnamed_usemtls {
+        warnings.push(format!(
+            "{}:{line}: `usemtl` without a name; the faces after it use the default material",
+            path.display()
+        ));
+    }
     for (line, name) in &scan.usemtls {
         if !materials.iter().any(|material| &material.name == name) {
             warnings.push(format!(
@@ -312,6 +361,7 @@ fn assemble(
     };
     let has_uvs = all_have(2, |mesh| &mesh.texcoords);
     let has_normals = all_have(3, |mesh| &mesh.normals);
+    let has_colors = all_have(3, |mesh| &mesh.vertex_color);
     let mut mesh = Mesh { materials, ..Mesh::default() };
     for model in models {
         let offset = u32::try_from(mesh.positions.len()).map_err(|_| too_many(path))?;
@@ -324,22 +374,44 @@ fn assemble(
         if has_normals {
             mesh.normals.extend(source.normals.chunks_exact(3).map(Vec3::from_slice));
         }
-        for &index in &source.indices {
+        if has_colors {
+            let rgb = source.vertex_color.chunks_exact(3).map(|c| [c[0], c[1], c[2]]);
+            mesh.colors.extend(rgb.map(elements::file_color_to_linear));
+        }
+        let triangles = triangles_of(source);
+        for &index in &triangles {
             mesh.indices.push(index.checked_add(offset).ok_or_else(|| too_many(path))?);
         }
         let material = source.material_id.filter(|&id| id < mesh.materials.len());
-        let triangle_count = u32::try_from(source.indices.len() / 3).map_err(|_| too_many(path))?;
+        let triangle_count = u32::try_from(triangles.len() / 3).map_err(|_| too_many(path))?;
         mesh.parts.push(Part { name: model.name, first_triangle, triangle_count, material });
     }
     u32::try_from(mesh.positions.len()).map_err(|_| too_many(path))?;
-    if mesh.triangle_count() == 0 {
-        return Err(MeshError::Empty { path: path.to_path_buf() });
-    }
     if !mesh.uvs.is_empty() && mesh.uvs.len() != mesh.positions.len() {
         mesh.uvs.clear();
         warnings.push(format!("{}: texture coordinates are incomplete and were dropped", path.display()));
     }
     Ok(mesh)
+}
+
+/// A tobj model's faces (loaded without tobj's fan) as triangles: see [`triangulate`].
+fn triangles_of(source: &tobj::Mesh) -> Vec<u32> {
+    if source.face_arities.is_empty() {
+        return source.indices.clone(); // all triangles already
+    }
+    let mut triangles = Vec::with_capacity(source.indices.len() * 3);
+    let (mut start, mut corners, mut local) = (0, Vec::new(), Vec::new());
+    for &arity in &source.face_arities {
+        // Invariant: tobj's arities add up to its index count.
+        let face = &source.indices[start..start + arity as usize];
+        start += arity as usize;
+        corners.clear();
+        corners.extend(face.iter().map(|&i| Vec3::from_slice(&source.positions[3 * i as usize..])));
+        local.clear();
+        triangulate::triangulate(&corners, &mut local);
+        triangles.extend(local.iter().map(|&k| face[k]));
+    }
+    triangles
 }
 
 fn too_many(path: &Path) -> MeshError {

@@ -3,8 +3,13 @@
 //! # Loading OBJ
 //!
 //! [`Mesh::load_obj`] checks the file line by line first, so every error names its file
-//! and line, then parses it with tobj (`triangulate`: polygons fan from their first
-//! vertex; `single_index`: one vertex per distinct `v/vt/vn` triple). The rules:
+//! and line, then parses it with tobj (`single_index`: one vertex per distinct
+//! `v/vt/vn` triple). `docs/obj-support.md` lists every statement. The rules:
+//! - Text is UTF-8 (a byte-order mark is skipped), or UTF-16 when it starts with a
+//!   UTF-16 byte-order mark; a line that is not valid UTF-8 is read as Latin-1, with
+//!   one warning per file. Numbers and keywords stay strict.
+//! - Polygons convex in their best-fit plane fan from their first vertex (as tobj
+//!   would); concave ones are ear-clipped, keeping their winding.
 //! - Each run of faces under one `o`/`g` name and one `usemtl` becomes a [`Part`], in
 //!   file order (faces before any `o`/`g` form the part `unnamed_object`). Parts do not
 //!   share vertices.
@@ -12,13 +17,18 @@
 //!   indices count back from the last one). Every face vertex of a file carries a `vt`
 //!   index, or none does; the same for `vn`.
 //! - `#` starts a comment anywhere on a line (tobj alone would read `v 1 2 3 # note`
-//!   as a vertex with too many values). A leading byte-order mark is skipped.
-//! - `l` (polyline) and `p` (point) statements are ignored; vertex colors are ignored.
+//!   as a vertex with too many values).
+//! - `l` (polyline) and `p` (point) statements become [`Mesh::lines`] and
+//!   [`Mesh::points`], their vertices appended after the triangles' ones.
+//! - Vertex colors (`v x y z r g b`, sRGB-encoded) become [`Mesh::colors`] (linear)
+//!   when every vertex has one; otherwise they are dropped with a warning.
 //! - `\` line continuations are not supported (tobj does not join lines): an error.
 //! - `mtllib` may name several libraries, separated by spaces (a single file whose name
 //!   contains spaces is preferred when it exists).
-//! - A missing or unreadable `.mtl` file, a `usemtl` naming no loaded material and a
-//!   `map_Kd` image that cannot be decoded are *tolerated*: the part falls back to
+//! - Referenced files (`mtllib`, `map_Kd`) may use `\` as a separator; a name missing
+//!   as written is looked up ignoring case, then without its folder, with a warning.
+//! - A missing or unreadable `.mtl` file, a `usemtl` naming no loaded material (or no
+//!   name at all) and a `map_Kd` image that cannot be decoded are *tolerated*: the part falls back to
 //!   [`Material::default`] (or the material loses its texture) and the loader returns a
 //!   warning in [`LoadReport::warnings`], naming the file and line. A *malformed* MTL
 //!   line is an error, like a malformed OBJ line.
@@ -45,11 +55,15 @@
 //! ```
 
 mod bounds;
+mod decode;
+mod elements;
 mod error;
+mod find_file;
 mod load;
 mod normals;
 pub mod primitives;
 mod scan;
+mod triangulate;
 mod validate;
 mod write;
 
@@ -70,9 +84,11 @@ use crate::texture::Texture;
 /// UVs share one index, as the rasterizer wants them).
 ///
 /// # Guarantees
-/// - `normals.len() == positions.len()`; `uvs` is empty or as long as `positions`.
+/// - `normals.len() == positions.len()`; `uvs` and `colors` are empty or as long as
+///   `positions`.
 /// - `indices.len()` is a multiple of 3 and every index is `< positions.len()`.
-/// - every position, normal and UV is finite.
+/// - every index of `lines` and `points` is `< positions.len()` too.
+/// - every position, normal, UV and color is finite.
 /// - `parts` cover `0..triangle_count()` in order without overlap.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Mesh {
@@ -82,8 +98,16 @@ pub struct Mesh {
     pub normals: Vec<Vec3>,
     /// Texture coordinates, OBJ convention (v = 0 at the bottom of the image).
     pub uvs: Vec<Vec2>,
+    /// Linear RGB vertex colors (OBJ `v x y z r g b`), the diffuse color where no
+    /// material or draw color overrides it; empty when the mesh has none.
+    pub colors: Vec<Vec3>,
     /// Three indices per triangle, counter-clockwise seen from the front.
     pub indices: Vec<u32>,
+    /// Line segments (from OBJ `l` polylines), two vertex indices each: drawn as
+    /// depth-tested 1-pixel lines.
+    pub lines: Vec<[u32; 2]>,
+    /// Points (from OBJ `p`), one vertex index each: drawn as depth-tested dots.
+    pub points: Vec<u32>,
     /// Named runs of triangles (OBJ objects and groups) with their material.
     pub parts: Vec<Part>,
     /// Materials referenced by `parts`.

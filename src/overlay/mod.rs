@@ -59,5 +59,6 @@ pub use primitives::{
 pub use projector::Projector;
 pub use style::{HiddenLines, LineStyle};
 pub use wireframe::{
-    EdgeSelection, WireframeStyle, draw_frame_wireframe, draw_wireframe, draw_wireframe_with,
+    EdgeSelection, WireframeStyle, draw_frame_wireframe, draw_vertex_colored_wireframe, draw_wireframe,
+    draw_wireframe_with,
 };

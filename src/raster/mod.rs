@@ -11,6 +11,8 @@
 //! 5. `tile.rs`: per tile, integer edge functions with the top-left rule, f32 depth
 //!    test and write; deferred `shade.rs` of each visible sample; `resolve.rs` of the
 //!    samples into the Pixmap and the depth buffer.
+//! 6. `elements.rs`: the meshes' lines and points (OBJ `l`, `p`), depth-tested
+//!    against the resolved depth, one thread, in submission order.
 //!
 //! Tiles run in parallel on the current rayon pool; each tile row is owned by one
 //! task and nothing is accumulated across tasks, so the bytes do not depend on the
@@ -45,6 +47,7 @@ mod bin;
 mod clip;
 pub mod coverage;
 pub mod depth_image;
+mod elements;
 mod grid;
 mod lanes;
 mod lights;
@@ -84,7 +87,8 @@ pub struct DrawItem<'a> {
     pub model: Mat4,
     /// How its surface is shaded.
     pub shading: Shading,
-    /// Replaces the mesh's material diffuse color (linear RGB) when set.
+    /// Replaces the diffuse color of the mesh's materials and its vertex colors
+    /// (linear RGB) when set.
     pub color: Option<Vec3>,
 }
 
@@ -247,6 +251,32 @@ pub fn render_into(frame: &Frame, target: &mut Rendered) -> Result<(), RenderErr
                 }
             },
         );
+    if frame.items.iter().any(|item| !item.mesh.lines.is_empty() || !item.mesh.points.is_empty()) {
+        draw_lines_and_points(frame, target)?;
+    }
+    Ok(())
+}
+
+/// Draws the lines and points ([`Mesh::lines`], [`Mesh::points`]) of `frame`'s items
+/// into `target`, depth-tested against `target.depth`: what [`render_into`] does after
+/// the triangles. For redrawing them over another image of the same frame (a line
+/// drawing, the painter's output) with the depth [`render`] returned.
+///
+/// # Errors
+/// [`RenderError::BadSize`] when `target` is not the frame's size,
+/// [`RenderError::InvalidMesh`] for an index out of range.
+pub fn draw_lines_and_points(frame: &Frame, target: &mut Rendered) -> Result<(), RenderError> {
+    let (width, height) = (frame.settings.width, frame.settings.height);
+    let viewport = Viewport::new(width, height)?;
+    let sized = |w: u32, h: u32| w == width && h == height;
+    if !sized(target.color.width(), target.color.height()) || !sized(target.depth.width, target.depth.height)
+    {
+        return Err(RenderError::BadSize { width, height, max: viewport::MAX_SIDE });
+    }
+    for (index, item) in frame.items.iter().enumerate() {
+        prepare::validate(index, item.mesh)?;
+    }
+    elements::draw(&frame.items, frame.projection * frame.view, &viewport, target);
     Ok(())
 }
 

@@ -16,6 +16,7 @@ mod keywords;
 mod mesh_assets;
 mod mesh_load;
 mod mesh_primitives;
+mod obj_real_world;
 mod ops;
 mod ops_planar;
 mod overlay;
