@@ -25,6 +25,7 @@ pub mod atomic_write;
 pub mod camera;
 pub mod color;
 pub mod encode;
+pub mod figure;
 pub mod golden;
 pub mod light;
 pub mod mesh;

@@ -3,6 +3,7 @@
 mod bench;
 mod check;
 mod diff;
+mod figure;
 mod golden;
 mod golden_scenes;
 mod matrix;
@@ -36,6 +37,8 @@ enum Command {
     Diff(diff::DiffArgs),
     /// Check a folder of images against goldens, or bless reviewed images.
     Golden(golden::GoldenArgs),
+    /// Slide figures: `list` the presets, render one by NAME, or `all` into a gallery folder.
+    Figure(figure::FigureArgs),
 }
 
 /// Parses the command line and runs the subcommand.
@@ -52,5 +55,6 @@ pub fn run() -> anyhow::Result<ExitCode> {
         Command::Check(args) => check::run(args),
         Command::Diff(args) => diff::run(args),
         Command::Golden(args) => golden::run(args),
+        Command::Figure(args) => figure::run(args),
     }
 }

@@ -69,6 +69,8 @@ use crate::raster::{Frame, Settings};
 #[derive(Debug, Clone)]
 pub struct Scene {
     path: PathBuf,
+    /// The file's one-line `description`, when it has one.
+    description: Option<String>,
     settings: Settings,
     camera: Camera,
     lighting: Lighting,
@@ -102,6 +104,11 @@ impl Scene {
     /// The scene file.
     pub fn path(&self) -> &Path {
         &self.path
+    }
+
+    /// The scene's one-line `description` (what a figure shows), when the file gives one.
+    pub fn description(&self) -> Option<&str> {
+        self.description.as_deref()
     }
 
     /// Frames in the scene: the animation's frame count, 1 for a still.

@@ -13,6 +13,8 @@ use toml::Spanned;
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SceneFile {
+    /// A one-line description of what the scene shows (`gimbal figure list` prints it).
+    pub description: Option<Spanned<String>>,
     /// `[output]`: image size, samples, background, culling.
     #[serde(default)]
     pub output: OutputSpec,

@@ -14,6 +14,7 @@ use super::model::SceneFile;
 mod animation;
 mod camera;
 mod context;
+mod description;
 mod golden;
 mod keys;
 mod lights;
@@ -25,6 +26,7 @@ mod parents;
 use animation::{animation, check_every_frame};
 use camera::camera;
 use context::Ctx;
+use description::description;
 use golden::golden;
 use lights::lighting;
 use objects::{MeshCache, object};
@@ -67,9 +69,11 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
     }
     let frame_count = animation.as_ref().map_or(1, |a| a.frames);
     let golden = raw.golden.as_ref().map(|g| golden(&ctx, g, frame_count)).transpose()?.unwrap_or_default();
+    let description = raw.description.as_ref().map(|d| description(&ctx, d)).transpose()?;
     Ok(Scene {
         golden,
         path: path.to_path_buf(),
+        description,
         settings,
         camera,
         lighting,
