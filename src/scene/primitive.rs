@@ -5,7 +5,7 @@ use crate::mesh::{Mesh, primitives};
 
 /// The names `primitive = "..."` accepts.
 pub const PRIMITIVE_NAMES: &[&str] =
-    &["cube", "textured_cube", "uv_sphere", "icosphere", "torus", "airplane", "arrow", "letter_f"];
+    &["cube", "textured_cube", "uv_sphere", "icosphere", "torus", "ring", "airplane", "arrow", "letter_f"];
 
 /// The built-in mesh called `name`, `None` for an unknown name.
 ///
@@ -23,6 +23,9 @@ pub fn primitive(name: &str) -> Option<Mesh> {
         "uv_sphere" => primitives::uv_sphere(32, 16).ok()?,
         "icosphere" => primitives::icosphere(3).ok()?,
         "torus" => primitives::torus(1.0, 0.35, 48, 24).ok()?,
+        // A thin torus for gimbal rings and circles in figures: thin enough to
+        // read as a ring, fine enough that a 1280-pixel-wide figure shows no facets.
+        "ring" => primitives::torus(1.0, 0.04, 128, 12).ok()?,
         "airplane" => primitives::airplane(),
         "arrow" => primitives::arrow(),
         "letter_f" => primitives::letter_f(),
