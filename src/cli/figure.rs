@@ -93,7 +93,9 @@ fn list(args: &FigureArgs) -> anyhow::Result<ExitCode> {
 
 fn all(args: &FigureArgs) -> anyhow::Result<ExitCode> {
     if args.gif.is_some() || args.apng.is_some() || args.sheet.is_some() {
-        bail!("`gimbal figure all` writes a gallery folder: give -o DIR (animations appear as contact sheets)");
+        bail!(
+            "`gimbal figure all` writes a gallery folder: give -o DIR (animations appear as contact sheets)"
+        );
     }
     let dir = args.output.as_deref().context("no gallery folder: give -o DIR")?;
     let presets = load_presets(&args.figures)?;

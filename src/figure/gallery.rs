@@ -36,8 +36,15 @@ impl GalleryEntry {
     pub fn new(preset: &Preset, options: &FigureOptions) -> Self {
         let name = preset.name().to_string();
         let image = format!("{name}.png");
-        let command = format!("gimbal figure {name} {} {image}{}", gallery_kind(preset).flag(), options.flags());
-        Self { scene: format!("{SCENES}/{name}.toml"), description: preset.description().to_string(), name, image, command }
+        let command =
+            format!("gimbal figure {name} {} {image}{}", gallery_kind(preset).flag(), options.flags());
+        Self {
+            scene: format!("{SCENES}/{name}.toml"),
+            description: preset.description().to_string(),
+            name,
+            image,
+            command,
+        }
     }
 }
 
@@ -54,7 +61,8 @@ pub fn write_gallery(
     options: &FigureOptions,
 ) -> Result<Vec<GalleryEntry>, FigureError> {
     let scenes = dir.join(SCENES);
-    std::fs::create_dir_all(&scenes).map_err(|source| FigureError::CreateDir { dir: scenes.clone(), source })?;
+    std::fs::create_dir_all(&scenes)
+        .map_err(|source| FigureError::CreateDir { dir: scenes.clone(), source })?;
     let mut entries = Vec::with_capacity(presets.len());
     for preset in presets {
         let entry = GalleryEntry::new(preset, options);
@@ -68,6 +76,7 @@ pub fn write_gallery(
 
 /// Copies a scene file byte for byte, so the gallery links to exactly what rendered.
 fn copy_scene(from: &Path, to: &PathBuf) -> Result<(), FigureError> {
-    let bytes = std::fs::read(from).map_err(|source| crate::atomic_write::WriteError { path: to.clone(), source })?;
+    let bytes =
+        std::fs::read(from).map_err(|source| crate::atomic_write::WriteError { path: to.clone(), source })?;
     Ok(write_atomically(to, &bytes)?)
 }

@@ -66,7 +66,8 @@ fn figure_name(path: &Path) -> Option<String> {
 
 /// The `*.toml` files in `dir`, sorted by name.
 pub fn preset_paths(dir: &Path) -> Result<Vec<PathBuf>, FigureError> {
-    let entries = std::fs::read_dir(dir).map_err(|source| FigureError::ReadDir { dir: dir.to_path_buf(), source })?;
+    let entries =
+        std::fs::read_dir(dir).map_err(|source| FigureError::ReadDir { dir: dir.to_path_buf(), source })?;
     let mut paths: Vec<PathBuf> = entries
         .filter_map(|entry| entry.ok().map(|e| e.path()))
         .filter(|path| path.extension().is_some_and(|ext| ext == "toml"))

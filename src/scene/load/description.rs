@@ -15,13 +15,17 @@ pub(super) fn description(ctx: &Ctx<'_>, value: &Spanned<String>) -> Result<Stri
         return Err(ctx.error(value.span(), "the description is empty; say in one line what the scene shows"));
     }
     if text.contains(['\n', '\r']) {
-        return Err(ctx.error(value.span(), "the description must be one line (lists print one line per scene)"));
+        return Err(
+            ctx.error(value.span(), "the description must be one line (lists print one line per scene)")
+        );
     }
     let chars = text.chars().count();
     if chars > MAX_DESCRIPTION_CHARS {
         return Err(ctx.error(
             value.span(),
-            format!("the description has {chars} characters; at most {MAX_DESCRIPTION_CHARS} fit on one line"),
+            format!(
+                "the description has {chars} characters; at most {MAX_DESCRIPTION_CHARS} fit on one line"
+            ),
         ));
     }
     Ok(text.to_string())
