@@ -39,6 +39,7 @@ const LECTURE_FIGURES: &[&str] = &[
     "change_of_basis",
     "frame_3d",
     "orthonormal_basis",
+    "painter_vs_zbuffer",
 ];
 
 fn root() -> PathBuf {

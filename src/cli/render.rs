@@ -257,6 +257,9 @@ fn write_outputs(args: &RenderArgs, output: &Path, rendered: &Rendered) -> anyho
 
 fn render_scene(args: &RenderArgs, given: &dyn Fn(&str) -> bool) -> anyhow::Result<ExitCode> {
     let mut scene = Scene::load(&args.input)?;
+    if given("raster") && scene.raster().is_some() {
+        bail!("--raster: {} names its own `raster` in [output]; edit that instead", args.input.display());
+    }
     let mut settings = *scene.settings();
     if given("size") {
         (settings.width, settings.height) = args.view.size;

@@ -37,6 +37,7 @@ pub mod hierarchy;
 mod load;
 pub mod model;
 mod object;
+mod panels;
 pub mod overlays;
 pub mod primitive;
 pub mod range;
@@ -71,6 +72,8 @@ pub struct Scene {
     path: PathBuf,
     /// The file's one-line `description`, when it has one.
     description: Option<String>,
+    /// `[output] raster`: the surface algorithm of each side-by-side panel, when the file says.
+    raster: Option<Vec<crate::pipeline::Raster>>,
     settings: Settings,
     camera: Camera,
     lighting: Lighting,
@@ -109,6 +112,12 @@ impl Scene {
     /// The scene's one-line `description` (what a figure shows), when the file gives one.
     pub fn description(&self) -> Option<&str> {
         self.description.as_deref()
+    }
+
+    /// `[output] raster`: the surface algorithm of each panel, left to right,
+    /// when the file names it (then it wins over the options a caller passes).
+    pub fn raster(&self) -> Option<&[crate::pipeline::Raster]> {
+        self.raster.as_deref()
     }
 
     /// Frames in the scene: the animation's frame count, 1 for a still.
@@ -207,18 +216,20 @@ impl Scene {
     /// assert_eq!(image.pixel(0, 0).unwrap().red(), 0);
     /// ```
     pub fn render(&self, frame: u32) -> Result<crate::raster::Rendered, SceneError> {
-        render::render_frame(self, frame, &crate::pipeline::Options::default())
+        panels::render(self, frame, &crate::pipeline::Options::default())
     }
 
     /// Renders frame `frame` with the pipeline's options (painter's algorithm,
     /// line drawing, wireframe over the items listed there); objects with
-    /// `wireframe = true` still get their own overlay.
+    /// `wireframe = true` still get their own overlay. A scene whose `[output]`
+    /// names its `raster` is drawn by that algorithm (or those, side by side)
+    /// whatever `options.raster` says.
     pub fn render_with(
         &self,
         frame: u32,
         options: &crate::pipeline::Options,
     ) -> Result<crate::raster::Rendered, SceneError> {
-        render::render_frame(self, frame, options)
+        panels::render(self, frame, options)
     }
 
     /// Replaces the output settings (image size, samples, background, culling),

@@ -160,11 +160,13 @@ pub struct OutputSpec {
     /// Face culling.
     #[serde(default)]
     pub cull: CullSpec,
+    /// Surface algorithm: `"zbuffer"`, `"painter"`, or an array of them drawn side by side.
+    pub raster: Option<Spanned<toml::Value>>,
 }
 
 impl Default for OutputSpec {
     fn default() -> Self {
-        Self { size: default_size(), background: None, ssaa: None, cull: CullSpec::default() }
+        Self { size: default_size(), background: None, ssaa: None, cull: CullSpec::default(), raster: None }
     }
 }
 

@@ -22,6 +22,7 @@ mod objects;
 mod output;
 mod overlays;
 mod parents;
+mod raster;
 
 use animation::{animation, check_every_frame};
 use camera::camera;
@@ -33,6 +34,7 @@ use objects::{MeshCache, object};
 use output::output;
 use overlays::overlays;
 use parents::link_parents;
+use raster::raster;
 
 /// The largest image side a scene may ask for: the rasterizer's limit.
 pub const MAX_SIDE: u32 = crate::raster::viewport::MAX_SIDE;
@@ -69,11 +71,13 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
     }
     let frame_count = animation.as_ref().map_or(1, |a| a.frames);
     let golden = raw.golden.as_ref().map(|g| golden(&ctx, g, frame_count)).transpose()?.unwrap_or_default();
+    let raster = raw.output.raster.as_ref().map(|r| raster(&ctx, r)).transpose()?;
     let description = raw.description.as_ref().map(|d| description(&ctx, d)).transpose()?;
     Ok(Scene {
         golden,
         path: path.to_path_buf(),
         description,
+        raster,
         settings,
         camera,
         lighting,
