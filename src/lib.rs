@@ -32,5 +32,6 @@ pub mod overlay;
 pub mod pipeline;
 pub mod raster;
 pub mod scene;
+pub mod text;
 pub mod texture;
 pub mod transform;
