@@ -13,9 +13,7 @@
 //! into short pieces whose depth is compared with the buffer, so lines behind
 //! the surface can be removed or drawn dashed ([`HiddenLines`]).
 //!
-//! Text labels are not drawn: tiny-skia has no text rendering, and shaping
-//! text is outside gimbal. Figures that need labels add them afterwards
-//! (in the slide tool) at positions from [`Projector::project_point`].
+//! Text (labels, captions) is drawn by [`crate::text`], over these lines.
 //!
 //! ```
 //! use gimbal::color::LinearRgba;
@@ -44,6 +42,7 @@ mod style;
 mod wireframe;
 
 pub use error::OverlayError;
+pub(crate) use occlusion::Occlusion;
 pub use occlusion::{DEPTH_BIAS, DEPTH_SLOPE_FACTOR};
 pub use primitives::{Axes, Grid, MAX_GRID_CELLS, draw_arrow, draw_axes, draw_grid, draw_polyline};
 pub use projector::Projector;

@@ -95,6 +95,15 @@ pub enum SceneError {
         #[source]
         source: crate::overlay::OverlayError,
     },
+    /// A label or caption could not be drawn.
+    #[error("frame {frame}: text: {source}")]
+    Text {
+        /// The frame being rendered.
+        frame: u32,
+        /// What the text module said.
+        #[source]
+        source: crate::text::TextError,
+    },
     /// A figure overlay (`[[axes]]`, `[[arrow]]`, `[grid]`, `[[path]]`) could not be drawn.
     #[error("frame {frame}: figure overlay: {source}")]
     FigureOverlay {

@@ -41,6 +41,8 @@ pub mod overlays;
 pub mod primitive;
 pub mod range;
 mod render;
+pub mod text_model;
+pub mod texts;
 pub mod units;
 
 use std::path::{Path, PathBuf};
@@ -80,6 +82,8 @@ pub struct Scene {
     golden: GoldenSettings,
     /// `[[axes]]`, `[[arrow]]`, `[grid]` and `[[path]]`, in file order.
     overlays: Vec<overlays::SceneOverlay>,
+    /// Labels, captions, the legend and step captions.
+    texts: texts::SceneTexts,
 }
 
 impl Scene {
@@ -155,6 +159,11 @@ impl Scene {
     /// file order, drawn over every frame after the surfaces and wireframes.
     pub fn overlays(&self) -> &[overlays::SceneOverlay] {
         &self.overlays
+    }
+
+    /// The labels, captions, legend and step captions, drawn over every frame after the overlays.
+    pub fn texts(&self) -> &texts::SceneTexts {
+        &self.texts
     }
 
     /// The loaded meshes that [`SceneObject::mesh`] indexes.

@@ -9,6 +9,8 @@
 use serde::Deserialize;
 use toml::Spanned;
 
+use super::text_model::{CaptionSpec, LabelSpec, LegendSpec, StepCaptionSpec};
+
 /// A whole scene file.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -40,6 +42,14 @@ pub struct SceneFile {
     /// `[[path]]` figure overlays (polylines).
     #[serde(default, rename = "path")]
     pub paths: Vec<Spanned<PathSpec>>,
+    /// `[[label]]`: text at 3D points.
+    #[serde(default, rename = "label")]
+    pub labels: Vec<Spanned<LabelSpec>>,
+    /// `[[caption]]`: text fixed to the image.
+    #[serde(default, rename = "caption")]
+    pub captions: Vec<Spanned<CaptionSpec>>,
+    /// `[legend]`: coloured swatches with names.
+    pub legend: Option<Spanned<LegendSpec>>,
 }
 
 /// `hidden = "removed" | "dashed" | "shown"`: overlay lines behind the surfaces.
@@ -68,6 +78,8 @@ pub struct AxesSpec {
     pub width: Option<Spanned<f32>>,
     /// Parts behind the surfaces (default `"dashed"`).
     pub hidden: Option<HiddenSpec>,
+    /// Names at the X, Y (and Z) arrow tips, as `["$x$", "$y$", "$z$"]`.
+    pub labels: Option<Spanned<Vec<Spanned<String>>>>,
 }
 
 /// One `[[arrow]]`: an arrow from `from` to `to`.
@@ -86,6 +98,8 @@ pub struct ArrowSpec {
     pub width: Option<Spanned<f32>>,
     /// Parts behind the surfaces (default `"dashed"`).
     pub hidden: Option<HiddenSpec>,
+    /// A name beyond the head, as `"$\\vec{u}$"`.
+    pub label: Option<Spanned<String>>,
 }
 
 /// `[grid]`: a ground grid on the plane y = `height`, centred on the world's y axis.
@@ -321,6 +335,9 @@ pub struct AnimationSpec {
     /// `[[animation.track]]` tables.
     #[serde(default, rename = "track")]
     pub tracks: Vec<Spanned<TrackSpec>>,
+    /// `[[animation.caption]]` tables: a caption per step.
+    #[serde(default, rename = "caption")]
+    pub captions: Vec<Spanned<StepCaptionSpec>>,
 }
 
 fn default_fps() -> Spanned<f32> {

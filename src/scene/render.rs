@@ -2,11 +2,13 @@
 //! caller asks for), then the wireframe overlays of the objects whose scene
 //! entry says `wireframe = true` (drawn over the shaded image, hidden lines
 //! removed with the frame's depth buffer), then the figure overlays in file
-//! order, depth-tested against the same buffer.
+//! order, depth-tested against the same buffer, then the text (labels,
+//! captions, legend, the step caption).
 
 use super::Scene;
 use super::error::SceneError;
 use super::overlays::draw_overlays;
+use super::texts::{TextTarget, default_text_color, draw_texts, pixels_per_point};
 use crate::overlay::{WireframeStyle, draw_wireframe};
 use crate::pipeline::{self, Options, PipelineError};
 use crate::raster::Rendered;
@@ -33,6 +35,18 @@ pub(super) fn render_frame(scene: &Scene, index: u32, options: &Options) -> Resu
         let Rendered { color, depth } = &mut rendered;
         draw_overlays(color, Some(depth), scene.overlays(), &world, view_projection)
             .map_err(|source| SceneError::FigureOverlay { frame: index, source })?;
+    }
+    if !scene.texts().is_empty() {
+        let world = scene.world_matrices(index)?;
+        let Rendered { color, depth } = &mut rendered;
+        let target = TextTarget {
+            scale: pixels_per_point(color.height()),
+            depth: Some(depth),
+            default_color: default_text_color(scene.settings().background),
+            frame: index,
+        };
+        draw_texts(color, scene.texts(), &world, view_projection, &target)
+            .map_err(|source| SceneError::Text { frame: index, source })?;
     }
     Ok(rendered)
 }

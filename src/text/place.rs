@@ -4,6 +4,9 @@ use glam::Vec2;
 
 use super::layout::TextLayout;
 
+/// Pixels a box may cross the margin by without being moved: rounding in placing it exactly there.
+const EDGE_TOLERANCE: f32 = 1e-3;
+
 /// Which side of its anchor point a label sits on (TikZ's `above right` and so on).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Side {
@@ -140,9 +143,9 @@ fn origin_for_centre(layout: &TextLayout, centre: Vec2) -> Vec2 {
 pub fn keep_inside(layout: &TextLayout, origin: Vec2, width: u32, height: u32, margin: f32) -> (Vec2, bool) {
     let b = TextBox::of(layout, origin);
     let shift = |low: f32, high: f32, size: f32| {
-        if low < margin {
+        if low < margin - EDGE_TOLERANCE {
             margin - low
-        } else if high > size - margin {
+        } else if high > size - margin + EDGE_TOLERANCE {
             (size - margin - high).max(margin - low)
         } else {
             0.0

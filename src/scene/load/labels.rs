@@ -1,0 +1,230 @@
+//! `[[label]]`, `[[caption]]`, `[legend]`, axes `labels`, arrow `label` and
+//! `[[animation.caption]]`: every text parsed and checked before anything renders.
+
+use glam::{Vec2, Vec3};
+use toml::Spanned;
+
+use super::context::{Ctx, suggestion};
+use crate::scene::error::SceneError;
+use crate::scene::model::{HiddenSpec, SceneFile};
+use crate::scene::object::SceneObject;
+use crate::scene::text_model::{CaptionSpec, LabelHiddenSpec, LabelSpec, LegendSpec, StepCaptionSpec};
+use crate::scene::texts::{
+    Caption, ImagePosition, LabelHidden, LabelPlacement, Legend, SceneLabel, SceneText, SceneTexts,
+    StepCaption,
+};
+use crate::text::{Side, parse};
+
+/// Label and axis-name size when none is given, in points.
+const LABEL_SIZE: f32 = 16.0;
+/// Title size (top captions), in points.
+const TITLE_SIZE: f32 = 20.0;
+/// Footnote, legend and step-caption size, in points.
+const NOTE_SIZE: f32 = 14.0;
+/// The largest text size, in points.
+const MAX_POINTS: f32 = 500.0;
+/// The most entries a legend may have.
+const MAX_LEGEND_ENTRIES: usize = 64;
+
+/// Every text of the file; labels in the order their tables appear.
+pub(super) fn texts(ctx: &Ctx, raw: &SceneFile, objects: &[SceneObject]) -> Result<SceneTexts, SceneError> {
+    let mut placed: Vec<(usize, SceneLabel)> = Vec::new();
+    for spec in &raw.labels {
+        placed.push((spec.span().start, label(ctx, spec.get_ref(), objects)?));
+    }
+    for spec in &raw.axes {
+        let axes = spec.get_ref();
+        let Some(names) = &axes.labels else { continue };
+        let object = frame_of(ctx, "axes", &axes.object, objects)?;
+        let origin = axes.origin.as_ref().map_or(Vec3::ZERO, |o| Vec3::from_array(*o.get_ref()));
+        let length = axes.length.as_ref().map_or(1.0, |l| *l.get_ref());
+        if !(2..=3).contains(&names.get_ref().len()) {
+            let message =
+                format!("axes `labels` needs 2 or 3 names (x, y[, z]), got {}", names.get_ref().len());
+            return Err(ctx.error(names.span(), message));
+        }
+        for (name, direction) in names.get_ref().iter().zip([Vec3::X, Vec3::Y, Vec3::Z]) {
+            let text = text(ctx, name, None, None, LABEL_SIZE)?;
+            let label = SceneLabel {
+                object,
+                at: origin + direction * length,
+                text,
+                placement: LabelPlacement::Beyond { from: origin },
+                offset: Vec2::ZERO,
+                hidden: line_hidden(axes.hidden),
+            };
+            placed.push((spec.span().start, label));
+        }
+    }
+    for spec in &raw.arrows {
+        let arrow = spec.get_ref();
+        let Some(name) = &arrow.label else { continue };
+        let label = SceneLabel {
+            object: frame_of(ctx, "arrow", &arrow.object, objects)?,
+            at: Vec3::from_array(*arrow.to.get_ref()),
+            text: text(ctx, name, None, None, LABEL_SIZE)?,
+            placement: LabelPlacement::Beyond { from: Vec3::from_array(*arrow.from.get_ref()) },
+            offset: Vec2::ZERO,
+            hidden: line_hidden(arrow.hidden),
+        };
+        placed.push((spec.span().start, label));
+    }
+    // A stable sort: an axes table's three names keep their x, y, z order.
+    placed.sort_by_key(|(start, _)| *start);
+    let captions = raw.captions.iter().map(|c| caption(ctx, c.get_ref())).collect::<Result<_, _>>()?;
+    let legend = raw.legend.as_ref().map(|l| legend(ctx, l.get_ref())).transpose()?;
+    let steps = match &raw.animation {
+        Some(animation) => steps(ctx, &animation.get_ref().captions)?,
+        None => Vec::new(),
+    };
+    Ok(SceneTexts { labels: placed.into_iter().map(|(_, l)| l).collect(), captions, legend, steps })
+}
+
+/// A text's notation parsed, its size and colour checked.
+fn text(
+    ctx: &Ctx,
+    source: &Spanned<String>,
+    size: Option<&Spanned<f32>>,
+    color: Option<&Spanned<String>>,
+    default_size: f32,
+) -> Result<SceneText, SceneError> {
+    let nodes = parse(source.get_ref()).map_err(|e| ctx.error(source.span(), format!("text: {e}")))?;
+    let size = match size {
+        None => default_size,
+        Some(value) => {
+            let points = ctx.number(value, "the text size")?;
+            if !(points > 0.0 && points <= MAX_POINTS) {
+                return Err(ctx.error(
+                    value.span(),
+                    format!("a text size must be within 0..={MAX_POINTS} points, got {points}"),
+                ));
+            }
+            points
+        }
+    };
+    let color = color.map(|c| ctx.color(c)).transpose()?;
+    Ok(SceneText { source: source.get_ref().clone(), nodes, size, color })
+}
+
+/// An axis or arrow name follows its lines: removed lines hide it, dashed ones dim it.
+fn line_hidden(spec: Option<HiddenSpec>) -> LabelHidden {
+    match spec {
+        Some(HiddenSpec::Removed) => LabelHidden::Removed,
+        Some(HiddenSpec::Shown) => LabelHidden::Shown,
+        Some(HiddenSpec::Dashed) | None => LabelHidden::Dimmed,
+    }
+}
+
+fn label(ctx: &Ctx, spec: &LabelSpec, objects: &[SceneObject]) -> Result<SceneLabel, SceneError> {
+    let side = match &spec.side {
+        None => Side::AboveRight,
+        Some(name) => Side::parse(name.get_ref()).ok_or_else(|| {
+            let names: Vec<&str> = Side::NAMES.iter().map(|(n, _)| *n).collect();
+            ctx.error(
+                name.span(),
+                format!("unknown side `{}`: expected one of {}", name.get_ref(), names.join(", ")),
+            )
+        })?,
+    };
+    let offset = match &spec.offset {
+        None => Vec2::ZERO,
+        Some(value) => {
+            let offset = Vec2::from_array(*value.get_ref());
+            if !offset.is_finite() {
+                return Err(ctx.error(value.span(), format!("the label offset must be finite, got {offset}")));
+            }
+            offset
+        }
+    };
+    Ok(SceneLabel {
+        object: frame_of(ctx, "label", &spec.object, objects)?,
+        at: ctx.vec3(&spec.at, "the label's `at`")?,
+        text: text(ctx, &spec.text, spec.size.as_ref(), spec.color.as_ref(), LABEL_SIZE)?,
+        placement: LabelPlacement::Side(side),
+        offset,
+        hidden: match spec.hidden {
+            None | Some(LabelHiddenSpec::Removed) => LabelHidden::Removed,
+            Some(LabelHiddenSpec::Dimmed) => LabelHidden::Dimmed,
+            Some(LabelHiddenSpec::Shown) => LabelHidden::Shown,
+        },
+    })
+}
+
+fn position(
+    ctx: &Ctx,
+    value: &Option<Spanned<String>>,
+    default: ImagePosition,
+) -> Result<ImagePosition, SceneError> {
+    let Some(name) = value else { return Ok(default) };
+    ImagePosition::parse(name.get_ref()).ok_or_else(|| {
+        let names: Vec<&str> = ImagePosition::NAMES.iter().map(|(n, _)| *n).collect();
+        ctx.error(
+            name.span(),
+            format!("unknown position `{}`: expected one of {}", name.get_ref(), names.join(", ")),
+        )
+    })
+}
+
+fn caption(ctx: &Ctx, spec: &CaptionSpec) -> Result<Caption, SceneError> {
+    let position = position(ctx, &spec.position, ImagePosition::Top)?;
+    let default_size = if matches!(position, ImagePosition::Top) { TITLE_SIZE } else { NOTE_SIZE };
+    let text = text(ctx, &spec.text, spec.size.as_ref(), spec.color.as_ref(), default_size)?;
+    Ok(Caption { text, position })
+}
+
+fn legend(ctx: &Ctx, spec: &LegendSpec) -> Result<Legend, SceneError> {
+    let position = position(ctx, &spec.position, ImagePosition::TopRight)?;
+    if matches!(position, ImagePosition::Top | ImagePosition::Bottom) {
+        let span = spec.position.as_ref().map_or(spec.entries.span(), |p| p.span());
+        return Err(ctx.error(
+            span,
+            "a legend goes in a corner: `top left`, `top right`, `bottom left` or `bottom right`",
+        ));
+    }
+    let rows = spec.entries.get_ref();
+    if !(1..=MAX_LEGEND_ENTRIES).contains(&rows.len()) {
+        let message = format!("a legend needs 1..={MAX_LEGEND_ENTRIES} entries, got {}", rows.len());
+        return Err(ctx.error(spec.entries.span(), message));
+    }
+    let entries = rows
+        .iter()
+        .map(|row| {
+            let row = row.get_ref();
+            Ok((ctx.color(&row.color)?, text(ctx, &row.text, spec.size.as_ref(), None, NOTE_SIZE)?))
+        })
+        .collect::<Result<_, SceneError>>()?;
+    Ok(Legend { position, entries })
+}
+
+/// Step captions, whose frames must increase.
+fn steps(ctx: &Ctx, specs: &[Spanned<StepCaptionSpec>]) -> Result<Vec<StepCaption>, SceneError> {
+    let mut steps: Vec<StepCaption> = Vec::with_capacity(specs.len());
+    for spec in specs {
+        let spec = spec.get_ref();
+        let frame = *spec.frame.get_ref();
+        if let Some(previous) = steps.last().filter(|p| p.frame >= frame) {
+            let message = format!("caption frames must increase: {frame} follows {}", previous.frame);
+            return Err(ctx.error(spec.frame.span(), message));
+        }
+        steps.push(StepCaption { frame, text: text(ctx, &spec.text, None, None, NOTE_SIZE)? });
+    }
+    Ok(steps)
+}
+
+/// The index of the object named by `object = "..."`, `None` for the world frame.
+fn frame_of(
+    ctx: &Ctx,
+    table: &str,
+    object: &Option<Spanned<String>>,
+    objects: &[SceneObject],
+) -> Result<Option<usize>, SceneError> {
+    let Some(name) = object else { return Ok(None) };
+    let wanted = name.get_ref().as_str();
+    match objects.iter().position(|o| o.name == wanted) {
+        Some(index) => Ok(Some(index)),
+        None => {
+            let hint = suggestion(wanted, objects.iter().map(|o| o.name.as_str()));
+            Err(ctx.error(name.span(), format!("[[{table}]]: no object named `{wanted}`{hint}")))
+        }
+    }
+}

@@ -1,0 +1,342 @@
+//! The text of a scene: labels at 3D points, captions and a legend fixed to the
+//! image, and a caption per animation step. Drawn last, over the overlays.
+//!
+//! Sizes and offsets are in points of a reference image [`REFERENCE_HEIGHT`]
+//! pixels high, so a figure rendered at twice the size has twice the text. A
+//! label at a point a surface covers (tested against the frame's depth buffer,
+//! as the overlay lines are) is removed, dimmed or shown as its `hidden` says.
+//! A label that would cross the image border is moved inside, with a warning.
+
+use glam::{Mat4, Vec2, Vec3};
+use tiny_skia::{Paint, Pixmap, Rect, Transform};
+
+use crate::color::LinearRgba;
+use crate::overlay::{Occlusion, Projector};
+use crate::raster::DepthBuffer;
+use crate::raster::settings::Background;
+use crate::text::{Node, Side, TextError, TextLayout, draw_layout, keep_inside, layout, place, place_beyond};
+
+/// Image height at which one point is one pixel.
+pub const REFERENCE_HEIGHT: f32 = 540.0;
+/// Points between a label and its anchor point.
+const LABEL_GAP: f32 = 4.0;
+/// Points between text and the image border.
+const BORDER_MARGIN: f32 = 6.0;
+/// Opacity of a dimmed label.
+pub const DIMMED_OPACITY: f32 = 0.3;
+
+/// Pixels per point for an image `height` pixels high.
+pub fn pixels_per_point(height: u32) -> f32 {
+    height as f32 / REFERENCE_HEIGHT
+}
+
+/// What a label does when a surface covers its point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LabelHidden {
+    /// Not drawn.
+    Removed,
+    /// Drawn at [`DIMMED_OPACITY`].
+    Dimmed,
+    /// Drawn as if nothing covered it.
+    Shown,
+}
+
+/// Where a label sits relative to its projected point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum LabelPlacement {
+    /// On a fixed side.
+    Side(Side),
+    /// Beyond the point, continuing the screen direction from `from` (an arrow's tail) to it.
+    Beyond {
+        /// The tail, in the label's frame.
+        from: Vec3,
+    },
+}
+
+/// Text with its parsed notation, checked at load time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneText {
+    /// As written.
+    pub source: String,
+    /// Parsed ([`crate::text::parse`]).
+    pub nodes: Vec<Node>,
+    /// Size in points.
+    pub size: f32,
+    /// Colour; `None` for black, or white on a dark background.
+    pub color: Option<LinearRgba>,
+}
+
+/// One label at a 3D point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneLabel {
+    /// The object whose frame `at` is in; `None` for the world.
+    pub object: Option<usize>,
+    /// The anchor point.
+    pub at: Vec3,
+    /// The text.
+    pub text: SceneText,
+    /// Which side of the point.
+    pub placement: LabelPlacement,
+    /// Extra offset in points, x right, y down.
+    pub offset: Vec2,
+    /// When a surface covers the point.
+    pub hidden: LabelHidden,
+}
+
+/// Where a caption or legend sits on the image.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ImagePosition {
+    /// Top, centred.
+    Top,
+    /// Bottom, centred.
+    Bottom,
+    /// Top-left corner.
+    TopLeft,
+    /// Top-right corner.
+    TopRight,
+    /// Bottom-left corner.
+    BottomLeft,
+    /// Bottom-right corner.
+    BottomRight,
+}
+
+impl ImagePosition {
+    /// Every position with its scene-file name.
+    pub const NAMES: [(&'static str, ImagePosition); 6] = [
+        ("top", ImagePosition::Top),
+        ("bottom", ImagePosition::Bottom),
+        ("top left", ImagePosition::TopLeft),
+        ("top right", ImagePosition::TopRight),
+        ("bottom left", ImagePosition::BottomLeft),
+        ("bottom right", ImagePosition::BottomRight),
+    ];
+
+    /// The position a scene file names.
+    pub fn parse(name: &str) -> Option<Self> {
+        Self::NAMES.iter().find(|(n, _)| *n == name).map(|&(_, p)| p)
+    }
+
+    fn is_bottom(self) -> bool {
+        matches!(self, Self::Bottom | Self::BottomLeft | Self::BottomRight)
+    }
+
+    /// Top-left corner of a `size` box at this position, `margin` from the border.
+    fn corner(self, size: Vec2, image: Vec2, margin: f32) -> Vec2 {
+        let x = match self {
+            Self::Top | Self::Bottom => (image.x - size.x) / 2.0,
+            Self::TopLeft | Self::BottomLeft => margin,
+            Self::TopRight | Self::BottomRight => image.x - margin - size.x,
+        };
+        let y = if self.is_bottom() { image.y - margin - size.y } else { margin };
+        Vec2::new(x, y)
+    }
+}
+
+/// A caption fixed to the image.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Caption {
+    /// The text.
+    pub text: SceneText,
+    /// Where.
+    pub position: ImagePosition,
+}
+
+/// A legend: colour swatches and names in a corner.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Legend {
+    /// Where.
+    pub position: ImagePosition,
+    /// `(swatch colour, name)` rows, top to bottom; every name shares one size.
+    pub entries: Vec<(LinearRgba, SceneText)>,
+}
+
+/// A caption shown from frame `frame` until the next one's.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepCaption {
+    /// The first frame showing it.
+    pub frame: u32,
+    /// The text.
+    pub text: SceneText,
+}
+
+/// Every piece of text of a scene.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SceneTexts {
+    /// `[[label]]`, axes and arrow names, in file order.
+    pub labels: Vec<SceneLabel>,
+    /// `[[caption]]`.
+    pub captions: Vec<Caption>,
+    /// `[legend]`.
+    pub legend: Option<Legend>,
+    /// `[[animation.caption]]`, by increasing frame.
+    pub steps: Vec<StepCaption>,
+}
+
+impl SceneTexts {
+    /// Whether there is nothing to draw.
+    pub fn is_empty(&self) -> bool {
+        self.labels.is_empty() && self.captions.is_empty() && self.legend.is_none() && self.steps.is_empty()
+    }
+
+    /// The step caption frame `frame` shows: the last one starting at or before it.
+    pub fn step_at(&self, frame: u32) -> Option<&StepCaption> {
+        self.steps.iter().rev().find(|s| s.frame <= frame)
+    }
+}
+
+/// The image a text is drawn on: its size, the depth buffer, the default colour.
+pub struct TextTarget<'a> {
+    /// Pixels per point.
+    pub scale: f32,
+    /// The frame's depth buffer, for hidden labels.
+    pub depth: Option<&'a DepthBuffer>,
+    /// Text colour when a text names none.
+    pub default_color: LinearRgba,
+    /// Frame number, for warnings.
+    pub frame: u32,
+}
+
+/// The default text colour on `background`: black, or white when the background is dark.
+pub fn default_text_color(background: Background) -> LinearRgba {
+    let Background::Color(background) = background else { return LinearRgba::opaque(Vec3::ZERO) };
+    let luminance = background.rgb.dot(Vec3::new(0.2126, 0.7152, 0.0722));
+    let dark = background.alpha > 0.5 && luminance < 0.18;
+    LinearRgba::opaque(if dark { Vec3::ONE } else { Vec3::ZERO })
+}
+
+/// Draws every label, caption, the legend and frame `target.frame`'s step caption.
+pub fn draw_texts(
+    pixmap: &mut Pixmap,
+    texts: &SceneTexts,
+    world: &[Mat4],
+    view_projection: Mat4,
+    target: &TextTarget,
+) -> Result<(), TextError> {
+    for label in &texts.labels {
+        let model = label.object.and_then(|i| world.get(i)).copied().unwrap_or(Mat4::IDENTITY);
+        draw_label(pixmap, label, view_projection * model, target)?;
+    }
+    for caption in &texts.captions {
+        draw_caption(pixmap, &caption.text, caption.position, target)?;
+    }
+    if let Some(legend) = &texts.legend {
+        draw_legend(pixmap, legend, target)?;
+    }
+    if let Some(step) = texts.step_at(target.frame) {
+        draw_step_caption(pixmap, &step.text, target)?;
+    }
+    Ok(())
+}
+
+fn set(text: &SceneText, target: &TextTarget) -> Result<TextLayout, TextError> {
+    layout(&text.nodes, text.size * target.scale)
+}
+
+/// One label: projected, depth-tested at its point, placed on its side, kept inside the image.
+fn draw_label(
+    pixmap: &mut Pixmap,
+    label: &SceneLabel,
+    to_clip: Mat4,
+    target: &TextTarget,
+) -> Result<(), TextError> {
+    let Ok(projector) = Projector::for_pixmap(to_clip, pixmap) else { return Ok(()) };
+    // Behind the camera or beyond the far plane: nothing to label.
+    let Some(point) = projector.project_point(label.at) else { return Ok(()) };
+    let covered = target.depth.is_some_and(|d| !Occlusion::new(d).is_visible(point.x, point.y, point.z));
+    let opacity = match (covered, label.hidden) {
+        (true, LabelHidden::Removed) => return Ok(()),
+        (true, LabelHidden::Dimmed) => DIMMED_OPACITY,
+        _ => 1.0,
+    };
+    let set = set(&label.text, target)?;
+    let anchor = point.truncate();
+    let gap = LABEL_GAP * target.scale;
+    let origin = match label.placement {
+        LabelPlacement::Side(side) => place(&set, anchor, side, gap),
+        LabelPlacement::Beyond { from } => match projector.project_point(from) {
+            Some(tail) => place_beyond(&set, anchor, anchor - tail.truncate(), gap),
+            None => place(&set, anchor, Side::AboveRight, gap),
+        },
+    } + label.offset * target.scale;
+    let origin = inside(pixmap, &set, origin, &label.text.source, target);
+    draw_layout(pixmap, &set, origin, color(&label.text, target), opacity)
+}
+
+fn color(text: &SceneText, target: &TextTarget) -> LinearRgba {
+    text.color.unwrap_or(target.default_color)
+}
+
+/// `origin` kept inside the image's margin, with a warning when it had to move.
+fn inside(pixmap: &Pixmap, set: &TextLayout, origin: Vec2, source: &str, target: &TextTarget) -> Vec2 {
+    let margin = BORDER_MARGIN * target.scale;
+    let (moved, changed) = keep_inside(set, origin, pixmap.width(), pixmap.height(), margin);
+    if changed {
+        eprintln!(
+            "warning: frame {}: the text `{source}` would cross the image border; moved inside",
+            target.frame
+        );
+    }
+    moved
+}
+
+/// A caption at a fixed position of the image.
+fn draw_caption(
+    pixmap: &mut Pixmap,
+    text: &SceneText,
+    position: ImagePosition,
+    target: &TextTarget,
+) -> Result<(), TextError> {
+    let set = set(text, target)?;
+    let size = Vec2::new(set.width, set.ascent + set.descent);
+    let image = Vec2::new(pixmap.width() as f32, pixmap.height() as f32);
+    let corner = position.corner(size, image, BORDER_MARGIN * target.scale);
+    let origin = inside(pixmap, &set, corner + Vec2::new(0.0, set.ascent), &text.source, target);
+    draw_layout(pixmap, &set, origin, color(text, target), 1.0)
+}
+
+/// A step caption: centred at the bottom of the frame, so the sheet, GIF and frames all carry it.
+///
+/// Its own function so writers that build frames themselves can draw one too.
+pub fn draw_step_caption(
+    pixmap: &mut Pixmap,
+    text: &SceneText,
+    target: &TextTarget,
+) -> Result<(), TextError> {
+    draw_caption(pixmap, text, ImagePosition::Bottom, target)
+}
+
+/// Swatch side and gap, in ems of the legend's text.
+const SWATCH_EM: f32 = 0.8;
+const ROW_GAP_EM: f32 = 0.35;
+
+fn draw_legend(pixmap: &mut Pixmap, legend: &Legend, target: &TextTarget) -> Result<(), TextError> {
+    let Some((_, first)) = legend.entries.first() else { return Ok(()) };
+    let em = first.size * target.scale;
+    let sets = legend.entries.iter().map(|(_, text)| set(text, target)).collect::<Result<Vec<_>, _>>()?;
+    let swatch = SWATCH_EM * em;
+    let row_height = sets.iter().map(|s| s.ascent + s.descent).fold(swatch, f32::max);
+    let gap = ROW_GAP_EM * em;
+    let text_left = swatch + gap;
+    let width = text_left + sets.iter().map(|s| s.width).fold(0.0, f32::max);
+    let rows = sets.len() as f32;
+    let height = rows * row_height + (rows - 1.0) * gap;
+    let image = Vec2::new(pixmap.width() as f32, pixmap.height() as f32);
+    let corner = legend.position.corner(Vec2::new(width, height), image, BORDER_MARGIN * target.scale);
+    for (row, ((swatch_color, text), set)) in legend.entries.iter().zip(&sets).enumerate() {
+        let top = corner.y + row as f32 * (row_height + gap);
+        let middle = top + row_height / 2.0;
+        fill_swatch(pixmap, Vec2::new(corner.x, middle - swatch / 2.0), swatch, *swatch_color);
+        let origin = Vec2::new(corner.x + text_left, middle + (set.ascent - set.descent) / 2.0);
+        draw_layout(pixmap, set, origin, color(text, target), 1.0)?;
+    }
+    Ok(())
+}
+
+fn fill_swatch(pixmap: &mut Pixmap, top_left: Vec2, side: f32, color: LinearRgba) {
+    let Some(rect) = Rect::from_xywh(top_left.x, top_left.y, side, side) else { return };
+    let mut paint = Paint { anti_alias: true, ..Paint::default() };
+    let srgb = |c: f32| crate::color::linear_to_srgb8(c);
+    let alpha = (color.alpha.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+    paint.set_color_rgba8(srgb(color.rgb.x), srgb(color.rgb.y), srgb(color.rgb.z), alpha);
+    pixmap.fill_rect(rect, &paint, Transform::identity(), None);
+}
