@@ -17,6 +17,7 @@ mod context;
 mod description;
 mod golden;
 mod keys;
+mod labels;
 mod lights;
 mod objects;
 mod output;
@@ -29,6 +30,7 @@ use camera::camera;
 use context::Ctx;
 use description::description;
 use golden::golden;
+use labels::texts;
 use lights::lighting;
 use objects::{MeshCache, object};
 use output::output;
@@ -70,6 +72,18 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
         )?;
     }
     let frame_count = animation.as_ref().map_or(1, |a| a.frames);
+    let texts = texts(&ctx, &raw, &objects)?;
+    if let Some(step) = texts.steps.iter().find(|s| s.frame >= frame_count) {
+        let span = raw
+            .animation
+            .as_ref()
+            .and_then(|a| a.get_ref().captions.iter().find(|c| *c.get_ref().frame.get_ref() == step.frame))
+            .map_or(0..0, |c| c.get_ref().frame.span());
+        return Err(ctx.error(
+            span,
+            format!("caption frame {} is past the last frame ({})", step.frame, frame_count - 1),
+        ));
+    }
     let golden = raw.golden.as_ref().map(|g| golden(&ctx, g, frame_count)).transpose()?.unwrap_or_default();
     let raster = raw.output.raster.as_ref().map(|r| raster(&ctx, r)).transpose()?;
     let description = raw.description.as_ref().map(|d| description(&ctx, d)).transpose()?;
@@ -86,5 +100,6 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
         animation,
         meshes: meshes.meshes,
         overlays,
+        texts,
     })
 }
