@@ -32,6 +32,9 @@ pub mod animation;
 mod build;
 pub mod camera_pose;
 mod error;
+pub mod figure;
+pub mod figure_model;
+mod figure_render;
 mod golden;
 pub mod hierarchy;
 mod load;
@@ -89,6 +92,8 @@ pub struct Scene {
     overlays: Vec<overlays::SceneOverlay>,
     /// Labels, captions, the legend and step captions.
     texts: texts::SceneTexts,
+    /// Dots, arcs, planes, ghosts, 2D mode, theme and scale.
+    figure: figure::Figure,
 }
 
 impl Scene {

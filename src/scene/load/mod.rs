@@ -15,6 +15,7 @@ mod animation;
 mod camera;
 mod context;
 mod description;
+mod figure;
 mod golden;
 mod keys;
 mod labels;
@@ -84,6 +85,7 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
             format!("caption frame {} is past the last frame ({})", step.frame, frame_count - 1),
         ));
     }
+    let figure = figure::figure(&ctx, &raw, &objects, frame_count)?;
     let golden = raw.golden.as_ref().map(|g| golden(&ctx, g, frame_count)).transpose()?.unwrap_or_default();
     let raster = raw.output.raster.as_ref().map(|r| raster(&ctx, r)).transpose()?;
     let description = raw.description.as_ref().map(|d| description(&ctx, d)).transpose()?;
@@ -101,5 +103,6 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
         meshes: meshes.meshes,
         overlays,
         texts,
+        figure,
     })
 }
