@@ -4,6 +4,7 @@ mod bench;
 mod check;
 mod diff;
 mod figure;
+mod figure_flags;
 mod golden;
 mod golden_scenes;
 mod matrix;

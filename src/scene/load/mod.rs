@@ -89,7 +89,7 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
     let golden = raw.golden.as_ref().map(|g| golden(&ctx, g, frame_count)).transpose()?.unwrap_or_default();
     let raster = raw.output.raster.as_ref().map(|r| raster(&ctx, r)).transpose()?;
     let description = raw.description.as_ref().map(|d| description(&ctx, d)).transpose()?;
-    Ok(Scene {
+    let mut scene = Scene {
         golden,
         path: path.to_path_buf(),
         description,
@@ -104,5 +104,7 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
         overlays,
         texts,
         figure,
-    })
+    };
+    scene.frame_camera()?;
+    Ok(scene)
 }
