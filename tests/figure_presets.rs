@@ -14,6 +14,7 @@ use std::process::{Command, Output};
 
 use gimbal::figure::{FigureOptions, Preset, figure_scene, gallery_kind, load_presets, write_gallery};
 use gimbal::golden::{GoldenSuite, Tolerance, load_png};
+use gimbal::scene::figure::Theme;
 
 /// The size figure goldens are rendered at: a 16:9 slide, small so the suite stays fast.
 const GOLDEN_SIZE: (u32, u32) = (320, 180);
@@ -41,6 +42,20 @@ const LECTURE_FIGURES: &[&str] = &[
     "orthonormal_basis",
     "painter_vs_zbuffer",
 ];
+
+/// Goldens beyond the light, scale-1 one of every preset: `(golden name, preset, options)`.
+fn extra_goldens() -> Vec<(&'static str, &'static str, FigureOptions)> {
+    vec![
+        // The dark theme: near-white ink and text on dark grey.
+        (
+            "figure_rotation_2d_dark",
+            "rotation_2d",
+            FigureOptions { theme: Some(Theme::Dark), ..FigureOptions::sized(320, 180) },
+        ),
+        // --scale 2 of a 160×90 figure: 320×180 with every line, dot and letter twice as large.
+        ("figure_shear_scale2", "shear", FigureOptions { scale: Some(2.0), ..FigureOptions::sized(160, 90) }),
+    ]
+}
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -77,22 +92,30 @@ fn every_preset_matches_its_golden() {
     let mut suite =
         GoldenSuite::from_env(root().join("golden/figures"), root().join("target/golden-report-figures"))
             .unwrap_or_else(|e| panic!("{e}"));
-    let options = FigureOptions { size: Some(GOLDEN_SIZE) };
     let presets = presets();
-    for preset in &presets {
-        let scene = figure_scene(preset, &options);
-        let name = format!("figure_{}", preset.name());
-        suite.check_rendered(&name, &Tolerance::EXACT, |_| {
+    let light = presets
+        .iter()
+        .map(|p| (format!("figure_{}", p.name()), p, FigureOptions::sized(GOLDEN_SIZE.0, GOLDEN_SIZE.1)));
+    let extra = extra_goldens().into_iter().map(|(name, preset, options)| {
+        let preset =
+            presets.iter().find(|p| p.name() == preset).unwrap_or_else(|| panic!("no preset {preset}"));
+        (name.to_string(), preset, options)
+    });
+    let cases: Vec<_> = light.chain(extra).collect();
+    for (name, preset, options) in &cases {
+        let scene = figure_scene(preset, options).unwrap_or_else(|e| panic!("{e}"));
+        suite.check_rendered(name, &Tolerance::EXACT, |_| {
             scene.render(scene.golden().frame).map(|rendered| rendered.color)
         });
     }
     let summary = suite.finish_or_panic();
-    assert_eq!(summary.passed.len(), presets.len());
+    assert_eq!(summary.passed.len(), cases.len());
 }
 
 #[test]
 fn every_figure_golden_belongs_to_a_preset() {
-    let names: BTreeSet<String> = presets().iter().map(|p| format!("figure_{}.png", p.name())).collect();
+    let mut names: BTreeSet<String> = presets().iter().map(|p| format!("figure_{}.png", p.name())).collect();
+    names.extend(extra_goldens().iter().map(|(name, _, _)| format!("{name}.png")));
     let dir = root().join("golden/figures");
     for entry in std::fs::read_dir(&dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display())) {
         let file = entry.unwrap().file_name().to_string_lossy().into_owned();
@@ -118,7 +141,7 @@ fn attributes(page: &str, tag: &str, attribute: &str) -> Vec<String> {
 fn the_gallery_shows_every_preset_with_its_image_scene_and_command() {
     let dir = tempfile::tempdir().unwrap();
     let presets = presets();
-    let options = FigureOptions { size: Some((96, 54)) };
+    let options = FigureOptions::sized(96, 54);
     let entries = write_gallery(dir.path(), &presets, &options).unwrap();
     assert_eq!(entries.len(), presets.len());
     let page = std::fs::read_to_string(dir.path().join("index.html")).unwrap();
@@ -172,7 +195,7 @@ fn figure_name_writes_the_png_at_the_asked_size() {
     assert_eq!((image.width(), image.height()), (64, 36));
     // The same pixels as the library renders.
     let preset = Preset::load(&figures_dir().join("shear.toml")).unwrap();
-    let expected = gimbal::figure::render_still(&preset, &FigureOptions { size: Some((64, 36)) }).unwrap();
+    let expected = gimbal::figure::render_still(&preset, &FigureOptions::sized(64, 36)).unwrap();
     assert_eq!(image, gimbal::golden::straight_rgba_from_pixmap(&expected));
 }
 

@@ -27,7 +27,8 @@ fn scene(text: &str) -> Scene {
 fn side_by_side_panels_are_the_two_renders_next_to_each_other() {
     let both = scene(&bars("raster = [\"painter\", \"zbuffer\"]", 128)).render(0).unwrap().color;
     let plain = scene(&bars("", 64));
-    let painter = plain.render_with(0, &Options { raster: Raster::Painter, ..Options::default() }).unwrap().color;
+    let painter =
+        plain.render_with(0, &Options { raster: Raster::Painter, ..Options::default() }).unwrap().color;
     let zbuffer = plain.render_with(0, &Options::default()).unwrap().color;
     assert_ne!(painter.data(), zbuffer.data(), "the crossing bars must tell the algorithms apart");
     for y in 0..40 {
@@ -41,7 +42,8 @@ fn side_by_side_panels_are_the_two_renders_next_to_each_other() {
 #[test]
 fn one_named_algorithm_wins_over_the_callers_options() {
     let named = scene(&bars("raster = \"painter\"", 64));
-    let painter = scene(&bars("", 64)).render_with(0, &Options { raster: Raster::Painter, ..Options::default() });
+    let painter =
+        scene(&bars("", 64)).render_with(0, &Options { raster: Raster::Painter, ..Options::default() });
     assert_eq!(named.raster(), Some(&[Raster::Painter][..]));
     assert_eq!(named.render(0).unwrap().color, painter.unwrap().color);
     assert_eq!(scene(&bars("", 64)).raster(), None);
@@ -53,7 +55,10 @@ fn a_bad_raster_is_an_error_at_its_place() {
         ("raster = \"fast\"", "raster must be \"zbuffer\" or \"painter\""),
         ("raster = [\"painter\", 3]", "raster must be \"zbuffer\" or \"painter\""),
         ("raster = []", "raster lists 0 algorithms; give 1 to 4"),
-        ("raster = [\"painter\", \"painter\", \"painter\", \"painter\", \"zbuffer\"]", "raster lists 5 algorithms"),
+        (
+            "raster = [\"painter\", \"painter\", \"painter\", \"painter\", \"zbuffer\"]",
+            "raster lists 5 algorithms",
+        ),
     ];
     for (line, expected) in cases {
         let error = Scene::parse(Path::new("s.toml"), &bars(line, 64)).unwrap_err().to_string();
@@ -83,4 +88,23 @@ fn render_refuses_raster_for_a_scene_that_names_its_own() {
     assert!(run(&[]).status.success());
     let image = gimbal::golden::load_png(&out).unwrap();
     assert_eq!((image.width(), image.height()), (64, 40));
+}
+
+#[test]
+fn a_caption_is_drawn_once_over_the_whole_image_not_in_each_panel() {
+    let text = bars("raster = [\"painter\", \"zbuffer\"]", 512)
+        .replace("size = [512, 40]", "size = [512, 270]")
+        + "\n[[caption]]\ntext = \"$x$\"\nposition = \"top\"\nsize = 40\n";
+    let image = scene(&text).render(0).unwrap().color;
+    // Dark ink in the top band, by column: the caption sits at the centre of the
+    // whole image (x = 256), not at the centre of each 256-pixel panel (x = 128, 384).
+    let inked = |x0: u32, x1: u32| {
+        (0..40)
+            .flat_map(|y| (x0..x1).map(move |x| (x, y)))
+            .filter(|&(x, y)| image.pixel(x, y).unwrap().red() < 200)
+            .count()
+    };
+    assert!(inked(236, 276) > 10, "no caption at the image centre");
+    assert_eq!(inked(108, 148), 0, "a caption at the left panel's centre");
+    assert_eq!(inked(364, 404), 0, "a caption at the right panel's centre");
 }

@@ -10,6 +10,8 @@ use gimbal::figure::{
     write_gallery,
 };
 
+use gimbal::scene::figure::Theme;
+
 use super::values;
 
 /// Arguments of `gimbal figure`.
@@ -17,6 +19,7 @@ use super::values;
 #[command(after_help = "Examples:
   gimbal figure list
   gimbal figure shear -o shear.png --size 1280x720
+  gimbal figure shear -o shear@2x.png --scale 2 --theme dark
   gimbal figure seven_steps --sheet steps.png --gif steps.gif
   gimbal figure all -o gallery/        # every figure, and gallery/index.html
 The presets are the scene files in assets/scenes/figures/: copy one and edit it, then
@@ -46,14 +49,30 @@ pub struct FigureArgs {
     #[arg(long, value_name = "OUT.png")]
     pub sheet: Option<PathBuf>,
 
+    /// Multiply the image size and every line width, dot size and font size by S (2 for a retina slide).
+    #[arg(long, value_name = "S", value_parser = values::positive)]
+    pub scale: Option<f32>,
+
+    /// Colours for a light or a dark slide: light or dark.
+    #[arg(long, value_name = "THEME", value_parser = theme)]
+    pub theme: Option<Theme>,
+
+    /// A transparent background, whatever the theme or the preset says.
+    #[arg(long)]
+    pub transparent: bool,
+
     /// The folder of presets.
     #[arg(long, value_name = "DIR", default_value = DEFAULT_FIGURES_DIR)]
     pub figures: PathBuf,
 }
 
+fn theme(text: &str) -> Result<Theme, String> {
+    Theme::parse(text).ok_or_else(|| format!("expected light or dark, got `{text}`"))
+}
+
 impl FigureArgs {
     fn options(&self) -> FigureOptions {
-        FigureOptions { size: self.size }
+        FigureOptions { size: self.size, scale: self.scale, theme: self.theme, transparent: self.transparent }
     }
 
     /// Every requested file with its kind.
@@ -80,7 +99,7 @@ pub fn run(args: FigureArgs) -> anyhow::Result<ExitCode> {
 }
 
 fn list(args: &FigureArgs) -> anyhow::Result<ExitCode> {
-    if !args.outputs().is_empty() || args.size.is_some() {
+    if !args.outputs().is_empty() || args.options() != FigureOptions::default() {
         bail!("`gimbal figure list` only prints the names; give a figure's name to render it");
     }
     let presets = load_presets(&args.figures)?;

@@ -10,7 +10,7 @@
 //! let presets = load_presets("assets/scenes/figures".as_ref()).unwrap();
 //! let translation = presets.iter().find(|p| p.name() == "translation").unwrap();
 //! assert!(!translation.description().is_empty());
-//! let image = render_still(translation, &FigureOptions { size: Some((32, 18)) }).unwrap();
+//! let image = render_still(translation, &FigureOptions::sized(32, 18)).unwrap();
 //! assert_eq!((image.width(), image.height()), (32, 18));
 //! ```
 

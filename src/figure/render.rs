@@ -37,20 +37,20 @@ impl FigureKind {
 }
 
 /// The preset's scene with the overrides applied.
-pub fn figure_scene(preset: &Preset, options: &FigureOptions) -> Scene {
+pub fn figure_scene(preset: &Preset, options: &FigureOptions) -> Result<Scene, FigureError> {
     let mut scene = preset.scene().clone();
-    options.apply(&mut scene);
-    scene
+    options.apply(&mut scene)?;
+    Ok(scene)
 }
 
 /// Frame 0 of the figure.
 pub fn render_still(preset: &Preset, options: &FigureOptions) -> Result<Pixmap, FigureError> {
-    Ok(figure_scene(preset, options).render(0)?.color)
+    Ok(figure_scene(preset, options)?.render(0)?.color)
 }
 
 /// Every frame of the figure, in order (one for a still).
 pub fn render_frames(preset: &Preset, options: &FigureOptions) -> Result<Vec<Pixmap>, FigureError> {
-    let scene = figure_scene(preset, options);
+    let scene = figure_scene(preset, options)?;
     Ok(scene.render_range(0..scene.frame_count(), |_| {})?)
 }
 
@@ -67,7 +67,7 @@ pub fn sheet(frames: &[Pixmap]) -> Result<Pixmap, FigureError> {
 /// let preset = Preset::load("assets/scenes/figures/translation.toml".as_ref()).unwrap();
 /// let dir = tempfile::tempdir().unwrap();
 /// let out = dir.path().join("t.png");
-/// write_figure(&preset, &FigureOptions { size: Some((64, 36)) }, FigureKind::Still, &out).unwrap();
+/// write_figure(&preset, &FigureOptions::sized(64, 36), FigureKind::Still, &out).unwrap();
 /// let image = tiny_skia::Pixmap::load_png(&out).unwrap();
 /// assert_eq!((image.width(), image.height()), (64, 36));
 /// ```
@@ -77,7 +77,7 @@ pub fn write_figure(
     kind: FigureKind,
     path: &Path,
 ) -> Result<(), FigureError> {
-    let scene = figure_scene(preset, options);
+    let scene = figure_scene(preset, options)?;
     match kind {
         FigureKind::Still => encode::write_png(path, &scene.render(0)?.color)?,
         FigureKind::Sheet => encode::write_png(path, &sheet(&render_frames(preset, options)?)?)?,

@@ -9,8 +9,8 @@
 use serde::Deserialize;
 use toml::Spanned;
 
-use super::text_model::{CaptionSpec, LabelSpec, LegendSpec, StepCaptionSpec};
 pub use super::figure_model::{ArcSpec, FigureSpec, GhostSpec, PlaneSpec, PointSpec};
+use super::text_model::{CaptionSpec, LabelSpec, LegendSpec, StepCaptionSpec};
 
 /// A whole scene file.
 #[derive(Debug, Deserialize)]

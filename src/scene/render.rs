@@ -45,11 +45,22 @@ pub(super) fn render_frame(scene: &Scene, index: u32, options: &Options) -> Resu
         let target = TextTarget {
             scale: pixels_per_point(color.height()),
             depth: Some(depth),
-            default_color: default_text_color(scene.settings().background),
+            default_color: text_ink(scene),
             frame: index,
         };
         draw_texts(color, scene.texts(), &world, view_projection, &target)
             .map_err(|source| SceneError::Text { frame: index, source })?;
     }
     Ok(rendered)
+}
+
+/// The text's default colour: the dark theme's near-white ink (also on a
+/// transparent background, which goes onto a dark slide), else black or white
+/// against the background the frame was drawn on (not the file's, which the
+/// theme may have replaced).
+pub(super) fn text_ink(scene: &Scene) -> crate::color::LinearRgba {
+    if scene.figure.theme == super::figure::Theme::Dark {
+        return crate::color::LinearRgba::opaque(super::figure::DARK_INK);
+    }
+    default_text_color(super::figure_style::output_settings(scene).background)
 }

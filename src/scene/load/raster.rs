@@ -13,7 +13,10 @@ fn algorithm(ctx: &Ctx<'_>, span: std::ops::Range<usize>, value: &toml::Value) -
     match value.as_str() {
         Some("zbuffer") => Ok(Raster::ZBuffer),
         Some("painter") => Ok(Raster::Painter),
-        _ => Err(ctx.error(span, format!("raster must be \"zbuffer\" or \"painter\" (or an array of them), got {value}"))),
+        _ => Err(ctx.error(
+            span,
+            format!("raster must be \"zbuffer\" or \"painter\" (or an array of them), got {value}"),
+        )),
     }
 }
 
