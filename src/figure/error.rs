@@ -43,6 +43,14 @@ pub enum FigureError {
         /// The preset file.
         path: PathBuf,
     },
+    /// A preset could not be read again to copy it into the gallery.
+    #[error("cannot read the preset {}: {source}", path.display())]
+    ReadPreset {
+        /// The preset file.
+        path: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
     /// A preset does not load or render.
     #[error(transparent)]
     Scene(#[from] SceneError),

@@ -2,7 +2,7 @@
 //! and DIR/index.html showing each image with its name, description, the
 //! command that made it and a link to the scene.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use super::error::FigureError;
 use super::html::gallery_html;
@@ -75,8 +75,8 @@ pub fn write_gallery(
 }
 
 /// Copies a scene file byte for byte, so the gallery links to exactly what rendered.
-fn copy_scene(from: &Path, to: &PathBuf) -> Result<(), FigureError> {
+fn copy_scene(from: &Path, to: &Path) -> Result<(), FigureError> {
     let bytes =
-        std::fs::read(from).map_err(|source| crate::atomic_write::WriteError { path: to.clone(), source })?;
+        std::fs::read(from).map_err(|source| FigureError::ReadPreset { path: from.to_path_buf(), source })?;
     Ok(write_atomically(to, &bytes)?)
 }
