@@ -30,7 +30,7 @@ pub struct LabelSpec {
     pub side: Option<Spanned<String>>,
     /// `[dx, dy]` in points, x right and y down, added after `side`.
     pub offset: Option<Spanned<[f32; 2]>>,
-    /// Font size in points (default 16).
+    /// Font size in points (default 20).
     pub size: Option<Spanned<f32>>,
     /// `"#rrggbb"` or `"#rrggbbaa"` (default black, or white on a dark background).
     pub color: Option<Spanned<String>>,
@@ -46,7 +46,7 @@ pub struct CaptionSpec {
     pub text: Spanned<String>,
     /// `"top"` (default), `"bottom"`, `"top left"`, `"top right"`, `"bottom left"`, `"bottom right"`.
     pub position: Option<Spanned<String>>,
-    /// Font size in points (default 20 at the top, 14 at the bottom).
+    /// Font size in points (default 24 at the top, 16 elsewhere).
     pub size: Option<Spanned<f32>>,
     /// `"#rrggbb"` or `"#rrggbbaa"`.
     pub color: Option<Spanned<String>>,
@@ -58,7 +58,7 @@ pub struct CaptionSpec {
 pub struct LegendSpec {
     /// A corner: `"top right"` (default), `"top left"`, `"bottom left"`, `"bottom right"`.
     pub position: Option<Spanned<String>>,
-    /// Font size in points (default 14).
+    /// Font size in points (default 16).
     pub size: Option<Spanned<f32>>,
     /// `[[legend.entry]]` rows, top to bottom.
     #[serde(rename = "entry")]
@@ -83,4 +83,6 @@ pub struct StepCaptionSpec {
     pub frame: Spanned<u32>,
     /// The text, as "Step 3: rotate about $y$ onto $z$".
     pub text: Spanned<String>,
+    /// Font size in points (default 16).
+    pub size: Option<Spanned<f32>>,
 }

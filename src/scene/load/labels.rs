@@ -16,11 +16,11 @@ use crate::scene::texts::{
 use crate::text::{Side, parse};
 
 /// Label and axis-name size when none is given, in points.
-const LABEL_SIZE: f32 = 16.0;
+const LABEL_SIZE: f32 = 20.0;
 /// Title size (top captions), in points.
-const TITLE_SIZE: f32 = 20.0;
+const TITLE_SIZE: f32 = 24.0;
 /// Footnote, legend and step-caption size, in points.
-const NOTE_SIZE: f32 = 14.0;
+const NOTE_SIZE: f32 = 16.0;
 /// The largest text size, in points.
 const MAX_POINTS: f32 = 500.0;
 /// The most entries a legend may have.
@@ -206,7 +206,7 @@ fn steps(ctx: &Ctx, specs: &[Spanned<StepCaptionSpec>]) -> Result<Vec<StepCaptio
             let message = format!("caption frames must increase: {frame} follows {}", previous.frame);
             return Err(ctx.error(spec.frame.span(), message));
         }
-        steps.push(StepCaption { frame, text: text(ctx, &spec.text, None, None, NOTE_SIZE)? });
+        steps.push(StepCaption { frame, text: text(ctx, &spec.text, spec.size.as_ref(), None, NOTE_SIZE)? });
     }
     Ok(steps)
 }
