@@ -316,3 +316,15 @@ fn nested_formulas_parse_into_nested_nodes() {
         matches!(&formula[0], Node::Fraction { numerator, .. } if matches!(numerator[0], Node::Scripts { .. }))
     );
 }
+
+#[test]
+fn text_without_a_colour_is_white_on_a_dark_background() {
+    let dark = ORTHO_HEADER.replace("#ffffff", "#202020");
+    let path = std::path::Path::new("dark.toml");
+    let body = "[[caption]]\ntext = \"Title $x$\"\nsize = 60\n";
+    let image = Scene::parse(path, &format!("{dark}{body}")).unwrap().render(0).unwrap().color;
+    let brightest = image.pixels().iter().map(|p| p.red()).max().unwrap();
+    assert_eq!(brightest, 255, "the title is drawn white");
+    let light = Scene::parse(path, &format!("{ORTHO_HEADER}{body}")).unwrap().render(0).unwrap().color;
+    assert_eq!(light.pixels().iter().map(|p| p.red()).min().unwrap(), 0, "and black on white");
+}
