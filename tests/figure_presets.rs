@@ -251,3 +251,38 @@ fn a_description_must_be_one_nonempty_line() {
     let long = format!("description = \"{}\"\n", "x".repeat(201));
     assert!(parse(&long).unwrap_err().to_string().contains("201 characters"));
 }
+
+#[test]
+fn figure_flags_scale_theme_and_transparent_reach_the_image() {
+    let dir = tempfile::tempdir().unwrap();
+    let render = |name: &str, extra: &[&str]| {
+        let out = dir.path().join(name);
+        let args =
+            [&["figure", "translation", "-o", out.to_str().unwrap(), "--size", "64x36"], extra].concat();
+        let output = gimbal(&args);
+        assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+        load_png(&out).unwrap()
+    };
+    let light = render("light.png", &[]);
+    let scaled = render("scaled.png", &["--scale", "2"]);
+    assert_eq!((scaled.width(), scaled.height()), (128, 72));
+    // The preset's white background; the dark theme's #202124; none with --transparent.
+    assert_eq!(light.get_pixel(0, 35).0, [255, 255, 255, 255]);
+    let dark = render("dark.png", &["--theme", "dark"]);
+    assert_eq!(dark.get_pixel(0, 35).0, [0x20, 0x21, 0x24, 255]);
+    let clear = render("clear.png", &["--transparent"]);
+    assert_eq!(clear.get_pixel(0, 35).0[3], 0);
+    // The gallery's command line for these options names each of them.
+    let options = FigureOptions {
+        scale: Some(2.0),
+        theme: Some(Theme::Dark),
+        transparent: true,
+        ..FigureOptions::sized(64, 36)
+    };
+    let preset = Preset::load(&figures_dir().join("translation.toml")).unwrap();
+    let entry = gimbal::figure::GalleryEntry::new(&preset, &options);
+    assert_eq!(
+        entry.command,
+        "gimbal figure translation -o translation.png --size 64x36 --scale 2 --theme dark --transparent"
+    );
+}
