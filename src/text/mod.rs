@@ -20,6 +20,7 @@
 //! assert!(gimbal::text::parse("$\\begin{matrix}$").is_err());
 //! ```
 
+mod constants;
 mod error;
 mod fonts;
 mod layout;

@@ -26,8 +26,13 @@ const MAX_POINTS: f32 = 500.0;
 /// The most entries a legend may have.
 const MAX_LEGEND_ENTRIES: usize = 64;
 
-/// Every text of the file; labels in the order their tables appear.
-pub(super) fn texts(ctx: &Ctx, raw: &SceneFile, objects: &[SceneObject]) -> Result<SceneTexts, SceneError> {
+/// Every text of the file; labels in the order their tables appear. Step captions must lie in `0..frame_count`.
+pub(super) fn texts(
+    ctx: &Ctx,
+    raw: &SceneFile,
+    objects: &[SceneObject],
+    frame_count: u32,
+) -> Result<SceneTexts, SceneError> {
     let mut placed: Vec<(usize, SceneLabel)> = Vec::new();
     for spec in &raw.labels {
         placed.push((spec.span().start, label(ctx, spec.get_ref(), objects)?));
@@ -74,7 +79,7 @@ pub(super) fn texts(ctx: &Ctx, raw: &SceneFile, objects: &[SceneObject]) -> Resu
     let captions = raw.captions.iter().map(|c| caption(ctx, c.get_ref())).collect::<Result<_, _>>()?;
     let legend = raw.legend.as_ref().map(|l| legend(ctx, l.get_ref())).transpose()?;
     let steps = match &raw.animation {
-        Some(animation) => steps(ctx, &animation.get_ref().captions)?,
+        Some(animation) => steps(ctx, &animation.get_ref().captions, frame_count)?,
         None => Vec::new(),
     };
     Ok(SceneTexts { labels: placed.into_iter().map(|(_, l)| l).collect(), captions, legend, steps })
@@ -196,12 +201,21 @@ fn legend(ctx: &Ctx, spec: &LegendSpec) -> Result<Legend, SceneError> {
     Ok(Legend { position, entries })
 }
 
-/// Step captions, whose frames must increase.
-fn steps(ctx: &Ctx, specs: &[Spanned<StepCaptionSpec>]) -> Result<Vec<StepCaption>, SceneError> {
+/// Step captions, whose frames must increase and lie in `0..frame_count`.
+fn steps(
+    ctx: &Ctx,
+    specs: &[Spanned<StepCaptionSpec>],
+    frame_count: u32,
+) -> Result<Vec<StepCaption>, SceneError> {
     let mut steps: Vec<StepCaption> = Vec::with_capacity(specs.len());
     for spec in specs {
         let spec = spec.get_ref();
         let frame = *spec.frame.get_ref();
+        if frame >= frame_count {
+            let message =
+                format!("caption frame {frame} is past the last frame ({})", frame_count.saturating_sub(1));
+            return Err(ctx.error(spec.frame.span(), message));
+        }
         if let Some(previous) = steps.last().filter(|p| p.frame >= frame) {
             let message = format!("caption frames must increase: {frame} follows {}", previous.frame);
             return Err(ctx.error(spec.frame.span(), message));

@@ -68,18 +68,7 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
         )?;
     }
     let frame_count = animation.as_ref().map_or(1, |a| a.frames);
-    let texts = texts(&ctx, &raw, &objects)?;
-    if let Some(step) = texts.steps.iter().find(|s| s.frame >= frame_count) {
-        let span = raw
-            .animation
-            .as_ref()
-            .and_then(|a| a.get_ref().captions.iter().find(|c| *c.get_ref().frame.get_ref() == step.frame))
-            .map_or(0..0, |c| c.get_ref().frame.span());
-        return Err(ctx.error(
-            span,
-            format!("caption frame {} is past the last frame ({})", step.frame, frame_count - 1),
-        ));
-    }
+    let texts = texts(&ctx, &raw, &objects, frame_count)?;
     let golden = raw.golden.as_ref().map(|g| golden(&ctx, g, frame_count)).transpose()?.unwrap_or_default();
     Ok(Scene {
         golden,
