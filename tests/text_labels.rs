@@ -328,3 +328,23 @@ fn text_without_a_colour_is_white_on_a_dark_background() {
     let light = Scene::parse(path, &format!("{ORTHO_HEADER}{body}")).unwrap().render(0).unwrap().color;
     assert_eq!(light.pixels().iter().map(|p| p.red()).min().unwrap(), 0, "and black on white");
 }
+
+#[test]
+fn a_halo_rims_the_label_in_the_background_colour() {
+    // Over the black cube's front face, a red label; with a halo, white (the background) rims it.
+    let white_inside_cube = |image: &Pixmap| {
+        (60..140)
+            .flat_map(|y| (60..140).map(move |x| (x, y)))
+            .filter(|&(x, y)| {
+                let p = image.pixel(x, y).unwrap();
+                p.green() > 200 && p.blue() > 200
+            })
+            .count()
+    };
+    let plain = render(&scene(&covered("[0.0, 0.0, 0.5]", "removed")), 0);
+    let haloed = render(&scene(&format!("{}halo = true\n", covered("[0.0, 0.0, 0.5]", "removed"))), 0);
+    assert_eq!(white_inside_cube(&plain), 0);
+    assert!(white_inside_cube(&haloed) > 20, "{} white pixels", white_inside_cube(&haloed));
+    // The glyphs themselves stay red on top of the halo.
+    assert_eq!(max_red(&haloed), max_red(&plain));
+}

@@ -8,7 +8,7 @@
 use super::Scene;
 use super::error::SceneError;
 use super::overlays::draw_overlays;
-use super::texts::{TextTarget, default_text_color, draw_texts, pixels_per_point};
+use super::texts::{TextTarget, default_text_color, draw_texts, halo_color, pixels_per_point};
 use crate::overlay::{WireframeStyle, draw_wireframe};
 use crate::pipeline::{self, Options, PipelineError};
 use crate::raster::Rendered;
@@ -43,6 +43,7 @@ pub(super) fn render_frame(scene: &Scene, index: u32, options: &Options) -> Resu
             scale: pixels_per_point(color.height()),
             depth: Some(depth),
             default_color: default_text_color(scene.settings().background),
+            halo_color: halo_color(scene.settings().background),
             frame: index,
         };
         draw_texts(color, scene.texts(), &world, view_projection, &target)

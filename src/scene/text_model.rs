@@ -36,6 +36,9 @@ pub struct LabelSpec {
     pub color: Option<Spanned<String>>,
     /// When a surface covers the point (default `"removed"`).
     pub hidden: Option<LabelHiddenSpec>,
+    /// A rim of the background colour around the glyphs, for text over surfaces and lines.
+    #[serde(default)]
+    pub halo: bool,
 }
 
 /// One `[[caption]]`: text fixed to the image, a title or a footnote.

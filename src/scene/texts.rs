@@ -14,7 +14,9 @@ use crate::color::LinearRgba;
 use crate::overlay::{Occlusion, Projector};
 use crate::raster::DepthBuffer;
 use crate::raster::settings::Background;
-use crate::text::{Node, Side, TextError, TextLayout, draw_layout, keep_inside, layout, place, place_beyond};
+use crate::text::{
+    Node, Side, TextError, TextLayout, draw_halo, draw_layout, keep_inside, layout, place, place_beyond,
+};
 
 /// Image height at which one point is one pixel.
 pub const REFERENCE_HEIGHT: f32 = 540.0;
@@ -22,6 +24,8 @@ pub const REFERENCE_HEIGHT: f32 = 540.0;
 const LABEL_GAP: f32 = 4.0;
 /// Points between text and the image border.
 const BORDER_MARGIN: f32 = 6.0;
+/// Halo width around a label's glyphs, in points.
+pub const HALO_RADIUS: f32 = 1.5;
 /// Opacity of a dimmed label.
 pub const DIMMED_OPACITY: f32 = 0.3;
 
@@ -81,6 +85,8 @@ pub struct SceneLabel {
     pub offset: Vec2,
     /// When a surface covers the point.
     pub hidden: LabelHidden,
+    /// Draw a rim of [`TextTarget::halo_color`] around the glyphs first.
+    pub halo: bool,
 }
 
 /// Where a caption or legend sits on the image.
@@ -192,8 +198,18 @@ pub struct TextTarget<'a> {
     pub depth: Option<&'a DepthBuffer>,
     /// Text colour when a text names none.
     pub default_color: LinearRgba,
+    /// The colour of label halos: the background's.
+    pub halo_color: LinearRgba,
     /// Frame number, for warnings.
     pub frame: u32,
+}
+
+/// The halo colour on `background`: the background itself, white when it is transparent.
+pub fn halo_color(background: Background) -> LinearRgba {
+    match background {
+        Background::Color(c) if c.alpha > 0.5 => LinearRgba::opaque(c.rgb),
+        _ => LinearRgba::opaque(Vec3::ONE),
+    }
 }
 
 /// The default text colour on `background`: black, or white when the background is dark.
@@ -259,6 +275,10 @@ fn draw_label(
         },
     } + label.offset * target.scale;
     let origin = inside(pixmap, &set, origin, &label.text.source, target);
+    if label.halo {
+        // At least a pixel, or a small image would get no rim at all.
+        draw_halo(pixmap, &set, origin, target.halo_color, (HALO_RADIUS * target.scale).max(1.0))?;
+    }
     draw_layout(pixmap, &set, origin, color(&label.text, target), opacity)
 }
 

@@ -34,7 +34,7 @@ pub use fonts::FaceId;
 pub use layout::{MAX_SIZE, PlacedGlyph, Rule, TextLayout, layout};
 pub use math::{Node, parse};
 pub use place::{Side, TextBox, keep_inside, place, place_beyond};
-pub use raster::draw_layout;
+pub use raster::{draw_halo, draw_layout};
 
 /// Parses and sets `source` at `size` pixels per em in one step.
 ///

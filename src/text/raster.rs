@@ -17,6 +17,7 @@ use super::layout::TextLayout;
 use crate::color::{LinearRgba, linear_to_srgb8, srgb8_to_linear};
 
 /// A coverage mask over the pixel rectangle `left..left+width`, `top..top+height`.
+#[derive(Clone)]
 struct Mask {
     left: i64,
     top: i64,
@@ -61,7 +62,7 @@ pub fn draw_layout(
     if !origin.is_finite() {
         return Ok(());
     }
-    let mut mask = mask_for(pixmap, layout, origin);
+    let mut mask = mask_for(pixmap, layout, origin, 0.0);
     if mask.width == 0 || mask.height == 0 {
         return Ok(());
     }
@@ -71,15 +72,74 @@ pub fn draw_layout(
     Ok(())
 }
 
-/// The mask covering the layout's box (one pixel of margin for anti-aliasing and italic overhang), cut to the pixmap.
-fn mask_for(pixmap: &Pixmap, layout: &TextLayout, origin: Vec2) -> Mask {
+/// Draws a halo of `radius` pixels around `layout`'s glyphs in `color`: the
+/// glyph coverage spread by a disc (each pixel takes the largest coverage within
+/// `radius`), composited before the text itself so a label stays legible over a
+/// surface or a line.
+///
+/// ```
+/// use gimbal::color::LinearRgba;
+/// use glam::{Vec2, Vec3};
+/// let set = gimbal::text::set("$x$", 20.0).unwrap();
+/// let mut pixmap = tiny_skia::Pixmap::new(40, 30).unwrap();
+/// gimbal::text::draw_halo(&mut pixmap, &set, Vec2::new(10.0, 20.0), LinearRgba::opaque(Vec3::ONE), 2.0).unwrap();
+/// let mut plain = tiny_skia::Pixmap::new(40, 30).unwrap();
+/// gimbal::text::draw_layout(&mut plain, &set, Vec2::new(10.0, 20.0), LinearRgba::opaque(Vec3::ONE), 1.0).unwrap();
+/// let count = |p: &tiny_skia::Pixmap| p.pixels().iter().filter(|c| c.alpha() > 0).count();
+/// assert!(count(&pixmap) > count(&plain)); // the halo reaches past the glyph
+/// ```
+pub fn draw_halo(
+    pixmap: &mut Pixmap,
+    layout: &TextLayout,
+    origin: Vec2,
+    color: LinearRgba,
+    radius: f32,
+) -> Result<(), TextError> {
+    if !(origin.is_finite() && radius.is_finite() && radius > 0.0) {
+        return Ok(());
+    }
+    let mut mask = mask_for(pixmap, layout, origin, radius);
+    if mask.width == 0 || mask.height == 0 {
+        return Ok(());
+    }
+    rasterize_glyphs(&mut mask, layout, origin)?;
+    rasterize_rules(&mut mask, layout, origin);
+    let spread = dilate(&mask, radius);
+    composite(pixmap, &spread, color, 1.0);
+    Ok(())
+}
+
+/// The mask with each cell replaced by the largest coverage within `radius` cells (a disc).
+fn dilate(mask: &Mask, radius: f32) -> Mask {
+    let reach = radius.ceil() as i64;
+    let offsets: Vec<(i64, i64)> = (-reach..=reach)
+        .flat_map(|dy| (-reach..=reach).map(move |dx| (dx, dy)))
+        .filter(|&(dx, dy)| ((dx * dx + dy * dy) as f32) <= radius * radius)
+        .collect();
+    let (w, h) = (mask.width as i64, mask.height as i64);
+    let at = |x: i64, y: i64| {
+        if x < 0 || y < 0 || x >= w || y >= h { 0.0 } else { mask.coverage[(y * w + x) as usize].min(1.0) }
+    };
+    let mut coverage = vec![0.0; mask.coverage.len()];
+    for y in 0..h {
+        for x in 0..w {
+            coverage[(y * w + x) as usize] =
+                offsets.iter().map(|&(dx, dy)| at(x + dx, y + dy)).fold(0.0, f32::max);
+        }
+    }
+    Mask { coverage, ..*mask }
+}
+
+/// The mask covering the layout's box (one pixel of margin for anti-aliasing and italic
+/// overhang, plus `extra` for a halo), cut to the pixmap.
+fn mask_for(pixmap: &Pixmap, layout: &TextLayout, origin: Vec2, extra: f32) -> Mask {
     // Italic letters reach past their advance; allow a quarter em of overhang on each side.
-    let overhang = layout.glyphs.iter().map(|g| g.size * 0.25).fold(0.0f32, f32::max) + 1.0;
+    let overhang = layout.glyphs.iter().map(|g| g.size * 0.25).fold(0.0f32, f32::max) + 1.0 + extra;
     let clamp = |v: f32, max: u32| (v.floor() as i64).clamp(0, i64::from(max));
     let left = clamp(origin.x - overhang, pixmap.width());
     let right = clamp(origin.x + layout.width + overhang + 1.0, pixmap.width());
-    let top = clamp(origin.y - layout.ascent - 2.0, pixmap.height());
-    let bottom = clamp(origin.y + layout.descent + 3.0, pixmap.height());
+    let top = clamp(origin.y - layout.ascent - 2.0 - extra, pixmap.height());
+    let bottom = clamp(origin.y + layout.descent + 3.0 + extra, pixmap.height());
     let (width, height) = ((right - left).max(0) as usize, (bottom - top).max(0) as usize);
     Mask { left, top, width, height, coverage: vec![0.0; width * height] }
 }

@@ -57,6 +57,7 @@ pub(super) fn texts(
                 placement: LabelPlacement::Beyond { from: origin },
                 offset: Vec2::ZERO,
                 hidden: line_hidden(axes.hidden),
+                halo: false,
             };
             placed.push((spec.span().start, label));
         }
@@ -71,6 +72,7 @@ pub(super) fn texts(
             placement: LabelPlacement::Beyond { from: Vec3::from_array(*arrow.from.get_ref()) },
             offset: Vec2::ZERO,
             hidden: line_hidden(arrow.hidden),
+            halo: false,
         };
         placed.push((spec.span().start, label));
     }
@@ -152,6 +154,7 @@ fn label(ctx: &Ctx, spec: &LabelSpec, objects: &[SceneObject]) -> Result<SceneLa
             Some(LabelHiddenSpec::Dimmed) => LabelHidden::Dimmed,
             Some(LabelHiddenSpec::Shown) => LabelHidden::Shown,
         },
+        halo: spec.halo,
     })
 }
 
