@@ -92,7 +92,12 @@ pub fn parse(source: &str) -> Result<Vec<Node>, TextError> {
     while let Some((position, ch)) = chars.next() {
         match ch {
             '\\' => match chars.next() {
-                Some((_, '$')) => text.push('$'),
+                Some((_, '$')) => {
+                    if text.is_empty() {
+                        text_start = position;
+                    }
+                    text.push('$');
+                }
                 _ => return Err(unsupported(source, position)),
             },
             '$' => {
