@@ -10,7 +10,7 @@ use tiny_skia::{BlendMode, Pixmap, PixmapPaint, Transform};
 
 use super::Scene;
 use super::error::{Location, SceneError};
-use super::render::{render_frame, text_ink};
+use super::render::{render_frame, text_halo, text_ink};
 use super::texts::{SceneTexts, TextTarget, draw_texts, pixels_per_point};
 use crate::pipeline::{Options, Raster};
 use crate::raster::{DepthBuffer, Rendered};
@@ -81,6 +81,7 @@ fn draw_image_texts(scene: &Scene, index: u32, color: &mut Pixmap) -> Result<(),
         scale: pixels_per_point(color.height()),
         depth: None,
         default_color: text_ink(scene),
+        halo_color: text_halo(scene),
         frame: index,
     };
     draw_texts(color, &texts, &[], Mat4::IDENTITY, &target)

@@ -12,7 +12,7 @@ use super::error::SceneError;
 use super::figure_render;
 use super::figure_style::styled_overlays;
 use super::overlays::draw_overlays;
-use super::texts::{TextTarget, default_text_color, draw_texts, pixels_per_point};
+use super::texts::{TextTarget, default_text_color, draw_texts, halo_color, pixels_per_point};
 use crate::overlay::{WireframeStyle, draw_wireframe};
 use crate::pipeline::Options;
 use crate::raster::Rendered;
@@ -46,6 +46,7 @@ pub(super) fn render_frame(scene: &Scene, index: u32, options: &Options) -> Resu
             scale: pixels_per_point(color.height()),
             depth: Some(depth),
             default_color: text_ink(scene),
+            halo_color: text_halo(scene),
             frame: index,
         };
         draw_texts(color, scene.texts(), &world, view_projection, &target)
@@ -63,4 +64,15 @@ pub(super) fn text_ink(scene: &Scene) -> crate::color::LinearRgba {
         return crate::color::LinearRgba::opaque(super::figure::DARK_INK);
     }
     default_text_color(super::figure_style::output_settings(scene).background)
+}
+
+/// The colour of a label's halo (`halo = true`): the background the frame was
+/// drawn on, and the dark theme's grey on a transparent dark-theme figure.
+pub(super) fn text_halo(scene: &Scene) -> crate::color::LinearRgba {
+    let background = super::figure_style::output_settings(scene).background;
+    if scene.figure.theme == super::figure::Theme::Dark && background == crate::raster::Background::Transparent {
+        let [r, g, b] = super::figure::DARK_BACKGROUND.map(crate::color::srgb8_to_linear);
+        return crate::color::LinearRgba::opaque(glam::Vec3::new(r, g, b));
+    }
+    halo_color(background)
 }
