@@ -74,7 +74,7 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
     }
     let frame_count = animation.as_ref().map_or(1, |a| a.frames);
     let texts = texts(&ctx, &raw, &objects, frame_count)?;
-    let figure = figure::figure(&ctx, &raw, &objects, frame_count)?;
+    let figure = figure::figure(&ctx, &raw, &objects, frame_count, [settings.width, settings.height])?;
     let golden = raw.golden.as_ref().map(|g| golden(&ctx, g, frame_count)).transpose()?.unwrap_or_default();
     let raster = raw.output.raster.as_ref().map(|r| raster(&ctx, r)).transpose()?;
     let description = raw.description.as_ref().map(|d| description(&ctx, d)).transpose()?;
