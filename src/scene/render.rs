@@ -61,7 +61,8 @@ pub(super) fn render_frame(scene: &Scene, index: u32, options: &Options) -> Resu
 /// theme may have replaced).
 pub(super) fn text_ink(scene: &Scene) -> crate::color::LinearRgba {
     if scene.figure.theme == super::figure::Theme::Dark {
-        return crate::color::LinearRgba::opaque(super::figure::DARK_INK);
+        let black = crate::color::LinearRgba::opaque(glam::Vec3::ZERO);
+        return super::figure_style::themed(black, super::figure::Theme::Dark);
     }
     default_text_color(super::figure_style::output_settings(scene).background)
 }
