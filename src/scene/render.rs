@@ -71,7 +71,9 @@ pub(super) fn text_ink(scene: &Scene) -> crate::color::LinearRgba {
 /// drawn on, and the dark theme's grey on a transparent dark-theme figure.
 pub(super) fn text_halo(scene: &Scene) -> crate::color::LinearRgba {
     let background = super::figure_style::output_settings(scene).background;
-    if scene.figure.theme == super::figure::Theme::Dark && background == crate::raster::Background::Transparent {
+    if scene.figure.theme == super::figure::Theme::Dark
+        && background == crate::raster::Background::Transparent
+    {
         let [r, g, b] = super::figure::DARK_BACKGROUND.map(crate::color::srgb8_to_linear);
         return crate::color::LinearRgba::opaque(glam::Vec3::new(r, g, b));
     }
