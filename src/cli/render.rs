@@ -229,6 +229,9 @@ fn warn_if_camera_inside(mesh: &Mesh, frame: &gimbal::raster::Frame) {
 
 fn render_scene(args: &RenderArgs, given: &dyn Fn(&str) -> bool) -> anyhow::Result<ExitCode> {
     let mut scene = Scene::load(&args.input)?;
+    if given("raster") && scene.raster().is_some() {
+        bail!("--raster: {} names its own `raster` in [output]; edit that instead", args.input.display());
+    }
     let fit = given("fit");
     let mut settings = *scene.settings();
     if given("size") {

@@ -14,9 +14,7 @@
 //! into short pieces whose depth is compared with the buffer, so lines behind
 //! the surface can be removed or drawn dashed ([`HiddenLines`]).
 //!
-//! Text labels are not drawn: tiny-skia has no text rendering, and shaping
-//! text is outside gimbal. Figures that need labels add them afterwards
-//! (in the slide tool) at positions from [`Projector::project_point`].
+//! Text (labels, captions) is drawn by [`crate::text`], over these lines.
 //!
 //! ```
 //! use gimbal::color::LinearRgba;
@@ -49,6 +47,7 @@ mod wireframe;
 
 pub use arc::{Arc, ArcHeads, draw_arc};
 pub use error::OverlayError;
+pub(crate) use occlusion::Occlusion;
 pub use occlusion::{DEPTH_BIAS, DEPTH_SLOPE_FACTOR};
 pub use pattern::LinePattern;
 pub use point::{Dot, draw_dot};

@@ -43,9 +43,12 @@ mod load;
 pub mod model;
 mod object;
 pub mod overlays;
+mod panels;
 pub mod primitive;
 pub mod range;
 mod render;
+pub mod text_model;
+pub mod texts;
 pub mod units;
 
 use std::path::{Path, PathBuf};
@@ -74,6 +77,10 @@ use crate::raster::{Frame, Settings};
 #[derive(Debug, Clone)]
 pub struct Scene {
     path: PathBuf,
+    /// The file's one-line `description`, when it has one.
+    description: Option<String>,
+    /// `[output] raster`: the surface algorithm of each side-by-side panel, when the file says.
+    raster: Option<Vec<crate::pipeline::Raster>>,
     settings: Settings,
     camera: Camera,
     lighting: Lighting,
@@ -85,6 +92,8 @@ pub struct Scene {
     golden: GoldenSettings,
     /// `[[axes]]`, `[[arrow]]`, `[grid]` and `[[path]]`, in file order.
     overlays: Vec<overlays::SceneOverlay>,
+    /// Labels, captions, the legend and step captions.
+    texts: texts::SceneTexts,
     /// Dots, arcs, planes, ghosts, 2D mode, theme and scale.
     figure: figure::Figure,
     /// The scene file and every mesh, library and texture file it read.
@@ -117,6 +126,17 @@ impl Scene {
     /// textures): the files an output must not overwrite.
     pub fn input_files(&self) -> &[PathBuf] {
         &self.input_files
+    }
+
+    /// The scene's one-line `description` (what a figure shows), when the file gives one.
+    pub fn description(&self) -> Option<&str> {
+        self.description.as_deref()
+    }
+
+    /// `[output] raster`: the surface algorithm of each panel, left to right,
+    /// when the file names it (then it wins over the options a caller passes).
+    pub fn raster(&self) -> Option<&[crate::pipeline::Raster]> {
+        self.raster.as_deref()
     }
 
     /// Frames in the scene: the animation's frame count, 1 for a still.
@@ -172,6 +192,11 @@ impl Scene {
         &self.overlays
     }
 
+    /// The labels, captions, legend and step captions, drawn over every frame after the overlays.
+    pub fn texts(&self) -> &texts::SceneTexts {
+        &self.texts
+    }
+
     /// The loaded meshes that [`SceneObject::mesh`] indexes.
     pub fn meshes(&self) -> &[Mesh] {
         &self.meshes
@@ -215,18 +240,20 @@ impl Scene {
     /// assert_eq!(image.pixel(0, 0).unwrap().red(), 0);
     /// ```
     pub fn render(&self, frame: u32) -> Result<crate::raster::Rendered, SceneError> {
-        render::render_frame(self, frame, &crate::pipeline::Options::default())
+        panels::render(self, frame, &crate::pipeline::Options::default())
     }
 
     /// Renders frame `frame` with the pipeline's options (painter's algorithm,
     /// line drawing, wireframe over the items listed there); objects with
-    /// `wireframe = true` still get their own overlay.
+    /// `wireframe = true` still get their own overlay. A scene whose `[output]`
+    /// names its `raster` is drawn by that algorithm (or those, side by side)
+    /// whatever `options.raster` says.
     pub fn render_with(
         &self,
         frame: u32,
         options: &crate::pipeline::Options,
     ) -> Result<crate::raster::Rendered, SceneError> {
-        render::render_frame(self, frame, options)
+        panels::render(self, frame, options)
     }
 
     /// Replaces the output settings (image size, samples, background, culling),

@@ -10,6 +10,7 @@ use serde::Deserialize;
 use toml::Spanned;
 
 pub use super::figure_model::{ArcSpec, FigureSpec, GhostSpec, PlaneSpec, PointSpec};
+use super::text_model::{CaptionSpec, LabelSpec, LegendSpec, StepCaptionSpec};
 use crate::overlay::HiddenLines;
 use crate::raster::{Cull, Shading};
 use crate::scene::animation::{Interpolation, Timing};
@@ -18,6 +19,8 @@ use crate::scene::animation::{Interpolation, Timing};
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SceneFile {
+    /// A one-line description of what the scene shows (`gimbal figure list` prints it).
+    pub description: Option<Spanned<String>>,
     /// `[output]`: image size, samples, background, culling.
     #[serde(default)]
     pub output: OutputSpec,
@@ -45,6 +48,14 @@ pub struct SceneFile {
     /// `[[path]]` figure overlays (polylines).
     #[serde(default, rename = "path")]
     pub paths: Vec<Spanned<PathSpec>>,
+    /// `[[label]]`: text at 3D points.
+    #[serde(default, rename = "label")]
+    pub labels: Vec<Spanned<LabelSpec>>,
+    /// `[[caption]]`: text fixed to the image.
+    #[serde(default, rename = "caption")]
+    pub captions: Vec<Spanned<CaptionSpec>>,
+    /// `[legend]`: coloured swatches with names.
+    pub legend: Option<Spanned<LegendSpec>>,
     /// `[[point]]` dots.
     #[serde(default, rename = "point")]
     pub points: Vec<Spanned<PointSpec>>,
@@ -75,6 +86,8 @@ pub struct AxesSpec {
     pub width: Option<Spanned<f32>>,
     /// Parts behind the surfaces (default `"dashed"`).
     pub hidden: Option<HiddenLines>,
+    /// Names at the X, Y (and Z) arrow tips, as `["$x$", "$y$", "$z$"]`.
+    pub labels: Option<Spanned<Vec<Spanned<String>>>>,
     /// Which arrows: any of `x`, `y`, `z`, as `"xy"` (default `"xyz"`, `"xy"` in a 2D figure).
     pub show: Option<Spanned<String>>,
     /// `"solid"` (default), `"dashed"` or `"dotted"`.
@@ -97,6 +110,8 @@ pub struct ArrowSpec {
     pub width: Option<Spanned<f32>>,
     /// Parts behind the surfaces (default `"dashed"`).
     pub hidden: Option<HiddenLines>,
+    /// A name beyond the head, as `"$\\vec{u}$"`.
+    pub label: Option<Spanned<String>>,
     /// `"solid"` (default), `"dashed"` or `"dotted"`.
     pub dash: Option<Spanned<String>>,
 }
@@ -179,11 +194,13 @@ pub struct OutputSpec {
     /// Face culling.
     #[serde(default)]
     pub cull: Cull,
+    /// Surface algorithm: `"zbuffer"`, `"painter"`, or an array of them drawn side by side.
+    pub raster: Option<Spanned<toml::Value>>,
 }
 
 impl Default for OutputSpec {
     fn default() -> Self {
-        Self { size: default_size(), background: None, ssaa: None, cull: Cull::default() }
+        Self { size: default_size(), background: None, ssaa: None, cull: Cull::default(), raster: None }
     }
 }
 
@@ -317,6 +334,9 @@ pub struct AnimationSpec {
     /// `[[animation.track]]` tables.
     #[serde(default, rename = "track")]
     pub tracks: Vec<Spanned<TrackSpec>>,
+    /// `[[animation.caption]]` tables: a caption per step.
+    #[serde(default, rename = "caption")]
+    pub captions: Vec<Spanned<StepCaptionSpec>>,
 }
 
 fn default_fps() -> Spanned<f32> {

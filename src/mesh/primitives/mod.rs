@@ -70,12 +70,15 @@ pub type Builder = fn() -> Result<Mesh, PrimitiveError>;
 /// The named primitives with the parameters of the meshes shipped in
 /// assets/meshes/: what a scene's `primitive = "NAME"` builds and what
 /// `examples/gen_assets.rs` writes as `NAME.obj`. The one list of them.
-pub const NAMED: [(&str, Builder); 8] = [
+pub const NAMED: [(&str, Builder); 9] = [
     ("cube", || Ok(cube())),
     ("textured_cube", || Ok(textured_cube())),
     ("uv_sphere", || uv_sphere(32, 16)),
     ("icosphere", || icosphere(3)),
     ("torus", || torus(1.0, 0.35, 48, 24)),
+    // A thin torus for gimbal rings and circles in figures: thin enough to
+    // read as a ring, fine enough that a 1280-pixel-wide figure shows no facets.
+    ("ring", || torus(1.0, 0.04, 128, 12)),
     ("airplane", || Ok(airplane())),
     ("arrow", || Ok(arrow())),
     ("letter_f", || Ok(letter_f())),

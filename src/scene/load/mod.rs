@@ -14,24 +14,30 @@ use super::model::SceneFile;
 mod animation;
 mod camera;
 mod context;
+mod description;
 mod figure;
 mod golden;
 mod keys;
+mod labels;
 mod lights;
 mod objects;
 mod output;
 mod overlays;
 mod parents;
+mod raster;
 
 use animation::{animation, check_every_frame};
 use camera::camera;
 use context::Ctx;
+use description::description;
 use golden::golden;
+use labels::texts;
 use lights::lighting;
 use objects::{MeshCache, check_draw_chunks, object};
 use output::output;
 use overlays::overlays;
 use parents::link_parents;
+use raster::raster;
 
 /// The largest image side a scene may ask for: the rasterizer's limit.
 pub const MAX_SIDE: u32 = crate::raster::viewport::MAX_SIDE;
@@ -68,11 +74,16 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
         )?;
     }
     let frame_count = animation.as_ref().map_or(1, |a| a.frames);
+    let texts = texts(&ctx, &raw, &objects, frame_count)?;
     let figure = figure::figure(&ctx, &raw, &objects, frame_count, [settings.width, settings.height])?;
     let golden = raw.golden.as_ref().map(|g| golden(&ctx, g, frame_count)).transpose()?.unwrap_or_default();
+    let raster = raw.output.raster.as_ref().map(|r| raster(&ctx, r)).transpose()?;
+    let description = raw.description.as_ref().map(|d| description(&ctx, d)).transpose()?;
     let mut scene = Scene {
         golden,
         path: path.to_path_buf(),
+        description,
+        raster,
         settings,
         camera,
         lighting,
@@ -82,6 +93,7 @@ pub(super) fn parse(path: &Path, source: &str) -> Result<Scene, SceneError> {
         input_files: std::iter::once(path.to_path_buf()).chain(meshes.files).collect(),
         meshes: meshes.meshes,
         overlays,
+        texts,
         figure,
     };
     scene.frame_camera()?;
