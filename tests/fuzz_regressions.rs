@@ -98,3 +98,15 @@ fn bad_inputs_are_refused_with_a_reason() {
     let error = harness::png_diff(&[0, 0, 3, 0, 0, 0, b'P', b'N', b'G']).unwrap_err();
     assert!(error.contains("expected.png is not a readable PNG"), "{error}");
 }
+
+/// Recomputing chunk CRCs leaves a valid PNG as it is and repairs a corrupted one.
+#[test]
+fn crc_fix_up_repairs_only_checksums() {
+    let png = asset("golden/hierarchy.png");
+    assert_eq!(harness::with_fixed_crcs(&png), png);
+    let mut broken = png.clone();
+    broken[29] ^= 0xff; // the IHDR chunk's CRC
+    assert_ne!(broken, png);
+    assert_eq!(harness::with_fixed_crcs(&broken), png);
+    assert_eq!(harness::with_fixed_crcs(b"not a png"), b"not a png".to_vec());
+}

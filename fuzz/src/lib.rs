@@ -168,13 +168,16 @@ pub fn op(data: &[u8]) -> Result<(), String> {
 /// Two PNGs → [`load_png`] each (as `gimbal diff A.png B.png` does) → [`compare`] and
 /// [`diff_image`]. Layout: byte 0 is the channel threshold, byte 1 bit 0 turns on
 /// anti-aliasing detection, bytes 2..6 the first PNG's length (u32, little-endian),
-/// then the first PNG, then the second.
+/// then the first PNG, then the second. Chunk checksums are recomputed first
+/// ([`with_fixed_crcs`]), or nearly every mutation would stop at the CRC check.
 pub fn png_diff(data: &[u8]) -> Result<(), String> {
     let [threshold, flags, a, b, c, d, rest @ ..] = data else {
         return Err("harness: shorter than the 6-byte header".into());
     };
     let split = (u32::from_le_bytes([*a, *b, *c, *d]) as usize).min(rest.len());
     let (first, second) = rest.split_at(split);
+    let (first, second) = (with_fixed_crcs(first), with_fixed_crcs(second));
+    let (first, second) = (first.as_slice(), second.as_slice());
     let (_dir, expected_path) = workspace("expected.png")?;
     let actual_path = expected_path.with_file_name("actual.png");
     write(&expected_path, first)?;
@@ -200,4 +203,36 @@ fn declared_pixels(png: &[u8]) -> u64 {
     let width = u32::from_be_bytes([header[0], header[1], header[2], header[3]]);
     let height = u32::from_be_bytes([header[4], header[5], header[6], header[7]]);
     u64::from(width) * u64::from(height)
+}
+
+/// `png` with the CRC of every whole chunk recomputed, so that a mutated chunk
+/// reaches the decoder's checks of its contents. Bytes that are not a PNG
+/// (no signature, a truncated chunk) are left as they are.
+pub fn with_fixed_crcs(png: &[u8]) -> Vec<u8> {
+    const SIGNATURE: &[u8] = b"\x89PNG\r\n\x1a\n";
+    let mut fixed = png.to_vec();
+    if !png.starts_with(SIGNATURE) {
+        return fixed;
+    }
+    let mut at = SIGNATURE.len();
+    while let Some(length) = fixed.get(at..at + 4) {
+        let length = u32::from_be_bytes([length[0], length[1], length[2], length[3]]) as usize;
+        let Some(crc_at) = length.checked_add(at + 8).filter(|end| end + 4 <= fixed.len()) else { break };
+        let crc = crc32(&fixed[at + 4..crc_at]);
+        fixed[crc_at..crc_at + 4].copy_from_slice(&crc.to_be_bytes());
+        at = crc_at + 4;
+    }
+    fixed
+}
+
+/// The CRC-32 of PNG chunks (ISO 3309, reflected polynomial 0xEDB88320).
+fn crc32(bytes: &[u8]) -> u32 {
+    let mut crc = !0u32;
+    for &byte in bytes {
+        crc ^= u32::from(byte);
+        for _ in 0..8 {
+            crc = if crc & 1 == 1 { (crc >> 1) ^ 0xEDB8_8320 } else { crc >> 1 };
+        }
+    }
+    !crc
 }
