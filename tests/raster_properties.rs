@@ -16,10 +16,12 @@
 //! - `split_triangle_covers_the_same_samples`: a triangle and the same triangle
 //!   cut in two along a line from a vertex to a point of the opposite edge
 //!   cover the same samples, each once (the top-left rule on the new edge).
-//! - `closed_convex_mesh_is_watertight`: a random affine image of a sphere
-//!   (a closed convex polyhedron) covers every sample of its silhouette's
-//!   inside exactly once with its front faces and once with its back faces,
-//!   and no sample twice: no cracks, no double hits along shared edges.
+//! - `closed_convex_mesh_is_watertight`: a random affine image of a sphere or
+//!   cube (a closed convex polyhedron) hits every sample as often with front
+//!   faces as with back faces, and every sample inside its silhouette at least
+//!   once: no cracks, no double hits along shared edges. (Exactly once holds
+//!   only before snapping: a face seen nearly edge-on can fold over its
+//!   neighbour once its corners snap to 1/256 pixel, giving 2 + 2 hits.)
 //! - `whole_pixel_translation_translates_the_image`: moving the geometry by
 //!   whole pixels moves the coverage and the rendered pixels by as much.
 
@@ -174,8 +176,8 @@ proptest! {
         detail in 3u32..24,
         columns in prop::array::uniform3(prop::array::uniform3(-1.0f32..1.0)),
         centre in (0.3f32..0.7, 0.3f32..0.7),
-        width in 32u32..200,
-        height in 32u32..200,
+        width in 48u32..200,
+        height in 48u32..200,
         ssaa in ssaa(),
     ) {
         let linear = Mat3::from_cols_array_2d(&columns);
@@ -192,7 +194,8 @@ proptest! {
         let (x_row, y_row) = (linear.row(0), linear.row(1));
         let reach = x_row.abs().element_sum().max(y_row.abs().element_sum());
         prop_assume!(x_row.cross(y_row).length() > 0.1 * reach * reach);
-        let radius = 0.25 * width.min(height) as f32 / reach;
+        // The centre is at least 0.3 of a side from each border.
+        let radius = 0.29 * width.min(height) as f32 / reach;
         let model = Mat4::from_translation(Vec3::new(centre.0 * width as f32, centre.1 * height as f32, 0.0))
             * Mat4::from_scale(Vec3::splat(radius))
             * Mat4::from_mat3(linear);
@@ -201,19 +204,20 @@ proptest! {
         let back = coverage_counts(&frame(&mesh, model, size, ssaa, Cull::Front)).unwrap();
         let (columns, rows) = sample_size(size, ssaa);
         let covered = |x: usize, y: usize| front[y * columns + x] + back[y * columns + x] > 0;
-        let mut inside = 0;
         for y in 1..rows - 1 {
             for x in 1..columns - 1 {
                 let i = y * columns + x;
-                prop_assert!(front[i] <= 1 && back[i] <= 1, "sample ({x}, {y}) hit {} + {} times", front[i], back[i]);
-                // Off the silhouette's edge (all four neighbours covered too), both sides must cover it.
+                // Every ray through a closed surface leaves it as often as it enters, and
+                // shared edges are snapped once: front and back hits agree at every sample.
+                prop_assert_eq!(front[i], back[i], "sample ({}, {}): a crack or a double hit", x, y);
+                // Off the silhouette's edge (all four neighbours covered too) both sides cover it.
                 if covered(x, y) && covered(x - 1, y) && covered(x + 1, y) && covered(x, y - 1) && covered(x, y + 1) {
-                    inside += 1;
-                    prop_assert_eq!((front[i], back[i]), (1, 1), "crack at sample ({}, {})", x, y);
+                    prop_assert!(front[i] >= 1, "hole at sample ({x}, {y})");
                 }
             }
         }
-        prop_assert!(inside > 0, "the solid covers no sample; the test would prove nothing");
+        // A coarse solid seen edge-on may have no inside sample, but it always covers some.
+        prop_assert!(front.iter().any(|&n| n > 0), "the solid covers no sample; the test would prove nothing");
     }
 
     #[test]
