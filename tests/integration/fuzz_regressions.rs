@@ -6,7 +6,7 @@
 //! input passes when it finishes, well within [`BUDGET`], with `Ok` or an error
 //! (a bad file must be refused, not crash or hang gimbal).
 
-#[path = "../fuzz/src/lib.rs"]
+#[path = "../../fuzz/src/lib.rs"]
 mod harness;
 
 use std::path::{Path, PathBuf};
