@@ -3,7 +3,10 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use gimbal::golden::{DiffStats, Limit, Tolerance, compare, diff_image, image_io::write_png, load_png};
+use gimbal::golden::{
+    DiffStats, FlipFigures, Limit, MetricChoice, MetricError, MetricName, Tolerance, compare, diff_image,
+    image_io::write_png, load_png,
+};
 
 /// Exit code for "different", as `cmp` and `diff` use it.
 pub const DIFFERENT: u8 = 1;
@@ -23,10 +26,13 @@ pub struct DiffArgs {
     /// The image to check.
     #[arg(value_name = "ACTUAL.png")]
     pub actual: PathBuf,
-    /// Write a diff image: differing pixels red over a faded grey copy of EXPECTED.
+    /// Write a diff image: differing pixels red over a faded grey copy of EXPECTED
+    /// (for --metric flip: the magma-coloured FLIP error map).
     #[arg(long, value_name = "DIFF.png")]
     pub out: Option<PathBuf>,
-    /// Print one JSON object: differing_pixels, ratio, max_delta, mean_delta, psnr, pass.
+    /// Print one JSON object: metric, differing_pixels, anti_aliased_pixels, ratio, max_delta,
+    /// mean_delta, psnr, pass, and for flip a `flip` object (mean, weighted_median, first_quartile,
+    /// third_quartile, max).
     #[arg(long)]
     pub json: bool,
     #[command(flatten)]
@@ -36,29 +42,53 @@ pub struct DiffArgs {
 /// The tolerance flags shared by `gimbal diff` and `gimbal golden check`.
 #[derive(Debug, Clone, clap::Args)]
 pub struct ToleranceArgs {
-    /// A pixel differs when any RGBA channel differs by more than T (0..=255).
-    #[arg(long, value_name = "T", default_value_t = 0)]
-    pub threshold: u8,
+    /// How pixels are compared: exact (per-channel bytes), yiq (pixelmatch 5–7, Playwright),
+    /// oklab (pixelmatch 8) or flip (NVIDIA's LDR-FLIP). See docs/golden-metrics.md.
+    #[arg(long, value_name = "METRIC", default_value = "exact", value_parser = parse_metric)]
+    pub metric: MetricName,
+    /// exact: a pixel differs when a channel differs by more than T (0..=255) [default: 0].
+    /// yiq, oklab: pixelmatch's threshold 0..=1 [default: 0.1]. flip: the largest mean (or
+    /// --percentile) FLIP error that passes, 0..=1 [default: 0.05].
+    #[arg(long, value_name = "T")]
+    pub threshold: Option<f64>,
+    /// flip: pass on this weighted percentile (0..=1, 0.5 = weighted median) instead of the mean.
+    #[arg(long, value_name = "P")]
+    pub percentile: Option<f64>,
+    /// flip: pixels per degree of visual angle [default: 67, a 0.7 m wide 4K monitor at 0.7 m].
+    #[arg(long, value_name = "PPD")]
+    pub ppd: Option<f64>,
     /// Pass with at most N differing pixels [default: 0].
     #[arg(long, value_name = "N", conflicts_with = "max_diff_ratio")]
     pub max_diff_pixels: Option<u64>,
     /// Pass with at most this fraction (0..=1) of differing pixels.
     #[arg(long, value_name = "R", value_parser = parse_ratio)]
     pub max_diff_ratio: Option<f64>,
-    /// Ignore pixels that are anti-aliased edges in both images (pixelmatch's test).
+    /// Ignore anti-aliased pixels (pixelmatch's test): for exact, edges in both images;
+    /// for yiq and oklab, in either image, as pixelmatch's `includeAA: false`.
     #[arg(long)]
     pub aa: bool,
 }
 
+fn parse_metric(text: &str) -> Result<MetricName, String> {
+    text.parse().map_err(|error: gimbal::golden::metric::UnknownMetric| error.to_string())
+}
+
 impl ToleranceArgs {
-    /// The library tolerance these flags ask for.
-    pub fn tolerance(&self) -> Tolerance {
+    /// The library tolerance these flags ask for, or why they do not make one.
+    pub fn tolerance(&self) -> Result<Tolerance, MetricError> {
         let limit = match (self.max_diff_pixels, self.max_diff_ratio) {
             (_, Some(ratio)) => Limit::MaxRatio(ratio),
             (Some(pixels), None) => Limit::MaxPixels(pixels),
             (None, None) => Limit::MaxPixels(0),
         };
-        Tolerance { threshold: self.threshold, limit, ignore_anti_aliasing: self.aa }
+        let choice = MetricChoice {
+            name: self.metric,
+            threshold: self.threshold,
+            percentile: self.percentile,
+            pixels_per_degree: self.ppd,
+        };
+        let (metric, threshold) = choice.resolve()?;
+        Ok(Tolerance { threshold, limit, ignore_anti_aliasing: self.aa, metric })
     }
 }
 
@@ -70,12 +100,16 @@ fn parse_ratio(text: &str) -> Result<f64, String> {
 /// The `--json` object: exactly these keys. `psnr` is `null` for identical images.
 #[derive(Debug, serde::Serialize)]
 struct JsonReport {
+    metric: MetricName,
     differing_pixels: u64,
+    anti_aliased_pixels: u64,
     ratio: f64,
     max_delta: u8,
     mean_delta: f64,
     psnr: Option<f64>,
     pass: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    flip: Option<FlipFigures>,
 }
 
 /// Prints `error: …` and returns the trouble exit code (main maps `Err` to 1, which means "different").
@@ -86,7 +120,10 @@ pub fn trouble(message: impl std::fmt::Display) -> ExitCode {
 
 /// Runs `gimbal diff`.
 pub fn run(args: DiffArgs) -> anyhow::Result<ExitCode> {
-    let tolerance = args.tolerance.tolerance();
+    let tolerance = match args.tolerance.tolerance() {
+        Ok(tolerance) => tolerance,
+        Err(error) => return Ok(trouble(error)),
+    };
     let expected = match load_png(&args.expected) {
         Ok(image) => image,
         Err(error) => return Ok(trouble(format_args!("expected image: {error}"))),
@@ -119,21 +156,24 @@ pub fn run(args: DiffArgs) -> anyhow::Result<ExitCode> {
         }
     }
     if args.json {
-        println!("{}", serde_json::to_string(&json_report(&stats))?);
+        println!("{}", serde_json::to_string(&json_report(&stats, &tolerance))?);
     } else {
         print_text(&stats, &tolerance);
     }
     Ok(if stats.pass { ExitCode::SUCCESS } else { ExitCode::from(DIFFERENT) })
 }
 
-fn json_report(stats: &DiffStats) -> JsonReport {
+fn json_report(stats: &DiffStats, tolerance: &Tolerance) -> JsonReport {
     JsonReport {
+        metric: tolerance.metric.name(),
         differing_pixels: stats.differing_pixels,
+        anti_aliased_pixels: stats.anti_aliased_pixels,
         ratio: stats.ratio,
         max_delta: stats.max_delta,
         mean_delta: stats.mean_delta,
         psnr: stats.psnr,
         pass: stats.pass,
+        flip: stats.flip,
     }
 }
 
@@ -142,6 +182,12 @@ fn print_text(stats: &DiffStats, tolerance: &Tolerance) {
     println!("differing pixels: {} of {total} ({:.6} %)", stats.differing_pixels, stats.ratio * 100.0);
     if tolerance.ignore_anti_aliasing {
         println!("anti-aliased pixels ignored: {}", stats.anti_aliased_pixels);
+    }
+    if let Some(flip) = &stats.flip {
+        println!("FLIP mean: {:.6}", flip.mean);
+        println!("FLIP weighted median: {:.6}", flip.weighted_median);
+        println!("FLIP weighted quartiles: {:.6} {:.6}", flip.first_quartile, flip.third_quartile);
+        println!("FLIP max: {:.6}", flip.max);
     }
     println!("max channel delta: {}", stats.max_delta);
     println!("mean channel delta: {:.6}", stats.mean_delta);

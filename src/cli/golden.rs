@@ -98,7 +98,10 @@ fn check(args: &CheckArgs) -> ExitCode {
         Ok(pairing) => pairing,
         Err(error) => return trouble(error),
     };
-    let tolerance = args.tolerance.tolerance();
+    let tolerance = match args.tolerance.tolerance() {
+        Ok(tolerance) => tolerance,
+        Err(error) => return trouble(error),
+    };
     let mut report = Report::new(&args.report);
     for warning in &pairing.skipped {
         eprintln!("warning: skipped {warning}");

@@ -4,6 +4,9 @@ use image::RgbaImage;
 use rayon::prelude::*;
 
 use super::aa::anti_aliased_in_both;
+use super::flip::{self, FlipFigures};
+use super::metric::{FlipPass, Metric};
+use super::pixelmatch::{Distance, Pixelmatch, Verdict};
 use super::tolerance::Tolerance;
 
 /// The two images do not have the same size.
@@ -41,8 +44,11 @@ pub struct DiffStats {
     /// Peak signal-to-noise ratio in dB, `10 · log10(255² / MSE)` over all
     /// channels; `None` when the images are equal (PSNR is infinite).
     pub psnr: Option<f64>,
-    /// Whether `differing_pixels` is within the tolerance's limit.
+    /// Whether the images pass: `differing_pixels` within the tolerance's
+    /// limit, or for FLIP its mean or percentile within the threshold.
     pub pass: bool,
+    /// FLIP's figures when the metric is [`Metric::Flip`].
+    pub flip: Option<FlipFigures>,
 }
 
 impl DiffStats {
@@ -59,6 +65,12 @@ impl DiffStats {
         );
         if self.anti_aliased_pixels > 0 {
             line.push_str(&format!(", {} anti-aliased pixels ignored", self.anti_aliased_pixels));
+        }
+        if let Some(f) = &self.flip {
+            line.push_str(&format!(
+                ", FLIP mean {:.6}, weighted median {:.6}, quartiles {:.6}/{:.6}, max {:.6}",
+                f.mean, f.weighted_median, f.first_quartile, f.third_quartile, f.max
+            ));
         }
         line
     }
@@ -86,8 +98,21 @@ pub fn compare(
         return Err(SizeMismatch { expected: expected.dimensions(), actual: actual.dimensions() });
     }
     let (width, height) = expected.dimensions();
-    let tally = tally_images(expected, actual, tolerance);
     let pixels = u64::from(width) * u64::from(height);
+    if let Metric::Flip(rule) = tolerance.metric {
+        // Validated rules have a positive ppd; a hand-built bad one fails the image.
+        let map = flip::evaluate(expected, actual, rule.pixels_per_degree).ok();
+        let tally = tally_images(expected, actual, &Classifier::Exact(&Tolerance::EXACT));
+        return Ok(flip_stats(expected, tally, map.as_ref(), rule.pass));
+    }
+    let classifier = match tolerance.metric {
+        Metric::Yiq { threshold } => Classifier::pixelmatch(expected, actual, Distance::Yiq { threshold }, tolerance),
+        Metric::Oklab { threshold } => {
+            Classifier::pixelmatch(expected, actual, Distance::Oklab { threshold }, tolerance)
+        }
+        _ => Classifier::Exact(tolerance),
+    };
+    let tally = tally_images(expected, actual, &classifier);
     let channels = pixels * 4;
     let ratio = if pixels == 0 { 0.0 } else { tally.differing as f64 / pixels as f64 };
     let mean_delta = if channels == 0 { 0.0 } else { tally.sum_abs as f64 / channels as f64 };
@@ -101,7 +126,80 @@ pub fn compare(
         mean_delta,
         psnr: psnr(tally.sum_squared, channels),
         pass: tolerance.limit.allows(tally.differing, pixels),
+        flip: None,
     })
+}
+
+/// The stats of a FLIP comparison: raw channel figures from `tally`, the
+/// count of pixels whose FLIP error exceeds the pass threshold, and the pass rule.
+fn flip_stats(expected: &RgbaImage, tally: Tally, map: Option<&flip::FlipMap>, pass: FlipPass) -> DiffStats {
+    let (width, height) = expected.dimensions();
+    let pixels = u64::from(width) * u64::from(height);
+    let channels = pixels * 4;
+    let max = pass.max();
+    let differing = map.map_or(pixels, |m| m.errors.iter().filter(|&&e| f64::from(e) > max).count() as u64);
+    let passes = map.is_some_and(|m| match pass {
+        FlipPass::Mean { max } => m.figures.mean <= max,
+        FlipPass::Percentile { percentile, max } => {
+            flip::FlipFigures::weighted_percentile_of(&m.errors, percentile) <= max
+        }
+    });
+    DiffStats {
+        width,
+        height,
+        differing_pixels: differing,
+        anti_aliased_pixels: 0,
+        ratio: if pixels == 0 { 0.0 } else { differing as f64 / pixels as f64 },
+        max_delta: tally.max,
+        mean_delta: if channels == 0 { 0.0 } else { tally.sum_abs as f64 / channels as f64 },
+        psnr: psnr(tally.sum_squared, channels),
+        pass: passes,
+        flip: map.map(|m| m.figures),
+    }
+}
+
+/// What decides, per pixel whose bytes differ, whether it counts.
+pub(crate) enum Classifier<'a> {
+    /// gimbal's per-channel threshold (and AA in both images).
+    Exact(&'a Tolerance),
+    /// pixelmatch's verdict.
+    Pixelmatch(Pixelmatch<'a>),
+}
+
+impl<'a> Classifier<'a> {
+    /// A pixelmatch classifier; the images have the same size.
+    pub(crate) fn pixelmatch(
+        expected: &'a RgbaImage,
+        actual: &'a RgbaImage,
+        distance: Distance,
+        tolerance: &'a Tolerance,
+    ) -> Self {
+        let (w, h) = (expected.width() as usize, expected.height() as usize);
+        let include_aa = !tolerance.ignore_anti_aliasing;
+        match Pixelmatch::new(expected.as_raw(), actual.as_raw(), w, h, distance, include_aa) {
+            Some(matcher) => Self::Pixelmatch(matcher),
+            None => Self::Exact(tolerance), // unreachable: same-sized RgbaImages always fit
+        }
+    }
+
+    /// The class of a pixel whose bytes differ and which is not transparent in both.
+    #[inline]
+    pub(crate) fn class(
+        &self,
+        expected: &RgbaImage,
+        actual: &RgbaImage,
+        at: (u32, u32),
+        max_channel_delta: u8,
+    ) -> PixelClass {
+        match self {
+            Self::Exact(tolerance) => classify(expected, actual, at, max_channel_delta, tolerance),
+            Self::Pixelmatch(matcher) => match matcher.verdict(at.0 as usize, at.1 as usize) {
+                Verdict::Equal => PixelClass::Equal,
+                Verdict::AntiAliased => PixelClass::AntiAliased,
+                Verdict::Differs => PixelClass::Differs,
+            },
+        }
+    }
 }
 
 /// PSNR in dB from the sum of squared channel differences; `None` when it is 0.
@@ -165,7 +263,7 @@ impl Tally {
 }
 
 /// Tallies all rows in parallel. The images have the same size.
-fn tally_images(expected: &RgbaImage, actual: &RgbaImage, tolerance: &Tolerance) -> Tally {
+fn tally_images(expected: &RgbaImage, actual: &RgbaImage, classifier: &Classifier<'_>) -> Tally {
     let row_bytes = expected.width() as usize * 4;
     if row_bytes == 0 || expected.height() == 0 {
         return Tally::default();
@@ -176,7 +274,7 @@ fn tally_images(expected: &RgbaImage, actual: &RgbaImage, tolerance: &Tolerance)
         .zip(actual.as_raw().par_chunks_exact(row_bytes))
         .enumerate()
         .map(|(y, (expected_row, actual_row))| {
-            tally_row(expected, actual, y as u32, expected_row, actual_row, tolerance)
+            tally_row(expected, actual, y as u32, expected_row, actual_row, classifier)
         })
         .reduce(Tally::default, Tally::merge)
 }
@@ -195,7 +293,7 @@ fn tally_row(
     y: u32,
     expected_row: &[u8],
     actual_row: &[u8],
-    tolerance: &Tolerance,
+    classifier: &Classifier<'_>,
 ) -> Tally {
     let mut tally = Tally::default();
     if expected_row == actual_row {
@@ -211,7 +309,7 @@ fn tally_row(
         let pixels = expected_block.chunks_exact(4).zip(actual_block.chunks_exact(4));
         for (offset, (e, a)) in pixels.enumerate() {
             if pixel_word(e) != pixel_word(a) {
-                tally_pixel(&mut tally, expected, actual, ((first_x + offset) as u32, y), e, a, tolerance);
+                tally_pixel(&mut tally, expected, actual, ((first_x + offset) as u32, y), e, a, classifier);
             }
         }
     }
@@ -227,7 +325,7 @@ fn tally_pixel(
     at: (u32, u32),
     e: &[u8],
     a: &[u8],
-    tolerance: &Tolerance,
+    classifier: &Classifier<'_>,
 ) {
     if e[3] == 0 && a[3] == 0 {
         return; // transparent in both: the color bytes are invisible
@@ -240,7 +338,7 @@ fn tally_pixel(
         tally.sum_squared += u64::from(delta) * u64::from(delta);
     }
     tally.max = tally.max.max(max_here);
-    match classify(expected, actual, at, max_here, tolerance) {
+    match classifier.class(expected, actual, at, max_here) {
         PixelClass::Equal => {}
         PixelClass::AntiAliased => tally.anti_aliased += 1,
         PixelClass::Differs => tally.differing += 1,

@@ -2,7 +2,10 @@
 
 use image::{Rgba, RgbaImage};
 
-use super::diff::{PixelClass, SizeMismatch, classify, pixel_word};
+use super::diff::{Classifier, PixelClass, SizeMismatch, pixel_word};
+use super::flip;
+use super::metric::Metric;
+use super::pixelmatch::Distance;
 use super::tolerance::Tolerance;
 
 /// Differing pixels: opaque red.
@@ -16,6 +19,7 @@ const FADE: f64 = 0.1;
 /// Draws the comparison of `expected` and `actual` under `tolerance`: red
 /// where a pixel differs, yellow where an anti-aliased difference was
 /// ignored, and elsewhere a faded grey copy of the expected image. Opaque.
+/// For [`Metric::Flip`] it is FLIP's magma-coloured error map instead.
 ///
 /// ```
 /// use gimbal::golden::{diff_image, Tolerance};
@@ -35,10 +39,24 @@ pub fn diff_image(
     if expected.dimensions() != actual.dimensions() {
         return Err(SizeMismatch { expected: expected.dimensions(), actual: actual.dimensions() });
     }
+    let classifier = match tolerance.metric {
+        Metric::Exact => Classifier::Exact(tolerance),
+        Metric::Yiq { threshold } => Classifier::pixelmatch(expected, actual, Distance::Yiq { threshold }, tolerance),
+        Metric::Oklab { threshold } => {
+            Classifier::pixelmatch(expected, actual, Distance::Oklab { threshold }, tolerance)
+        }
+        Metric::Flip(rule) => {
+            return Ok(match flip::evaluate(expected, actual, rule.pixels_per_degree) {
+                Ok(map) => flip::magma_image(&map),
+                // Only a hand-built rule with a bad ppd gets here: show everything as differing.
+                Err(_) => RgbaImage::from_pixel(expected.width(), expected.height(), DIFFERS),
+            });
+        }
+    };
     let mut out = RgbaImage::new(expected.width(), expected.height());
     for (x, y, pixel) in out.enumerate_pixels_mut() {
         let (e, a) = (expected.get_pixel(x, y), actual.get_pixel(x, y));
-        *pixel = match pixel_class(expected, actual, (x, y), e, a, tolerance) {
+        *pixel = match pixel_class(expected, actual, (x, y), e, a, &classifier) {
             PixelClass::Equal => faded_grey(e),
             PixelClass::AntiAliased => ANTI_ALIASED,
             PixelClass::Differs => DIFFERS,
@@ -54,13 +72,13 @@ fn pixel_class(
     at: (u32, u32),
     e: &Rgba<u8>,
     a: &Rgba<u8>,
-    tolerance: &Tolerance,
+    classifier: &Classifier<'_>,
 ) -> PixelClass {
     if pixel_word(&e.0) == pixel_word(&a.0) || (e.0[3] == 0 && a.0[3] == 0) {
         return PixelClass::Equal;
     }
     let max_delta = e.0.iter().zip(&a.0).map(|(&p, &q)| p.abs_diff(q)).max().unwrap_or(0);
-    classify(expected, actual, at, max_delta, tolerance)
+    classifier.class(expected, actual, at, max_delta)
 }
 
 /// pixelmatch's `drawGrayPixel`: the pixel's luma, blended toward white so

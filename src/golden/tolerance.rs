@@ -1,5 +1,7 @@
 //! How different two images may be and still pass.
 
+use super::metric::Metric;
+
 /// The largest number of differing pixels an image may have and still pass.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Limit {
@@ -65,17 +67,23 @@ impl std::fmt::Display for Limit {
 /// How two images are compared and when they pass.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Tolerance {
-    /// A pixel differs when any channel differs by more than this (0..=255).
+    /// [`Metric::Exact`]: a pixel differs when any channel differs by more than this (0..=255).
+    /// The other metrics carry their own threshold.
     pub threshold: u8,
-    /// How many differing pixels are allowed.
+    /// How many differing pixels are allowed ([`Metric::Flip`] passes on its own rule instead).
     pub limit: Limit,
-    /// Ignore differing pixels that are anti-aliased edges in both images.
+    /// Ignore differing pixels that are anti-aliased edges: in both images for
+    /// [`Metric::Exact`], in either image (pixelmatch's `includeAA: false`) for
+    /// [`Metric::Yiq`] and [`Metric::Oklab`]; FLIP has no such test.
     pub ignore_anti_aliasing: bool,
+    /// The distance that decides whether a pixel differs.
+    pub metric: Metric,
 }
 
 impl Tolerance {
     /// Bit-exact: threshold 0, no differing pixel, anti-aliasing counted.
-    pub const EXACT: Self = Self { threshold: 0, limit: Limit::MaxPixels(0), ignore_anti_aliasing: false };
+    pub const EXACT: Self =
+        Self { threshold: 0, limit: Limit::MaxPixels(0), ignore_anti_aliasing: false, metric: Metric::Exact };
 
     /// The default tolerance, [`Tolerance::EXACT`]: our renderer is deterministic.
     ///
@@ -97,7 +105,11 @@ impl Default for Tolerance {
 
 impl std::fmt::Display for Tolerance {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}, channel threshold {}", self.limit, self.threshold)?;
+        match self.metric {
+            Metric::Exact => write!(f, "{}, channel threshold {}", self.limit, self.threshold)?,
+            Metric::Flip(_) => write!(f, "{}", self.metric)?,
+            _ => write!(f, "{}, {}", self.limit, self.metric)?,
+        }
         if self.ignore_anti_aliasing {
             write!(f, ", anti-aliased edges ignored")?;
         }

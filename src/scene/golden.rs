@@ -57,6 +57,11 @@ impl GoldenSettings {
             (_, Some(ratio)) => Limit::MaxRatio(ratio),
             (pixels, None) => Limit::MaxPixels(pixels.unwrap_or(0)),
         };
-        crate::golden::Tolerance { threshold: self.threshold, limit, ignore_anti_aliasing: self.aa }
+        crate::golden::Tolerance {
+            threshold: self.threshold,
+            limit,
+            ignore_anti_aliasing: self.aa,
+            metric: crate::golden::Metric::Exact,
+        }
     }
 }
