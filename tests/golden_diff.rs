@@ -217,7 +217,12 @@ fn other_png_formats_are_compared_as_rgba8() {
 fn the_result_does_not_depend_on_the_thread_count() {
     let expected = noise(300, 200, 4);
     let actual = noise(300, 200, 5);
-    let aa = Tolerance { threshold: 40, limit: Limit::MaxPixels(0), ignore_anti_aliasing: true, ..Tolerance::exact() };
+    let aa = Tolerance {
+        threshold: 40,
+        limit: Limit::MaxPixels(0),
+        ignore_anti_aliasing: true,
+        ..Tolerance::exact()
+    };
     let on = |threads| {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
         pool.install(|| compare(&expected, &actual, &aa).unwrap())

@@ -16,9 +16,9 @@ if [ ! -f "$deps/node/node_modules/pm7/package.json" ] || [ ! -f "$deps/node/nod
      pm7@npm:pixelmatch@7 pm8@npm:pixelmatch@8 pngjs odiff-bin >/dev/null)
 fi
 
-if [ ! -x "$deps/venv/bin/python" ] || ! "$deps/venv/bin/python" -c 'import flip_evaluator' 2>/dev/null; then
+if [ ! -x "$deps/venv/bin/python" ] || ! "$deps/venv/bin/python" -c 'import flip_evaluator, numpy' 2>/dev/null; then
   python3 -m venv "$deps/venv"
-  "$deps/venv/bin/pip" install --quiet --disable-pip-version-check flip-evaluator
+  "$deps/venv/bin/pip" install --quiet --disable-pip-version-check flip-evaluator numpy
 fi
 
 if ! command -v chromium >/dev/null 2>&1; then

@@ -106,7 +106,9 @@ pub fn compare(
         return Ok(flip_stats(expected, tally, map.as_ref(), rule.pass));
     }
     let classifier = match tolerance.metric {
-        Metric::Yiq { threshold } => Classifier::pixelmatch(expected, actual, Distance::Yiq { threshold }, tolerance),
+        Metric::Yiq { threshold } => {
+            Classifier::pixelmatch(expected, actual, Distance::Yiq { threshold }, tolerance)
+        }
         Metric::Oklab { threshold } => {
             Classifier::pixelmatch(expected, actual, Distance::Oklab { threshold }, tolerance)
         }

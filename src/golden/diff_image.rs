@@ -41,7 +41,9 @@ pub fn diff_image(
     }
     let classifier = match tolerance.metric {
         Metric::Exact => Classifier::Exact(tolerance),
-        Metric::Yiq { threshold } => Classifier::pixelmatch(expected, actual, Distance::Yiq { threshold }, tolerance),
+        Metric::Yiq { threshold } => {
+            Classifier::pixelmatch(expected, actual, Distance::Yiq { threshold }, tolerance)
+        }
         Metric::Oklab { threshold } => {
             Classifier::pixelmatch(expected, actual, Distance::Oklab { threshold }, tolerance)
         }

@@ -55,8 +55,12 @@ pub(super) fn spatial_filters(ppd: f32) -> SpatialFilters {
     for i in 0..=2 * radius {
         let x = (i as f32 - radius as f32) * delta_x;
         let x2 = x * x;
-        let taps =
-            [csf(x2, A1[0], B1[0]), csf(x2, A1[1], B1[1]), csf_sqrt(x2, A1[2], B1[2]), csf_sqrt(x2, A2_CZ, B2_CZ)];
+        let taps = [
+            csf(x2, A1[0], B1[0]),
+            csf(x2, A1[1], B1[1]),
+            csf_sqrt(x2, A1[2], B1[2]),
+            csf_sqrt(x2, A2_CZ, B2_CZ),
+        ];
         for (sum, tap) in sums.iter_mut().zip(taps) {
             *sum += tap;
         }
@@ -94,9 +98,17 @@ pub(super) fn feature_filters(ppd: f32) -> FeatureFilters {
         let g = libm::expf(-(x * x) / (2.0 * sd * sd));
         g_sum += g;
         let dg = -x * g;
-        if dg > 0.0 { d_pos += dg } else { d_neg -= dg }
+        if dg > 0.0 {
+            d_pos += dg
+        } else {
+            d_neg -= dg
+        }
         let ddg = (x * x / (sd * sd) - 1.0) * g;
-        if ddg > 0.0 { dd_pos += ddg } else { dd_neg -= ddg }
+        if ddg > 0.0 {
+            dd_pos += ddg
+        } else {
+            dd_neg -= ddg
+        }
         filters.gaussian.push(g);
         filters.first.push(dg);
         filters.second.push(ddg);
@@ -123,8 +135,9 @@ pub(super) fn convolve_rows(input: &Plane, taps: &[f32]) -> Plane {
         return Plane { width, height: input.height, values: out };
     }
     out.par_chunks_mut(width).zip(input.values.par_chunks(width)).for_each(|(out_row, row)| {
-        let padded: Vec<f32> =
-            (0..width + 2 * radius).map(|i| row[(i as isize - radius as isize).clamp(0, width as isize - 1) as usize]).collect();
+        let padded: Vec<f32> = (0..width + 2 * radius)
+            .map(|i| row[(i as isize - radius as isize).clamp(0, width as isize - 1) as usize])
+            .collect();
         for (k, &tap) in taps.iter().enumerate() {
             for (o, &v) in out_row.iter_mut().zip(&padded[k..k + width]) {
                 *o += tap * v;

@@ -43,7 +43,9 @@ use image::RgbaImage;
 use rayon::prelude::*;
 
 use super::diff::SizeMismatch;
-use color::{hunt_lab_from_filtered, hyab, linear_from_byte, max_colour_distance, xyz_from_linear, ycxcz_from_xyz};
+use color::{
+    hunt_lab_from_filtered, hyab, linear_from_byte, max_colour_distance, xyz_from_linear, ycxcz_from_xyz,
+};
 use filters::{Plane, convolve_columns, convolve_rows, feature_filters, spatial_filters};
 pub use magma::magma_image;
 pub use pooling::FlipFigures;
@@ -142,18 +144,18 @@ fn filtered_lab(y: &Plane, cx: &Plane, cz: &Plane, ppd: f32) -> Vec<[f32; 3]> {
     let cx = separable(cx, &taps.cx);
     let cz1 = separable(cz, &taps.cz1);
     let cz2 = separable(cz, &taps.cz2);
-    (0..y.len())
-        .into_par_iter()
-        .map(|i| hunt_lab_from_filtered([y[i], cx[i], cz1[i] + cz2[i]]))
-        .collect()
+    (0..y.len()).into_par_iter().map(|i| hunt_lab_from_filtered([y[i], cx[i], cz1[i] + cz2[i]])).collect()
 }
 
 /// Edge and point strengths of the luminance (normalised to 0..=1).
 fn features(y: &Plane, ppd: f32) -> (Vec<f32>, Vec<f32>) {
     let taps = feature_filters(ppd);
     let (one_over_116, sixteen_over_116) = (1.0f32 / 116.0, 16.0f32 / 116.0);
-    let normalised =
-        Plane { width: y.width, height: y.height, values: y.values.iter().map(|v| v * one_over_116 + sixteen_over_116).collect() };
+    let normalised = Plane {
+        width: y.width,
+        height: y.height,
+        values: y.values.iter().map(|v| v * one_over_116 + sixteen_over_116).collect(),
+    };
     let dx = convolve_columns(&convolve_rows(&normalised, &taps.first), &taps.gaussian).values;
     let ddx = convolve_columns(&convolve_rows(&normalised, &taps.second), &taps.gaussian).values;
     let smooth = convolve_rows(&normalised, &taps.gaussian);

@@ -23,7 +23,13 @@ impl FlipFigures {
     /// Pools `errors` (all in 0..=1). An empty map has every figure 0.
     pub fn of(errors: &[f32]) -> Self {
         if errors.is_empty() {
-            return Self { mean: 0.0, weighted_median: 0.0, first_quartile: 0.0, third_quartile: 0.0, max: 0.0 };
+            return Self {
+                mean: 0.0,
+                weighted_median: 0.0,
+                first_quartile: 0.0,
+                third_quartile: 0.0,
+                max: 0.0,
+            };
         }
         // The reference sums in f32, in row order; doing the same keeps the means equal.
         let sum_f32: f32 = errors.iter().fold(0.0f32, |sum, &e| sum + e);
