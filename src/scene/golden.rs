@@ -6,13 +6,16 @@
 ///
 /// # Guarantees
 /// `frame < frame_count`; at most one of `max_diff_pixels` and `max_diff_ratio`,
-/// the ratio in `0..=1`; `reason` is non-empty whenever the comparison is not exact.
+/// the ratio in `0..=1`; `metric` is validated (its threshold in range);
+/// `reason` is non-empty whenever the comparison is not exact.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct GoldenSettings {
     /// Which frame of an animated scene the golden image shows.
     pub frame: u32,
-    /// A pixel differs when a channel differs by more than this.
+    /// [`Metric::Exact`](crate::golden::Metric::Exact): a pixel differs when a channel differs by more than this.
     pub threshold: u8,
+    /// The comparison metric with its own threshold (`exact` by default).
+    pub metric: crate::golden::Metric,
     /// At most this many differing pixels.
     pub max_diff_pixels: Option<u64>,
     /// At most this fraction of differing pixels.
@@ -33,6 +36,7 @@ impl GoldenSettings {
     /// ```
     pub fn is_exact(&self) -> bool {
         self.threshold == 0
+            && self.metric == crate::golden::Metric::Exact
             && self.max_diff_pixels.unwrap_or(0) == 0
             && self.max_diff_ratio.unwrap_or(0.0) == 0.0
             && !self.aa
@@ -61,7 +65,7 @@ impl GoldenSettings {
             threshold: self.threshold,
             limit,
             ignore_anti_aliasing: self.aa,
-            metric: crate::golden::Metric::Exact,
+            metric: self.metric,
         }
     }
 }

@@ -131,8 +131,14 @@ pub struct PathSpec {
 pub struct GoldenSpec {
     /// Which frame the golden image shows.
     pub frame: Option<Spanned<u32>>,
-    /// Per-channel threshold, 0..=255.
-    pub threshold: Option<u8>,
+    /// `"exact"` (default), `"yiq"`, `"oklab"` or `"flip"`.
+    pub metric: Option<Spanned<crate::golden::MetricName>>,
+    /// Per-channel threshold 0..=255 for `exact`; 0..=1 for the other metrics.
+    pub threshold: Option<Spanned<f64>>,
+    /// `flip`: pass on this weighted percentile (0..=1) instead of the mean.
+    pub percentile: Option<Spanned<f64>>,
+    /// `flip`: pixels per degree (default 67).
+    pub ppd: Option<Spanned<f64>>,
     /// At most this many differing pixels.
     pub max_diff_pixels: Option<u64>,
     /// At most this fraction of differing pixels, 0..=1.

@@ -3,6 +3,7 @@
 use toml::Spanned;
 
 use super::context::Ctx;
+use crate::golden::{Metric, MetricChoice, MetricError};
 use crate::scene::error::SceneError;
 use crate::scene::golden::GoldenSettings;
 use crate::scene::model::GoldenSpec;
@@ -31,9 +32,11 @@ pub(super) fn golden(
             return Err(ctx.error(ratio.span(), format!("max_diff_ratio must be in 0..=1, got {r}")));
         }
     }
+    let (metric, threshold) = metric(ctx, table)?;
     let settings = GoldenSettings {
         frame,
-        threshold: table.threshold.unwrap_or(0),
+        threshold,
+        metric,
         max_diff_pixels: table.max_diff_pixels,
         max_diff_ratio: table.max_diff_ratio.as_ref().map(|r| *r.get_ref()),
         aa: table.aa,
@@ -44,4 +47,29 @@ pub(super) fn golden(
         return Err(ctx.error(spec.span(), message));
     }
     Ok(settings)
+}
+
+/// The table's metric and the exact metric's channel threshold, checked;
+/// an error points at the key it is about.
+fn metric(ctx: &Ctx, table: &GoldenSpec) -> Result<(Metric, u8), SceneError> {
+    let value = |key: &Option<Spanned<f64>>| key.as_ref().map(|v| *v.get_ref());
+    let choice = MetricChoice {
+        name: table.metric.as_ref().map(|m| *m.get_ref()).unwrap_or_default(),
+        threshold: value(&table.threshold),
+        percentile: value(&table.percentile),
+        pixels_per_degree: value(&table.ppd),
+    };
+    choice.resolve().map_err(|error| {
+        let key = match &error {
+            MetricError::BadPercentile(_) => table.percentile.as_ref().map(Spanned::span),
+            MetricError::BadPixelsPerDegree(_) => table.ppd.as_ref().map(Spanned::span),
+            MetricError::FlipOnly { setting: "percentile", .. } => {
+                table.percentile.as_ref().map(Spanned::span)
+            }
+            MetricError::FlipOnly { .. } => table.ppd.as_ref().map(Spanned::span),
+            _ => table.threshold.as_ref().map(Spanned::span),
+        };
+        let span = key.or_else(|| table.metric.as_ref().map(Spanned::span)).unwrap_or(0..0);
+        ctx.error(span, format!("[golden] {error}"))
+    })
 }
