@@ -11,8 +11,8 @@ use std::process::ExitCode;
 use gimbal::atomic_write::write_atomically;
 use gimbal::golden::bless::ci_is_set;
 use gimbal::golden::{
-    CaseName, CaseStatus, DirPairing, ImageError, Report, ReportCase, Tolerance, compare, diff_image,
-    load_png, pair_dirs,
+    CaseFigures, CaseName, CaseStatus, DirPairing, ImageError, Report, ReportCase, Tolerance, compare,
+    diff_image, load_png, pair_dirs,
 };
 use image::RgbaImage;
 
@@ -102,7 +102,12 @@ fn check(args: &CheckArgs) -> ExitCode {
         Ok(tolerance) => tolerance,
         Err(error) => return trouble(error),
     };
-    let mut report = Report::new(&args.report);
+    let actual_copies = args.report.join("actual");
+    let mut report = Report::new(&args.report).with_bless_command(format!(
+        "gimbal golden bless --from {} --to {} {{name}}",
+        shell_word(&actual_copies),
+        shell_word(&args.golden_dir)
+    ));
     for warning in &pairing.skipped {
         eprintln!("warning: skipped {warning}");
     }
@@ -137,17 +142,21 @@ fn add_compared(
                 continue;
             }
         };
-        let (status, detail, diff) = match compare(&golden, &actual, tolerance) {
-            Ok(stats) if stats.pass => (CaseStatus::Passed, stats.summary_line(), None),
-            Ok(stats) => {
-                (CaseStatus::Failed, stats.summary_line(), diff_image(&golden, &actual, tolerance).ok())
-            }
-            Err(mismatch) => (CaseStatus::Failed, mismatch.to_string(), None),
+        let (status, detail, diff, figures) = match compare(&golden, &actual, tolerance) {
+            Ok(stats) if stats.pass => (CaseStatus::Passed, stats.summary_line(), None, None),
+            Ok(stats) => (
+                CaseStatus::Failed,
+                stats.summary_line(),
+                diff_image(&golden, &actual, tolerance).ok(),
+                Some(CaseFigures::of(&stats, tolerance)),
+            ),
+            Err(mismatch) => (CaseStatus::Failed, mismatch.to_string(), None, None),
         };
         if status != CaseStatus::Passed {
             println!("{} {}: {detail}", status.label(), pair.name);
         }
-        report.add(&case(&pair.name, status, detail, Some(&golden), Some(&actual), diff.as_ref()))?;
+        let case = case(&pair.name, status, detail, Some(&golden), Some(&actual), diff.as_ref());
+        report.add_with_figures(&case, figures)?;
     }
     Ok(())
 }
@@ -242,4 +251,15 @@ fn read_reviewed(from: &Path, raw: &str) -> Result<(CaseName, Vec<u8>), String> 
     image::load_from_memory_with_format(&bytes, image::ImageFormat::Png)
         .map_err(|e| ImageError::Decode { path: source.clone(), source: e }.to_string())?;
     Ok((name, bytes))
+}
+
+/// A path as one shell word (quoted when it holds anything but safe characters).
+fn shell_word(path: &Path) -> String {
+    let text = path.display().to_string();
+    let safe = |c: char| c.is_ascii_alphanumeric() || "-_./,=:@%+".contains(c);
+    if !text.is_empty() && text.chars().all(safe) {
+        text
+    } else {
+        format!("'{}'", text.replace('\'', "'\\''"))
+    }
 }

@@ -79,6 +79,6 @@ pub use flip::{FlipFigures, FlipMap};
 pub use image_io::{ImageError, encode_png, load_png, straight_rgba_from_pixmap};
 pub use metric::{FlipPass, FlipRule, Metric, MetricChoice, MetricError, MetricName};
 pub use name::{CaseName, NameError};
-pub use report::{CaseStatus, Report, ReportCase, ReportError};
+pub use report::{CaseFigures, CaseStatus, Report, ReportCase, ReportError};
 pub use suite::{CaseOutcome, GoldenSuite, SuiteFailure, Summary};
 pub use tolerance::{Limit, Tolerance, ToleranceError};

@@ -4,7 +4,10 @@
 //!
 //! ```text
 //! index.html           every case; failing ones with expected, actual, diff
-//!                      side by side and a slider between expected and actual
+//!                      (for FLIP its magma error map) side by side, a slider
+//!                      and a toggle between expected and actual, a zoom to
+//!                      whole pixels, the metric's figures and the command
+//!                      that blesses that one case; a "failed only" filter
 //! expected/NAME.png    the images as compared (straight RGBA8, re-encoded)
 //! actual/NAME.png      ← `gimbal golden bless --from REPORT/actual …` accepts these
 //! diff/NAME.png
@@ -20,7 +23,10 @@ use std::path::{Path, PathBuf};
 
 use image::RgbaImage;
 
+use super::diff::DiffStats;
 use super::image_io::{WritePngError, write_png};
+use super::metric::MetricName;
+use super::tolerance::Tolerance;
 use crate::atomic_write::{WriteError, write_atomically};
 
 /// How a case ended, as the report shows it.
@@ -101,6 +107,55 @@ struct Entry {
     expected: Option<Linked>,
     actual: Option<Linked>,
     diff: Option<Linked>,
+    figures: Option<CaseFigures>,
+}
+
+/// The metric's own figures for one compared case, shown as a table.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaseFigures {
+    /// Which metric compared the case (names the diff image: FLIP's is its error map).
+    pub metric: MetricName,
+    /// `(label, value)` rows, in order.
+    pub rows: Vec<(String, String)>,
+}
+
+impl CaseFigures {
+    /// The figures of `stats` under `tolerance`: the count and ratio, the raw
+    /// channel statistics, and FLIP's pooled errors when FLIP compared.
+    ///
+    /// ```
+    /// use gimbal::golden::{compare, CaseFigures, Tolerance};
+    /// let a = image::RgbaImage::new(2, 2);
+    /// let figures = CaseFigures::of(&compare(&a, &a, &Tolerance::exact()).unwrap(), &Tolerance::exact());
+    /// assert_eq!(figures.rows[0], ("metric".to_string(), "exact".to_string()));
+    /// ```
+    pub fn of(stats: &DiffStats, tolerance: &Tolerance) -> Self {
+        let mut rows = vec![
+            ("metric".to_string(), tolerance.metric.to_string()),
+            (
+                "differing pixels".to_string(),
+                format!("{} ({:.4} %)", stats.differing_pixels, stats.ratio * 100.0),
+            ),
+        ];
+        if tolerance.ignore_anti_aliasing {
+            rows.push(("anti-aliased pixels ignored".into(), stats.anti_aliased_pixels.to_string()));
+        }
+        if let Some(flip) = &stats.flip {
+            for (label, value) in [
+                ("FLIP mean", flip.mean),
+                ("FLIP weighted median", flip.weighted_median),
+                ("FLIP weighted 1st quartile", flip.first_quartile),
+                ("FLIP weighted 3rd quartile", flip.third_quartile),
+                ("FLIP max", flip.max),
+            ] {
+                rows.push((label.to_string(), format!("{value:.6}")));
+            }
+        }
+        rows.push(("max channel delta".into(), stats.max_delta.to_string()));
+        rows.push(("PSNR".into(), stats.psnr.map_or("inf".into(), |p| format!("{p:.2} dB"))));
+        rows.push(("passes when".into(), tolerance.to_string()));
+        Self { metric: tolerance.metric.name(), rows }
+    }
 }
 
 /// A report being built in a folder: add cases, then [`Report::write_index`].
@@ -126,12 +181,32 @@ struct Entry {
 pub struct Report {
     dir: PathBuf,
     entries: Vec<Entry>,
+    bless_command: Option<String>,
 }
 
 impl Report {
     /// A report in `dir` (created when something is written).
     pub fn new(dir: impl Into<PathBuf>) -> Self {
-        Self { dir: dir.into(), entries: Vec::new() }
+        Self { dir: dir.into(), entries: Vec::new(), bless_command: None }
+    }
+
+    /// Shows, for every case that did not pass, the shell command that
+    /// blesses it: `template` with `{name}` replaced by the case name
+    /// (shell-quoted when it needs it).
+    ///
+    /// ```
+    /// let report = gimbal::golden::Report::new("out")
+    ///     .with_bless_command("gimbal golden bless --from out/actual --to golden {name}");
+    /// assert_eq!(report.bless_command_for("a b").unwrap(), "gimbal golden bless --from out/actual --to golden 'a b'");
+    /// ```
+    pub fn with_bless_command(mut self, template: impl Into<String>) -> Self {
+        self.bless_command = Some(template.into());
+        self
+    }
+
+    /// The bless command for case `name`, if a template was given.
+    pub fn bless_command_for(&self, name: &str) -> Option<String> {
+        self.bless_command.as_ref().map(|template| template.replace("{name}", &shell_quote(name)))
     }
 
     /// The report folder.
@@ -151,7 +226,17 @@ impl Report {
 
     /// Adds a case; for a case that did not pass, writes its images now.
     pub fn add(&mut self, case: &ReportCase<'_>) -> Result<(), ReportError> {
+        self.add_with_figures(case, None)
+    }
+
+    /// [`Report::add`] with the metric's figures for the case's table.
+    pub fn add_with_figures(
+        &mut self,
+        case: &ReportCase<'_>,
+        figures: Option<CaseFigures>,
+    ) -> Result<(), ReportError> {
         let mut entry = Entry {
+            figures,
             name: case.name.to_string(),
             status: case.status,
             detail: case.detail.clone(),
@@ -203,12 +288,20 @@ impl Report {
             "<title>{title}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n<h1>{title}</h1>\n"
         );
         let _ = writeln!(html, "<p class=\"summary\">{}</p>", escape(&self.summary_line()));
+        html.push_str(
+            "<p><label><input type=\"checkbox\" id=\"failed-only\"> failed only</label> \
+             <small>zoom, slider and toggle are per case; the bless command copies the actual image over the golden</small></p>\n",
+        );
         for entry in self.entries.iter().filter(|e| e.status != CaseStatus::Passed) {
-            render_entry(&mut html, entry);
+            render_entry(&mut html, entry, self.bless_command_for(&entry.name).as_deref());
         }
         let passed: Vec<&Entry> = self.entries.iter().filter(|e| e.status == CaseStatus::Passed).collect();
         if !passed.is_empty() {
-            let _ = writeln!(html, "<h2>Passed ({})</h2>\n<ul class=\"passed\">", passed.len());
+            let _ = writeln!(
+                html,
+                "<section class=\"passed-list\"><h2>Passed ({})</h2>\n<ul class=\"passed\">",
+                passed.len()
+            );
             for entry in passed {
                 let _ = writeln!(
                     html,
@@ -217,7 +310,7 @@ impl Report {
                     escape(&entry.detail)
                 );
             }
-            html.push_str("</ul>\n");
+            html.push_str("</ul></section>\n");
         }
         let _ = write!(html, "<script>{SCRIPT}</script>\n</body>\n</html>\n");
         html
@@ -242,13 +335,39 @@ impl Report {
     }
 }
 
-/// One failing case: heading, detail, the three images and the slider.
-fn render_entry(html: &mut String, entry: &Entry) {
+/// One case that did not pass: heading, detail, figures, the images, the
+/// slider and toggle, the zoom, and the bless command.
+fn render_entry(html: &mut String, entry: &Entry, bless: Option<&str>) {
     let status = entry.status.label();
-    let _ = writeln!(html, "<section class=\"case {}\">", status.to_ascii_lowercase());
+    let _ = writeln!(
+        html,
+        "<section class=\"case {}\" data-name=\"{}\">",
+        status.to_ascii_lowercase(),
+        escape(&entry.name)
+    );
     let _ = writeln!(html, "<h2>{} <span class=\"status\">{status}</span></h2>", escape(&entry.name));
-    let _ = writeln!(html, "<p>{}</p>\n<div class=\"row\">", escape(&entry.detail));
-    for (caption, image) in [("expected", &entry.expected), ("actual", &entry.actual), ("diff", &entry.diff)]
+    let _ = writeln!(html, "<p>{}</p>", escape(&entry.detail));
+    if let Some(figures) = &entry.figures {
+        html.push_str("<table class=\"figures\">");
+        for (label, value) in &figures.rows {
+            let _ = write!(html, "<tr><th>{}</th><td>{}</td></tr>", escape(label), escape(value));
+        }
+        html.push_str("</table>\n");
+    }
+    if let Some(command) = bless {
+        let _ = writeln!(html, "<p>bless this case: <code class=\"bless\">{}</code></p>", escape(command));
+    }
+    html.push_str(
+        "<p><label>zoom <select class=\"zoom\" aria-label=\"zoom\">\
+         <option value=\"0\">fit</option><option>1</option><option>2</option><option>4</option>\
+         <option>8</option><option>16</option></select></label></p>\n<div class=\"row\">",
+    );
+    let diff_caption = match entry.figures.as_ref().map(|f| f.metric) {
+        Some(MetricName::Flip) => "FLIP error map (magma: black none, yellow most)",
+        _ => "diff",
+    };
+    for (caption, image) in
+        [("expected", &entry.expected), ("actual", &entry.actual), (diff_caption, &entry.diff)]
     {
         if let Some(image) = image {
             let _ =
@@ -267,8 +386,26 @@ fn render_entry(html: &mut String, entry: &Entry) {
             img_tag(expected, ""),
             img_tag(actual, "top"),
         );
+        let _ = writeln!(
+            html,
+            "<figure class=\"toggle\" data-expected=\"{}\" data-actual=\"{}\"><figcaption>\
+             <button type=\"button\">toggle</button> showing <b class=\"which\">expected</b></figcaption>{}</figure>",
+            expected.href,
+            actual.href,
+            img_tag(expected, "shown"),
+        );
     }
     html.push_str("</div>\n</section>\n");
+}
+
+/// Quotes `text` for a POSIX shell when it holds anything but safe characters.
+fn shell_quote(text: &str) -> String {
+    let safe = |c: char| c.is_ascii_alphanumeric() || "-_./*,=:@%+".contains(c);
+    if !text.is_empty() && text.chars().all(safe) {
+        text.to_string()
+    } else {
+        format!("'{}'", text.replace('\'', "'\\''"))
+    }
 }
 
 /// An `<img>` scaled up by a whole factor so small goldens are visible, pixels kept sharp.
@@ -277,7 +414,7 @@ fn img_tag(image: &Linked, class: &str) -> String {
     let zoom = (320 / longest).clamp(1, 8);
     let class = if class.is_empty() { String::new() } else { format!(" class=\"{class}\"") };
     format!(
-        "<img{class} src=\"{}\" width=\"{}\" height=\"{}\" alt=\"\">",
+        "<img{class} src=\"{}\" width=\"{}\" height=\"{}\" data-fit=\"{zoom}\" alt=\"\">",
         image.href,
         image.width * zoom,
         image.height * zoom
@@ -329,13 +466,30 @@ const STYLE: &str = "body{font-family:system-ui,sans-serif;margin:1.5em;backgrou
 figure{margin:0}figcaption{font-size:.85em;color:#555}\
 img{image-rendering:pixelated;background:repeating-conic-gradient(#ddd 0 25%,#fff 0 50%) 0 0/16px 16px;\
 border:1px solid #ccc;display:block}.stack{position:relative}\
-.stack .top{position:absolute;left:0;top:0}.flip input{width:100%}";
+.stack .top{position:absolute;left:0;top:0}.flip input{width:100%}\
+.figures{border-collapse:collapse;font-size:.85em;margin:.5em 0}.figures th{text-align:left;font-weight:normal;\
+color:#555;padding-right:1em}code.bless{background:#eee;padding:.1em .4em;user-select:all}\
+.hidden{display:none}";
 
-/// The slider uncovers the actual image over the expected one from the left.
+/// The controls: the slider uncovers the actual image over the expected one
+/// from the left; the toggle swaps one image between expected and actual; the
+/// zoom sets every image of a case to a whole number of screen pixels per
+/// image pixel (`fit` is the page's own choice); "failed only" hides every
+/// case that is not FAILED, and the passed list.
 const SCRIPT: &str = "for(const f of document.querySelectorAll('.flip')){\
 const r=f.querySelector('input'),t=f.querySelector('.top');\
 const u=()=>{t.style.clipPath='inset(0 0 0 '+r.value+'%)';};\
-r.addEventListener('input',u);u();}";
+r.addEventListener('input',u);u();}\
+for(const f of document.querySelectorAll('.toggle')){\
+const b=f.querySelector('button'),i=f.querySelector('img'),w=f.querySelector('.which');\
+b.addEventListener('click',()=>{const a=w.textContent==='expected';\
+i.setAttribute('src',a?f.dataset.actual:f.dataset.expected);w.textContent=a?'actual':'expected';});}\
+for(const c of document.querySelectorAll('.case')){const z=c.querySelector('.zoom');if(!z)continue;\
+z.addEventListener('change',()=>{for(const i of c.querySelectorAll('img')){\
+const k=Number(z.value)||Number(i.dataset.fit);i.width=i.naturalWidth*k;i.height=i.naturalHeight*k;}});}\
+const o=document.getElementById('failed-only');\
+if(o)o.addEventListener('change',()=>{for(const e of document.querySelectorAll('.case:not(.failed),.passed-list'))\
+e.classList.toggle('hidden',o.checked);});";
 
 #[cfg(test)]
 mod tests {
