@@ -16,7 +16,9 @@ pub const TROUBLE: u8 = 2;
 /// Arguments of `gimbal diff`.
 #[derive(Debug, clap::Args)]
 #[command(after_help = "Images are compared as straight RGBA8, as the PNG stores them (16-bit PNGs are \
-rounded to 8 bits first). Pixels with alpha 0 in both images are equal whatever their color bytes.\n\
+rounded to 8 bits first). Pixels with alpha 0 in both images are equal whatever their color bytes \
+(--metric flip reads RGB and ignores alpha, as NVIDIA's reference does).\n\
+Metrics and which to choose: docs/golden-metrics.md.\n\
 Exit status: 0 within tolerance, 1 different, 2 trouble.\n\
 With --json, `psnr` is null when the images are equal (PSNR is infinite).")]
 pub struct DiffArgs {
@@ -30,9 +32,9 @@ pub struct DiffArgs {
     /// (for --metric flip: the magma-coloured FLIP error map).
     #[arg(long, value_name = "DIFF.png")]
     pub out: Option<PathBuf>,
-    /// Print one JSON object: metric, differing_pixels, anti_aliased_pixels, ratio, max_delta,
-    /// mean_delta, psnr, pass, and for flip a `flip` object (mean, weighted_median, first_quartile,
-    /// third_quartile, max).
+    /// Print one JSON object: differing_pixels, ratio, max_delta, mean_delta, psnr, pass; other
+    /// metrics than exact add `metric`, yiq/oklab `anti_aliased_pixels`, flip a `flip` object
+    /// (mean, weighted_median, first_quartile, third_quartile, max).
     #[arg(long)]
     pub json: bool,
     #[command(flatten)]
@@ -98,11 +100,16 @@ fn parse_ratio(text: &str) -> Result<f64, String> {
 }
 
 /// The `--json` object: exactly these keys. `psnr` is `null` for identical images.
+///
+/// For `exact` the keys are unchanged from before the other metrics existed; the
+/// others add `metric`, `anti_aliased_pixels` (yiq, oklab) and `flip`.
 #[derive(Debug, serde::Serialize)]
 struct JsonReport {
-    metric: MetricName,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    metric: Option<MetricName>,
     differing_pixels: u64,
-    anti_aliased_pixels: u64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    anti_aliased_pixels: Option<u64>,
     ratio: f64,
     max_delta: u8,
     mean_delta: f64,
@@ -165,9 +172,12 @@ pub fn run(args: DiffArgs) -> anyhow::Result<ExitCode> {
 
 fn json_report(stats: &DiffStats, tolerance: &Tolerance) -> JsonReport {
     JsonReport {
-        metric: tolerance.metric.name(),
+        metric: Some(tolerance.metric.name()).filter(|name| *name != MetricName::Exact),
         differing_pixels: stats.differing_pixels,
-        anti_aliased_pixels: stats.anti_aliased_pixels,
+        anti_aliased_pixels: match tolerance.metric.name() {
+            MetricName::Yiq | MetricName::Oklab => Some(stats.anti_aliased_pixels),
+            _ => None,
+        },
         ratio: stats.ratio,
         max_delta: stats.max_delta,
         mean_delta: stats.mean_delta,

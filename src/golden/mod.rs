@@ -22,14 +22,21 @@
 //! * An image passes when the count of differing pixels stays within
 //!   [`Tolerance::limit`] (default: zero pixels).
 //!
+//! That is the default metric, [`Metric::Exact`]. [`Tolerance::metric`] can
+//! instead be pixelmatch's perceptual distances, [`Metric::Yiq`] (pixelmatch
+//! 5–7, Playwright) and [`Metric::Oklab`] (pixelmatch 8), which give exactly
+//! pixelmatch's counts ([`pixelmatch`]), or NVIDIA's LDR-ꟻLIP,
+//! [`Metric::Flip`], which passes on its mean or a weighted percentile
+//! ([`flip`]). `docs/golden-metrics.md` says which to choose for which job.
+//!
 //! # Guarding your own renderer
 //!
 //! None of this needs gimbal's renderer. Render your images into a folder,
 //! keep reviewed goldens in another, and run
 //!
 //! ```text
-//! gimbal golden check out/ golden/ [--threshold T] [--max-diff-pixels N | --max-diff-ratio R] [--aa]
-//!                                  [--report golden-report]
+//! gimbal golden check out/ golden/ [--metric exact|yiq|oklab|flip] [--threshold T] [--aa]
+//!                                  [--max-diff-pixels N | --max-diff-ratio R] [--report golden-report]
 //! ```
 //!
 //! It pairs the PNGs by file name, exits 0 when every golden matches and none
