@@ -24,7 +24,8 @@ pub const FLIP_DEFAULT_MAX_MEAN: f64 = 0.05;
 /// FLIP's default observer: 0.7 m from a 0.7 m wide, 3840-pixel monitor,
 /// `0.7 · (3840 / 0.7) · π / 180` ≈ 67.02 pixels per degree (as the reference computes it, in f32).
 pub fn flip_default_pixels_per_degree() -> f64 {
-    let pi = 3.14159265358979f32;
+    // The reference's π literal, 3.14159265358979f, is exactly f32's PI.
+    let pi = std::f32::consts::PI;
     f64::from(0.7f32 * (3840.0f32 / 0.7f32) * (pi / 180.0f32))
 }
 

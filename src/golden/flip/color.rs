@@ -6,6 +6,10 @@
 //! All in f32 with the constants of NVIDIA's reference (NVlabs/flip, BSD-3),
 //! so the error map agrees with it to float rounding.
 
+// The reference's literals, kept digit for digit so they can be checked against it; each
+// rounds to the same f32 as a shorter one would.
+#![allow(clippy::excessive_precision)]
+
 /// D65 white and its reciprocal, as the reference writes them.
 const ILLUMINANT: [f32; 3] = [0.950428545, 1.0, 1.088900371];
 const INV_ILLUMINANT: [f32; 3] = [1.052156925, 1.0, 0.918357670];

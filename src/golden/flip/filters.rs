@@ -6,8 +6,8 @@
 
 use rayon::prelude::*;
 
-/// The reference's π, an f32 literal.
-const PI: f32 = 3.14159265358979;
+/// The reference's π (`3.14159265358979f`) is this f32.
+const PI: f32 = std::f32::consts::PI;
 
 /// FLIP's CSF constants `(a₁, b₁)` per channel Y, Cx, Cz and the second Cz Gaussian `(a₂, b₂)`.
 const A1: [f32; 3] = [1.0, 1.0, 34.1];
