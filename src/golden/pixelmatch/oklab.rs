@@ -148,8 +148,8 @@ fn blend(p: [u8; 4], background: [f64; 3]) -> [f64; 3] {
 /// use gimbal::golden::pixelmatch::oklab::differs;
 /// let black = [0, 0, 0, 255];
 /// let white = [255, 255, 255, 255];
-/// assert!(differs(black, white, 0, 0.99)); // HyAB distance 1
-/// assert!(!differs(black, white, 0, 1.0));
+/// assert!(differs(black, white, 0, 0.999)); // HyAB distance 1 (to table rounding)
+/// assert!(!differs(black, white, 0, 1.001));
 /// assert!(!differs([10, 20, 30, 255], [10, 20, 31, 255], 0, 0.1));
 /// ```
 #[inline]

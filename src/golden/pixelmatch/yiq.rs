@@ -46,15 +46,15 @@ fn luma([dr, dg, db]: [f64; 3]) -> f64 {
 }
 
 /// pixelmatch's `colorDelta`: the weighted squared YIQ difference of `p`
-/// and `q`, negative when `q` is darker... as pixelmatch encodes it: the sign
-/// is minus when the luma difference `p − q` is positive.
+/// and `q`, negative when `q` is darker (the luma difference `p − q` is positive).
 ///
 /// ```
 /// use gimbal::golden::pixelmatch::yiq::color_delta;
 /// let black = [0, 0, 0, 255];
 /// let white = [255, 255, 255, 255];
-/// // Black against white is (almost exactly) the maximum, 35215.
-/// assert!((color_delta(white, black).abs() - 35215.0).abs() < 1.0);
+/// // Black against white: pure luma, 0.5053 · 255² ≈ 32857 (35215 is the most any pair reaches).
+/// assert!((color_delta(white, black).abs() - 0.5053 * 255.0 * 255.0).abs() < 1.0);
+/// assert!(color_delta(white, black) < 0.0); // the second is darker
 /// assert_eq!(color_delta(black, black), 0.0);
 /// ```
 #[inline]
