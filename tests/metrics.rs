@@ -204,3 +204,23 @@ fn scene_golden_metric_errors_name_the_place() {
     let error = scene_with_golden("metric = \"yiq\"").unwrap_err();
     assert!(error.contains("reason"), "{error}");
 }
+
+#[test]
+fn flip_and_counts_are_the_same_on_one_thread() {
+    let expected = RgbaImage::from_fn(96, 64, |x, y| Rgba([(x * 2) as u8, (y * 3) as u8, 90, 255]));
+    let actual = RgbaImage::from_fn(96, 64, |x, y| {
+        let wobble = ((x * 7 + y * 13) % 9) as u8;
+        Rgba([(x * 2) as u8 + wobble, (y * 3) as u8, 90 + wobble / 2, 200 + wobble])
+    });
+    let ppd = FlipRule::default().pixels_per_degree;
+    let run = || {
+        let map = flip::evaluate(&expected, &actual, ppd).unwrap();
+        let yiq = compare(&expected, &actual, &with(Metric::Yiq { threshold: 0.01 })).unwrap();
+        let oklab = compare(&expected, &actual, &with(Metric::Oklab { threshold: 0.01 })).unwrap();
+        (map, yiq, oklab)
+    };
+    let many = run();
+    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap().install(run);
+    assert!(many.0.figures.mean > 0.0 && many.1.differing_pixels > 0 && many.2.differing_pixels > 0);
+    assert_eq!(many, one);
+}
