@@ -64,9 +64,9 @@ fn references_or_skip() -> Option<References> {
             panic!("CI=true but the metric references are missing: {why}; run .ci/deps/metrics.sh")
         }
         Err(why) => {
-            eprintln!(
+            say_skipped(&format!(
                 "SKIPPED metrics_reference: {why}. Run .ci/deps/metrics.sh to install pixelmatch 7/8 and flip-evaluator."
-            );
+            ));
             None
         }
     }
@@ -437,4 +437,11 @@ fn counts_and_flip_means_equal_the_reference_implementations() {
     );
     // The pairs must exercise the thresholds: most settings find differences.
     assert!(nonzero * 2 > compared, "only {nonzero} of {compared} settings found any difference");
+}
+
+/// Prints straight to the process's stderr: the test harness captures
+/// `eprintln!`, and a skip must be seen even when the test "passes".
+fn say_skipped(message: &str) {
+    use std::io::Write as _;
+    let _ = writeln!(std::io::stderr(), "{message}");
 }

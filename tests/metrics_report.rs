@@ -22,9 +22,9 @@ fn chromium() -> Option<PathBuf> {
             panic!("CI=true but chromium is missing; run .ci/deps/metrics.sh")
         }
         None => {
-            eprintln!(
+            say_skipped(&format!(
                 "SKIPPED metrics_report: no `chromium` on PATH (Debian: apt-get install chromium, or .ci/deps/metrics.sh)"
-            );
+            ));
             None
         }
     }
@@ -49,14 +49,14 @@ fn picture(dx: u32) -> RgbaImage {
 /// Runs in the page after it loads, drives the controls and writes what it
 /// saw as JSON into `<pre id="check-results">`.
 const CHECK_SCRIPT: &str = r#"<script>
-window.addEventListener('load', async () => {
+window.addEventListener('load', () => {
+  // After `load` every image has been fetched and decoded, or has failed.
   const r = { broken: [] };
   const images = [...document.images];
   r.images = images.length;
   r.decoded = 0;
   for (const i of images) {
-    try { await i.decode(); if (i.naturalWidth > 0) r.decoded++; else r.broken.push(i.getAttribute('src')); }
-    catch (e) { r.broken.push(i.getAttribute('src')); }
+    if (i.complete && i.naturalWidth > 0) r.decoded++; else r.broken.push(i.getAttribute('src'));
   }
   const c = document.querySelector('.case.failed[data-name="moved"]');
   const range = c.querySelector('.flip input'), top = c.querySelector('.flip .top');
@@ -166,4 +166,11 @@ fn report_images_decode_and_controls_work_in_chromium() {
     assert!(blessed.status.success(), "{}", String::from_utf8_lossy(&blessed.stderr));
     assert_eq!(load_png(&golden.join("moved.png")).unwrap(), picture(3));
     assert_eq!(load_png(&golden.join("noisy.png")).unwrap(), picture(0));
+}
+
+/// Prints straight to the process's stderr: the test harness captures
+/// `eprintln!`, and a skip must be seen even when the test "passes".
+fn say_skipped(message: &str) {
+    use std::io::Write as _;
+    let _ = writeln!(std::io::stderr(), "{message}");
 }
