@@ -22,9 +22,9 @@ fn chromium() -> Option<PathBuf> {
             panic!("CI=true but chromium is missing; run .ci/deps/metrics.sh")
         }
         None => {
-            say_skipped(&format!(
-                "SKIPPED metrics_report: no `chromium` on PATH (Debian: apt-get install chromium, or .ci/deps/metrics.sh)"
-            ));
+            say_skipped(
+                "SKIPPED metrics_report: no `chromium` on PATH (Debian: apt-get install chromium, or .ci/deps/metrics.sh)",
+            );
             None
         }
     }
