@@ -13,7 +13,7 @@
 use std::path::{Path, PathBuf};
 
 use gimbal::camera::Camera;
-use gimbal::golden::{Limit, Tolerance, compare, diff_image, load_png};
+use gimbal::golden::{Limit, Metric, Tolerance, compare, diff_image, load_png};
 use gimbal::light::Lighting;
 use gimbal::mesh::{LoadOptions, Mesh};
 use gimbal::pipeline::{Options, Wireframe, render_frame};
@@ -189,8 +189,20 @@ pub fn png_diff(data: &[u8]) -> Result<(), String> {
     }
     let expected = load_png(&expected_path).map_err(|e| e.to_string())?;
     let actual = load_png(&actual_path).map_err(|e| e.to_string())?;
-    let tolerance =
-        Tolerance { threshold: *threshold, limit: Limit::MaxPixels(0), ignore_anti_aliasing: flags & 1 == 1 };
+    // Bits 1–2 of the flags pick the metric, so one input covers the exact,
+    // pixelmatch-7 and pixelmatch-8 paths (FLIP's filters are too slow for the fuzzer's 1 s).
+    let perceptual = f64::from(*threshold) / 255.0;
+    let metric = match (flags >> 1) & 3 {
+        1 => Metric::Yiq { threshold: perceptual },
+        2 => Metric::Oklab { threshold: perceptual },
+        _ => Metric::Exact,
+    };
+    let tolerance = Tolerance {
+        threshold: *threshold,
+        limit: Limit::MaxPixels(0),
+        ignore_anti_aliasing: flags & 1 == 1,
+        metric,
+    };
     let stats = compare(&expected, &actual, &tolerance).map_err(|e| format!("{e:?}"))?;
     let image = diff_image(&expected, &actual, &tolerance).map_err(|e| format!("{e:?}"))?;
     assert_eq!(image.dimensions(), (stats.width, stats.height), "the diff image has the compared size");

@@ -22,14 +22,21 @@
 //! * An image passes when the count of differing pixels stays within
 //!   [`Tolerance::limit`] (default: zero pixels).
 //!
+//! That is the default metric, [`Metric::Exact`]. [`Tolerance::metric`] can
+//! instead be pixelmatch's perceptual distances, [`Metric::Yiq`] (pixelmatch
+//! 5–7, Playwright) and [`Metric::Oklab`] (pixelmatch 8), which give exactly
+//! pixelmatch's counts ([`pixelmatch`]), or NVIDIA's LDR-ꟻLIP,
+//! [`Metric::Flip`], which passes on its mean or a weighted percentile
+//! ([`flip`]). `docs/golden-metrics.md` says which to choose for which job.
+//!
 //! # Guarding your own renderer
 //!
 //! None of this needs gimbal's renderer. Render your images into a folder,
 //! keep reviewed goldens in another, and run
 //!
 //! ```text
-//! gimbal golden check out/ golden/ [--threshold T] [--max-diff-pixels N | --max-diff-ratio R] [--aa]
-//!                                  [--report golden-report]
+//! gimbal golden check out/ golden/ [--metric exact|yiq|oklab|flip] [--threshold T] [--aa]
+//!                                  [--max-diff-pixels N | --max-diff-ratio R] [--report golden-report]
 //! ```
 //!
 //! It pairs the PNGs by file name, exits 0 when every golden matches and none
@@ -62,8 +69,11 @@ pub mod bless;
 pub mod diff;
 pub mod diff_image;
 pub mod dirs;
+pub mod flip;
 pub mod image_io;
+pub mod metric;
 pub mod name;
+pub mod pixelmatch;
 pub mod report;
 pub mod suite;
 pub mod tolerance;
@@ -72,8 +82,10 @@ pub use bless::{BlessError, BlessMode, bless, write_new_golden};
 pub use diff::{DiffStats, SizeMismatch, compare};
 pub use diff_image::diff_image;
 pub use dirs::{DirError, DirPairing, PairedFile, pair_dirs};
+pub use flip::{FlipFigures, FlipMap};
 pub use image_io::{ImageError, encode_png, load_png, straight_rgba_from_pixmap};
+pub use metric::{FlipPass, FlipRule, Metric, MetricChoice, MetricError, MetricName};
 pub use name::{CaseName, NameError};
-pub use report::{CaseStatus, Report, ReportCase, ReportError};
+pub use report::{CaseFigures, CaseStatus, Report, ReportCase, ReportError};
 pub use suite::{CaseOutcome, GoldenSuite, SuiteFailure, Summary};
 pub use tolerance::{Limit, Tolerance, ToleranceError};
