@@ -34,3 +34,4 @@ pub mod raster;
 pub mod scene;
 pub mod texture;
 pub mod transform;
+pub mod vector;

@@ -8,6 +8,7 @@ mod golden_scenes;
 mod matrix;
 mod render;
 mod values;
+mod vector_out;
 mod view;
 
 use std::process::ExitCode;

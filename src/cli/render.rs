@@ -41,6 +41,10 @@ pub struct RenderArgs {
     #[arg(short, long, value_name = "OUT.png")]
     pub output: Option<PathBuf>,
 
+    /// Output format: png, svg or pdf (default: the -o extension's, else png).
+    #[arg(long, value_name = "FORMAT", value_parser = super::vector_out::output_format)]
+    pub format: Option<super::vector_out::OutputFormat>,
+
     /// Draw the mesh's edges over the shaded surface.
     #[arg(long)]
     pub wireframe: bool,
@@ -135,10 +139,16 @@ pub fn run(args: RenderArgs, matches: &clap::ArgMatches) -> anyhow::Result<ExitC
                 args.input.display()
             );
         }
+        if let Some(format) = super::vector_out::vector_format(&args) {
+            return super::vector_out::render_scene(&args, &given, format);
+        }
         render_scene(&args, &given)
     } else {
         if let Some(flag) = ["frames", "gif", "apng", "sheet", "range"].iter().find(|id| given(id)) {
             bail!("--{flag} needs an animated scene (.toml); {} is a mesh", args.input.display());
+        }
+        if let Some(format) = super::vector_out::vector_format(&args) {
+            return super::vector_out::render_mesh(&args, format);
         }
         render_mesh(&args)
     }
@@ -148,7 +158,7 @@ fn output_path(args: &RenderArgs) -> anyhow::Result<&Path> {
     args.output.as_deref().context("no output: give -o OUT.png")
 }
 
-fn overlay_options(args: &RenderArgs, items: Vec<usize>) -> Options {
+pub(super) fn overlay_options(args: &RenderArgs, items: Vec<usize>) -> Options {
     let draw_lines = args.wireframe || args.wireframe_only;
     let edges = if args.feature_edges {
         EdgeSelection::Feature { crease_angle: EdgeSelection::DEFAULT_CREASE_ANGLE }
@@ -196,18 +206,21 @@ fn draw_mesh_figure(args: &RenderArgs, frame: &Frame, rendered: &mut Rendered) -
         draw_grid(color, Some(depth), &projector, &grid, &style)?;
     }
     if args.axes {
-        // Far enough out that each arrow's head clears the mesh around the origin.
-        let reach = bounds.min.abs().max(bounds.max.abs()).max_element() * 1.25;
-        let length = if reach > 0.0 && reach.is_finite() { reach } else { 1.0 };
-        draw_axes(color, Some(depth), &projector, &Axes { length, ..Axes::default() })?;
+        draw_axes(color, Some(depth), &projector, &Axes { length: axes_length(&bounds), ..Axes::default() })?;
     }
     Ok(())
+}
+
+/// `--axes` length: far enough out that each arrow's head clears the mesh around the origin.
+pub(super) fn axes_length(bounds: &Bounds) -> f32 {
+    let reach = bounds.min.abs().max(bounds.max.abs()).max_element() * 1.25;
+    if reach > 0.0 && reach.is_finite() { reach } else { 1.0 }
 }
 
 /// A grid on the plane of the mesh's lowest point, with a power-of-ten
 /// spacing that gives 2 to 20 cells across the mesh's largest side, in the
 /// scene `[grid]`'s default grey `#b4b4b4`.
-fn ground_grid(bounds: &Bounds) -> (Grid, LineStyle) {
+pub(super) fn ground_grid(bounds: &Bounds) -> (Grid, LineStyle) {
     let side = bounds.largest_side();
     let mut spacing = 1.0_f32;
     // Bounded loops: a finite positive side reaches the range within ~80 steps each way.
@@ -255,7 +268,8 @@ fn write_outputs(args: &RenderArgs, output: &Path, rendered: &Rendered) -> anyho
     Ok(())
 }
 
-fn render_scene(args: &RenderArgs, given: &dyn Fn(&str) -> bool) -> anyhow::Result<ExitCode> {
+/// Loads the scene with the output flags the user typed (size, samples, background, culling) applied.
+pub(super) fn load_scene(args: &RenderArgs, given: &dyn Fn(&str) -> bool) -> anyhow::Result<Scene> {
     let mut scene = Scene::load(&args.input)?;
     let mut settings = *scene.settings();
     if given("size") {
@@ -271,7 +285,11 @@ fn render_scene(args: &RenderArgs, given: &dyn Fn(&str) -> bool) -> anyhow::Resu
         settings.cull = args.view.cull;
     }
     scene.set_settings(settings);
+    Ok(scene)
+}
 
+fn render_scene(args: &RenderArgs, given: &dyn Fn(&str) -> bool) -> anyhow::Result<ExitCode> {
+    let scene = load_scene(args, given)?;
     let range = match &args.range {
         Some(text) => parse_range(text)?,
         None => 0..scene.frame_count(),

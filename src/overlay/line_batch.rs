@@ -21,11 +21,11 @@ pub(crate) const PIECE_LENGTH: f32 = 1.0;
 const MAX_PIECES: f32 = 1_048_576.0;
 
 /// Dash length of hidden lines, in line widths, and its floor in pixels.
-const DASH_ON_WIDTHS: f32 = 4.0;
-const DASH_ON_MIN: f32 = 3.0;
+pub(crate) const DASH_ON_WIDTHS: f32 = 4.0;
+pub(crate) const DASH_ON_MIN: f32 = 3.0;
 /// Gap between dashes, in line widths, and its floor in pixels.
-const DASH_OFF_WIDTHS: f32 = 3.0;
-const DASH_OFF_MIN: f32 = 2.0;
+pub(crate) const DASH_OFF_WIDTHS: f32 = 3.0;
+pub(crate) const DASH_OFF_MIN: f32 = 2.0;
 
 /// Segments waiting to be stroked, sorted into visible and hidden.
 pub(crate) struct LineBatch<'a> {

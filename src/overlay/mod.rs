@@ -34,11 +34,11 @@
 //! ```
 
 mod clip;
-mod edges;
+pub(crate) mod edges;
 mod error;
-mod line_batch;
+pub(crate) mod line_batch;
 mod occlusion;
-mod primitives;
+pub(crate) mod primitives;
 mod projector;
 mod style;
 mod wireframe;

@@ -14,11 +14,11 @@ use crate::color::LinearRgba;
 use crate::raster::DepthBuffer;
 
 /// Arrowhead length in line widths, its floor in pixels, and its cap as a share of the projected arrow.
-const HEAD_LENGTH_WIDTHS: f32 = 5.0;
-const HEAD_LENGTH_MIN: f32 = 8.0;
-const HEAD_LENGTH_MAX_SHARE: f32 = 0.5;
+pub(crate) const HEAD_LENGTH_WIDTHS: f32 = 5.0;
+pub(crate) const HEAD_LENGTH_MIN: f32 = 8.0;
+pub(crate) const HEAD_LENGTH_MAX_SHARE: f32 = 0.5;
 /// Arrowhead half-width over its length.
-const HEAD_HALF_WIDTH_RATIO: f32 = 0.4;
+pub(crate) const HEAD_HALF_WIDTH_RATIO: f32 = 0.4;
 /// The most cells a grid may have along one side.
 pub const MAX_GRID_CELLS: u32 = 4096;
 
@@ -228,7 +228,7 @@ impl Grid {
     }
 
     /// Checks the vectors are finite and the cell counts in range.
-    fn validate(&self) -> Result<(), OverlayError> {
+    pub(crate) fn validate(&self) -> Result<(), OverlayError> {
         finite("grid corner", self.corner)?;
         finite("grid step_u", self.step_u)?;
         finite("grid step_v", self.step_v)?;

@@ -42,15 +42,15 @@
 //! ```
 
 mod bin;
-mod clip;
+pub(crate) mod clip;
 pub mod coverage;
 pub mod depth_image;
 mod grid;
 mod lanes;
-mod lights;
+pub(crate) mod lights;
 pub mod painter;
 mod pool;
-mod prepare;
+pub(crate) mod prepare;
 mod resolve;
 pub mod settings;
 mod setup;

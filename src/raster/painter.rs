@@ -151,7 +151,7 @@ fn fill_background(pixmap: &mut Pixmap, background: Background) {
 }
 
 /// The material of each triangle: its part's, else the default one.
-fn part_materials(mesh: &Mesh) -> impl Iterator<Item = Option<&Material>> {
+pub(crate) fn part_materials(mesh: &Mesh) -> impl Iterator<Item = Option<&Material>> {
     let mut parts = mesh.parts.iter().peekable();
     (0..mesh.triangle_count() as u32).map(move |triangle| {
         // Parts are in order: skip those that end at or before this triangle.
@@ -231,7 +231,7 @@ fn mark_shared_edges(fills: &mut [Fill], half_edges: &mut [HalfEdge], first: usi
 /// screen-space signed area times `w₀w₁w₂` (positive counter-clockwise, +y up),
 /// i.e. which side of the triangle's plane the eye is on. `None` for an edge-on
 /// (zero) or non-finite determinant: nothing to fill.
-fn faces_viewer(clip: [Vec4; 3], mirrored: bool) -> Option<bool> {
+pub(crate) fn faces_viewer(clip: [Vec4; 3], mirrored: bool) -> Option<bool> {
     let [a, b, c] = clip.map(|c| Vec3::new(c.x, c.y, c.w));
     let det = a.dot(b.cross(c));
     if det == 0.0 || !det.is_finite() {
@@ -287,7 +287,7 @@ fn clip_to_screen(
 }
 
 /// The triangle's one color, linear RGB (see the module docs for the modes).
-fn face_color(
+pub(crate) fn face_color(
     item: &DrawItem,
     material: &Material,
     world: [Vec3; 3],

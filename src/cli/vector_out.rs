@@ -1,0 +1,128 @@
+//! `gimbal render … -o fig.svg | fig.pdf`: the vector figure of a mesh or of one scene frame.
+
+use std::path::Path;
+use std::process::ExitCode;
+
+use anyhow::{Context, bail};
+use glam::Mat4;
+
+use gimbal::atomic_write::write_atomically;
+use gimbal::mesh::{LoadOptions, Mesh};
+use gimbal::overlay::Axes;
+use gimbal::scene::overlays::OverlayShape;
+use gimbal::scene::parse_range;
+use gimbal::vector::{self, Drawing, Figure};
+
+use super::render::{RenderArgs, axes_length, ground_grid, load_scene, overlay_options};
+
+/// What `-o` writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OutputFormat {
+    /// A raster image (the z-buffer or painter's pixels).
+    Png,
+    /// An SVG document.
+    Svg,
+    /// A one-page PDF.
+    Pdf,
+}
+
+/// `--format`'s parser.
+pub fn output_format(text: &str) -> Result<OutputFormat, String> {
+    match text {
+        "png" => Ok(OutputFormat::Png),
+        "svg" => Ok(OutputFormat::Svg),
+        "pdf" => Ok(OutputFormat::Pdf),
+        _ => Err(format!("expected png, svg or pdf, got `{text}`")),
+    }
+}
+
+/// The vector format `-o` asks for (`--format`, else the extension), `None` for PNG.
+pub fn vector_format(args: &RenderArgs) -> Option<OutputFormat> {
+    let by_extension = || {
+        let extension = args.output.as_deref()?.extension()?.to_str()?.to_ascii_lowercase();
+        output_format(&extension).ok()
+    };
+    args.format.or_else(by_extension).filter(|f| *f != OutputFormat::Png)
+}
+
+/// Refuses the flags that only make sense for pixels.
+fn check_flags(args: &RenderArgs) -> anyhow::Result<&Path> {
+    let output = args.output.as_deref().context("no output: give -o FIG.svg or -o FIG.pdf")?;
+    let pixel_only = [
+        ("--depth-out", args.depth_out.is_some()),
+        ("--frames", args.frames.is_some()),
+        ("--gif", args.gif.is_some()),
+        ("--apng", args.apng.is_some()),
+        ("--sheet", args.sheet.is_some()),
+        ("--raster painter", args.raster != gimbal::pipeline::Raster::ZBuffer),
+    ];
+    if let Some((flag, _)) = pixel_only.iter().find(|(_, given)| *given) {
+        bail!(
+            "{flag} makes pixels; {} is a vector figure (exact visibility): render it separately with -o OUT.png",
+            output.display()
+        );
+    }
+    Ok(output)
+}
+
+/// Writes the figure in `format`, atomically.
+fn write(figure: &Figure, format: OutputFormat, output: &Path) -> anyhow::Result<()> {
+    let bytes = match format {
+        OutputFormat::Svg => vector::svg::to_svg(figure).into_bytes(),
+        OutputFormat::Pdf => vector::pdf::to_pdf(figure),
+        OutputFormat::Png => bail!("{} is a PNG: the raster path writes it", output.display()),
+    };
+    write_atomically(output, &bytes)?;
+    Ok(())
+}
+
+/// A mesh's figure, with `--wireframe`, `--axes` and `--grid` as for a PNG.
+pub fn render_mesh(args: &RenderArgs, format: OutputFormat) -> anyhow::Result<ExitCode> {
+    let output = check_flags(args)?;
+    let (mesh, report) = Mesh::load_obj_with(&args.input, &LoadOptions::default())?;
+    for warning in &report.warnings {
+        eprintln!("warning: {warning}");
+    }
+    let frame = args.view.frame(&mesh)?;
+    let options = overlay_options(args, vec![0]);
+    let mut overlays = Vec::new();
+    if let (Some(bounds), Some(item)) = (mesh.bounds(), frame.items.first()) {
+        let bounds = bounds.transformed(&item.model);
+        if args.grid {
+            let (grid, style) = ground_grid(&bounds);
+            overlays.push((Mat4::IDENTITY, OverlayShape::Grid { grid, style }));
+        }
+        if args.axes {
+            let axes = Axes { length: axes_length(&bounds), ..Axes::default() };
+            overlays.push((Mat4::IDENTITY, OverlayShape::Axes(axes)));
+        }
+    }
+    let drawing = Drawing {
+        frame,
+        surfaces: options.surfaces,
+        wireframes: options.wireframe.into_iter().collect(),
+        overlays,
+    };
+    let figure = args.view.thread_pool()?.install(|| vector::draw(&drawing))?;
+    write(&figure, format, output)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// One frame of a scene (the first of `--range`, else frame 0).
+pub fn render_scene(
+    args: &RenderArgs,
+    given: &dyn Fn(&str) -> bool,
+    format: OutputFormat,
+) -> anyhow::Result<ExitCode> {
+    let output = check_flags(args)?;
+    let scene = load_scene(args, given)?;
+    let index = match &args.range {
+        Some(text) => parse_range(text)?.start,
+        None => 0,
+    };
+    gimbal::scene::check_range(&(index..index + 1), scene.frame_count())?;
+    let options = overlay_options(args, (0..scene.drawn_object_count()).collect());
+    let figure = args.view.thread_pool()?.install(|| vector::draw_scene(&scene, index, &options))?;
+    write(&figure, format, output)?;
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,28 @@
+//! Why a vector figure could not be made.
+
+use crate::overlay::OverlayError;
+use crate::raster::RenderError;
+use crate::scene::SceneError;
+
+/// Why a vector figure could not be made or written.
+#[derive(Debug, thiserror::Error)]
+pub enum VectorError {
+    /// More faces than exact visibility is allowed to take on.
+    #[error(
+        "more than {max} faces after culling: too many for a vector figure (exact visibility would take \
+         too long and the file would be huge); render a PNG instead (-o fig.png)"
+    )]
+    TooManyFaces {
+        /// The limit, [`MAX_FACES`](super::MAX_FACES).
+        max: usize,
+    },
+    /// The frame itself is invalid (image size, mesh).
+    #[error(transparent)]
+    Render(#[from] RenderError),
+    /// An overlay is invalid (width, color, grid, matrix).
+    #[error(transparent)]
+    Overlay(#[from] OverlayError),
+    /// The scene could not build the frame.
+    #[error(transparent)]
+    Scene(#[from] Box<SceneError>),
+}

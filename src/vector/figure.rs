@@ -1,0 +1,122 @@
+//! What a vector figure is made of: filled regions and stroked polylines in
+//! pixel coordinates (x right, y down, the image's top-left corner at 0, 0),
+//! painted in order. The writers ([`super::svg`], [`super::pdf`]) only format this.
+
+use glam::DVec2;
+
+use crate::color::{LinearRgba, linear_to_srgb8};
+
+/// An sRGB color with opacity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Paint {
+    /// sRGB-encoded red, green, blue.
+    pub rgb: [u8; 3],
+    /// Opacity, 0 transparent to 255 opaque.
+    pub alpha: u8,
+}
+
+impl Paint {
+    /// A linear color with straight alpha, encoded with gimbal's one sRGB transfer function.
+    pub fn from_linear(color: LinearRgba) -> Self {
+        let alpha = (color.alpha.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+        Self { rgb: color.rgb.to_array().map(linear_to_srgb8), alpha }
+    }
+}
+
+/// One thing drawn.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Shape {
+    /// A region: closed contours, filled with the non-zero rule (holes run the
+    /// other way round from their outline).
+    Fill {
+        /// Color and opacity.
+        paint: Paint,
+        /// Closed contours (the last corner joins the first).
+        contours: Vec<Vec<DVec2>>,
+    },
+    /// Opaque regions that tile the visible surfaces. First every region's
+    /// seam band (a pixel-wide band along the edges it shares with other
+    /// regions, inside the silhouette) is filled in its color, then the
+    /// regions are filled over them: each fill's anti-aliased edge then blends
+    /// over a neighbour's color rather than the background, so two fills that
+    /// meet leave no hairline seam, and every edge stays where the fills put it.
+    Surfaces {
+        /// Each region's paint (opaque), contours and seam band.
+        regions: Vec<Region>,
+    },
+    /// Open polylines stroked with round caps and joins, or dashed with butt caps.
+    Stroke {
+        /// Color and opacity.
+        paint: Paint,
+        /// Line width in pixels.
+        width: f64,
+        /// `[on, off]` dash lengths in pixels; `None` for a solid line.
+        dash: Option<[f64; 2]>,
+        /// Each at least two points.
+        polylines: Vec<Vec<DVec2>>,
+    },
+}
+
+/// One region of [`Shape::Surfaces`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Region {
+    /// Color (opaque).
+    pub paint: Paint,
+    /// Closed contours, filled with the non-zero rule.
+    pub contours: Vec<Vec<DVec2>>,
+    /// The band along the parts of its outline shared with other regions
+    /// (closed contours, non-zero rule), drawn under all the fills.
+    pub seams: Vec<Vec<DVec2>>,
+}
+
+/// A whole figure.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Figure {
+    /// Width in pixels (CSS pixels in SVG, points in PDF).
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// The page's color under everything; `None` for a transparent figure.
+    pub background: Option<Paint>,
+    /// Drawn first to last.
+    pub shapes: Vec<Shape>,
+}
+
+impl Figure {
+    /// How many filled regions the figure has (a cube seen from a corner: three),
+    /// counting each region of [`Shape::Surfaces`] and each [`Shape::Fill`].
+    pub fn fill_count(&self) -> usize {
+        self.shapes
+            .iter()
+            .map(|s| match s {
+                Shape::Fill { .. } => 1,
+                Shape::Surfaces { regions, .. } => regions.len(),
+                Shape::Stroke { .. } => 0,
+            })
+            .sum()
+    }
+}
+
+/// Builds a stroke's polylines from runs, joining a run to the previous one when it starts where that ended.
+#[derive(Debug, Default)]
+pub(crate) struct PolylineBuilder {
+    polylines: Vec<Vec<DVec2>>,
+}
+
+impl PolylineBuilder {
+    /// Adds the segment `a`–`b`.
+    pub(crate) fn add(&mut self, a: DVec2, b: DVec2) {
+        if a == b {
+            return;
+        }
+        match self.polylines.last_mut() {
+            Some(line) if line.last() == Some(&a) => line.push(b),
+            _ => self.polylines.push(vec![a, b]),
+        }
+    }
+
+    /// The polylines gathered.
+    pub(crate) fn finish(self) -> Vec<Vec<DVec2>> {
+        self.polylines
+    }
+}

@@ -1,0 +1,210 @@
+//! Which parts of the regions' outlines are interior (shared with another
+//! region) rather than on the silhouette.
+//!
+//! Two anti-aliased fills that meet at an edge each cover the edge pixel
+//! partly, and the background shows through both: a hairline seam. A band
+//! along the interior edges, filled in the regions' colors *under* the fills,
+//! closes it: each fill then blends over a neighbour's color instead of the
+//! background, and the fills still set every edge where their anti-aliasing
+//! puts it. The band stays half its width away from the silhouette, so the
+//! outline's anti-aliasing is the fills' alone (where an interior edge meets
+//! the outline, the last half pixel of its seam is left as it was).
+//!
+//! Everything runs on the integer grid: an outline edge is split at the ends
+//! of the silhouette edges that lie along it (within two grid units, 1/128
+//! pixel), and only the rest is interior.
+
+use std::collections::HashMap;
+
+use glam::DVec2;
+use i_overlay::core::fill_rule::FillRule;
+use i_overlay::core::overlay::{Overlay, ShapeType};
+use i_overlay::core::overlay_rule::OverlayRule;
+use i_overlay::i_float::int::point::IntPoint;
+use i_overlay::i_shape::int::shape::{IntContour, IntShapes};
+
+use super::visibility::GRID;
+
+/// Side of a bin of silhouette edges, in grid units (16 pixels).
+const CELL: i64 = 16 * 256;
+
+/// How far (grid units) a silhouette edge may lie from a region's edge and
+/// still be on it: the boolean snaps the crossings it makes to the grid, so
+/// the union can bend an edge by a unit where another region's corner lies on it.
+const ON_LINE: f64 = 2.0;
+
+type Point = (i64, i64);
+
+fn point(p: &IntPoint<i32>) -> Point {
+    (i64::from(p.x), i64::from(p.y))
+}
+
+/// The closed edges of some shapes.
+fn edges(shapes: &IntShapes<i32>) -> impl Iterator<Item = (Point, Point)> + '_ {
+    shapes.iter().flatten().flat_map(|contour| {
+        (0..contour.len()).map(move |i| (point(&contour[i]), point(&contour[(i + 1) % contour.len()])))
+    })
+}
+
+/// The bins a segment's bounding box covers.
+fn cells(a: Point, b: Point) -> impl Iterator<Item = (i64, i64)> {
+    let (x0, x1) = (a.0.min(b.0).div_euclid(CELL), a.0.max(b.0).div_euclid(CELL));
+    let (y0, y1) = (a.1.min(b.1).div_euclid(CELL), a.1.max(b.1).div_euclid(CELL));
+    (y0..=y1).flat_map(move |y| (x0..=x1).map(move |x| (x, y)))
+}
+
+/// The rectangle `half` grid units either side of `a`–`b`, counter-clockwise
+/// (positive area, as every contour given to the booleans); `None` for a point.
+fn quad(a: DVec2, b: DVec2, half: f64) -> Option<IntContour<i32>> {
+    let along = b - a;
+    let length = along.length();
+    if length == 0.0 {
+        return None;
+    }
+    let across = along.perp() * (half / length);
+    let corners = [a - across, b - across, b + across, a + across];
+    Some(corners.iter().map(|p| IntPoint::new(p.x.round() as i32, p.y.round() as i32)).collect())
+}
+
+/// The silhouette's edges, binned.
+pub(crate) struct Silhouette {
+    bins: HashMap<(i64, i64), Vec<(Point, Point)>>,
+}
+
+impl Silhouette {
+    pub(crate) fn new(shapes: &IntShapes<i32>) -> Self {
+        let mut bins: HashMap<(i64, i64), Vec<(Point, Point)>> = HashMap::new();
+        for (a, b) in edges(shapes) {
+            for cell in cells(a, b) {
+                bins.entry(cell).or_default().push((a, b));
+            }
+        }
+        Self { bins }
+    }
+
+    /// The band `width` pixels wide along a region's interior edges, minus a
+    /// band as wide along the silhouette (so no seam fill reaches the outline,
+    /// whose anti-aliasing stays the fills' own): contours in pixels.
+    pub(crate) fn seam_band(&self, region: &IntShapes<i32>, width: f64) -> Vec<Vec<DVec2>> {
+        let half = width * 0.5 * GRID;
+        let interior = self.interior_grid(region);
+        let quads: Vec<IntContour<i32>> = interior.iter().filter_map(|&(a, b)| quad(a, b, half)).collect();
+        if quads.is_empty() {
+            return Vec::new();
+        }
+        let (mut lo, mut hi) = (interior[0].0, interior[0].0);
+        for &(a, b) in &interior {
+            (lo, hi) = (lo.min(a).min(b), hi.max(a).max(b));
+        }
+        let reach = half.ceil() as i64 + 1;
+        let (lo, hi) =
+            ((lo.x as i64 - reach, lo.y as i64 - reach), (hi.x as i64 + reach, hi.y as i64 + reach));
+        let mut near: Vec<(Point, Point)> =
+            cells(lo, hi).flat_map(|c| self.bins.get(&c).into_iter().flatten().copied()).collect();
+        near.sort_unstable();
+        near.dedup();
+        let strips: Vec<IntContour<i32>> = near
+            .iter()
+            .filter_map(|&(a, b)| {
+                quad(DVec2::new(a.0 as f64, a.1 as f64), DVec2::new(b.0 as f64, b.1 as f64), half)
+            })
+            .collect();
+        let capacity = 4 * (quads.len() + strips.len());
+        let mut overlay = Overlay::new(capacity);
+        overlay.add_source(&quads, ShapeType::Subject);
+        overlay.add_source(&strips, ShapeType::Clip);
+        let band = overlay.overlay(OverlayRule::Difference, FillRule::NonZero);
+        band.iter()
+            .flatten()
+            .map(|c| c.iter().map(|p| DVec2::new(f64::from(p.x), f64::from(p.y)) / GRID).collect())
+            .collect()
+    }
+
+    /// The parameter intervals of `p`–`q` that lie on the silhouette, unsorted.
+    fn on_silhouette(&self, p: Point, q: Point) -> Vec<(f64, f64)> {
+        let d = (q.0 - p.0, q.1 - p.1);
+        let length2 = (d.0 * d.0 + d.1 * d.1) as f64;
+        let slack = ON_LINE * length2.sqrt();
+        let near_line = |r: Point| ((d.0 * (r.1 - p.1) - d.1 * (r.0 - p.0)) as f64).abs() <= slack;
+        let along = |r: Point| ((r.0 - p.0) * d.0 + (r.1 - p.1) * d.1) as f64 / length2;
+        let mut out = Vec::new();
+        for cell in cells(p, q) {
+            for &(a, b) in self.bins.get(&cell).into_iter().flatten() {
+                if near_line(a) && near_line(b) {
+                    let (ta, tb) = (along(a), along(b));
+                    let (lo, hi) = (ta.min(tb).max(0.0), ta.max(tb).min(1.0));
+                    if hi > lo {
+                        out.push((lo, hi));
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// The interior parts of a region's outline edges, in pixels.
+    #[cfg(test)]
+    fn interior(&self, region: &IntShapes<i32>) -> Vec<[DVec2; 2]> {
+        self.interior_grid(region).into_iter().map(|(a, b)| [a / GRID, b / GRID]).collect()
+    }
+
+    /// The interior parts of a region's outline edges, in grid units.
+    fn interior_grid(&self, region: &IntShapes<i32>) -> Vec<(DVec2, DVec2)> {
+        let mut out = Vec::new();
+        for (p, q) in edges(region) {
+            if p == q {
+                continue;
+            }
+            let mut covered = self.on_silhouette(p, q);
+            covered.sort_by(|x, y| x.0.total_cmp(&y.0));
+            let at =
+                |t: f64| DVec2::new(p.0 as f64 + (q.0 - p.0) as f64 * t, p.1 as f64 + (q.1 - p.1) as f64 * t);
+            let mut done = 0.0;
+            for (lo, hi) in covered {
+                if lo > done {
+                    out.push((at(done), at(lo)));
+                }
+                done = f64::max(done, hi);
+            }
+            if done < 1.0 {
+                out.push((at(done), at(1.0)));
+            }
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square(x0: i32, y0: i32, side: i32) -> Vec<IntPoint<i32>> {
+        [(x0, y0), (x0 + side, y0), (x0 + side, y0 + side), (x0, y0 + side)]
+            .map(|(x, y)| IntPoint::new(x, y))
+            .to_vec()
+    }
+
+    #[test]
+    fn only_the_shared_edge_of_two_squares_is_interior() {
+        let (left, right) = (vec![vec![square(0, 0, 256)]], vec![vec![square(256, 0, 256)]]);
+        // Their union: one rectangle, with a corner at each end of the shared edge.
+        let outline = [(0, 0), (256, 0), (512, 0), (512, 256), (256, 256), (0, 256)];
+        let union = vec![vec![outline.map(|(x, y)| IntPoint::new(x, y)).to_vec()]];
+        let silhouette = Silhouette::new(&union);
+        assert_eq!(silhouette.interior(&left), vec![[DVec2::new(1.0, 0.0), DVec2::new(1.0, 1.0)]]);
+        assert_eq!(silhouette.interior(&right), vec![[DVec2::new(1.0, 1.0), DVec2::new(1.0, 0.0)]]);
+    }
+
+    #[test]
+    fn a_partly_shared_edge_keeps_only_its_inner_part() {
+        // A 2×1 rectangle whose top edge is half covered by a 1×1 square above its left half:
+        // the covered half is interior, the right half is on the silhouette.
+        let wide = vec![vec![
+            [(0, 256), (512, 256), (512, 512), (0, 512)].map(|(x, y)| IntPoint::new(x, y)).to_vec(),
+        ]];
+        let union = [(0, 0), (256, 0), (256, 256), (512, 256), (512, 512), (0, 512)];
+        let silhouette = Silhouette::new(&vec![vec![union.map(|(x, y)| IntPoint::new(x, y)).to_vec()]]);
+        let inner = silhouette.interior(&wide);
+        assert_eq!(inner, vec![[DVec2::new(0.0, 1.0), DVec2::new(1.0, 1.0)]]);
+    }
+}
