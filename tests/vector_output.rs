@@ -525,7 +525,7 @@ fn too_many_faces_are_refused_quickly_with_a_hint() {
     };
     let start = Instant::now();
     let error = draw(&Drawing::surfaces(frame)).unwrap_err();
-    assert!(matches!(error, VectorError::TooManyFaces { max: 50_000 }), "{error}");
+    assert!(matches!(error, VectorError::TooManyFaces { max: gimbal::vector::MAX_FACES }), "{error}");
     assert!(error.to_string().contains("PNG"), "{error}");
     assert!(start.elapsed().as_secs_f64() < 2.0, "refused in {:?}", start.elapsed());
 }

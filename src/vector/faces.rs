@@ -21,8 +21,11 @@ use crate::raster::painter::{face_color, faces_viewer, part_materials};
 use crate::raster::{Cull, DrawItem, Frame, Viewport};
 
 /// The most faces (after culling and clipping) a vector figure takes; larger
-/// meshes are refused with a hint to render a PNG instead.
-pub const MAX_FACES: usize = 50_000;
+/// meshes are refused with a hint to render a PNG instead. Measured: the
+/// Stanford bunny's 35,000 front faces take 21 s in a release build on a busy
+/// two-core machine (about 0.6 ms a face), so 20,000 keeps a figure near 10 s
+/// at worst; slide figures have hundreds of faces and take milliseconds.
+pub const MAX_FACES: usize = 20_000;
 
 /// Screen depth plane `z = a·x + b·y + c` (NDC depth over pixel coordinates).
 ///
