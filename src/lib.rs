@@ -40,3 +40,4 @@ pub mod scene;
 pub mod text;
 pub mod texture;
 pub mod transform;
+pub mod vector;

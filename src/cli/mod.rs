@@ -11,6 +11,7 @@ mod matrix;
 mod render;
 mod render_outputs;
 mod values;
+mod vector_out;
 mod view;
 
 use std::process::ExitCode;

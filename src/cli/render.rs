@@ -37,6 +37,10 @@ pub struct RenderArgs {
     #[arg(short, long, value_name = "OUT.png")]
     pub output: Option<PathBuf>,
 
+    /// Output format: png, svg or pdf (default: the -o extension's, else png).
+    #[arg(long, value_name = "FORMAT", value_parser = super::vector_out::output_format)]
+    pub format: Option<super::vector_out::OutputFormat>,
+
     /// Draw the mesh's edges over the shaded surface.
     #[arg(long)]
     pub wireframe: bool,
@@ -130,10 +134,16 @@ pub fn run(args: RenderArgs, matches: &clap::ArgMatches) -> anyhow::Result<ExitC
                 args.input.display()
             );
         }
+        if let Some(format) = super::vector_out::vector_format(&args) {
+            return super::vector_out::render_scene(&args, &given, format);
+        }
         render_scene(&args, &given)
     } else {
         if let Some(flag) = ["frames", "gif", "apng", "sheet", "range"].iter().find(|id| given(id)) {
             bail!("--{flag} needs an animated scene (.toml); {} is a mesh", args.input.display());
+        }
+        if let Some(format) = super::vector_out::vector_format(&args) {
+            return super::vector_out::render_mesh(&args, format);
         }
         render_mesh(&args)
     }
@@ -143,7 +153,7 @@ fn output_path(args: &RenderArgs) -> anyhow::Result<&Path> {
     args.output.as_deref().context("no output: give -o OUT.png")
 }
 
-fn overlay_options(args: &RenderArgs, items: Vec<usize>) -> Options {
+pub(super) fn overlay_options(args: &RenderArgs, items: Vec<usize>) -> Options {
     let draw_lines = args.wireframe || args.wireframe_only;
     let edges = if args.feature_edges {
         EdgeSelection::Feature { crease_angle: EdgeSelection::DEFAULT_CREASE_ANGLE }
@@ -187,13 +197,13 @@ fn render_mesh(args: &RenderArgs) -> anyhow::Result<ExitCode> {
 }
 
 /// The placed mesh's bounds (its first item, world space).
-fn placed_bounds(frame: &Frame) -> Option<gimbal::mesh::Bounds> {
+pub(super) fn placed_bounds(frame: &Frame) -> Option<gimbal::mesh::Bounds> {
     let item = frame.items.first()?;
     Some(item.mesh.bounds()?.transformed(&item.model))
 }
 
 /// `--axes` and `--grid`, sized to the placed mesh; `None` when neither is asked.
-fn mesh_figure(args: &RenderArgs, frame: &Frame) -> Option<MeshFigure> {
+pub(super) fn mesh_figure(args: &RenderArgs, frame: &Frame) -> Option<MeshFigure> {
     if !(args.axes || args.grid) {
         return None;
     }
@@ -227,7 +237,8 @@ fn warn_if_camera_inside(mesh: &Mesh, frame: &gimbal::raster::Frame) {
     }
 }
 
-fn render_scene(args: &RenderArgs, given: &dyn Fn(&str) -> bool) -> anyhow::Result<ExitCode> {
+/// Loads the scene with the output flags the user typed (size, samples, background, culling) applied.
+pub(super) fn load_scene(args: &RenderArgs, given: &dyn Fn(&str) -> bool) -> anyhow::Result<Scene> {
     let mut scene = Scene::load(&args.input)?;
     if given("raster") && scene.raster().is_some() {
         bail!("--raster: {} names its own `raster` in [output]; edit that instead", args.input.display());
@@ -248,7 +259,11 @@ fn render_scene(args: &RenderArgs, given: &dyn Fn(&str) -> bool) -> anyhow::Resu
     }
     scene.set_settings(settings);
     args.figure.apply_to_scene(&mut scene, fit)?;
+    Ok(scene)
+}
 
+fn render_scene(args: &RenderArgs, given: &dyn Fn(&str) -> bool) -> anyhow::Result<ExitCode> {
+    let scene = load_scene(args, given)?;
     let range = match &args.range {
         Some(text) => parse_range(text)?,
         None => 0..scene.frame_count(),

@@ -34,13 +34,13 @@
 
 mod arc;
 mod clip;
-mod edges;
+pub(crate) mod edges;
 mod error;
-mod line_batch;
+pub(crate) mod line_batch;
 mod occlusion;
 mod pattern;
 mod point;
-mod primitives;
+pub(crate) mod primitives;
 mod projector;
 mod style;
 mod wireframe;

@@ -44,16 +44,16 @@
 //! ```
 
 mod bin;
-mod clip;
+pub(crate) mod clip;
 pub mod coverage;
 pub mod depth_image;
 mod elements;
 mod grid;
 mod lanes;
-mod lights;
+pub(crate) mod lights;
 pub mod painter;
 mod pool;
-mod prepare;
+pub(crate) mod prepare;
 mod resolve;
 pub mod settings;
 mod setup;

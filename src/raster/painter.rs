@@ -153,7 +153,7 @@ fn fill_background(pixmap: &mut Pixmap, background: Background) {
 }
 
 /// The material of each triangle: its part's, else the default one.
-fn part_materials(mesh: &Mesh) -> impl Iterator<Item = Option<&Material>> {
+pub(crate) fn part_materials(mesh: &Mesh) -> impl Iterator<Item = Option<&Material>> {
     let mut parts = mesh.parts.iter().peekable();
     (0..mesh.triangle_count() as u32).map(move |triangle| {
         // Parts are in order: skip those that end at or before this triangle.
@@ -195,10 +195,7 @@ fn collect_item(
         let Some((screen, on_edge, len)) = clip_to_screen(clip, viewport, guard) else { continue };
         let view_z = object.map(|p| model_view.transform_point3(p).z);
         let world = object.map(|p| item.model.project_point3(p));
-        let diffuse = item
-            .color
-            .or_else(|| material.map(|m| m.diffuse))
-            .unwrap_or_else(|| mean_vertex_color(mesh, corners).unwrap_or(default_material.diffuse));
+        let diffuse = face_diffuse(item, material, corners, &default_material);
         let material = material.unwrap_or(&default_material);
         let color = face_color(item, material, diffuse, world, front, mirrored, lights);
         // `+ 0.0` makes −0.0 and 0.0 one key.
@@ -237,7 +234,7 @@ fn mark_shared_edges(fills: &mut [Fill], half_edges: &mut [HalfEdge], first: usi
 /// screen-space signed area times `w₀w₁w₂` (positive counter-clockwise, +y up),
 /// i.e. which side of the triangle's plane the eye is on. `None` for an edge-on
 /// (zero) or non-finite determinant: nothing to fill.
-fn faces_viewer(clip: [Vec4; 3], mirrored: bool) -> Option<bool> {
+pub(crate) fn faces_viewer(clip: [Vec4; 3], mirrored: bool) -> Option<bool> {
     let [a, b, c] = clip.map(|c| Vec3::new(c.x, c.y, c.w));
     let det = a.dot(b.cross(c));
     if det == 0.0 || !det.is_finite() {
@@ -292,6 +289,19 @@ fn clip_to_screen(
     Some((screen, on_edge, polygon.len))
 }
 
+/// A face's one diffuse color: the draw item's `color`, else its part's
+/// material's `Kd`, else the mean of its vertex colors, else the default material's.
+pub(crate) fn face_diffuse(
+    item: &DrawItem,
+    material: Option<&Material>,
+    corners: &[u32],
+    default: &Material,
+) -> Vec3 {
+    item.color
+        .or_else(|| material.map(|m| m.diffuse))
+        .unwrap_or_else(|| mean_vertex_color(item.mesh, corners).unwrap_or(default.diffuse))
+}
+
 /// The mean of a triangle's three vertex colors (linear), if the mesh has colors.
 fn mean_vertex_color(mesh: &Mesh, corners: &[u32]) -> Option<Vec3> {
     let color = |k: usize| mesh.colors.get(corners[k] as usize).copied();
@@ -300,7 +310,7 @@ fn mean_vertex_color(mesh: &Mesh, corners: &[u32]) -> Option<Vec3> {
 
 /// The triangle's one color, linear RGB (see the module docs for the modes), with
 /// `diffuse` the draw color, the material's `Kd` or the mean vertex color.
-fn face_color(
+pub(crate) fn face_color(
     item: &DrawItem,
     material: &Material,
     diffuse: Vec3,

@@ -4,6 +4,7 @@
 //! `cargo test --test integration raster_clip`.
 
 mod raster_support;
+mod vector_support;
 
 mod cli_matrix;
 mod cli_render;
@@ -56,4 +57,5 @@ mod transform_basis;
 mod transform_euler;
 mod transform_general;
 mod transform_quat;
+mod vector_output;
 mod yaw_pitch_roll;
