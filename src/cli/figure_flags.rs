@@ -180,7 +180,7 @@ fn ground_grid(bounds: &Bounds, spacing: Option<f32>) -> (Grid, LineStyle) {
     let mut grid = Grid::ground(half_cells, spacing);
     grid.corner.y = bounds.min.y;
     let style = LineStyle {
-        color: LinearRgba::opaque(Vec3::splat(srgb8_to_linear(0xb4))),
+        color: LinearRgba::opaque(Vec3::splat(srgb8_to_linear(gimbal::overlay::GRID_GREY))),
         width: 1.0,
         hidden: HiddenLines::Removed,
     };

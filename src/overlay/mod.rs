@@ -52,7 +52,7 @@ pub use occlusion::{DEPTH_BIAS, DEPTH_SLOPE_FACTOR};
 pub use pattern::LinePattern;
 pub use point::{Dot, draw_dot};
 pub use primitives::{
-    Axes, Grid, MAX_GRID_CELLS, draw_arrow, draw_arrow_with, draw_axes, draw_axes_with, draw_grid,
+    Axes, GRID_GREY, Grid, MAX_GRID_CELLS, draw_arrow, draw_arrow_with, draw_axes, draw_axes_with, draw_grid,
     draw_grid_with, draw_polyline, draw_polyline_with,
 };
 pub use projector::Projector;

@@ -23,6 +23,10 @@ pub(crate) const HEAD_HALF_WIDTH_RATIO: f32 = 0.4;
 /// The most cells a grid may have along one side.
 pub const MAX_GRID_CELLS: u32 = 4096;
 
+/// The default grid line color, sRGB `#b4b4b4`: a scene's `[grid]` and
+/// `render --grid` both use it.
+pub const GRID_GREY: u8 = 0xb4;
+
 /// Checks that a point or vector is finite.
 pub(super) fn finite(what: &'static str, v: Vec3) -> Result<(), OverlayError> {
     if v.is_finite() {

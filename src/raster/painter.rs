@@ -46,7 +46,7 @@ use tiny_skia::{FillRule, LineCap, Paint, PathBuilder, Pixmap, PremultipliedColo
 use super::clip::{Outcode, clip_triangle, outcode};
 use super::lights::{LightSet, Reflectance, Viewer};
 use super::viewport::{MAX_SIDE, Viewport};
-use super::{Background, Cull, DrawItem, Frame, RenderError, Shading};
+use super::{Background, DrawItem, Frame, RenderError, Shading};
 use crate::color::linear_to_srgb8;
 use crate::mesh::{Material, Mesh};
 
@@ -184,12 +184,7 @@ fn collect_item(
         let object = [0, 1, 2].map(|k| mesh.positions[corners[k] as usize]);
         let clip = object.map(|p| model_view_projection * p.extend(1.0));
         let Some(front) = faces_viewer(clip, mirrored) else { continue };
-        let culled = match frame.settings.cull {
-            Cull::Back => !front,
-            Cull::Front => front,
-            Cull::None => false,
-        };
-        if culled {
+        if frame.settings.cull.discards(front) {
             continue;
         }
         let Some((screen, on_edge, len)) = clip_to_screen(clip, viewport, guard) else { continue };

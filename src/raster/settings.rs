@@ -38,6 +38,17 @@ crate::keywords!(Shading, "shading", {
     "normals" => Shading::Normals,
 });
 
+impl Cull {
+    /// Whether a triangle that faces the viewer (`front`) or not is discarded.
+    pub fn discards(self, front: bool) -> bool {
+        match self {
+            Cull::Back => !front,
+            Cull::Front => front,
+            Cull::None => false,
+        }
+    }
+}
+
 crate::keywords!(Cull, "cull mode", { "back" => Cull::Back, "front" => Cull::Front, "none" => Cull::None });
 
 /// Samples per pixel.

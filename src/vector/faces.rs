@@ -18,7 +18,7 @@ use crate::mesh::Material;
 use crate::raster::clip::{Outcode, clip_triangle, outcode};
 use crate::raster::lights::{LightSet, Viewer};
 use crate::raster::painter::{face_color, face_diffuse, faces_viewer, part_materials};
-use crate::raster::{Cull, DrawItem, Frame, Viewport};
+use crate::raster::{DrawItem, Frame, Viewport};
 
 /// The most faces (after culling and clipping) a vector figure takes; larger
 /// meshes are refused with a hint to render a PNG instead. Measured: the
@@ -198,12 +198,7 @@ fn collect_item(
         let object = [0, 1, 2].map(|k| mesh.positions[corners[k] as usize]);
         let clip = object.map(|p| model_view_projection * p.extend(1.0));
         let Some(front) = faces_viewer(clip, mirrored) else { continue };
-        let culled = match frame.settings.cull {
-            Cull::Back => !front,
-            Cull::Front => front,
-            Cull::None => false,
-        };
-        if culled {
+        if frame.settings.cull.discards(front) {
             continue;
         }
         let Some((polygon, depth, mean_depth)) = place(clip, viewport, guard, rect) else { continue };

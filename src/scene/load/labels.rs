@@ -4,7 +4,8 @@
 use glam::{Vec2, Vec3};
 use toml::Spanned;
 
-use super::context::{Ctx, suggestion};
+use super::context::Ctx;
+use super::overlays::frame_of;
 use crate::overlay::HiddenLines;
 use crate::scene::error::SceneError;
 use crate::scene::model::SceneFile;
@@ -223,22 +224,4 @@ fn steps(
         steps.push(StepCaption { frame, text: text(ctx, &spec.text, spec.size.as_ref(), None, NOTE_SIZE)? });
     }
     Ok(steps)
-}
-
-/// The index of the object named by `object = "..."`, `None` for the world frame.
-fn frame_of(
-    ctx: &Ctx,
-    table: &str,
-    object: &Option<Spanned<String>>,
-    objects: &[SceneObject],
-) -> Result<Option<usize>, SceneError> {
-    let Some(name) = object else { return Ok(None) };
-    let wanted = name.get_ref().as_str();
-    match objects.iter().position(|o| o.name == wanted) {
-        Some(index) => Ok(Some(index)),
-        None => {
-            let hint = suggestion(wanted, objects.iter().map(|o| o.name.as_str()));
-            Err(ctx.error(name.span(), format!("[[{table}]]: no object named `{wanted}`{hint}")))
-        }
-    }
 }

@@ -6,7 +6,7 @@ use toml::Spanned;
 use super::context::{Ctx, suggestion};
 use super::figure::{axes_shown, grid_axes, pattern};
 use crate::color::{LinearRgba, srgb8_to_linear};
-use crate::overlay::{Axes, Grid, HiddenLines, LineStyle, MAX_GRID_CELLS};
+use crate::overlay::{Axes, GRID_GREY, Grid, HiddenLines, LineStyle, MAX_GRID_CELLS};
 use crate::scene::error::SceneError;
 use crate::scene::model::{ArrowSpec, AxesSpec, GridSpec, PathSpec, SceneFile};
 use crate::scene::object::SceneObject;
@@ -15,7 +15,6 @@ use crate::scene::overlays::{OverlayShape, SceneOverlay};
 /// Line width when none is given, in pixels, for arrows, axes and paths.
 const DEFAULT_WIDTH: f32 = 2.0;
 /// The grid's default sRGB grey, `#b4b4b4`: visible on white, quieter than the figure.
-const GRID_GREY: u8 = 0xb4;
 /// The most points a path may have (a figure, not a point cloud).
 const MAX_PATH_POINTS: usize = 100_000;
 
