@@ -257,6 +257,20 @@ pub struct Grid {
 }
 
 impl Grid {
+    /// Every line of the grid as world-space end points: the `cells_u + 1`
+    /// lines along `step_v`, then the `cells_v + 1` along `step_u`.
+    pub fn lines(&self) -> impl Iterator<Item = (Vec3, Vec3)> + '_ {
+        let span_u = self.step_u * self.cells_u as f32;
+        let span_v = self.step_v * self.cells_v as f32;
+        let along_v = (0..=self.cells_u)
+            .map(move |i| self.corner + self.step_u * i as f32)
+            .map(move |s| (s, s + span_v));
+        let along_u = (0..=self.cells_v)
+            .map(move |j| self.corner + self.step_v * j as f32)
+            .map(move |s| (s, s + span_u));
+        along_v.chain(along_u)
+    }
+
     /// A ground grid on the plane y = 0 centred on the origin: `2 · half_cells`
     /// cells of side `spacing` along X and along Z.
     ///
@@ -352,17 +366,8 @@ pub fn draw_grid_with(
     style.validate()?;
     grid.validate()?;
     let mut batch = LineBatch::new(pixmap, depth, style.hidden)?.with_pattern(pattern);
-    let span_u = grid.step_u * grid.cells_u as f32;
-    let span_v = grid.step_v * grid.cells_v as f32;
-    for i in 0..=grid.cells_u {
-        let start = grid.corner + grid.step_u * i as f32;
-        if let Some((a, b)) = projector.project_segment(start, start + span_v) {
-            batch.add(a, b);
-        }
-    }
-    for j in 0..=grid.cells_v {
-        let start = grid.corner + grid.step_v * j as f32;
-        if let Some((a, b)) = projector.project_segment(start, start + span_u) {
+    for (start, end) in grid.lines() {
+        if let Some((a, b)) = projector.project_segment(start, end) {
             batch.add(a, b);
         }
     }

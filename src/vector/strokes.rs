@@ -133,17 +133,8 @@ pub(crate) fn overlay(
         OverlayShape::Grid { grid, style } => {
             grid.validate()?;
             let mut set = StrokeSet::new(occluders, *style)?;
-            let span_u = grid.step_u * grid.cells_u as f32;
-            let span_v = grid.step_v * grid.cells_v as f32;
-            for i in 0..=grid.cells_u {
-                let start = grid.corner + grid.step_u * i as f32;
-                if let Some((a, b)) = projector.project_segment(start, start + span_v) {
-                    set.add(a, b);
-                }
-            }
-            for j in 0..=grid.cells_v {
-                let start = grid.corner + grid.step_v * j as f32;
-                if let Some((a, b)) = projector.project_segment(start, start + span_u) {
+            for (start, end) in grid.lines() {
+                if let Some((a, b)) = projector.project_segment(start, end) {
                     set.add(a, b);
                 }
             }
