@@ -1,18 +1,18 @@
 //! Cameras: where the eye is, where it looks, and how it projects.
 //!
 //! A [`Camera`] is a look-at placement (eye, target, up) plus a [`Projection`].
-//! The view matrix comes from [`transform::frame::look_at`], which builds the
+//! The view matrix comes from [`transform::orthonormal::look_at`], which builds the
 //! camera's orthonormal basis by the lecture's cross-product construction
 //! ("General case for constructing coordinate system") and takes world points
 //! into that child space (parent → child: the basis vectors as rows). The
 //! projection comes from [`transform::projection`], depth 0..1.
 //!
-//! [`transform::frame::look_at`]: crate::transform::frame::look_at
+//! [`transform::orthonormal::look_at`]: crate::transform::orthonormal::look_at
 //! [`transform::projection`]: crate::transform::projection
 
 use glam::{Mat4, Vec3};
 
-use crate::transform::{TransformError, frame, projection, trig};
+use crate::transform::{TransformError, orthonormal, projection, trig};
 
 /// How view space is projected to clip space.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -145,7 +145,7 @@ impl Camera {
 
     /// World → view space.
     pub fn view(&self) -> Result<Mat4, TransformError> {
-        frame::look_at(self.eye, self.target, self.up)
+        orthonormal::look_at(self.eye, self.target, self.up)
     }
 
     /// View → clip space for an image of the given aspect ratio (width / height),

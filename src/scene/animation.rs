@@ -223,7 +223,7 @@ fn sample_rotation(
     {
         // Each angle on its own: the path the gimbals take, locking included.
         let angle = |i: usize| ea.angles[i] * (1.0 - u) + eb.angles[i] * u;
-        return Ok(Some(Euler::new(ea.order, ea.frame, [angle(0), angle(1), angle(2)])?.to_matrix()));
+        return Ok(Some(Euler::new(ea.order, ea.axes, [angle(0), angle(1), angle(2)])?.to_matrix()));
     }
     let (p, q) = (a.quaternion(), b.quaternion());
     let between = match interpolation {

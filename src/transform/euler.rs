@@ -6,15 +6,15 @@
 //! `yxy`, first axis repeated) and six Tait–Bryan (`xyz`, `yzx`, `zxy`,
 //! `xzy`, `zyx`, `yxz`, three distinct axes).
 //!
-//! # Meaning of `Euler { order, frame, angles }`
+//! # Meaning of `Euler { order, axes, angles }`
 //!
 //! `angles[0]` is the angle about the order's first letter, `angles[1]`
 //! about the second, `angles[2]` about the third. With column vectors:
 //!
-//! | frame | `zyx a b c` means | read as |
+//! | axes | `zyx a b c` means | read as |
 //! |---|---|---|
-//! | [`Frame::Extrinsic`] (default) | `Rx(c) · Ry(b) · Rz(a)` | about the fixed z first, then fixed y, then fixed x |
-//! | [`Frame::Intrinsic`] | `Rz(a) · Ry(b) · Rx(c)` | about z, then the moved y′, then the twice-moved x″ |
+//! | [`RotationAxes::Extrinsic`] (default) | `Rx(c) · Ry(b) · Rz(a)` | about the fixed z first, then fixed y, then fixed x |
+//! | [`RotationAxes::Intrinsic`] | `Rz(a) · Ry(b) · Rx(c)` | about z, then the moved y′, then the twice-moved x″ |
 //!
 //! so intrinsic `abc` equals extrinsic `cba` with the angles reversed. This
 //! is the `euler ORDER A1 A2 A3 [extrinsic|intrinsic]` op of `gimbal matrix`,
@@ -23,7 +23,7 @@
 //!
 //! # Back from a matrix
 //!
-//! [`Euler::from_matrix`] decomposes any rotation for every order and frame
+//! [`Euler::from_matrix`] decomposes any rotation for every order and axes
 //! with one formulation (after Shoemake, "Euler angle conversion", Graphics
 //! Gems IV): the axes are relabelled so the order reads `xyz` or `xyx`,
 //! where a single closed form applies; an odd relabelling (a reflection)
@@ -49,7 +49,7 @@ use super::{TransformError, atomic, trig};
 ///
 /// Why this value: an exact lock built in `f32` (e.g. `radians(90)`) leaves
 /// rounding of about `1e-7` there (at most `1.5e-7` measured over all 24
-/// order/frame choices), so it is detected with a margin above fiftyfold. In lock the returned angles rebuild the matrix to within twice
+/// order/axes choices), so it is detected with a margin above fiftyfold. In lock the returned angles rebuild the matrix to within twice
 /// this tolerance (the outer axes are then at most that far from parallel);
 /// outside it the general formulas are accurate.
 pub const GIMBAL_LOCK_TOLERANCE: f32 = 1e-5;
@@ -214,7 +214,7 @@ impl FromStr for Order {
 
 /// Whether the axes stay fixed or move with the body.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub enum Frame {
+pub enum RotationAxes {
     /// Rotations about the fixed world axes (the default).
     #[default]
     Extrinsic,
@@ -222,45 +222,45 @@ pub enum Frame {
     Intrinsic,
 }
 
-impl fmt::Display for Frame {
+impl fmt::Display for RotationAxes {
     /// `extrinsic` or `intrinsic`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(match self {
-            Frame::Extrinsic => "extrinsic",
-            Frame::Intrinsic => "intrinsic",
+            RotationAxes::Extrinsic => "extrinsic",
+            RotationAxes::Intrinsic => "intrinsic",
         })
     }
 }
 
-impl FromStr for Frame {
+impl FromStr for RotationAxes {
     type Err = TransformError;
 
     /// Parses `extrinsic` or `intrinsic` (ASCII case ignored).
     ///
     /// ```
-    /// use gimbal::transform::euler::Frame;
-    /// assert_eq!("intrinsic".parse::<Frame>().unwrap(), Frame::Intrinsic);
-    /// assert!("fixed".parse::<Frame>().is_err());
+    /// use gimbal::transform::euler::RotationAxes;
+    /// assert_eq!("intrinsic".parse::<RotationAxes>().unwrap(), RotationAxes::Intrinsic);
+    /// assert!("fixed".parse::<RotationAxes>().is_err());
     /// ```
     fn from_str(text: &str) -> Result<Self, Self::Err> {
-        [Frame::Extrinsic, Frame::Intrinsic]
+        [RotationAxes::Extrinsic, RotationAxes::Intrinsic]
             .into_iter()
-            .find(|frame| frame.to_string().eq_ignore_ascii_case(text))
+            .find(|axes| axes.to_string().eq_ignore_ascii_case(text))
             .ok_or_else(|| {
                 TransformError::OutOfDomain(format!(
-                    "unknown Euler frame `{text}`: expected `extrinsic` or `intrinsic`"
+                    "unknown Euler axes `{text}`: expected `extrinsic` or `intrinsic`"
                 ))
             })
     }
 }
 
-/// Three Euler angles (radians) with their order and frame.
+/// Three Euler angles (radians) with their order and axes.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Euler {
     /// The sequence of axes.
     pub order: Order,
     /// Fixed or moving axes.
-    pub frame: Frame,
+    pub axes: RotationAxes,
     /// `angles[n]` is the angle about `order.axes()[n]`, radians.
     pub angles: [f32; 3],
 }
@@ -272,16 +272,16 @@ impl Euler {
     /// [`TransformError::NotFinite`] if an angle is NaN or infinite.
     ///
     /// ```
-    /// use gimbal::transform::euler::{Euler, Frame, Order};
-    /// let e = Euler::new(Order::Zyx, Frame::Extrinsic, [0.1, 0.2, 0.3]).unwrap();
+    /// use gimbal::transform::euler::{Euler, RotationAxes, Order};
+    /// let e = Euler::new(Order::Zyx, RotationAxes::Extrinsic, [0.1, 0.2, 0.3]).unwrap();
     /// assert_eq!(e.angles[0], 0.1);
-    /// assert!(Euler::new(Order::Zyx, Frame::Extrinsic, [f32::NAN, 0.0, 0.0]).is_err());
+    /// assert!(Euler::new(Order::Zyx, RotationAxes::Extrinsic, [f32::NAN, 0.0, 0.0]).is_err());
     /// ```
-    pub fn new(order: Order, frame: Frame, angles: [f32; 3]) -> Result<Self, TransformError> {
+    pub fn new(order: Order, axes: RotationAxes, angles: [f32; 3]) -> Result<Self, TransformError> {
         if !angles.iter().all(|a| a.is_finite()) {
             return Err(TransformError::NotFinite { what: "Euler angle" });
         }
-        Ok(Euler { order, frame, angles })
+        Ok(Euler { order, axes, angles })
     }
 
     /// The rotation matrix (3×3): extrinsic `R3(c) · R2(b) · R1(a)`,
@@ -292,41 +292,41 @@ impl Euler {
     /// [`Euler::new`] rejects them) give a non-finite matrix.
     ///
     /// ```
-    /// use gimbal::transform::euler::{elemental_rotation as r, Axis, Euler, Frame, Order};
+    /// use gimbal::transform::euler::{elemental_rotation as r, Axis, Euler, RotationAxes, Order};
     /// let (a, b, c) = (0.1, 0.2, 0.3);
-    /// let e = Euler::new(Order::Zyx, Frame::Extrinsic, [a, b, c]).unwrap();
+    /// let e = Euler::new(Order::Zyx, RotationAxes::Extrinsic, [a, b, c]).unwrap();
     /// let expected = r(Axis::X, c) * r(Axis::Y, b) * r(Axis::Z, a);
     /// assert_eq!(e.to_mat3(), expected);
     /// ```
     pub fn to_mat3(&self) -> Mat3 {
         let [r1, r2, r3] = self.elementals();
-        match self.frame {
-            Frame::Extrinsic => r3 * r2 * r1,
-            Frame::Intrinsic => r1 * r2 * r3,
+        match self.axes {
+            RotationAxes::Extrinsic => r3 * r2 * r1,
+            RotationAxes::Intrinsic => r1 * r2 * r3,
         }
     }
 
     /// [`Euler::to_mat3`] in the general 4×4 form (`L` block only).
     ///
     /// ```
-    /// use gimbal::transform::euler::{Euler, Frame, Order};
-    /// let e = Euler::new(Order::Xyz, Frame::Intrinsic, [0.0; 3]).unwrap();
+    /// use gimbal::transform::euler::{Euler, RotationAxes, Order};
+    /// let e = Euler::new(Order::Xyz, RotationAxes::Intrinsic, [0.0; 3]).unwrap();
     /// assert_eq!(e.to_matrix(), glam::Mat4::IDENTITY);
     /// ```
     pub fn to_matrix(&self) -> Mat4 {
         GeneralForm::from_linear(self.to_mat3()).to_matrix()
     }
 
-    /// The same rotation as Euler angles of another order and frame
+    /// The same rotation as Euler angles of another order and axes
     /// (through the matrix).
     ///
     /// # Errors
     /// As [`Euler::from_matrix`] (only for non-finite angles).
-    pub fn convert(&self, order: Order, frame: Frame) -> Result<Decomposition, TransformError> {
-        Euler::from_matrix(self.to_mat3(), order, frame)
+    pub fn convert(&self, order: Order, axes: RotationAxes) -> Result<Decomposition, TransformError> {
+        Euler::from_matrix(self.to_mat3(), order, axes)
     }
 
-    /// Decomposes the rotation `m` into angles of `order` and `frame`.
+    /// Decomposes the rotation `m` into angles of `order` and `axes`.
     ///
     /// Ranges: the first and third angle in `(−π, π]`; the middle one in
     /// `[−π/2, π/2]` for Tait–Bryan orders and `[0, π]` for proper orders.
@@ -347,39 +347,39 @@ impl Euler {
     /// [`check_rotation`]).
     ///
     /// ```
-    /// use gimbal::transform::euler::{Euler, Frame, Order};
+    /// use gimbal::transform::euler::{Euler, RotationAxes, Order};
     /// use std::f32::consts::FRAC_PI_2;
     ///
     /// // Pitch straight up: yaw and roll turn about the same axis.
-    /// let locked = Euler::new(Order::Zyx, Frame::Intrinsic, [0.3, FRAC_PI_2, 0.2]).unwrap();
-    /// let d = Euler::from_matrix(locked.to_mat3(), Order::Zyx, Frame::Intrinsic).unwrap();
+    /// let locked = Euler::new(Order::Zyx, RotationAxes::Intrinsic, [0.3, FRAC_PI_2, 0.2]).unwrap();
+    /// let d = Euler::from_matrix(locked.to_mat3(), Order::Zyx, RotationAxes::Intrinsic).unwrap();
     /// let lock = d.gimbal_lock.unwrap();
     /// assert_eq!(lock.lost_angle, 2);
     /// assert_eq!(d.euler.angles[2], 0.0);
     /// assert!(d.euler.to_mat3().abs_diff_eq(locked.to_mat3(), 1e-5));
     ///
-    /// let free = Euler::new(Order::Zyx, Frame::Intrinsic, [0.3, 0.4, 0.2]).unwrap();
-    /// let d = Euler::from_matrix(free.to_mat3(), Order::Zyx, Frame::Intrinsic).unwrap();
+    /// let free = Euler::new(Order::Zyx, RotationAxes::Intrinsic, [0.3, 0.4, 0.2]).unwrap();
+    /// let d = Euler::from_matrix(free.to_mat3(), Order::Zyx, RotationAxes::Intrinsic).unwrap();
     /// assert!(d.gimbal_lock.is_none());
     /// assert!((d.euler.angles[1] - 0.4).abs() < 1e-6);
     /// ```
-    pub fn from_matrix(m: Mat3, order: Order, frame: Frame) -> Result<Decomposition, TransformError> {
+    pub fn from_matrix(m: Mat3, order: Order, axes: RotationAxes) -> Result<Decomposition, TransformError> {
         check_rotation(m)?;
         // Extrinsic `abc` (R3·R2·R1) is intrinsic `cba` with the angles reversed.
-        let intrinsic_axes = match frame {
-            Frame::Intrinsic => order.axes(),
-            Frame::Extrinsic => order.reversed().axes(),
+        let intrinsic_axes = match axes {
+            RotationAxes::Intrinsic => order.axes(),
+            RotationAxes::Extrinsic => order.reversed().axes(),
         };
         let (intrinsic_angles, lock) = decompose_intrinsic(m, intrinsic_axes);
-        let angles = match frame {
-            Frame::Intrinsic => intrinsic_angles,
-            Frame::Extrinsic => {
+        let angles = match axes {
+            RotationAxes::Intrinsic => intrinsic_angles,
+            RotationAxes::Extrinsic => {
                 let [a, b, c] = intrinsic_angles;
                 [c, b, a]
             }
         };
-        let euler = Euler { order, frame, angles };
-        let gimbal_lock = lock.map(|sign| GimbalLock::describe(frame, angles, sign));
+        let euler = Euler { order, axes, angles };
+        let gimbal_lock = lock.map(|sign| GimbalLock::describe(axes, angles, sign));
         Ok(Decomposition { euler, gimbal_lock })
     }
 
@@ -419,7 +419,7 @@ impl Euler {
 /// assert_eq!(e.to_mat3(), expected);
 /// ```
 pub fn yaw_pitch_roll(yaw: f32, pitch: f32, roll: f32) -> Result<Euler, TransformError> {
-    Euler::new(Order::Yxz, Frame::Intrinsic, [yaw, pitch, roll])
+    Euler::new(Order::Yxz, RotationAxes::Intrinsic, [yaw, pitch, roll])
 }
 
 /// Euler angles recovered from a matrix, with the gimbal lock if there was one.
@@ -452,18 +452,18 @@ impl GimbalLock {
     /// The report for locked `angles`; `sign` is +1 when the two outer axes
     /// coincide with the same direction (only the sum is determined), −1
     /// when opposite (only the difference).
-    fn describe(frame: Frame, angles: [f32; 3], sign: f32) -> GimbalLock {
-        let (lost_angle, kept, convention) = match (frame, sign > 0.0) {
-            (Frame::Intrinsic, true) => {
+    fn describe(axes: RotationAxes, angles: [f32; 3], sign: f32) -> GimbalLock {
+        let (lost_angle, kept, convention) = match (axes, sign > 0.0) {
+            (RotationAxes::Intrinsic, true) => {
                 (2, 0, "angles[2] set to 0; angles[0] carries the sum angles[0] + angles[2]")
             }
-            (Frame::Intrinsic, false) => {
+            (RotationAxes::Intrinsic, false) => {
                 (2, 0, "angles[2] set to 0; angles[0] carries the difference angles[0] − angles[2]")
             }
-            (Frame::Extrinsic, true) => {
+            (RotationAxes::Extrinsic, true) => {
                 (0, 2, "angles[0] set to 0; angles[2] carries the sum angles[2] + angles[0]")
             }
-            (Frame::Extrinsic, false) => {
+            (RotationAxes::Extrinsic, false) => {
                 (0, 2, "angles[0] set to 0; angles[2] carries the difference angles[2] − angles[0]")
             }
         };

@@ -26,7 +26,7 @@
 //! | [`projection`] | the P row: perspective and orthographic projections |
 //! | [`linear_map`] | Finding the matrix for a transformation (K M⁻¹) |
 //! | [`basis`] | Transform from parent space to child space and back |
-//! | [`frame`] | General case for constructing coordinate system; look-at |
+//! | [`orthonormal`] | General case for constructing coordinate system; look-at |
 //! | [`op`] | the text vocabulary of `gimbal matrix` and scene files |
 //!
 //! # Bad arguments
@@ -53,10 +53,10 @@ pub mod atomic;
 pub mod axis_angle;
 pub mod basis;
 pub mod euler;
-pub mod frame;
 pub mod general;
 pub mod linear_map;
 pub mod op;
+pub mod orthonormal;
 pub mod planar;
 pub mod projection;
 pub mod quaternion;

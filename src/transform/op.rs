@@ -49,7 +49,7 @@ use glam::{Mat4, Vec3};
 use super::atomic::{self, Plane, Shear};
 use super::axis_angle;
 use super::basis::Basis3;
-use super::euler::{Euler, Frame, Order};
+use super::euler::{Euler, Order, RotationAxes};
 use super::general::mat4_from_rows;
 use super::planar;
 use super::projection;
@@ -391,7 +391,7 @@ impl fmt::Display for Op {
             }
             Op::Euler(e) => {
                 let [a, b, c] = e.angles;
-                write!(f, "{name} {} {a}rad {b}rad {c}rad {}", e.order, e.frame)
+                write!(f, "{name} {} {a}rad {b}rad {c}rad {}", e.order, e.axes)
             }
             Op::AxisAngle { axis, angle, through } => {
                 write!(f, "{name} {} {} {} {angle}rad", axis.x, axis.y, axis.z)?;
@@ -671,13 +671,13 @@ impl<'a> Words<'a> {
             self.error(format!("`{word}` is not an Euler order; {hint}expected one of {}", names.join(", ")))
         })?;
         let angles = [self.angle(1, "A1")?, self.angle(2, "A2")?, self.angle(3, "A3")?];
-        let frame = if self.values.len() == 5 {
-            let frames = [("extrinsic", Frame::Extrinsic), ("intrinsic", Frame::Intrinsic)];
-            self.keyword(4, "a frame", &frames)?
+        let axes = if self.values.len() == 5 {
+            let axes = [("extrinsic", RotationAxes::Extrinsic), ("intrinsic", RotationAxes::Intrinsic)];
+            self.keyword(4, "an Euler axes choice", &axes)?
         } else {
-            Frame::Extrinsic
+            RotationAxes::Extrinsic
         };
-        let euler = Euler::new(order, frame, angles).map_err(|error| self.error(error.to_string()))?;
+        let euler = Euler::new(order, axes, angles).map_err(|error| self.error(error.to_string()))?;
         Ok(Op::Euler(euler))
     }
 

@@ -37,7 +37,7 @@
 //! let cube = cube();
 //! let frame = Frame {
 //!     items: vec![DrawItem { mesh: &cube, model: Mat4::IDENTITY, shading: Shading::Flat, color: None }],
-//!     view: gimbal::transform::frame::look_at(Vec3::new(3.0, 2.5, 4.0), Vec3::ZERO, Vec3::Y).unwrap(),
+//!     view: gimbal::transform::orthonormal::look_at(Vec3::new(3.0, 2.5, 4.0), Vec3::ZERO, Vec3::Y).unwrap(),
 //!     projection: glam::camera::rh::proj::directx::perspective(0.8, 1.0, 0.1, 20.0),
 //!     lighting: Lighting::default(),
 //!     settings: Settings { width: 64, height: 64, ..Settings::default() },

@@ -7,7 +7,7 @@ use std::collections::BTreeSet;
 
 use gimbal::raster::{Shading, Ssaa};
 use gimbal::scene::{Projection, Scene};
-use gimbal::transform::euler::{Frame, Order};
+use gimbal::transform::euler::{Order, RotationAxes};
 use gimbal::transform::op::{OP_NAMES, Op};
 
 use crate::golden_support::{golden_dir, scene_path, scene_paths};
@@ -55,13 +55,13 @@ fn every_euler_order_has_a_golden_in_both_frames() {
     let used: BTreeSet<(String, String)> = all_ops()
         .iter()
         .filter_map(|op| match op {
-            Op::Euler(e) => Some((e.order.to_string(), e.frame.to_string())),
+            Op::Euler(e) => Some((e.order.to_string(), e.axes.to_string())),
             _ => None,
         })
         .collect();
     let mut missing = Vec::new();
     for order in Order::ALL {
-        for frame in [Frame::Extrinsic, Frame::Intrinsic] {
+        for frame in [RotationAxes::Extrinsic, RotationAxes::Intrinsic] {
             let key = (order.to_string(), frame.to_string());
             if !used.contains(&key) {
                 missing.push(format!("euler {} {}", key.0, key.1));

@@ -6,7 +6,7 @@ use std::f32::consts::{FRAC_PI_2, FRAC_PI_3, PI};
 
 use gimbal::transform::atomic::{self, Plane, Shear};
 use gimbal::transform::basis::Basis3;
-use gimbal::transform::euler::{Euler, Frame, Order};
+use gimbal::transform::euler::{Euler, Order, RotationAxes};
 use gimbal::transform::op::{OP_NAMES, Op, OpError, ShearAxes, compose, usage};
 use gimbal::transform::quaternion::Quaternion;
 use gimbal::transform::{Axis, projection, trig};
@@ -313,7 +313,10 @@ fn bad_keywords_suggest_the_nearest_choice() {
     assert_error("reflect xw", &["`xw` is not a coordinate plane", "did you mean `xy`?", "xy, xz, yz"]);
     assert_error("shear xx 2", &["`xx` is not a shear pair", "xy, xz, yx, yz, zx, zy"]);
     assert_error("euler xyy 1deg 2deg 3deg", &["`xyy` is not an Euler order", "did you mean", "zxz"]);
-    assert_error("euler xyz 1deg 2deg 3deg fixed", &["`fixed` is not a frame", "extrinsic, intrinsic"]);
+    assert_error(
+        "euler xyz 1deg 2deg 3deg fixed",
+        &["`fixed` is not an Euler axes choice", "extrinsic, intrinsic"],
+    );
     assert_error("axis 0 0 1 30deg thru 1 2 3", &["`thru`", "did you mean `through`?"]);
 }
 
@@ -406,8 +409,8 @@ fn printable_op() -> impl Strategy<Value = Op> {
         (0usize..3, angle())
             .prop_map(|(i, angle)| Op::Rotate { axis: [Axis::X, Axis::Y, Axis::Z][i], angle }),
         (0usize..12, prop::bool::ANY, prop::array::uniform3(angle())).prop_map(|(i, intrinsic, angles)| {
-            let frame = if intrinsic { Frame::Intrinsic } else { Frame::Extrinsic };
-            Op::Euler(Euler::new(Order::ALL[i], frame, angles).unwrap())
+            let axes = if intrinsic { RotationAxes::Intrinsic } else { RotationAxes::Extrinsic };
+            Op::Euler(Euler::new(Order::ALL[i], axes, angles).unwrap())
         }),
         (v(), angle(), v())
             .prop_filter("nonzero axis", |(a, _, _)| a.length() > 1e-3)

@@ -3,7 +3,7 @@
 
 use gimbal::transform::TransformError;
 use gimbal::transform::basis::{Basis2, Basis3};
-use gimbal::transform::frame::{look_at, orthonormal_basis_along};
+use gimbal::transform::orthonormal::{look_at, orthonormal_basis_along};
 use glam::camera::rh::view::look_at_mat4;
 use glam::{Mat3, Mat4, Vec2, Vec3};
 use proptest::prelude::*;

@@ -7,7 +7,7 @@ use std::f32::consts::{FRAC_PI_2, PI};
 use gimbal::transform::TransformError;
 use gimbal::transform::atomic;
 use gimbal::transform::euler::{
-    Axis, Euler, Frame, GIMBAL_LOCK_TOLERANCE, Order, elemental_rotation, yaw_pitch_roll,
+    Axis, Euler, GIMBAL_LOCK_TOLERANCE, Order, RotationAxes, elemental_rotation, yaw_pitch_roll,
 };
 use gimbal::transform::quaternion::Quaternion;
 use glam::{EulerRot, Mat3, Vec3};
@@ -17,12 +17,12 @@ use proptest::prelude::*;
 /// errors of a few tens of ulps of 1.0 (1 ulp ≈ 1.2e-7).
 const MATRIX_TOLERANCE: f32 = 1e-5;
 
-const FRAMES: [Frame; 2] = [Frame::Extrinsic, Frame::Intrinsic];
+const AXES: [RotationAxes; 2] = [RotationAxes::Extrinsic, RotationAxes::Intrinsic];
 
-/// glam's name for our order and frame. glam's `EulerRot::XYZ` is intrinsic
+/// glam's name for our order and axes. glam's `EulerRot::XYZ` is intrinsic
 /// `Rx(a)·Ry(b)·Rz(c)` and `XYZEx` extrinsic `Rz(c)·Ry(b)·Rx(a)` (its docs),
 /// with the angles given in the order of the letters, as ours.
-fn glam_rot(order: Order, frame: Frame) -> EulerRot {
+fn glam_rot(order: Order, axes: RotationAxes) -> EulerRot {
     use EulerRot::*;
     let (intrinsic, extrinsic) = match order {
         Order::Xyz => (XYZ, XYZEx),
@@ -38,9 +38,9 @@ fn glam_rot(order: Order, frame: Frame) -> EulerRot {
         Order::Zxz => (ZXZ, ZXZEx),
         Order::Zyz => (ZYZ, ZYZEx),
     };
-    match frame {
-        Frame::Intrinsic => intrinsic,
-        Frame::Extrinsic => extrinsic,
+    match axes {
+        RotationAxes::Intrinsic => intrinsic,
+        RotationAxes::Extrinsic => extrinsic,
     }
 }
 
@@ -52,8 +52,8 @@ fn glam_elemental(axis: Axis, angle: f32) -> Mat3 {
     }
 }
 
-fn euler(order: Order, frame: Frame, angles: [f32; 3]) -> Euler {
-    Euler::new(order, frame, angles).unwrap()
+fn euler(order: Order, axes: RotationAxes, angles: [f32; 3]) -> Euler {
+    Euler::new(order, axes, angles).unwrap()
 }
 
 /// The difference between two angles, brought into (−π, π].
@@ -77,10 +77,10 @@ fn elemental_rotations_are_the_lecture_matrices() {
 fn a_single_nonzero_angle_is_the_atomic_rotation_bit_for_bit() {
     // `euler xyz a 0 0` and `rotate-x a` must render identically.
     for angle in [-2.0f32, 0.3, 1.0] {
-        for frame in FRAMES {
-            assert_eq!(euler(Order::Xyz, frame, [angle, 0.0, 0.0]).to_matrix(), atomic::rotation_x(angle));
-            assert_eq!(euler(Order::Zyz, frame, [0.0, angle, 0.0]).to_matrix(), atomic::rotation_y(angle));
-            assert_eq!(euler(Order::Xyz, frame, [0.0, 0.0, angle]).to_matrix(), atomic::rotation_z(angle));
+        for axes in AXES {
+            assert_eq!(euler(Order::Xyz, axes, [angle, 0.0, 0.0]).to_matrix(), atomic::rotation_x(angle));
+            assert_eq!(euler(Order::Zyz, axes, [0.0, angle, 0.0]).to_matrix(), atomic::rotation_y(angle));
+            assert_eq!(euler(Order::Xyz, axes, [0.0, 0.0, angle]).to_matrix(), atomic::rotation_z(angle));
         }
     }
 }
@@ -91,31 +91,31 @@ fn the_issue_s_zyx_example_in_both_frames() {
     let rx = elemental_rotation(Axis::X, c);
     let ry = elemental_rotation(Axis::Y, b);
     let rz = elemental_rotation(Axis::Z, a);
-    assert_eq!(euler(Order::Zyx, Frame::Extrinsic, [a, b, c]).to_mat3(), rx * ry * rz);
-    assert_eq!(euler(Order::Zyx, Frame::Intrinsic, [a, b, c]).to_mat3(), rz * ry * rx);
-    assert_eq!(Frame::default(), Frame::Extrinsic);
+    assert_eq!(euler(Order::Zyx, RotationAxes::Extrinsic, [a, b, c]).to_mat3(), rx * ry * rz);
+    assert_eq!(euler(Order::Zyx, RotationAxes::Intrinsic, [a, b, c]).to_mat3(), rz * ry * rx);
+    assert_eq!(RotationAxes::default(), RotationAxes::Extrinsic);
 }
 
 #[test]
 fn extrinsic_rotates_about_fixed_axes_first_letter_first() {
     // Extrinsic zyx 90° 90° 0: z-quarter-turn takes x to y, then the fixed
     // y-quarter-turn leaves y alone.
-    let m = euler(Order::Zyx, Frame::Extrinsic, [FRAC_PI_2, FRAC_PI_2, 0.0]).to_mat3();
+    let m = euler(Order::Zyx, RotationAxes::Extrinsic, [FRAC_PI_2, FRAC_PI_2, 0.0]).to_mat3();
     assert!((m * Vec3::X).abs_diff_eq(Vec3::Y, 1e-6));
     // Intrinsic zyx 90° 90° 0 is Rz(90°)·Ry(90°): Ry takes z to x, then Rz takes x to y.
-    let m = euler(Order::Zyx, Frame::Intrinsic, [FRAC_PI_2, FRAC_PI_2, 0.0]).to_mat3();
+    let m = euler(Order::Zyx, RotationAxes::Intrinsic, [FRAC_PI_2, FRAC_PI_2, 0.0]).to_mat3();
     assert!((m * Vec3::Z).abs_diff_eq(Vec3::Y, 1e-6));
 }
 
 #[test]
-fn every_order_and_frame_matches_glam() {
+fn every_order_and_axes_matches_glam() {
     let angles = [0.4f32, -1.2, 2.3];
     for order in Order::ALL {
-        for frame in FRAMES {
-            let ours = euler(order, frame, angles).to_mat3();
-            let glams = Mat3::from_euler(glam_rot(order, frame), angles[0], angles[1], angles[2]);
-            assert!(ours.abs_diff_eq(glams, MATRIX_TOLERANCE), "{order} {frame}");
-            assert_eq!(euler(order, frame, angles).to_matrix(), glam::Mat4::from_mat3(ours));
+        for axes in AXES {
+            let ours = euler(order, axes, angles).to_mat3();
+            let glams = Mat3::from_euler(glam_rot(order, axes), angles[0], angles[1], angles[2]);
+            assert!(ours.abs_diff_eq(glams, MATRIX_TOLERANCE), "{order} {axes}");
+            assert_eq!(euler(order, axes, angles).to_matrix(), glam::Mat4::from_mat3(ours));
         }
     }
 }
@@ -137,16 +137,16 @@ fn orders_parse_and_print_lowercase() {
     for order in Order::ALL {
         assert!(message.contains(&order.to_string()), "{message}");
     }
-    assert_eq!("extrinsic".parse::<Frame>().unwrap(), Frame::Extrinsic);
-    assert_eq!("Intrinsic".parse::<Frame>().unwrap(), Frame::Intrinsic);
-    assert!("moving".parse::<Frame>().unwrap_err().to_string().contains("`extrinsic` or `intrinsic`"));
-    assert_eq!(Frame::Intrinsic.to_string(), "intrinsic");
+    assert_eq!("extrinsic".parse::<RotationAxes>().unwrap(), RotationAxes::Extrinsic);
+    assert_eq!("Intrinsic".parse::<RotationAxes>().unwrap(), RotationAxes::Intrinsic);
+    assert!("moving".parse::<RotationAxes>().unwrap_err().to_string().contains("`extrinsic` or `intrinsic`"));
+    assert_eq!(RotationAxes::Intrinsic.to_string(), "intrinsic");
 }
 
 #[test]
 fn yaw_pitch_roll_is_intrinsic_yxz_for_a_y_up_world() {
     let e = yaw_pitch_roll(0.5, 0.25, 0.125).unwrap();
-    assert_eq!((e.order, e.frame, e.angles), (Order::Yxz, Frame::Intrinsic, [0.5, 0.25, 0.125]));
+    assert_eq!((e.order, e.axes, e.angles), (Order::Yxz, RotationAxes::Intrinsic, [0.5, 0.25, 0.125]));
     let glams = Mat3::from_euler(EulerRot::YXZ, 0.5, 0.25, 0.125);
     assert!(e.to_mat3().abs_diff_eq(glams, MATRIX_TOLERANCE));
     let forward = -Vec3::Z;
@@ -170,23 +170,23 @@ fn yaw_pitch_roll_is_intrinsic_yxz_for_a_y_up_world() {
 #[test]
 fn non_finite_angles_and_non_rotations_are_errors() {
     assert!(matches!(
-        Euler::new(Order::Xyz, Frame::Extrinsic, [0.0, f32::INFINITY, 0.0]),
+        Euler::new(Order::Xyz, RotationAxes::Extrinsic, [0.0, f32::INFINITY, 0.0]),
         Err(TransformError::NotFinite { .. })
     ));
     let reflection = Mat3::from_diagonal(Vec3::new(-1.0, 1.0, 1.0));
     assert!(matches!(
-        Euler::from_matrix(reflection, Order::Zyx, Frame::Extrinsic),
+        Euler::from_matrix(reflection, Order::Zyx, RotationAxes::Extrinsic),
         Err(TransformError::OutOfDomain(_))
     ));
     let scaled = Mat3::from_rotation_y(0.3) * 1.5;
     assert!(matches!(
-        Euler::from_matrix(scaled, Order::Zyx, Frame::Extrinsic),
+        Euler::from_matrix(scaled, Order::Zyx, RotationAxes::Extrinsic),
         Err(TransformError::OutOfDomain(_))
     ));
     let mut nan = Mat3::IDENTITY;
     nan.z_axis.z = f32::NAN;
     assert!(matches!(
-        Euler::from_matrix(nan, Order::Zxz, Frame::Intrinsic),
+        Euler::from_matrix(nan, Order::Zxz, RotationAxes::Intrinsic),
         Err(TransformError::NotFinite { .. })
     ));
 }
@@ -200,16 +200,16 @@ fn lock_angles(order: Order) -> [f32; 2] {
 fn gimbal_lock_is_reported_and_the_angles_rebuild_the_matrix() {
     let outer = [(0.7f32, -0.4f32), (0.0, 0.0), (-2.9, 2.8), (1.0, 1.0), (3.0, -3.0)];
     for order in Order::ALL {
-        for frame in FRAMES {
+        for axes in AXES {
             for middle in lock_angles(order) {
                 for (first, third) in outer {
-                    let original = euler(order, frame, [first, middle, third]).to_mat3();
-                    let d = Euler::from_matrix(original, order, frame).unwrap();
-                    let context = format!("{order} {frame} [{first}, {middle}, {third}]");
+                    let original = euler(order, axes, [first, middle, third]).to_mat3();
+                    let d = Euler::from_matrix(original, order, axes).unwrap();
+                    let context = format!("{order} {axes} [{first}, {middle}, {third}]");
                     let lock = d.gimbal_lock.unwrap_or_else(|| panic!("no lock reported for {context}"));
-                    let (lost, kept) = match frame {
-                        Frame::Intrinsic => (2, 0),
-                        Frame::Extrinsic => (0, 2),
+                    let (lost, kept) = match axes {
+                        RotationAxes::Intrinsic => (2, 0),
+                        RotationAxes::Extrinsic => (0, 2),
                     };
                     assert_eq!(lock.lost_angle, lost, "{context}");
                     assert_eq!(d.euler.angles[lost], 0.0, "{context}");
@@ -248,12 +248,12 @@ fn near_but_outside_the_lock_there_is_no_lock() {
     // 0.01 rad from the lock, |cos| or |sin| of the middle ≈ 0.01 ≫ the tolerance.
     const { assert!(GIMBAL_LOCK_TOLERANCE < 1e-3) };
     for order in Order::ALL {
-        for frame in FRAMES {
+        for axes in AXES {
             let middle = if order.is_proper() { 0.01 } else { FRAC_PI_2 - 0.01 };
-            let original = euler(order, frame, [0.5, middle, -0.25]).to_mat3();
-            let d = Euler::from_matrix(original, order, frame).unwrap();
-            assert!(d.gimbal_lock.is_none(), "{order} {frame}");
-            assert!(d.euler.to_mat3().abs_diff_eq(original, MATRIX_TOLERANCE), "{order} {frame}");
+            let original = euler(order, axes, [0.5, middle, -0.25]).to_mat3();
+            let d = Euler::from_matrix(original, order, axes).unwrap();
+            assert!(d.gimbal_lock.is_none(), "{order} {axes}");
+            assert!(d.euler.to_mat3().abs_diff_eq(original, MATRIX_TOLERANCE), "{order} {axes}");
         }
     }
 }
@@ -263,13 +263,13 @@ fn just_inside_the_tolerance_the_lock_is_reported_and_rebuilds_within_its_bound(
     // Half the tolerance away from the lock: |cos| or |sin| of the middle ≈ 5e-6.
     let offset = GIMBAL_LOCK_TOLERANCE / 2.0;
     for order in Order::ALL {
-        for frame in FRAMES {
+        for axes in AXES {
             let middle = if order.is_proper() { PI - offset } else { -FRAC_PI_2 + offset };
-            let original = euler(order, frame, [1.3, middle, -0.6]).to_mat3();
-            let d = Euler::from_matrix(original, order, frame).unwrap();
-            assert!(d.gimbal_lock.is_some(), "{order} {frame}");
+            let original = euler(order, axes, [1.3, middle, -0.6]).to_mat3();
+            let d = Euler::from_matrix(original, order, axes).unwrap();
+            assert!(d.gimbal_lock.is_some(), "{order} {axes}");
             let bound = 2.0 * GIMBAL_LOCK_TOLERANCE + MATRIX_TOLERANCE;
-            assert!(d.euler.to_mat3().abs_diff_eq(original, bound), "{order} {frame}");
+            assert!(d.euler.to_mat3().abs_diff_eq(original, bound), "{order} {axes}");
         }
     }
 }
@@ -287,16 +287,20 @@ fn euler_matrices_equal_products_of_elemental_quaternions() {
         let [q1, q2, q3] = [0, 1, 2].map(|n| elemental(axes[n], angles[n]));
         // Extrinsic: first angle applied first, so q3 q2 q1 (the lecture's concatenation).
         let extrinsic = Quaternion::concatenate(&[q1, q2, q3]).to_mat3();
-        assert!(euler(order, Frame::Extrinsic, angles).to_mat3().abs_diff_eq(extrinsic, MATRIX_TOLERANCE));
+        assert!(
+            euler(order, RotationAxes::Extrinsic, angles).to_mat3().abs_diff_eq(extrinsic, MATRIX_TOLERANCE)
+        );
         let intrinsic = (q1 * q2 * q3).to_mat3();
-        assert!(euler(order, Frame::Intrinsic, angles).to_mat3().abs_diff_eq(intrinsic, MATRIX_TOLERANCE));
+        assert!(
+            euler(order, RotationAxes::Intrinsic, angles).to_mat3().abs_diff_eq(intrinsic, MATRIX_TOLERANCE)
+        );
     }
 }
 
 #[test]
 fn identity_is_a_lock_for_proper_orders_only() {
     for order in Order::ALL {
-        let d = Euler::from_matrix(Mat3::IDENTITY, order, Frame::Intrinsic).unwrap();
+        let d = Euler::from_matrix(Mat3::IDENTITY, order, RotationAxes::Intrinsic).unwrap();
         assert_eq!(d.gimbal_lock.is_some(), order.is_proper(), "{order}");
         assert!(d.euler.angles.iter().all(|a| a.abs() < 1e-7), "{order}: {:?}", d.euler.angles);
     }
@@ -315,54 +319,54 @@ fn any_angles() -> impl Strategy<Value = [f32; 3]> {
     (-2.0 * PI..2.0 * PI, -2.0 * PI..2.0 * PI, -2.0 * PI..2.0 * PI).prop_map(|(a, b, c)| [a, b, c])
 }
 
-fn order_and_frame() -> impl Strategy<Value = (Order, Frame)> {
-    (prop::sample::select(Order::ALL.to_vec()), prop::sample::select(FRAMES.to_vec()))
+fn order_and_axes() -> impl Strategy<Value = (Order, RotationAxes)> {
+    (prop::sample::select(Order::ALL.to_vec()), prop::sample::select(AXES.to_vec()))
 }
 
 proptest! {
     #[test]
-    fn matches_glam_for_random_angles((order, frame) in order_and_frame(), angles in any_angles()) {
-        let ours = euler(order, frame, angles).to_mat3();
-        let glams = Mat3::from_euler(glam_rot(order, frame), angles[0], angles[1], angles[2]);
+    fn matches_glam_for_random_angles((order, axes) in order_and_axes(), angles in any_angles()) {
+        let ours = euler(order, axes, angles).to_mat3();
+        let glams = Mat3::from_euler(glam_rot(order, axes), angles[0], angles[1], angles[2]);
         prop_assert!(ours.abs_diff_eq(glams, MATRIX_TOLERANCE));
     }
 
     #[test]
-    fn is_the_product_of_glam_elementals((order, frame) in order_and_frame(), angles in any_angles()) {
-        let axes = order.axes();
-        let [r1, r2, r3] = [0, 1, 2].map(|n| glam_elemental(axes[n], angles[n]));
-        let expected = match frame {
-            Frame::Extrinsic => r3 * r2 * r1,
-            Frame::Intrinsic => r1 * r2 * r3,
+    fn is_the_product_of_glam_elementals((order, axes) in order_and_axes(), angles in any_angles()) {
+        let turns = order.axes();
+        let [r1, r2, r3] = [0, 1, 2].map(|n| glam_elemental(turns[n], angles[n]));
+        let expected = match axes {
+            RotationAxes::Extrinsic => r3 * r2 * r1,
+            RotationAxes::Intrinsic => r1 * r2 * r3,
         };
-        prop_assert!(euler(order, frame, angles).to_mat3().abs_diff_eq(expected, MATRIX_TOLERANCE));
+        prop_assert!(euler(order, axes, angles).to_mat3().abs_diff_eq(expected, MATRIX_TOLERANCE));
     }
 
     #[test]
-    fn euler_matrices_are_rotations((order, frame) in order_and_frame(), angles in any_angles()) {
-        let r = euler(order, frame, angles).to_mat3();
+    fn euler_matrices_are_rotations((order, axes) in order_and_axes(), angles in any_angles()) {
+        let r = euler(order, axes, angles).to_mat3();
         prop_assert!((r.transpose() * r).abs_diff_eq(Mat3::IDENTITY, MATRIX_TOLERANCE));
         prop_assert!(r.inverse().abs_diff_eq(r.transpose(), MATRIX_TOLERANCE));
         prop_assert!((r.determinant() - 1.0).abs() < MATRIX_TOLERANCE);
-        // R⁻¹ is the reversed order with negated angles in the same frame.
+        // R⁻¹ is the reversed order with negated angles in the same axes.
         let [a, b, c] = angles;
-        let inverse = euler(order.reversed(), frame, [-c, -b, -a]).to_mat3();
+        let inverse = euler(order.reversed(), axes, [-c, -b, -a]).to_mat3();
         prop_assert!(inverse.abs_diff_eq(r.transpose(), MATRIX_TOLERANCE));
     }
 
     #[test]
     fn intrinsic_abc_is_extrinsic_cba(order in prop::sample::select(Order::ALL.to_vec()), angles in any_angles()) {
         let [a, b, c] = angles;
-        let intrinsic = euler(order, Frame::Intrinsic, [a, b, c]).to_mat3();
-        let extrinsic = euler(order.reversed(), Frame::Extrinsic, [c, b, a]).to_mat3();
+        let intrinsic = euler(order, RotationAxes::Intrinsic, [a, b, c]).to_mat3();
+        let extrinsic = euler(order.reversed(), RotationAxes::Extrinsic, [c, b, a]).to_mat3();
         prop_assert_eq!(intrinsic, extrinsic);
     }
 
     #[test]
-    fn matrix_to_euler_to_matrix((order, frame) in order_and_frame(), angles in any_angles()) {
-        let original = euler(order, frame, angles).to_mat3();
-        let d = Euler::from_matrix(original, order, frame).unwrap();
-        prop_assert_eq!((d.euler.order, d.euler.frame), (order, frame));
+    fn matrix_to_euler_to_matrix((order, axes) in order_and_axes(), angles in any_angles()) {
+        let original = euler(order, axes, angles).to_mat3();
+        let d = Euler::from_matrix(original, order, axes).unwrap();
+        prop_assert_eq!((d.euler.order, d.euler.axes), (order, axes));
         prop_assert!(d.euler.to_mat3().abs_diff_eq(original, MATRIX_TOLERANCE));
         let [first, middle, third] = d.euler.angles;
         prop_assert!(first > -PI && first <= PI && third > -PI && third <= PI);
@@ -371,19 +375,19 @@ proptest! {
         } else {
             prop_assert!((-FRAC_PI_2..=FRAC_PI_2).contains(&middle));
         }
-        // Through Euler::convert, from another order and frame.
-        let other = euler(Order::Yzy, Frame::Extrinsic, angles).to_mat3();
-        let converted = euler(Order::Yzy, Frame::Extrinsic, angles).convert(order, frame).unwrap();
+        // Through Euler::convert, from another order and axes.
+        let other = euler(Order::Yzy, RotationAxes::Extrinsic, angles).to_mat3();
+        let converted = euler(Order::Yzy, RotationAxes::Extrinsic, angles).convert(order, axes).unwrap();
         prop_assert!(converted.euler.to_mat3().abs_diff_eq(other, MATRIX_TOLERANCE));
     }
 
     #[test]
     fn canonical_tait_bryan_angles_come_back(
         order in prop::sample::select(Order::ALL[..6].to_vec()),
-        frame in prop::sample::select(FRAMES.to_vec()),
+        axes in prop::sample::select(AXES.to_vec()),
         angles in tait_bryan_angles(),
     ) {
-        let d = Euler::from_matrix(euler(order, frame, angles).to_mat3(), order, frame).unwrap();
+        let d = Euler::from_matrix(euler(order, axes, angles).to_mat3(), order, axes).unwrap();
         prop_assert!(d.gimbal_lock.is_none());
         for n in 0..3 {
             // At least 0.1 rad from the lock the angles are conditioned within
@@ -395,10 +399,10 @@ proptest! {
     #[test]
     fn canonical_proper_angles_come_back(
         order in prop::sample::select(Order::ALL[6..].to_vec()),
-        frame in prop::sample::select(FRAMES.to_vec()),
+        axes in prop::sample::select(AXES.to_vec()),
         angles in proper_angles(),
     ) {
-        let d = Euler::from_matrix(euler(order, frame, angles).to_mat3(), order, frame).unwrap();
+        let d = Euler::from_matrix(euler(order, axes, angles).to_mat3(), order, axes).unwrap();
         prop_assert!(d.gimbal_lock.is_none());
         for n in 0..3 {
             // At least 0.1 rad from the lock the angles are conditioned within
@@ -408,10 +412,10 @@ proptest! {
     }
 
     #[test]
-    fn lock_at_random_outer_angles((order, frame) in order_and_frame(), first in -PI..PI, third in -PI..PI, which in 0usize..2) {
+    fn lock_at_random_outer_angles((order, axes) in order_and_axes(), first in -PI..PI, third in -PI..PI, which in 0usize..2) {
         let middle = lock_angles(order)[which];
-        let original = euler(order, frame, [first, middle, third]).to_mat3();
-        let d = Euler::from_matrix(original, order, frame).unwrap();
+        let original = euler(order, axes, [first, middle, third]).to_mat3();
+        let d = Euler::from_matrix(original, order, axes).unwrap();
         prop_assert!(d.gimbal_lock.is_some());
         prop_assert!(d.euler.to_mat3().abs_diff_eq(original, MATRIX_TOLERANCE));
     }

@@ -445,7 +445,7 @@ fn closed_meshes_show_no_seams_at_four_times_the_size() {
 fn cube_frame(cube: &Mesh) -> Frame<'_> {
     Frame {
         items: vec![DrawItem { mesh: cube, model: Mat4::IDENTITY, shading: Shading::Flat, color: None }],
-        view: gimbal::transform::frame::look_at(Vec3::new(3.0, 2.5, 4.0), Vec3::ZERO, Vec3::Y).unwrap(),
+        view: gimbal::transform::orthonormal::look_at(Vec3::new(3.0, 2.5, 4.0), Vec3::ZERO, Vec3::Y).unwrap(),
         projection: glam::camera::rh::proj::directx::perspective(0.8, 4.0 / 3.0, 0.1, 20.0),
         lighting: Lighting::default(),
         settings: Settings {

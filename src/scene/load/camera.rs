@@ -23,7 +23,7 @@ pub(super) fn camera(ctx: &Ctx, spec: &CameraSpec, aspect: f32) -> Result<Camera
             "the camera up vector is zero or parallel to the view direction (target − eye)",
         ));
     }
-    if let Err(e) = crate::transform::frame::look_at(eye, target, up) {
+    if let Err(e) = crate::transform::orthonormal::look_at(eye, target, up) {
         return Err(ctx.error(spec.up.span(), format!("the camera: {e}")));
     }
     let projection = match (&spec.fov, &spec.ortho) {

@@ -11,7 +11,7 @@ use crate::scene::error::SceneError;
 use crate::scene::model::KeySpec;
 use crate::scene::units::parse_angle;
 use crate::transform::TransformError;
-use crate::transform::euler::{Euler, Frame, Order};
+use crate::transform::euler::{Euler, Order, RotationAxes};
 use crate::transform::quaternion::{Quaternion, ROTATION_TOLERANCE};
 
 /// The names of the value fields a key sets, with their spans.
@@ -136,12 +136,14 @@ fn parse_euler(text: &str) -> Result<Euler, String> {
     for (angle, word) in angles.iter_mut().zip(&words[1..4]) {
         *angle = parse_angle(word).map_err(|e| format!("in `{text}`: {e}"))?;
     }
-    let frame: Frame =
-        words.get(4).map_or(Ok(Frame::Extrinsic), |w| w.parse()).map_err(|e| format!("in `{text}`: {e}"))?;
-    Euler::new(order, frame, angles).map_err(|e| format!("in `{text}`: {e}"))
+    let axes: RotationAxes = words
+        .get(4)
+        .map_or(Ok(RotationAxes::Extrinsic), |w| w.parse())
+        .map_err(|e| format!("in `{text}`: {e}"))?;
+    Euler::new(order, axes, angles).map_err(|e| format!("in `{text}`: {e}"))
 }
 
-/// Per-angle interpolation needs every key to be Euler angles of one order and frame.
+/// Per-angle interpolation needs every key to be Euler angles of one order and axes.
 pub(super) fn check_euler_keys(
     ctx: &Ctx,
     specs: &[Spanned<KeySpec>],
@@ -156,10 +158,10 @@ pub(super) fn check_euler_keys(
         };
         match first {
             None => first = Some(euler),
-            Some(f) if f.order != euler.order || f.frame != euler.frame => {
+            Some(f) if f.order != euler.order || f.axes != euler.axes => {
                 let at = spec.get_ref().euler.as_ref().map_or(spec.span(), |e| e.span());
                 return Err(
-                    ctx.error(at, "interpolation = \"euler\" needs every key in the same order and frame")
+                    ctx.error(at, "interpolation = \"euler\" needs every key in the same order and axes")
                 );
             }
             Some(_) => {}

@@ -35,7 +35,7 @@ fn least_aligned_axis(w: Vec3) -> Vec3 {
 /// Errors: a zero `a` ([`TransformError::ZeroVector`]), NaN/∞.
 ///
 /// ```
-/// use gimbal::transform::frame::orthonormal_basis_along;
+/// use gimbal::transform::orthonormal::orthonormal_basis_along;
 /// use glam::Vec3;
 /// let (u, v, w) = orthonormal_basis_along(Vec3::new(0.0, 0.0, 5.0))?;
 /// assert_eq!(w, Vec3::Z);
@@ -66,7 +66,7 @@ pub fn orthonormal_basis_along(a: Vec3) -> Result<(Vec3, Vec3, Vec3), TransformE
 /// ([`TransformError::Dependent`]), NaN/∞.
 ///
 /// ```
-/// use gimbal::transform::frame::look_at;
+/// use gimbal::transform::orthonormal::look_at;
 /// use glam::Vec3;
 /// let view = look_at(Vec3::new(0.0, 0.0, 5.0), Vec3::ZERO, Vec3::Y)?;
 /// // The target lies 5 units in front of the camera, on its −Z axis.
