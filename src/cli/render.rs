@@ -272,6 +272,7 @@ fn render_scene(args: &RenderArgs, given: &dyn Fn(&str) -> bool) -> anyhow::Resu
     if !animated && args.output.is_none() {
         bail!("no output: give -o OUT.png, or --frames DIR, --gif, --apng or --sheet for an animation");
     }
+    // A bad range is refused before any output is opened.
     gimbal::scene::check_range(&range, scene.frame_count())?;
     let pool = args.view.thread_pool()?;
     let mut outputs = Outputs::open(args, &render_outputs::plan(args, scene.input_files()))?;
@@ -280,8 +281,8 @@ fn render_scene(args: &RenderArgs, given: &dyn Fn(&str) -> bool) -> anyhow::Resu
     let range = if animated { range } else { range.start..range.start.saturating_add(1) };
     let progress = progress_bar(range.len() as u64);
     pool.install(|| {
-        let render = |index| Ok(scene.render_with(index, &options)?);
-        outputs.write_animation(range, scene.fps(), render, || progress.inc(1))
+        let frames = scene.render_range(range, &options)?;
+        outputs.write_animation(frames, scene.fps(), || progress.inc(1))
     })?;
     progress.finish_and_clear();
     if let Some((dir, count)) = outputs.commit()? {

@@ -93,30 +93,34 @@ impl Outputs {
         Ok(())
     }
 
-    /// Renders `range` with `render`, streaming each frame into every output,
+    /// Streams each of `frames` (index, rendered) into every output as it comes,
     /// then finishes the animations. `-o` and `--depth-out` take the first frame.
-    pub fn write_animation(
+    pub fn write_animation<E>(
         &mut self,
-        range: std::ops::Range<u32>,
+        frames: impl ExactSizeIterator<Item = (u32, Result<Rendered, E>)>,
         fps: f32,
-        mut render: impl FnMut(u32) -> anyhow::Result<Rendered>,
         mut progress: impl FnMut(),
-    ) -> anyhow::Result<()> {
-        let count = range.len() as u32;
-        let first = render(range.start)?;
+    ) -> anyhow::Result<()>
+    where
+        anyhow::Error: From<E>,
+    {
+        let count = frames.len() as u32;
+        let mut frames = frames.peekable();
+        let Some((_, Ok(first))) = frames.peek() else {
+            return match frames.next() {
+                Some((_, Err(error))) => Err(error.into()),
+                _ => Ok(()),
+            };
+        };
         let (width, height) = (first.color.width(), first.color.height());
-        self.write_still(&first)?;
+        self.write_still(first)?;
         let layout = self.sheet.as_ref().map(|_| SheetLayout::new(count, width, height, 0)).transpose()?;
         let mut sheet = layout.map(|layout| SheetBuilder::new(layout, width, height)).transpose()?;
         let mut gif = self.gif.as_mut().map(|f| GifStream::new(f, width, height, fps)).transpose()?;
         let mut apng =
             self.apng.as_mut().map(|f| ApngStream::new(f, width, height, count, fps)).transpose()?;
-        let mut next = Some(first);
-        for index in range {
-            let rendered = match next.take() {
-                Some(rendered) => rendered,
-                None => render(index)?,
-            };
+        for (index, rendered) in frames {
+            let rendered = rendered?;
             let color = &rendered.color;
             if let Some(stage) = &mut self.frames {
                 let name = encode::frame_path(Path::new(""), index);

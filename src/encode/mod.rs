@@ -101,32 +101,6 @@ pub fn frame_path(dir: &Path, index: u32) -> PathBuf {
     dir.join(format!("frame_{index:04}.png"))
 }
 
-/// Writes `frames` as `dir/frame_NNNN.png`, numbered from `first` (the index of
-/// `frames[0]` in the whole sequence), creating `dir` if needed. Returns the paths.
-///
-/// ```
-/// let dir = tempfile::tempdir().unwrap();
-/// let frame = tiny_skia::Pixmap::new(2, 2).unwrap();
-/// let paths = gimbal::encode::write_frames(dir.path(), 10, &[frame.clone(), frame]).unwrap();
-/// assert_eq!(paths[1], dir.path().join("frame_0011.png"));
-/// assert!(paths[1].exists());
-/// ```
-pub fn write_frames(dir: &Path, first: u32, frames: &[Pixmap]) -> Result<Vec<PathBuf>, EncodeError> {
-    std::fs::create_dir_all(dir).map_err(|source| WriteError { path: dir.to_path_buf(), source })?;
-    frames
-        .iter()
-        .enumerate()
-        .map(|(offset, frame)| {
-            let index = u32::try_from(offset).ok().and_then(|k| first.checked_add(k)).ok_or_else(|| {
-                EncodeError::Format { format: "PNG", message: "frame numbers beyond u32".into() }
-            })?;
-            let path = frame_path(dir, index);
-            write_png(&path, frame)?;
-            Ok(path)
-        })
-        .collect()
-}
-
 /// Encodes a pixmap as PNG into `out` without copying it: the pixmap is
 /// demultiplied in place and consumed. The bytes are exactly those of
 /// tiny-skia's `Pixmap::encode_png`, which needs a second, demultiplied copy

@@ -271,29 +271,32 @@ impl Scene {
         self.objects.iter().filter(|o| o.mesh.is_some()).count()
     }
 
-    /// Renders the frames in `range` (numbered as in the whole sequence), in
-    /// order, calling `on_frame` with each index once it is done (for a progress bar).
+    /// The frames in `range` (numbered as in the whole sequence), rendered one at
+    /// a time and in order as the iterator is advanced, with `options` as
+    /// [`Scene::render_with`] takes them: an animation is streamed to its outputs
+    /// (`gimbal render --gif`, `--frames`) without holding every frame.
+    ///
+    /// # Errors
+    /// A range outside the animation, before anything renders; then each item
+    /// carries its own frame's error.
     ///
     /// ```
     /// let scene = gimbal::scene::Scene::parse("s.toml", "[output]\nsize = [8, 8]\n[animation]\nframes = 3\n").unwrap();
-    /// let mut done = Vec::new();
-    /// let frames = scene.render_range(1..3, |i| done.push(i)).unwrap();
-    /// assert_eq!((frames.len(), done), (2, vec![1, 2]));
-    /// assert!(scene.render_range(2..4, |_| {}).is_err());
+    /// let options = gimbal::pipeline::Options::default();
+    /// let indices: Vec<u32> = scene.render_range(1..3, &options).unwrap().map(|(i, _)| i).collect();
+    /// assert_eq!(indices, vec![1, 2]);
+    /// assert!(scene.render_range(2..4, &options).is_err());
     /// ```
-    pub fn render_range(
-        &self,
+    pub fn render_range<'a>(
+        &'a self,
         range: std::ops::Range<u32>,
-        mut on_frame: impl FnMut(u32),
-    ) -> Result<Vec<tiny_skia::Pixmap>, SceneError> {
+        options: &'a crate::pipeline::Options,
+    ) -> Result<
+        impl ExactSizeIterator<Item = (u32, Result<crate::raster::Rendered, SceneError>)> + 'a,
+        SceneError,
+    > {
         range::check_range(&range, self.frame_count())?;
-        range
-            .map(|i| {
-                let image = self.render(i)?.color;
-                on_frame(i);
-                Ok(image)
-            })
-            .collect()
+        Ok(range.map(move |index| (index, self.render_with(index, options))))
     }
 
     /// Indices into [`Frame::items`] of the objects drawn with a wireframe overlay.

@@ -121,19 +121,15 @@ fn rendering_is_deterministic_and_wireframes_draw() {
 }
 
 #[test]
-fn a_range_renders_and_writes_frames_numbered_as_in_the_whole_sequence() {
+fn a_range_renders_its_frames_in_order_numbered_as_in_the_whole_sequence() {
     let scene = Scene::parse("two.toml", TWO_COLORS).unwrap();
-    let mut done = Vec::new();
-    let frames = scene.render_range(1..3, |i| done.push(i)).unwrap();
-    assert_eq!(done, [1, 2]);
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("nested").join("frames");
-    let paths = encode::write_frames(&out, 1, &frames).unwrap();
-    assert_eq!(paths, [out.join("frame_0001.png"), out.join("frame_0002.png")]);
-    for (path, i) in paths.iter().zip(1..) {
+    let options = gimbal::pipeline::Options::default();
+    let frames: Vec<_> = scene.render_range(1..3, &options).unwrap().collect();
+    assert_eq!(frames.iter().map(|(i, _)| *i).collect::<Vec<_>>(), [1, 2]);
+    for (i, rendered) in frames {
         let whole = scene.render(i).unwrap().color;
-        assert_eq!(read_png_rgba(path), encode::straight_rgba(&whole), "{}", path.display());
+        assert_eq!(rendered.unwrap().color, whole, "frame {i}");
     }
-    let error = scene.render_range(3..5, |_| {}).unwrap_err().to_string();
+    let error = scene.render_range(3..5, &options).err().unwrap().to_string();
     assert_eq!(error, "the frame range 3..5 goes past the last frame: the scene has 4 frame(s), 0..4");
 }
