@@ -97,43 +97,12 @@ fn track(
     objects: &[SceneObject],
 ) -> Result<Track, SceneError> {
     let track = spec.get_ref();
-    let wanted = track.target.get_ref().as_str();
-    let target = if wanted == "camera" {
-        Target::Camera
-    } else {
-        let index = objects.iter().position(|o| o.name == wanted).ok_or_else(|| {
-            let hint = suggestion(wanted, objects.iter().map(|o| o.name.as_str()).chain(["camera"]));
-            ctx.error(track.target.span(), format!("no object named `{wanted}` to animate{hint}"))
-        })?;
-        Target::Object(index)
-    };
-    if target == Target::Camera && track.property == PropertySpec::Scale {
-        return Err(ctx.error(track.target.span(), "the camera has no scale: animate its translation (the eye) or rotation (an orbit about the target)"));
-    }
-    if let (Some(interpolation), false) = (&track.interpolation, track.property == PropertySpec::Rotation) {
-        return Err(ctx.error(interpolation.span(), "`interpolation` applies to rotation tracks only"));
-    }
+    let target = track_target(ctx, track, objects)?;
+    check_property(ctx, track, target)?;
     if track.keys.is_empty() {
         return Err(ctx.error(spec.span(), "a track needs at least one key"));
     }
-    let mut previous: Option<u32> = None;
-    for key in &track.keys {
-        let frame = *key.get_ref().frame.get_ref();
-        let span = key.get_ref().frame.span();
-        if frame >= frames {
-            return Err(
-                ctx.error(span, format!("key frame {frame} is outside the animation's frames 0..{frames}"))
-            );
-        }
-        if previous.is_some_and(|p| frame <= p) {
-            return Err(ctx.error(
-                span,
-                format!("key frames must increase: {frame} comes after {}", previous.unwrap_or(0)),
-            ));
-        }
-        previous = Some(frame);
-    }
-    let timing = track.timing;
+    check_key_frames(ctx, track, frames)?;
     let channel = match track.property {
         PropertySpec::Translation => Channel::Translation(vector_keys(ctx, &track.keys, false)?),
         PropertySpec::Scale => Channel::Scale(vector_keys(ctx, &track.keys, true)?),
@@ -146,5 +115,48 @@ fn track(
             Channel::Rotation(keys, interpolation)
         }
     };
-    Ok(Track { target, channel, timing })
+    Ok(Track { target, channel, timing: track.timing })
+}
+
+/// `target = "camera"` or the name of an object, with a suggestion when misspelt.
+fn track_target(ctx: &Ctx, track: &TrackSpec, objects: &[SceneObject]) -> Result<Target, SceneError> {
+    let wanted = track.target.get_ref().as_str();
+    if wanted == "camera" {
+        return Ok(Target::Camera);
+    }
+    let index = objects.iter().position(|o| o.name == wanted).ok_or_else(|| {
+        let hint = suggestion(wanted, objects.iter().map(|o| o.name.as_str()).chain(["camera"]));
+        ctx.error(track.target.span(), format!("no object named `{wanted}` to animate{hint}"))
+    })?;
+    Ok(Target::Object(index))
+}
+
+/// What the property allows: the camera has no scale; only rotations interpolate.
+fn check_property(ctx: &Ctx, track: &TrackSpec, target: Target) -> Result<(), SceneError> {
+    if target == Target::Camera && track.property == PropertySpec::Scale {
+        return Err(ctx.error(track.target.span(), "the camera has no scale: animate its translation (the eye) or rotation (an orbit about the target)"));
+    }
+    if let (Some(interpolation), false) = (&track.interpolation, track.property == PropertySpec::Rotation) {
+        return Err(ctx.error(interpolation.span(), "`interpolation` applies to rotation tracks only"));
+    }
+    Ok(())
+}
+
+/// Key frames lie inside the animation and strictly increase.
+fn check_key_frames(ctx: &Ctx, track: &TrackSpec, frames: u32) -> Result<(), SceneError> {
+    let mut previous: Option<u32> = None;
+    for key in &track.keys {
+        let frame = *key.get_ref().frame.get_ref();
+        let span = key.get_ref().frame.span();
+        if frame >= frames {
+            return Err(
+                ctx.error(span, format!("key frame {frame} is outside the animation's frames 0..{frames}"))
+            );
+        }
+        if let Some(previous) = previous.filter(|&p| frame <= p) {
+            return Err(ctx.error(span, format!("key frames must increase: {frame} comes after {previous}")));
+        }
+        previous = Some(frame);
+    }
+    Ok(())
 }
