@@ -13,10 +13,10 @@ use std::path::{Path, PathBuf};
 use anyhow::Context;
 use tiny_skia::Pixmap;
 
-use gimbal::encode::apng::ApngStream;
-use gimbal::encode::gif::GifStream;
-use gimbal::encode::sheet::{SheetBuilder, SheetLayout};
+use gimbal::encode::ApngStream;
+use gimbal::encode::GifStream;
 use gimbal::encode::{self, EncodeError};
+use gimbal::encode::{SheetBuilder, SheetLayout};
 use gimbal::output_plan::{FrameStage, OutputPlan, PendingFile};
 use gimbal::raster::{Rendered, depth_image};
 

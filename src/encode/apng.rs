@@ -38,7 +38,7 @@ pub fn encode_apng(frames: &[Pixmap], fps: f32) -> Result<Vec<u8>, EncodeError> 
 /// ```
 /// let frame = tiny_skia::Pixmap::new(4, 3).unwrap();
 /// let mut bytes = Vec::new();
-/// let mut apng = gimbal::encode::apng::ApngStream::new(&mut bytes, 4, 3, 2, 24.0).unwrap();
+/// let mut apng = gimbal::encode::ApngStream::new(&mut bytes, 4, 3, 2, 24.0).unwrap();
 /// apng.add(&frame).unwrap();
 /// apng.add(&frame).unwrap();
 /// apng.finish().unwrap();

@@ -54,7 +54,7 @@ pub fn write_gif(path: &Path, frames: &[Pixmap], fps: f32) -> Result<(), EncodeE
 /// let frame = tiny_skia::Pixmap::new(4, 3).unwrap();
 /// let mut bytes = Vec::new();
 /// {
-///     let mut gif = gimbal::encode::gif::GifStream::new(&mut bytes, 4, 3, 24.0).unwrap();
+///     let mut gif = gimbal::encode::GifStream::new(&mut bytes, 4, 3, 24.0).unwrap();
 ///     gif.add(&frame).unwrap();
 ///     gif.add(&frame).unwrap();
 /// }

@@ -3,18 +3,21 @@
 //! Every file goes through [`crate::atomic_write::write_atomically`], so a
 //! failed export never leaves a truncated file where a good one stood.
 
-pub mod apng;
+mod apng;
 mod font;
-pub mod gif;
-pub mod sheet;
+mod gif;
+mod sheet;
 
 use std::path::{Path, PathBuf};
 
 use tiny_skia::Pixmap;
 
-pub use apng::{encode_apng, write_apng};
-pub use gif::{encode_gif, write_gif};
-pub use sheet::contact_sheet;
+pub use apng::{ApngStream, encode_apng, write_apng};
+pub use gif::{GifStream, encode_gif, write_gif};
+pub use sheet::{
+    GAP, LABEL_HEIGHT, LABEL_SCALE, MAX_SHEET_SIDE, MIN_CELL_SIDE, SheetBuilder, SheetLayout, contact_sheet,
+    sheet_size,
+};
 
 use crate::atomic_write::{WriteError, write_atomically};
 

@@ -33,7 +33,7 @@ pub const MIN_CELL_SIDE: u32 = 8;
 /// (saturating at `u32::MAX`).
 ///
 /// ```
-/// use gimbal::encode::sheet::{GAP, LABEL_HEIGHT, sheet_size};
+/// use gimbal::encode::{GAP, LABEL_HEIGHT, sheet_size};
 /// assert_eq!(sheet_size(5, 10, 20, 2), (2 * 10 + 3 * GAP, 3 * (20 + LABEL_HEIGHT) + 4 * GAP));
 /// ```
 pub fn sheet_size(count: u32, width: u32, height: u32, columns: u32) -> (u32, u32) {
@@ -67,7 +67,7 @@ impl SheetLayout {
     /// [`MIN_CELL_SIDE`] is refused with the size it would need.
     ///
     /// ```
-    /// use gimbal::encode::sheet::SheetLayout;
+    /// use gimbal::encode::SheetLayout;
     /// let small = SheetLayout::new(4, 960, 540, 0).unwrap();
     /// assert_eq!((small.columns, small.cell_width, small.cell_height), (2, 960, 540));
     /// // 1,000 frames of 960×540 would need 30852×17988 pixels: the cells shrink to fit 16384.
@@ -209,7 +209,7 @@ impl SheetBuilder {
 /// ```
 /// let frame = tiny_skia::Pixmap::new(8, 6).unwrap();
 /// let sheet = gimbal::encode::contact_sheet(&vec![frame; 7], &[], 3).unwrap();
-/// assert_eq!((sheet.width(), sheet.height()), gimbal::encode::sheet::sheet_size(7, 8, 6, 3));
+/// assert_eq!((sheet.width(), sheet.height()), gimbal::encode::sheet_size(7, 8, 6, 3));
 /// ```
 pub fn contact_sheet(frames: &[Pixmap], labels: &[u32], columns: u32) -> Result<Pixmap, EncodeError> {
     let (width, height) = check_frames(frames)?;

@@ -45,7 +45,7 @@ mod object;
 pub mod overlays;
 mod panels;
 pub mod primitive;
-pub mod range;
+mod range;
 mod render;
 pub(crate) mod text_model;
 pub mod texts;
@@ -53,11 +53,11 @@ pub mod units;
 
 use std::path::{Path, PathBuf};
 
+use animation::Animation;
+
+use crate::camera::Camera;
 use glam::Mat4;
 
-/// The scene's camera is the crate's one camera ([`crate::camera`]).
-pub use crate::camera::{Camera, Projection};
-pub use animation::Animation;
 pub use error::{Location, SceneError};
 pub use golden::GoldenSettings;
 pub use load::{MAX_FRAMES, MAX_SIDE};

@@ -58,7 +58,7 @@ pub fn parse_range(text: &str) -> Result<Range<u32>, RangeError> {
 /// Checks that `range` lies within `0..count`.
 ///
 /// ```
-/// use gimbal::scene::range::check_range;
+/// use gimbal::scene::check_range;
 /// assert!(check_range(&(0..24), 24).is_ok());
 /// assert!(check_range(&(0..25), 24).is_err());
 /// ```

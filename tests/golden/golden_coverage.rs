@@ -5,8 +5,9 @@
 
 use std::collections::BTreeSet;
 
+use gimbal::camera::Projection;
 use gimbal::raster::{Shading, Ssaa};
-use gimbal::scene::{Projection, Scene};
+use gimbal::scene::Scene;
 use gimbal::transform::euler::{Order, RotationAxes};
 use gimbal::transform::op::{OP_NAMES, Op};
 

@@ -207,7 +207,7 @@ fn figure_sheet_and_gif_of_an_animated_preset() {
     let output = gimbal(&[&args[..], &["--size", "48x27"]].concat());
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
     let (columns, rows) = (3, 3); // seven frames in a near-square grid
-    let expected = gimbal::encode::sheet::sheet_size(7, 48, 27, columns);
+    let expected = gimbal::encode::sheet_size(7, 48, 27, columns);
     let image = load_png(&sheet).unwrap();
     assert_eq!((image.width(), image.height()), expected, "{rows} rows");
     assert!(std::fs::read(&gif).unwrap().starts_with(b"GIF89a"));

@@ -217,7 +217,7 @@ fn a_sheet_past_the_size_limit_is_scaled_to_fit() {
     // 4 frames in 2 columns would be 2·9000 + 3·4 = 18012 wide, past 16384: each
     // cell shrinks to (16384 − 3·4) / 2 = 8186 wide and 100·8186/9000 = 90 high.
     let (cell_w, cell_h) = (8186, 90);
-    let label = gimbal::encode::sheet::LABEL_HEIGHT;
+    let label = gimbal::encode::LABEL_HEIGHT;
     assert_eq!(sheet.dimensions(), (2 * cell_w + 3 * 4, 2 * (cell_h + label) + 3 * 4));
     // Cells end where the layout says: the sheet's grey gap follows each cell.
     let grey = image::Rgba([236, 236, 236, 255]);
@@ -231,7 +231,7 @@ fn a_sheet_past_the_size_limit_is_scaled_to_fit() {
 
 #[test]
 fn a_sheet_that_cannot_fit_is_refused_with_the_size_it_needs() {
-    use gimbal::encode::sheet::{SheetLayout, sheet_size};
+    use gimbal::encode::{SheetLayout, sheet_size};
     let message = SheetLayout::new(10_000_000, 960, 540, 0).unwrap_err().to_string();
     // A near-square grid of ten million: 3163 columns (3163² ≥ 10⁷ > 3162²).
     let (w, h) = sheet_size(10_000_000, 960, 540, 3163);

@@ -133,6 +133,6 @@ fn contact_sheet_has_the_promised_size_and_layout() {
 #[test]
 fn contact_sheet_chooses_a_square_grid_for_zero_columns() {
     let sheet = contact_sheet(&frames(5), &[], 0).unwrap();
-    assert_eq!((sheet.width(), sheet.height()), encode::sheet::sheet_size(5, 24, 16, 3));
+    assert_eq!((sheet.width(), sheet.height()), encode::sheet_size(5, 24, 16, 3));
     assert!(matches!(contact_sheet(&[], &[], 2), Err(EncodeError::NoFrames)));
 }

@@ -93,13 +93,13 @@ fn apng_frames_equal_the_rendered_frames_of_a_shaded_scene() {
 fn a_contact_sheet_of_a_range_has_the_right_size() {
     let scene = Scene::parse("two.toml", TWO_COLORS).unwrap();
     let range = gimbal::scene::parse_range("1..4").unwrap();
-    gimbal::scene::range::check_range(&range, scene.frame_count()).unwrap();
+    gimbal::scene::check_range(&range, scene.frame_count()).unwrap();
     let frames: Vec<Pixmap> = range.clone().map(|i| scene.render(i).unwrap().color).collect();
     let labels: Vec<u32> = range.collect();
     let sheet = encode::contact_sheet(&frames, &labels, 2).unwrap();
-    assert_eq!((sheet.width(), sheet.height()), encode::sheet::sheet_size(3, 40, 30, 2));
+    assert_eq!((sheet.width(), sheet.height()), encode::sheet_size(3, 40, 30, 2));
     assert_eq!((sheet.width(), sheet.height()), (2 * 40 + 3 * 4, 2 * (30 + 18) + 3 * 4));
-    assert!(gimbal::scene::range::check_range(&(2..5), scene.frame_count()).is_err());
+    assert!(gimbal::scene::check_range(&(2..5), scene.frame_count()).is_err());
 }
 
 #[test]
