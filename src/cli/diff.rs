@@ -5,7 +5,7 @@ use std::process::ExitCode;
 
 use gimbal::golden::{
     DiffStats, FlipFigures, Limit, MetricChoice, MetricError, MetricName, Tolerance, compare, diff_image,
-    image_io::write_png, load_png,
+    load_png, write_png,
 };
 use gimbal::output_plan::OutputPlan;
 
@@ -47,7 +47,7 @@ pub struct DiffArgs {
 pub struct ToleranceArgs {
     /// How pixels are compared: exact (per-channel bytes), yiq (pixelmatch 5–7, Playwright),
     /// oklab (pixelmatch 8) or flip (NVIDIA's LDR-FLIP). See docs/golden-metrics.md.
-    #[arg(long, value_name = "METRIC", default_value = "exact", value_parser = parse_metric)]
+    #[arg(long, value_name = "METRIC", default_value = "exact")]
     pub metric: MetricName,
     /// exact: a pixel differs when a channel differs by more than T (0..=255) [default: 0].
     /// yiq, oklab: pixelmatch's threshold 0..=1 [default: 0.1]. flip: the largest mean (or
@@ -70,10 +70,6 @@ pub struct ToleranceArgs {
     /// for yiq and oklab, in either image, as pixelmatch's `includeAA: false`.
     #[arg(long)]
     pub aa: bool,
-}
-
-fn parse_metric(text: &str) -> Result<MetricName, String> {
-    text.parse().map_err(|error: gimbal::golden::metric::UnknownMetric| error.to_string())
 }
 
 impl ToleranceArgs {

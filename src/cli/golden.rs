@@ -9,13 +9,10 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use gimbal::atomic_write::write_atomically;
-use gimbal::golden::bless::ci_is_set;
 use gimbal::golden::{
-    CaseFigures, CaseName, CaseStatus, DirPairing, ImageError, Report, ReportCase, Tolerance, compare,
-    diff_image, load_png, pair_dirs,
+    BlessMode, CaseName, CaseOutcome, DEFAULT_REPORT_DIR, DirPairing, GoldenSuite, ImageError,
+    refuse_bless_in_ci,
 };
-use gimbal::output_plan::same_file;
-use image::RgbaImage;
 
 use super::diff::{DIFFERENT, ToleranceArgs, trouble};
 
@@ -54,7 +51,7 @@ pub struct CheckArgs {
     #[command(flatten)]
     pub tolerance: ToleranceArgs,
     /// Where to write index.html and the expected/actual/diff images.
-    #[arg(long, value_name = "DIR", default_value = "golden-report")]
+    #[arg(long, value_name = "DIR", default_value = DEFAULT_REPORT_DIR)]
     pub report: PathBuf,
 }
 
@@ -95,120 +92,46 @@ pub fn run(args: GoldenArgs) -> anyhow::Result<ExitCode> {
 }
 
 fn check(args: &CheckArgs) -> ExitCode {
-    if let Some(message) = report_over_inputs(args) {
-        return trouble(message);
-    }
-    let pairing = match pair_dirs(&args.actual_dir, &args.golden_dir) {
-        Ok(pairing) => pairing,
-        Err(error) => return trouble(error),
-    };
     let tolerance = match args.tolerance.tolerance() {
         Ok(tolerance) => tolerance,
         Err(error) => return trouble(error),
     };
-    let actual_copies = args.report.join("actual");
-    let mut report = Report::new(&args.report).with_bless_command(format!(
-        "gimbal golden bless --from {} --to {} {{name}}",
-        shell_word(&actual_copies),
+    let bless = format!(
+        "gimbal golden bless --from {} --to {}",
+        shell_word(&args.report.join("actual")),
         shell_word(&args.golden_dir)
-    ));
+    );
+    let mut suite = GoldenSuite::new(&args.golden_dir, &args.report, BlessMode::Never)
+        .with_bless_command(bless)
+        .with_title("gimbal golden check");
+    let pairing = match suite.check_folder(&args.actual_dir, &tolerance) {
+        Ok(pairing) => pairing,
+        Err(error) => return trouble(error),
+    };
     for warning in &pairing.skipped {
         eprintln!("warning: skipped {warning}");
     }
     if pairing.compared.is_empty() {
         eprintln!("warning: no PNG name is in both folders, so nothing was compared");
     }
-    let added = add_compared(&mut report, &pairing, &tolerance)
-        .and_then(|()| add_unpaired(&mut report, args, &pairing));
-    let index = match added.and_then(|()| report.write_index("gimbal golden check")) {
-        Ok(index) => index,
-        Err(error) => return trouble(format_args!("report: {error}")),
-    };
+    let compared_and_not_passed = suite.outcomes().iter().filter(|(_, outcome)| {
+        !outcome.passed() && !matches!(outcome, CaseOutcome::Unrendered { .. } | CaseOutcome::Extra { .. })
+    });
+    for (name, outcome) in compared_and_not_passed {
+        println!("{} {name}: {}", outcome.status().label(), outcome.detail());
+    }
     print_lists(args, &pairing);
-    println!("{}", report.summary_line());
-    println!("report: {}", index.display());
-    if report.has_failures() { ExitCode::from(DIFFERENT) } else { ExitCode::SUCCESS }
-}
-
-/// The report's folders (REPORT and its expected/, actual/ and diff/) must not
-/// be either folder under comparison: the report's copies would overwrite them.
-fn report_over_inputs(args: &CheckArgs) -> Option<String> {
-    let report_dirs = ["", "expected", "actual", "diff"].map(|sub| args.report.join(sub));
-    for (what, input) in [("ACTUAL_DIR", &args.actual_dir), ("GOLDEN_DIR", &args.golden_dir)] {
-        if let Some(dir) = report_dirs.iter().find(|dir| same_file(dir, input)) {
-            return Some(format!(
-                "--report {} would write into {} ({what}): refusing to overwrite the images under comparison; pick another report folder",
-                args.report.display(),
-                dir.display()
-            ));
+    let summary_line = suite.summary_line();
+    let (report, code) = match suite.finish() {
+        Ok(summary) => (summary.report, ExitCode::SUCCESS),
+        Err(failure) if !failure.report_errors.is_empty() || failure.report.is_none() => {
+            return trouble(format_args!("report: {}", failure.report_errors.join("; ")));
         }
-    }
-    None
-}
-
-/// Compares every pair and adds it to the report, printing the ones that did not pass.
-fn add_compared(
-    report: &mut Report,
-    pairing: &DirPairing,
-    tolerance: &Tolerance,
-) -> Result<(), gimbal::golden::ReportError> {
-    for pair in &pairing.compared {
-        let loaded = load_png(&pair.golden).and_then(|golden| Ok((golden, load_png(&pair.actual)?)));
-        let (golden, actual) = match loaded {
-            Ok(images) => images,
-            Err(error) => {
-                println!("{} {}: {error}", CaseStatus::Trouble.label(), pair.name);
-                report.add(&case(&pair.name, CaseStatus::Trouble, error.to_string(), None, None, None))?;
-                continue;
-            }
-        };
-        let (status, detail, diff, figures) = match compare(&golden, &actual, tolerance) {
-            Ok(stats) if stats.pass => (CaseStatus::Passed, stats.summary_line(), None, None),
-            Ok(stats) => (
-                CaseStatus::Failed,
-                stats.summary_line(),
-                diff_image(&golden, &actual, tolerance).ok(),
-                Some(CaseFigures::of(&stats, tolerance)),
-            ),
-            Err(mismatch) => (CaseStatus::Failed, mismatch.to_string(), None, None),
-        };
-        if status != CaseStatus::Passed {
-            println!("{} {}: {detail}", status.label(), pair.name);
-        }
-        let case = case(&pair.name, status, detail, Some(&golden), Some(&actual), diff.as_ref());
-        report.add_with_figures(&case, figures)?;
-    }
-    Ok(())
-}
-
-/// Adds the missing and extra files, with whatever image each has, for review.
-fn add_unpaired(
-    report: &mut Report,
-    args: &CheckArgs,
-    pairing: &DirPairing,
-) -> Result<(), gimbal::golden::ReportError> {
-    for name in &pairing.missing {
-        let golden = load_png(&args.golden_dir.join(format!("{name}.png"))).ok();
-        let detail = format!("in {} but not in {}", args.golden_dir.display(), args.actual_dir.display());
-        report.add(&case(name, CaseStatus::Missing, detail, golden.as_ref(), None, None))?;
-    }
-    for name in &pairing.extra {
-        let actual = load_png(&args.actual_dir.join(format!("{name}.png"))).ok();
-        let detail = format!("in {} but not in {}", args.actual_dir.display(), args.golden_dir.display());
-        report.add(&case(name, CaseStatus::Extra, detail, None, actual.as_ref(), None))?;
-    }
-    Ok(())
-}
-
-fn case<'a>(
-    name: &'a str,
-    status: CaseStatus,
-    detail: String,
-    expected: Option<&'a RgbaImage>,
-    actual: Option<&'a RgbaImage>,
-    diff: Option<&'a RgbaImage>,
-) -> ReportCase<'a> {
-    ReportCase { name, status, detail, expected, actual, diff }
+        Err(failure) => (failure.report.unwrap_or_default(), ExitCode::from(DIFFERENT)),
+    };
+    println!("{summary_line}");
+    println!("report: {}", report.display());
+    code
 }
 
 fn print_lists(args: &CheckArgs, pairing: &DirPairing) {
@@ -232,8 +155,8 @@ fn print_lists(args: &CheckArgs, pairing: &DirPairing) {
 
 /// Checks every name first, so a typo writes nothing; then copies each file atomically.
 fn bless(from: &Path, args: &BlessArgs) -> ExitCode {
-    if ci_is_set(std::env::var("CI").ok().as_deref()) {
-        return trouble("refusing to bless goldens in CI (the CI environment variable is set)");
+    if let Err(error) = refuse_bless_in_ci() {
+        return trouble(error);
     }
     let mut reviewed = Vec::new();
     for raw in &args.names {
@@ -276,7 +199,7 @@ fn read_reviewed(from: &Path, raw: &str) -> Result<(CaseName, Vec<u8>), String> 
 }
 
 /// A path as one shell word (quoted when it holds anything but safe characters).
-fn shell_word(path: &Path) -> String {
+pub(super) fn shell_word(path: &Path) -> String {
     let text = path.display().to_string();
     let safe = |c: char| c.is_ascii_alphanumeric() || "-_./,=:@%+".contains(c);
     if !text.is_empty() && text.chars().all(safe) {

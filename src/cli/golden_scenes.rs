@@ -6,14 +6,17 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use gimbal::golden::bless::ci_is_set;
-use gimbal::golden::{BlessMode, CaseName, GoldenSuite, bless, straight_rgba_from_pixmap};
-use gimbal::scene::Scene;
+use gimbal::golden::{
+    BlessMode, CaseName, DEFAULT_REPORT_DIR, GoldenSuite, NameFilter, bless, refuse_bless_in_ci,
+    straight_rgba_from_pixmap,
+};
+use gimbal::scene::{GOLDEN_SCENES_DIR, GoldenScenes, Scene};
 
 use super::diff::{DIFFERENT, trouble};
+use super::golden::shell_word;
 
 /// Where gimbal keeps its golden scenes, relative to the working directory.
-pub const DEFAULT_SCENES: &str = "assets/scenes/golden";
+pub const DEFAULT_SCENES: &str = GOLDEN_SCENES_DIR;
 /// Where gimbal keeps its goldens, relative to the working directory.
 pub const DEFAULT_GOLDENS: &str = "golden";
 
@@ -21,10 +24,12 @@ pub const DEFAULT_GOLDENS: &str = "golden";
 #[derive(Debug, clap::Args)]
 #[command(after_help = "Renders every SCENES/NAME.toml (the frame its [golden] table names) and compares \
 it with GOLDEN_DIR/NAME.png using the scene's own tolerance, as `cargo test --test golden` does. A \
-missing golden is written as NAME.new.png for review. Nothing is blessed.\n\
+missing golden is written as NAME.new.png for review. Nothing is blessed: a failing run prints the \
+`gimbal golden bless` command that blesses its cases after review.\n\
 Exit status: 0 every golden matches, 1 otherwise, 2 trouble (no such folder, no scene matches FILTER).")]
 pub struct RunArgs {
-    /// Only scenes whose name is FILTER, or starts with it when it ends in `*` (`euler_*`).
+    /// Only scenes whose name is FILTER, or starts with it when it ends in `*` (`euler_*`);
+    /// a comma-separated list selects every name any of its patterns selects.
     #[arg(value_name = "FILTER")]
     pub filter: Option<String>,
     /// The folder of golden scenes.
@@ -34,53 +39,20 @@ pub struct RunArgs {
     #[arg(long, value_name = "GOLDEN_DIR", default_value = DEFAULT_GOLDENS)]
     pub golden: PathBuf,
     /// Where to write index.html and the expected/actual/diff images.
-    #[arg(long, value_name = "DIR", default_value = "target/golden-report")]
+    #[arg(long, value_name = "DIR", default_value = DEFAULT_REPORT_DIR)]
     pub report: PathBuf,
-}
-
-/// `(name, path)` of the scenes in `dir` whose names `filter` selects, sorted.
-fn scenes(dir: &Path, filter: &BlessMode) -> Result<Vec<(String, PathBuf)>, String> {
-    let entries =
-        std::fs::read_dir(dir).map_err(|e| format!("cannot read the scene folder {}: {e}", dir.display()))?;
-    let mut found: Vec<(String, PathBuf)> = entries
-        .filter_map(|entry| entry.ok().map(|e| e.path()))
-        .filter(|path| path.extension().is_some_and(|ext| ext == "toml"))
-        .filter_map(|path| Some((path.file_stem()?.to_str()?.to_string(), path)))
-        .filter(|(name, _)| filter.selects(name))
-        .collect();
-    found.sort();
-    Ok(found)
-}
-
-/// Renders the frame the scene's `[golden]` table names.
-fn render(path: &Path) -> Result<(Scene, tiny_skia::Pixmap), String> {
-    let scene = Scene::load(path).map_err(|e| e.to_string())?;
-    let pixmap = scene.render(scene.golden().frame).map_err(|e| e.to_string())?.color;
-    Ok((scene, pixmap))
 }
 
 /// Runs `gimbal golden run`.
 pub fn run(args: &RunArgs) -> ExitCode {
-    let filter = args.filter.as_ref().map_or(BlessMode::All, |f| BlessMode::Matching(vec![f.clone()]));
-    let found = match scenes(&args.scenes, &filter) {
-        Ok(found) if found.is_empty() => {
-            return trouble(match &args.filter {
-                Some(filter) => format!("no scene in {} matches `{filter}`", args.scenes.display()),
-                None => format!("no scene (NAME.toml) in {}", args.scenes.display()),
-            });
-        }
-        Ok(found) => found,
-        Err(message) => return trouble(message),
+    let filter = args.filter.as_deref().map_or_else(NameFilter::all, NameFilter::parse);
+    let scenes = match GoldenScenes::list(&args.scenes, &filter) {
+        Ok(scenes) => scenes,
+        Err(error) => return trouble(error),
     };
-    let mut suite = GoldenSuite::new(&args.golden, &args.report, BlessMode::Never);
-    for (name, path) in &found {
-        match render(path) {
-            Ok((scene, pixmap)) => suite.check_pixmap(name, &pixmap, &scene.golden().tolerance()),
-            Err(message) => suite.check_rendered(name, &gimbal::golden::Tolerance::EXACT, |_| {
-                Err::<tiny_skia::Pixmap, _>(message)
-            }),
-        };
-    }
+    let mut suite = GoldenSuite::new(&args.golden, &args.report, BlessMode::Never)
+        .with_bless_command(bless_command(&args.scenes, &args.golden));
+    scenes.check_all(&mut suite);
     match suite.finish() {
         Ok(summary) => {
             println!("{} golden(s) match; report: {}", summary.passed.len(), summary.report.display());
@@ -93,12 +65,24 @@ pub fn run(args: &RunArgs) -> ExitCode {
     }
 }
 
+/// `gimbal golden bless` with the folders of this run where they are not the defaults.
+fn bless_command(scenes: &Path, golden: &Path) -> String {
+    let mut command = String::from("gimbal golden bless");
+    if scenes != Path::new(DEFAULT_SCENES) {
+        command += &format!(" --scenes {}", shell_word(scenes));
+    }
+    if golden != Path::new(DEFAULT_GOLDENS) {
+        command += &format!(" --to {}", shell_word(golden));
+    }
+    command
+}
+
 /// `gimbal golden bless NAME…` without `--from`: renders each named golden
 /// scene and writes GOLDEN_DIR/NAME.png. Every name is rendered before any
 /// file is written, so a typo or a broken scene writes nothing.
 pub fn bless_rendered(scenes_dir: &Path, golden_dir: &Path, names: &[String]) -> ExitCode {
-    if ci_is_set(std::env::var("CI").ok().as_deref()) {
-        return trouble("refusing to bless goldens in CI (the CI environment variable is set)");
+    if let Err(error) = refuse_bless_in_ci() {
+        return trouble(error);
     }
     let mut rendered = Vec::new();
     for raw in names {
@@ -111,9 +95,9 @@ pub fn bless_rendered(scenes_dir: &Path, golden_dir: &Path, names: &[String]) ->
         if !path.exists() {
             return trouble(format!("no golden scene {} for `{stem}`", path.display()));
         }
-        match render(&path) {
-            Ok((_, pixmap)) => rendered.push((name, straight_rgba_from_pixmap(&pixmap))),
-            Err(message) => return trouble(message),
+        match Scene::load(&path).and_then(|scene| scene.render_golden()) {
+            Ok(pixmap) => rendered.push((name, straight_rgba_from_pixmap(&pixmap))),
+            Err(error) => return trouble(error),
         }
     }
     for (name, image) in rendered {

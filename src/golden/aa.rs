@@ -24,23 +24,6 @@ use image::RgbaImage;
 ///
 /// `(x, y)` must lie inside both images, which must have the same size;
 /// otherwise the answer is `false`.
-///
-/// ```
-/// use image::{Rgba, RgbaImage};
-/// // A vertical edge: white | grey | black, three pixels wide.
-/// let mut a = RgbaImage::from_pixel(6, 5, Rgba([255, 255, 255, 255]));
-/// let mut b = a.clone();
-/// for y in 0..5 {
-///     a.put_pixel(2, y, Rgba([128, 128, 128, 255]));
-///     b.put_pixel(2, y, Rgba([90, 90, 90, 255]));
-///     for x in 3..6 {
-///         a.put_pixel(x, y, Rgba([0, 0, 0, 255]));
-///         b.put_pixel(x, y, Rgba([0, 0, 0, 255]));
-///     }
-/// }
-/// assert!(gimbal::golden::aa::anti_aliased_in_both(&a, &b, 2, 2));
-/// assert!(!gimbal::golden::aa::anti_aliased_in_both(&a, &b, 4, 2));
-/// ```
 pub fn anti_aliased_in_both(a: &RgbaImage, b: &RgbaImage, x: u32, y: u32) -> bool {
     if a.dimensions() != b.dimensions() || x >= a.width() || y >= a.height() {
         return false;
@@ -261,5 +244,23 @@ mod tests {
         let b = flat(5, 4, 0);
         assert!(!anti_aliased_in_both(&a, &b, 1, 1));
         assert!(!anti_aliased_in_both(&a, &a, 4, 0));
+    }
+
+    #[test]
+    fn an_edge_pixel_is_anti_aliased_in_both_and_the_flat_side_is_not() {
+        use image::{Rgba, RgbaImage};
+        // A vertical edge: white | grey | black, three pixels wide.
+        let mut a = RgbaImage::from_pixel(6, 5, Rgba([255, 255, 255, 255]));
+        let mut b = a.clone();
+        for y in 0..5 {
+            a.put_pixel(2, y, Rgba([128, 128, 128, 255]));
+            b.put_pixel(2, y, Rgba([90, 90, 90, 255]));
+            for x in 3..6 {
+                a.put_pixel(x, y, Rgba([0, 0, 0, 255]));
+                b.put_pixel(x, y, Rgba([0, 0, 0, 255]));
+            }
+        }
+        assert!(anti_aliased_in_both(&a, &b, 2, 2));
+        assert!(!anti_aliased_in_both(&a, &b, 4, 2));
     }
 }

@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 
 use image::RgbaImage;
 
+use super::filter::NameFilter;
 use super::image_io::{WritePngError, write_png};
 use super::name::CaseName;
 
@@ -24,9 +25,8 @@ pub enum BlessMode {
     Never,
     /// Bless every case that differs or is missing.
     All,
-    /// Bless the cases matching one of these filters: an exact name, or a
-    /// prefix when the filter ends with `*` (`euler/*`).
-    Matching(Vec<String>),
+    /// Bless only the cases this filter selects (and that differ or are missing).
+    Only(NameFilter),
 }
 
 /// Blessing was asked for where it is not allowed, or a golden could not be written.
@@ -35,9 +35,12 @@ pub enum BlessError {
     /// `GIMBAL_BLESS` (or a bless command) was used while `CI` is set.
     #[error(
         "refusing to bless goldens in CI (the CI environment variable is set): \
-         goldens change only on a person's machine, after review; unset {BLESS_VAR}"
+         goldens change only on a person's machine, after review{hint}"
     )]
-    InCi,
+    InCi {
+        /// What to do instead, when there is more to say (`; unset GIMBAL_BLESS`).
+        hint: &'static str,
+    },
     /// The golden could not be written.
     #[error(transparent)]
     Write(#[from] WritePngError),
@@ -54,17 +57,17 @@ impl BlessMode {
     /// The mode for these values of `GIMBAL_BLESS` and `CI`.
     ///
     /// `GIMBAL_BLESS` unset, empty or `0`: [`BlessMode::Never`]; `1`:
-    /// [`BlessMode::All`]; anything else: a comma-separated list of filters.
+    /// [`BlessMode::All`]; anything else: a comma-separated [`NameFilter`].
     /// Asking to bless while `CI` is set (to anything but empty, `0` or
     /// `false`) is an error, [`BlessError::InCi`].
     ///
     /// ```
-    /// use gimbal::golden::BlessMode;
+    /// use gimbal::golden::{BlessMode, NameFilter};
     /// assert_eq!(BlessMode::from_vars(None, None).unwrap(), BlessMode::Never);
     /// assert_eq!(BlessMode::from_vars(Some("1"), None).unwrap(), BlessMode::All);
     /// assert_eq!(
     ///     BlessMode::from_vars(Some("shear_xy, euler/*"), None).unwrap(),
-    ///     BlessMode::Matching(vec!["shear_xy".into(), "euler/*".into()])
+    ///     BlessMode::Only(NameFilter::parse("shear_xy,euler/*"))
     /// );
     /// assert!(BlessMode::from_vars(Some("1"), Some("true")).is_err());
     /// assert_eq!(BlessMode::from_vars(Some("0"), Some("true")).unwrap(), BlessMode::Never);
@@ -74,13 +77,12 @@ impl BlessMode {
             None | Some("") | Some("0") => Self::Never,
             Some("1") => Self::All,
             Some(list) => {
-                let filters: Vec<String> =
-                    list.split(',').map(str::trim).filter(|f| !f.is_empty()).map(String::from).collect();
-                if filters.is_empty() { Self::Never } else { Self::Matching(filters) }
+                let filter = NameFilter::parse(list);
+                if filter.is_empty() { Self::Never } else { Self::Only(filter) }
             }
         };
         if mode != Self::Never && ci_is_set(ci) {
-            return Err(BlessError::InCi);
+            return Err(BlessError::InCi { hint: "; unset GIMBAL_BLESS" });
         }
         Ok(mode)
     }
@@ -88,8 +90,8 @@ impl BlessMode {
     /// Whether this run may write the golden `name`.
     ///
     /// ```
-    /// use gimbal::golden::BlessMode;
-    /// let mode = BlessMode::Matching(vec!["euler/*".into(), "shear".into()]);
+    /// use gimbal::golden::{BlessMode, NameFilter};
+    /// let mode = BlessMode::Only(NameFilter::parse("euler/*,shear"));
     /// assert!(mode.selects("euler/xyz"));
     /// assert!(mode.selects("shear"));
     /// assert!(!mode.selects("shear_xy"));
@@ -99,10 +101,7 @@ impl BlessMode {
         match self {
             Self::Never => false,
             Self::All => true,
-            Self::Matching(filters) => filters.iter().any(|filter| match filter.strip_suffix('*') {
-                Some(prefix) => name.starts_with(prefix),
-                None => name == filter,
-            }),
+            Self::Only(filter) => filter.selects(name),
         }
     }
 
@@ -112,8 +111,16 @@ impl BlessMode {
     }
 }
 
+/// Refuses with [`BlessError::InCi`] when the `CI` environment variable says
+/// this is continuous integration: goldens change only on a person's machine.
+/// `gimbal golden bless` asks this before it writes anything.
+pub fn refuse_bless_in_ci() -> Result<(), BlessError> {
+    let in_ci = ci_is_set(std::env::var("CI").ok().as_deref());
+    if in_ci { Err(BlessError::InCi { hint: "" }) } else { Ok(()) }
+}
+
 /// Whether the `CI` variable says we run in continuous integration.
-pub fn ci_is_set(ci: Option<&str>) -> bool {
+fn ci_is_set(ci: Option<&str>) -> bool {
     ci.map(str::trim).is_some_and(|v| !(v.is_empty() || v == "0" || v.eq_ignore_ascii_case("false")))
 }
 

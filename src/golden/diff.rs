@@ -4,7 +4,7 @@ use image::RgbaImage;
 use rayon::prelude::*;
 
 use super::aa::anti_aliased_in_both;
-use super::flip::{self, FlipFigures};
+use super::flip::{FlipFigures, FlipMap};
 use super::metric::{FlipPass, Metric};
 use super::pixelmatch::{Distance, Pixelmatch, Verdict};
 use super::tolerance::Tolerance;
@@ -101,7 +101,7 @@ pub fn compare(
     let pixels = u64::from(width) * u64::from(height);
     if let Metric::Flip(rule) = tolerance.metric {
         // Validated rules have a positive ppd; a hand-built bad one fails the image.
-        let map = flip::evaluate(expected, actual, rule.pixels_per_degree).ok();
+        let map = FlipMap::evaluate(expected, actual, rule.pixels_per_degree).ok();
         let tally = tally_images(expected, actual, &Classifier::Exact(&Tolerance::EXACT));
         return Ok(flip_stats(expected, tally, map.as_ref(), rule.pass));
     }
@@ -134,7 +134,7 @@ pub fn compare(
 
 /// The stats of a FLIP comparison: raw channel figures from `tally`, the
 /// count of pixels whose FLIP error exceeds the pass threshold, and the pass rule.
-fn flip_stats(expected: &RgbaImage, tally: Tally, map: Option<&flip::FlipMap>, pass: FlipPass) -> DiffStats {
+fn flip_stats(expected: &RgbaImage, tally: Tally, map: Option<&FlipMap>, pass: FlipPass) -> DiffStats {
     let (width, height) = expected.dimensions();
     let pixels = u64::from(width) * u64::from(height);
     let channels = pixels * 4;
@@ -143,7 +143,7 @@ fn flip_stats(expected: &RgbaImage, tally: Tally, map: Option<&flip::FlipMap>, p
     let passes = map.is_some_and(|m| match pass {
         FlipPass::Mean { max } => m.figures.mean <= max,
         FlipPass::Percentile { percentile, max } => {
-            flip::FlipFigures::weighted_percentile_of(&m.errors, percentile) <= max
+            FlipFigures::weighted_percentile_of(&m.errors, percentile) <= max
         }
     });
     DiffStats {

@@ -3,7 +3,7 @@
 use image::{Rgba, RgbaImage};
 
 use super::diff::{Classifier, PixelClass, SizeMismatch, pixel_word};
-use super::flip;
+use super::flip::FlipMap;
 use super::metric::Metric;
 use super::pixelmatch::Distance;
 use super::tolerance::Tolerance;
@@ -48,8 +48,8 @@ pub fn diff_image(
             Classifier::pixelmatch(expected, actual, Distance::Oklab { threshold }, tolerance)
         }
         Metric::Flip(rule) => {
-            return Ok(match flip::evaluate(expected, actual, rule.pixels_per_degree) {
-                Ok(map) => flip::magma_image(&map),
+            return Ok(match FlipMap::evaluate(expected, actual, rule.pixels_per_degree) {
+                Ok(map) => map.magma_image(),
                 // Only a hand-built rule with a bad ppd gets here: show everything as differing.
                 Err(_) => RgbaImage::from_pixel(expected.width(), expected.height(), DIFFERS),
             });

@@ -1,6 +1,7 @@
 //! Reading and writing the images that are compared: PNG files and pixmaps,
 //! always as straight RGBA8.
 
+use std::borrow::Cow;
 use std::path::{Path, PathBuf};
 
 use image::codecs::png::{CompressionType, FilterType, PngEncoder};
@@ -69,7 +70,7 @@ pub fn load_png(path: &Path) -> Result<RgbaImage, ImageError> {
 /// [`MAX_SIDE`](crate::raster::viewport::MAX_SIDE)² pixels, so anything gimbal
 /// can render (16384 × 16384) can be compared; the image crate's default of
 /// 512 MiB stops at about 11585².
-pub fn decode_limits() -> image::Limits {
+fn decode_limits() -> image::Limits {
     let side = u64::from(crate::raster::viewport::MAX_SIDE);
     let mut limits = image::Limits::default();
     limits.max_alloc = Some(side * side * 8);
@@ -107,6 +108,26 @@ pub fn straight_rgba_from_pixmap(pixmap: &Pixmap) -> RgbaImage {
     RgbaImage::from_raw(width, height, straight).unwrap_or_else(|| RgbaImage::new(0, 0))
 }
 
+/// An image a golden check takes: an [`RgbaImage`] (straight RGBA, as a PNG
+/// stores it) or a tiny-skia [`Pixmap`] (premultiplied, demultiplied first by
+/// [`straight_rgba_from_pixmap`]).
+pub trait GoldenImage {
+    /// The image as straight RGBA8.
+    fn straight_rgba(&self) -> Cow<'_, RgbaImage>;
+}
+
+impl GoldenImage for RgbaImage {
+    fn straight_rgba(&self) -> Cow<'_, RgbaImage> {
+        Cow::Borrowed(self)
+    }
+}
+
+impl GoldenImage for Pixmap {
+    fn straight_rgba(&self) -> Cow<'_, RgbaImage> {
+        Cow::Owned(straight_rgba_from_pixmap(self))
+    }
+}
+
 /// A PNG could not be written.
 #[derive(Debug, thiserror::Error)]
 pub enum WritePngError {
@@ -129,7 +150,7 @@ pub enum WritePngError {
 /// ```
 /// let dir = tempfile::tempdir().unwrap();
 /// let path = dir.path().join("deep/er/out.png");
-/// gimbal::golden::image_io::write_png(&path, &image::RgbaImage::new(1, 1)).unwrap();
+/// gimbal::golden::write_png(&path, &image::RgbaImage::new(1, 1)).unwrap();
 /// assert!(path.exists());
 /// ```
 pub fn write_png(path: &Path, image: &RgbaImage) -> Result<(), WritePngError> {

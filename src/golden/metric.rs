@@ -4,16 +4,14 @@
 //!   ([`Tolerance::threshold`](super::Tolerance::threshold)); right for a
 //!   deterministic renderer's byte-exact goldens.
 //! * [`Metric::Yiq`]: pixelmatch 5–7's perceptual YIQ distance (what
-//!   Playwright's `toHaveScreenshot({ threshold })` uses), see [`super::pixelmatch::yiq`].
-//! * [`Metric::Oklab`]: pixelmatch 8's toe-corrected OKLab HyAB distance,
-//!   see [`super::pixelmatch::oklab`].
+//!   Playwright's `toHaveScreenshot({ threshold })` uses).
+//! * [`Metric::Oklab`]: pixelmatch 8's toe-corrected OKLab HyAB distance.
 //! * [`Metric::Flip`]: NVIDIA's LDR-ꟻLIP error map, pooled to a mean or a
-//!   weighted percentile, see [`super::flip`].
+//!   weighted percentile, see [`FlipMap`](super::FlipMap).
 //!
 //! `docs/golden-metrics.md` says which one to choose for which job.
 
 use std::fmt;
-use std::str::FromStr;
 
 /// pixelmatch's default threshold (both 7 and 8).
 pub const PIXELMATCH_DEFAULT_THRESHOLD: f64 = 0.1;
@@ -95,8 +93,15 @@ pub enum Metric {
 }
 
 /// The name of a metric, as `--metric` and a scene's `[golden] metric` spell it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, serde::Serialize)]
-#[serde(rename_all = "lowercase")]
+///
+/// ```
+/// use gimbal::golden::MetricName;
+/// assert_eq!("oklab".parse::<MetricName>(), Ok(MetricName::Oklab));
+/// assert_eq!(MetricName::Flip.to_string(), "flip");
+/// let error = "ssim".parse::<MetricName>().unwrap_err();
+/// assert_eq!(error.to_string(), "unknown metric `ssim`; expected one of exact, yiq, oklab, flip");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum MetricName {
     /// [`Metric::Exact`].
     #[default]
@@ -109,42 +114,17 @@ pub enum MetricName {
     Flip,
 }
 
-impl MetricName {
-    /// All names, in the order the docs list them.
-    pub const ALL: [Self; 4] = [Self::Exact, Self::Yiq, Self::Oklab, Self::Flip];
+crate::keywords!(MetricName, "metric", {
+    "exact" => MetricName::Exact,
+    "yiq" => MetricName::Yiq,
+    "oklab" => MetricName::Oklab,
+    "flip" => MetricName::Flip,
+});
 
-    /// The lower-case name.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Self::Exact => "exact",
-            Self::Yiq => "yiq",
-            Self::Oklab => "oklab",
-            Self::Flip => "flip",
-        }
-    }
-}
-
-impl fmt::Display for MetricName {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
-
-/// The text was not one of `exact`, `yiq`, `oklab`, `flip`.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("unknown metric `{0}`: expected exact, yiq, oklab or flip")]
-pub struct UnknownMetric(pub String);
-
-impl FromStr for MetricName {
-    type Err = UnknownMetric;
-
-    /// ```
-    /// use gimbal::golden::MetricName;
-    /// assert_eq!("oklab".parse::<MetricName>(), Ok(MetricName::Oklab));
-    /// assert!("ssim".parse::<MetricName>().is_err());
-    /// ```
-    fn from_str(text: &str) -> Result<Self, Self::Err> {
-        Self::ALL.into_iter().find(|name| name.as_str() == text).ok_or_else(|| UnknownMetric(text.into()))
+/// Written as its keyword (`gimbal diff --json` reports `"metric": "yiq"`).
+impl serde::Serialize for MetricName {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_str(self)
     }
 }
 

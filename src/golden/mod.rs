@@ -64,28 +64,36 @@
 //! assert!(compare(&expected, &actual, &loose).unwrap().pass);
 //! ```
 
-pub mod aa;
-pub mod bless;
-pub mod diff;
-pub mod diff_image;
-pub mod dirs;
-pub mod flip;
-pub mod image_io;
-pub mod metric;
-pub mod name;
-pub mod pixelmatch;
-pub mod report;
-pub mod suite;
-pub mod tolerance;
+mod aa;
+mod bless;
+mod diff;
+mod diff_image;
+mod dirs;
+mod filter;
+mod flip;
+mod folder;
+mod image_io;
+mod metric;
+mod name;
+mod outcome;
+mod pixelmatch;
+mod report;
+mod suite;
+mod tolerance;
 
-pub use bless::{BlessError, BlessMode, bless, write_new_golden};
+pub use bless::{BLESS_VAR, BlessError, BlessMode, bless, refuse_bless_in_ci, write_new_golden};
 pub use diff::{DiffStats, SizeMismatch, compare};
-pub use diff_image::diff_image;
+pub use diff_image::{ANTI_ALIASED, DIFFERS, diff_image};
 pub use dirs::{DirError, DirPairing, PairedFile, pair_dirs};
-pub use flip::{FlipFigures, FlipMap};
-pub use image_io::{ImageError, encode_png, load_png, straight_rgba_from_pixmap};
+pub use filter::NameFilter;
+pub use flip::{FlipError, FlipFigures, FlipMap};
+pub use folder::FolderError;
+pub use image_io::{
+    GoldenImage, ImageError, WritePngError, encode_png, load_png, straight_rgba_from_pixmap, write_png,
+};
 pub use metric::{FlipPass, FlipRule, Metric, MetricChoice, MetricError, MetricName};
 pub use name::{CaseName, NameError};
+pub use outcome::CaseOutcome;
 pub use report::{CaseFigures, CaseStatus, Report, ReportCase, ReportError};
-pub use suite::{CaseOutcome, GoldenSuite, SuiteFailure, Summary};
+pub use suite::{DEFAULT_REPORT_DIR, GoldenSuite, SuiteFailure, Summary};
 pub use tolerance::{Limit, Tolerance, ToleranceError};

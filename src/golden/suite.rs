@@ -1,5 +1,6 @@
-//! The harness a golden test suite drives: check each rendered case against
-//! its golden, bless on request, and write the report at the end.
+//! The one golden runner: check each case against its golden, bless on
+//! request, and write the report at the end. `cargo test --test golden`,
+//! `gimbal golden run|check` and a user's own tests all drive it.
 //!
 //! ```
 //! use gimbal::golden::{BlessMode, CaseOutcome, GoldenSuite, Tolerance};
@@ -21,50 +22,20 @@ use std::fmt::Display;
 use std::path::{Path, PathBuf};
 
 use image::RgbaImage;
-use tiny_skia::Pixmap;
 
 use super::bless::{BLESS_VAR, BlessError, BlessMode, bless, write_new_golden};
-use super::diff::{DiffStats, compare};
+use super::diff::compare;
 use super::diff_image::diff_image;
-use super::image_io::{ImageError, load_png, straight_rgba_from_pixmap};
+use super::image_io::{GoldenImage, ImageError, load_png};
 use super::name::CaseName;
-use super::report::{CaseStatus, Report, ReportCase};
+use super::outcome::CaseOutcome;
+use super::report::{CaseFigures, Report, ReportCase};
 use super::tolerance::Tolerance;
 
-/// How one case ended.
-#[derive(Debug, Clone, PartialEq)]
-pub enum CaseOutcome {
-    /// Within tolerance of its golden.
-    Passed(DiffStats),
-    /// Outside the tolerance.
-    Failed(DiffStats),
-    /// The golden has another size than the rendered image.
-    SizeMismatch {
-        /// The golden's width and height.
-        expected: (u32, u32),
-        /// The rendered image's width and height.
-        actual: (u32, u32),
-    },
-    /// There was no golden; the image was written as `NAME.new.png` for review.
-    Missing {
-        /// The `NAME.new.png` written. (When it cannot be written the case is [`CaseOutcome::Trouble`].)
-        new_golden: PathBuf,
-    },
-    /// The golden was written (blessed) in this run.
-    Blessed {
-        /// The golden written.
-        golden: PathBuf,
-    },
-    /// The case could not be checked: a bad name, an unreadable golden, a failed render or write.
-    Trouble(String),
-}
-
-impl CaseOutcome {
-    /// Whether the case passed.
-    pub fn passed(&self) -> bool {
-        matches!(self, Self::Passed(_))
-    }
-}
+/// Where a golden run writes its report unless told otherwise, relative to
+/// the working directory (the crate root under `cargo test`): `cargo test`,
+/// `gimbal golden run` and `gimbal golden check` all use it.
+pub const DEFAULT_REPORT_DIR: &str = "target/golden-report";
 
 /// What a run that passed checked.
 #[derive(Debug, Clone, PartialEq)]
@@ -75,7 +46,7 @@ pub struct Summary {
     pub report: PathBuf,
 }
 
-/// Why a run failed: every name that needs a look, and where the report is.
+/// Why a run failed: every name that needs a look, how to bless them, and where the report is.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SuiteFailure {
     /// `(name, what happened)` for every case that did not pass.
@@ -84,6 +55,8 @@ pub struct SuiteFailure {
     pub blessed: Vec<String>,
     /// Whether this was a blessing run, which fails even when nothing changed.
     pub blessing_run: bool,
+    /// The command that blesses the failing cases blessing would settle, after a look at the report.
+    pub how_to_bless: Option<String>,
     /// Where the report was written, when it could be.
     pub report: Option<PathBuf>,
     /// Problems writing the report.
@@ -104,6 +77,9 @@ impl Display for SuiteFailure {
                 self.blessed.len()
             )?;
         }
+        if let Some(command) = &self.how_to_bless {
+            writeln!(f, "to bless after a look at the report: {command}")?;
+        }
         for error in &self.report_errors {
             writeln!(f, "  report: {error}")?;
         }
@@ -116,16 +92,44 @@ impl Display for SuiteFailure {
 
 impl std::error::Error for SuiteFailure {}
 
-/// Where the golden test suite writes its report, relative to the crate root.
-pub const DEFAULT_REPORT_DIR: &str = "target/golden-report";
+/// How a person blesses what a run did not: the tests' environment variable, or a command.
+#[derive(Debug, Clone)]
+enum HowToBless {
+    /// Run the same tests again with `GIMBAL_BLESS` naming the cases.
+    EnvVar,
+    /// This command line followed by the case names (`gimbal golden bless --to golden`).
+    Command(String),
+}
+
+impl HowToBless {
+    /// The report's per-case command, `{name}` standing for the case.
+    fn template(&self) -> String {
+        match self {
+            Self::EnvVar => format!("{BLESS_VAR}={{name}} cargo test"),
+            Self::Command(prefix) => format!("{prefix} {{name}}"),
+        }
+    }
+
+    /// The words that bless all of `names`.
+    fn for_names(&self, names: &[&str]) -> String {
+        match self {
+            Self::EnvVar => format!(
+                "run the same tests again with {BLESS_VAR}={} set ({BLESS_VAR}=1 blesses every case that differs)",
+                names.join(",")
+            ),
+            Self::Command(prefix) => format!("{prefix} {}", names.join(" ")),
+        }
+    }
+}
 
 /// A run of golden checks against the goldens in one folder.
 ///
-/// Check each case with [`GoldenSuite::check`] (straight RGBA),
-/// [`GoldenSuite::check_pixmap`] or [`GoldenSuite::check_rendered`], then call
-/// [`GoldenSuite::finish`] once: it writes the report and fails the run when
-/// anything needs a look. A typical `tests/golden.rs` uses
-/// [`GoldenSuite::from_env`] so `GIMBAL_BLESS` works; this example fixes the mode:
+/// Check each case with [`GoldenSuite::check`] (an [`RgbaImage`] or a
+/// tiny-skia `Pixmap`, see [`GoldenImage`]), [`GoldenSuite::check_rendered`]
+/// or [`GoldenSuite::check_folder`], then call [`GoldenSuite::finish`] once:
+/// it writes the report and fails the run when anything needs a look. A
+/// typical test uses [`GoldenSuite::from_env`] so `GIMBAL_BLESS` works; this
+/// example fixes the mode:
 ///
 /// ```
 /// use gimbal::golden::{BlessMode, GoldenSuite, Tolerance};
@@ -140,12 +144,14 @@ pub const DEFAULT_REPORT_DIR: &str = "target/golden-report";
 ///         tiny_skia::Pixmap::new(8, 8).ok_or(format!("cannot render {name}"))
 ///     });
 /// }
-/// suite.finish_or_panic(); // panics naming every failing golden and the report
+/// suite.finish_or_panic(); // panics naming every failing golden, how to bless them, and the report
 /// ```
 #[derive(Debug)]
 pub struct GoldenSuite {
     golden_dir: PathBuf,
     bless: BlessMode,
+    how_to_bless: HowToBless,
+    title: String,
     report: Report,
     outcomes: Vec<(String, CaseOutcome)>,
     report_errors: Vec<String>,
@@ -154,10 +160,13 @@ pub struct GoldenSuite {
 impl GoldenSuite {
     /// A suite comparing against `golden_dir/NAME.png`, reporting into `report_dir`.
     pub fn new(golden_dir: impl Into<PathBuf>, report_dir: impl Into<PathBuf>, bless: BlessMode) -> Self {
+        let how_to_bless = HowToBless::EnvVar;
         Self {
             golden_dir: golden_dir.into(),
             bless,
-            report: Report::new(report_dir),
+            report: Report::new(report_dir).with_bless_command(how_to_bless.template()),
+            how_to_bless,
+            title: "gimbal golden report".to_string(),
             outcomes: Vec::new(),
             report_errors: Vec::new(),
         }
@@ -171,9 +180,38 @@ impl GoldenSuite {
         Ok(Self::new(golden_dir, report_dir, BlessMode::from_env()?))
     }
 
+    /// Names `command` (followed by case names) as the way to bless, in the
+    /// report and the failure, instead of `GIMBAL_BLESS`; for command-line runs.
+    ///
+    /// ```
+    /// use gimbal::golden::{BlessMode, GoldenSuite};
+    /// let dir = tempfile::tempdir().unwrap();
+    /// let mut suite = GoldenSuite::new(dir.path(), dir.path().join("report"), BlessMode::Never)
+    ///     .with_bless_command("gimbal golden bless");
+    /// suite.check("square", &image::RgbaImage::new(2, 2), &gimbal::golden::Tolerance::EXACT);
+    /// let failure = suite.finish().unwrap_err();
+    /// assert_eq!(failure.how_to_bless.as_deref(), Some("gimbal golden bless square"));
+    /// ```
+    pub fn with_bless_command(mut self, command: impl Into<String>) -> Self {
+        self.how_to_bless = HowToBless::Command(command.into());
+        self.report = self.report.with_bless_command(self.how_to_bless.template());
+        self
+    }
+
+    /// The report page's title (`gimbal golden report` by default).
+    pub fn with_title(mut self, title: impl Into<String>) -> Self {
+        self.title = title.into();
+        self
+    }
+
     /// The folder the goldens live in.
     pub fn golden_dir(&self) -> &Path {
         &self.golden_dir
+    }
+
+    /// The report folder.
+    pub fn report_dir(&self) -> &Path {
+        self.report.dir()
     }
 
     /// The outcomes so far, in order.
@@ -181,60 +219,77 @@ impl GoldenSuite {
         &self.outcomes
     }
 
-    /// Checks a rendered pixmap (premultiplied) against golden `name`.
-    pub fn check_pixmap(&mut self, name: &str, actual: &Pixmap, tolerance: &Tolerance) -> CaseOutcome {
-        self.check(name, &straight_rgba_from_pixmap(actual), tolerance)
+    /// "12 cases: 10 passed, 1 FAILED, 1 MISSING", for the cases so far.
+    pub fn summary_line(&self) -> String {
+        self.report.summary_line()
     }
 
     /// Renders case `name` with `render` and checks the result; a render
     /// error becomes a [`CaseOutcome::Trouble`] rather than a panic.
-    pub fn check_rendered<E: Display>(
+    pub fn check_rendered<I: GoldenImage, E: Display>(
         &mut self,
         name: &str,
         tolerance: &Tolerance,
-        render: impl FnOnce(&str) -> Result<Pixmap, E>,
+        render: impl FnOnce(&str) -> Result<I, E>,
     ) -> CaseOutcome {
         match render(name) {
-            Ok(pixmap) => self.check_pixmap(name, &pixmap, tolerance),
-            Err(error) => {
-                self.record(name, CaseOutcome::Trouble(format!("render failed: {error}")), None, None)
-            }
+            Ok(image) => self.check(name, &image, tolerance),
+            Err(error) => self.trouble(name, format!("render failed: {error}"), None),
         }
     }
 
-    /// Checks straight-RGBA `actual` against golden `name`, blessing it if this run was asked to.
-    pub fn check(&mut self, name: &str, actual: &RgbaImage, tolerance: &Tolerance) -> CaseOutcome {
+    /// Checks the PNG file `actual` against golden `name`; an unreadable file is [`CaseOutcome::Trouble`].
+    pub fn check_png(&mut self, name: &str, actual: &Path, tolerance: &Tolerance) -> CaseOutcome {
+        match load_png(actual) {
+            Ok(image) => self.check(name, &image, tolerance),
+            Err(error) => self.trouble(name, error.to_string(), None),
+        }
+    }
+
+    /// Checks `actual` against golden `name`, blessing it if this run was asked to.
+    pub fn check<I: GoldenImage + ?Sized>(
+        &mut self,
+        name: &str,
+        actual: &I,
+        tolerance: &Tolerance,
+    ) -> CaseOutcome {
+        let actual = actual.straight_rgba();
         let case = match CaseName::new(name) {
             Ok(case) => case,
-            Err(error) => return self.record(name, CaseOutcome::Trouble(error.to_string()), None, None),
+            Err(error) => return self.trouble(name, error.to_string(), None),
         };
         if self.outcomes.iter().any(|(seen, _)| seen == name) {
             // Two cases writing one golden would hide one of them.
-            let trouble = CaseOutcome::Trouble(format!("golden `{name}` is checked more than once"));
-            return self.record(name, trouble, None, None);
+            return self.trouble(name, format!("golden `{name}` is checked more than once"), None);
         }
         let path = self.golden_dir.join(case.file_name());
         let wants_bless = self.bless.selects(case.as_str());
         let expected = match load_png(&path) {
             Ok(expected) => expected,
-            Err(ImageError::Missing { .. }) if wants_bless => return self.bless_case(&case, actual, None),
-            Err(ImageError::Missing { .. }) => return self.missing(&case, actual),
-            Err(_) if wants_bless => return self.bless_case(&case, actual, None),
-            Err(error) => {
-                return self.record(name, CaseOutcome::Trouble(error.to_string()), None, Some(actual));
-            }
+            Err(_) if wants_bless => return self.bless_case(&case, &actual, None),
+            Err(ImageError::Missing { .. }) => return self.missing(&case, &actual),
+            Err(error) => return self.trouble(name, error.to_string(), Some(&actual)),
         };
-        let outcome = match compare(&expected, actual, tolerance) {
-            Ok(stats) if stats.pass => CaseOutcome::Passed(stats),
-            _ if wants_bless => return self.bless_case(&case, actual, Some(&expected)),
-            Ok(stats) => CaseOutcome::Failed(stats),
+        let (outcome, figures) = match compare(&expected, &actual, tolerance) {
+            Ok(stats) if stats.pass => (CaseOutcome::Passed(stats), None),
+            _ if wants_bless => return self.bless_case(&case, &actual, Some(&expected)),
+            Ok(stats) => {
+                let figures = CaseFigures::of(&stats, tolerance);
+                (CaseOutcome::Failed(stats), Some(figures))
+            }
             Err(mismatch) => {
-                CaseOutcome::SizeMismatch { expected: mismatch.expected, actual: mismatch.actual }
+                (CaseOutcome::SizeMismatch { expected: mismatch.expected, actual: mismatch.actual }, None)
             }
         };
         // Passing cases put no images in the report, so draw no diff for them.
-        let diff = if outcome.passed() { None } else { diff_image(&expected, actual, tolerance).ok() };
-        self.record_with_diff(name, outcome, Some(&expected), Some(actual), diff.as_ref())
+        let diff = if outcome.passed() { None } else { diff_image(&expected, &actual, tolerance).ok() };
+        let images = Images { expected: Some(&expected), actual: Some(&actual), diff: diff.as_ref() };
+        self.record(name, outcome, images, figures)
+    }
+
+    /// Records a case that could not be checked.
+    fn trouble(&mut self, name: &str, what: String, actual: Option<&RgbaImage>) -> CaseOutcome {
+        self.record_plain(name, CaseOutcome::Trouble(what), None, actual)
     }
 
     /// No golden and no permission to write one: write `NAME.new.png` and fail.
@@ -243,7 +298,7 @@ impl GoldenSuite {
             Ok(path) => CaseOutcome::Missing { new_golden: path },
             Err(error) => CaseOutcome::Trouble(format!("no golden, and {error}")),
         };
-        self.record(case.as_str(), outcome, None, Some(actual))
+        self.record_plain(case.as_str(), outcome, None, Some(actual))
     }
 
     /// Writes the golden; the report keeps the previous golden for comparison.
@@ -257,10 +312,11 @@ impl GoldenSuite {
             Ok(golden) => CaseOutcome::Blessed { golden },
             Err(error) => CaseOutcome::Trouble(format!("cannot bless: {error}")),
         };
-        self.record(case.as_str(), outcome, previous, Some(actual))
+        self.record_plain(case.as_str(), outcome, previous, Some(actual))
     }
 
-    fn record(
+    /// Records `outcome` with an exact diff of whichever images there are.
+    pub(super) fn record_plain(
         &mut self,
         name: &str,
         outcome: CaseOutcome,
@@ -271,64 +327,69 @@ impl GoldenSuite {
             (Some(e), Some(a)) => diff_image(e, a, &Tolerance::exact()).ok(),
             _ => None,
         };
-        self.record_with_diff(name, outcome, expected, actual, diff.as_ref())
+        self.record(name, outcome, Images { expected, actual, diff: diff.as_ref() }, None)
     }
 
-    fn record_with_diff(
+    fn record(
         &mut self,
         name: &str,
         outcome: CaseOutcome,
-        expected: Option<&RgbaImage>,
-        actual: Option<&RgbaImage>,
-        diff: Option<&RgbaImage>,
+        images: Images<'_>,
+        figures: Option<CaseFigures>,
     ) -> CaseOutcome {
-        let (status, detail) = describe(&outcome);
-        let case = ReportCase { name, status, detail, expected, actual, diff };
-        if let Err(error) = self.report.add(&case) {
+        let case = ReportCase {
+            name,
+            status: outcome.status(),
+            detail: outcome.detail(),
+            expected: images.expected,
+            actual: images.actual,
+            diff: images.diff,
+        };
+        if let Err(error) = self.report.add_with_figures(&case, figures) {
             self.report_errors.push(error.to_string());
         }
         self.outcomes.push((name.to_string(), outcome.clone()));
         outcome
     }
 
-    /// Writes `index.html`, prints its path, and fails when any case did not
-    /// pass, when anything was blessed or missing, or when this was a
-    /// blessing run at all.
+    /// Writes `index.html` and fails when any case failed, when anything was
+    /// blessed or missing, when this was a blessing run at all, or when the
+    /// report could not be written.
     pub fn finish(self) -> Result<Summary, SuiteFailure> {
         let mut report_errors = self.report_errors;
-        let report = match self.report.write_index("gimbal golden report") {
+        let report = match self.report.write_index(&self.title) {
             Ok(path) => Some(path),
             Err(error) => {
                 report_errors.push(error.to_string());
                 None
             }
         };
-        if let Some(path) = &report {
-            eprintln!("golden report: {}", path.display());
-        }
+        let named = |keep: fn(&CaseOutcome) -> bool| -> Vec<&str> {
+            self.outcomes.iter().filter(|(_, outcome)| keep(outcome)).map(|(name, _)| name.as_str()).collect()
+        };
+        let blessed: Vec<String> =
+            named(|o| matches!(o, CaseOutcome::Blessed { .. })).into_iter().map(String::from).collect();
+        let blessing_run = self.bless.is_blessing();
+        let blessable = named(CaseOutcome::blessable);
+        let how_to_bless =
+            (!blessing_run && !blessable.is_empty()).then(|| self.how_to_bless.for_names(&blessable));
         let failing: Vec<(String, String)> = self
             .outcomes
             .iter()
-            .filter(|(_, outcome)| !outcome.passed())
-            .map(|(name, outcome)| (name.clone(), describe(outcome).1))
+            .filter(|(_, outcome)| outcome.fails())
+            .map(|(name, outcome)| (name.clone(), outcome.detail()))
             .collect();
-        let blessed: Vec<String> = self
-            .outcomes
-            .iter()
-            .filter(|(_, outcome)| matches!(outcome, CaseOutcome::Blessed { .. }))
-            .map(|(name, _)| name.clone())
-            .collect();
-        let blessing_run = self.bless.is_blessing();
         match report {
             Some(report) if failing.is_empty() && !blessing_run && report_errors.is_empty() => {
-                Ok(Summary { passed: self.outcomes.into_iter().map(|(name, _)| name).collect(), report })
+                let passed = self.outcomes.into_iter().filter(|(_, o)| o.passed()).map(|(name, _)| name);
+                Ok(Summary { passed: passed.collect(), report })
             }
-            report => Err(SuiteFailure { failing, blessed, blessing_run, report, report_errors }),
+            report => Err(SuiteFailure { failing, blessed, blessing_run, how_to_bless, report, report_errors }),
         }
     }
 
     /// [`GoldenSuite::finish`] for a `#[test]`: the summary, or a panic whose
-    /// message names every failing golden and the report.
+    /// message names every failing golden, how to bless them, and the report.
     ///
     /// # Panics
     /// When [`GoldenSuite::finish`] fails.
@@ -340,24 +401,9 @@ impl GoldenSuite {
     }
 }
 
-/// The report's status and one line for a person.
-fn describe(outcome: &CaseOutcome) -> (CaseStatus, String) {
-    match outcome {
-        CaseOutcome::Passed(stats) => (CaseStatus::Passed, stats.summary_line()),
-        CaseOutcome::Failed(stats) => (CaseStatus::Failed, stats.summary_line()),
-        CaseOutcome::SizeMismatch { expected, actual } => (
-            CaseStatus::Failed,
-            format!(
-                "size mismatch: golden is {}×{}, rendered is {}×{}",
-                expected.0, expected.1, actual.0, actual.1
-            ),
-        ),
-        CaseOutcome::Missing { new_golden } => {
-            (CaseStatus::Missing, format!("no golden; wrote {} for review", new_golden.display()))
-        }
-        CaseOutcome::Blessed { golden } => {
-            (CaseStatus::Blessed, format!("blessed: wrote {}", golden.display()))
-        }
-        CaseOutcome::Trouble(what) => (CaseStatus::Trouble, what.clone()),
-    }
+/// The images the report shows for one case.
+struct Images<'a> {
+    expected: Option<&'a RgbaImage>,
+    actual: Option<&'a RgbaImage>,
+    diff: Option<&'a RgbaImage>,
 }

@@ -8,7 +8,7 @@
 use gimbal::golden::{compare, load_png, straight_rgba_from_pixmap};
 use gimbal::scene::Scene;
 
-use crate::golden_support::{golden_dir, render_golden, scene_path};
+use crate::golden_support::{golden_dir, scene_path};
 
 /// Renders golden scene `name` with `from` replaced by `to` in its text, and
 /// returns the differing-pixel count against golden/NAME.png.
@@ -20,7 +20,7 @@ fn differing_pixels_after(name: &str, from: &str, to: &str) -> u64 {
     let golden = load_png(&golden_dir().join(format!("{name}.png"))).unwrap_or_else(|e| panic!("{e}"));
     let differing = |source: &str| {
         let scene = Scene::parse(&path, source).unwrap_or_else(|e| panic!("{e}"));
-        let actual = straight_rgba_from_pixmap(&render_golden(&scene).unwrap_or_else(|e| panic!("{e}")));
+        let actual = straight_rgba_from_pixmap(&scene.render_golden().unwrap_or_else(|e| panic!("{e}")));
         let stats = compare(&golden, &actual, &scene.golden().tolerance()).unwrap_or_else(|e| panic!("{e}"));
         (stats.differing_pixels, stats.pass)
     };
@@ -103,7 +103,7 @@ fn a_broken_scene_in_the_suite_is_named_and_reported_with_its_three_images() {
     let render = |name: &str, from: &str, to: &str| {
         let path = scene_path(name);
         let text = std::fs::read_to_string(&path).unwrap().replace(from, to);
-        render_golden(&Scene::parse(&path, &text).unwrap())
+        Scene::parse(&path, &text).unwrap().render_golden()
     };
     let good = suite.check_rendered("shear_xy", &gimbal::golden::Tolerance::EXACT, |n| render(n, "", ""));
     assert!(good.passed(), "{good:?}");

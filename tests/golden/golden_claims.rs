@@ -6,7 +6,7 @@ use gimbal::golden::{Tolerance, compare, load_png, straight_rgba_from_pixmap};
 use gimbal::scene::Scene;
 use image::RgbaImage;
 
-use crate::golden_support::{golden_dir, render_golden, scene_path};
+use crate::golden_support::{golden_dir, scene_path};
 
 fn golden(name: &str) -> RgbaImage {
     load_png(&golden_dir().join(format!("{name}.png"))).unwrap_or_else(|e| panic!("{e}"))
@@ -47,7 +47,7 @@ fn intrinsic_abc_renders_as_extrinsic_cba() {
     assert_eq!(text.matches(from).count(), 1);
     let swapped = text.replace(from, "euler zyx 50deg 20deg 30deg extrinsic");
     let scene = Scene::parse(&path, &swapped).unwrap_or_else(|e| panic!("{e}"));
-    let image = straight_rgba_from_pixmap(&render_golden(&scene).unwrap_or_else(|e| panic!("{e}")));
+    let image = straight_rgba_from_pixmap(&scene.render_golden().unwrap_or_else(|e| panic!("{e}")));
     assert_eq!(differing(&golden("euler_xyz_intrinsic"), &image), 0);
 }
 
@@ -60,7 +60,7 @@ fn in_gimbal_lock_the_first_and_third_angles_trade() {
     assert_eq!(text.matches(from).count(), 1);
     let render = |op: &str| {
         let scene = Scene::parse(&path, &text.replace(from, op)).unwrap_or_else(|e| panic!("{e}"));
-        straight_rgba_from_pixmap(&render_golden(&scene).unwrap_or_else(|e| panic!("{e}")))
+        straight_rgba_from_pixmap(&scene.render_golden().unwrap_or_else(|e| panic!("{e}")))
     };
     let locked = golden("gimbal_lock");
     let traded = differing(&locked, &render("euler xyz 30deg 90deg 0deg"));
@@ -77,7 +77,7 @@ fn the_2d_rotation_about_the_origin_is_rotate_z() {
     let swapped = text.replace("\"rotate-2d 50deg\"", "\"rotate-z 50deg\"");
     assert_ne!(swapped, text);
     let scene = Scene::parse(&path, &swapped).unwrap_or_else(|e| panic!("{e}"));
-    let image = straight_rgba_from_pixmap(&render_golden(&scene).unwrap_or_else(|e| panic!("{e}")));
+    let image = straight_rgba_from_pixmap(&scene.render_golden().unwrap_or_else(|e| panic!("{e}")));
     assert_eq!(differing(&golden("rotate_2d_origin"), &image), 0);
 }
 
@@ -88,7 +88,7 @@ fn the_near_plane_really_cuts_the_near_clip_golden() {
     assert_eq!(text.matches("near = 2.45").count(), 1);
     let scene =
         Scene::parse(&path, &text.replace("near = 2.45", "near = 0.1")).unwrap_or_else(|e| panic!("{e}"));
-    let uncut = straight_rgba_from_pixmap(&render_golden(&scene).unwrap_or_else(|e| panic!("{e}")));
+    let uncut = straight_rgba_from_pixmap(&scene.render_golden().unwrap_or_else(|e| panic!("{e}")));
     assert!(differing(&golden("feature_near_clip"), &uncut) > 200);
 }
 
@@ -117,6 +117,6 @@ fn each_feature_golden_differs_from_its_siblings() {
     let plain = text.replace("wireframe = true", "wireframe = false");
     assert_ne!(plain, text);
     let scene = Scene::parse(&path, &plain).unwrap_or_else(|e| panic!("{e}"));
-    let image = straight_rgba_from_pixmap(&render_golden(&scene).unwrap_or_else(|e| panic!("{e}")));
+    let image = straight_rgba_from_pixmap(&scene.render_golden().unwrap_or_else(|e| panic!("{e}")));
     assert!(differing(&golden("feature_wireframe"), &image) > 200);
 }

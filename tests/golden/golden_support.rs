@@ -1,11 +1,12 @@
-//! Shared by the golden tests: where the golden scenes and images are, and
-//! how a golden scene is rendered (the frame its `[golden]` table names).
+//! Shared by the golden tests: where the golden scenes and images are. The
+//! scenes are listed and rendered by the library (`gimbal::scene::GoldenScenes`,
+//! `Scene::render_golden`), as `gimbal golden run` does.
 #![allow(dead_code)] // each test file uses its own part of this module
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-use gimbal::scene::Scene;
-use tiny_skia::Pixmap;
+use gimbal::golden::NameFilter;
+use gimbal::scene::{GOLDEN_SCENES_DIR, GoldenScenes};
 
 /// The crate root (where Cargo.toml is).
 pub fn crate_root() -> PathBuf {
@@ -14,7 +15,7 @@ pub fn crate_root() -> PathBuf {
 
 /// The folder of golden scenes.
 pub fn scene_dir() -> PathBuf {
-    crate_root().join("assets/scenes/golden")
+    crate_root().join(GOLDEN_SCENES_DIR)
 }
 
 /// The folder of golden images.
@@ -22,43 +23,20 @@ pub fn golden_dir() -> PathBuf {
     crate_root().join("golden")
 }
 
-/// `(name, path)` of every `*.toml` in assets/scenes/golden/, sorted by name.
+/// Every golden scene, sorted by name.
 ///
 /// # Panics
-/// When the folder cannot be read (the suite has nothing to check then).
+/// When the folder cannot be read or holds no scene (the suite has nothing to check then).
+pub fn golden_scenes() -> GoldenScenes {
+    GoldenScenes::list(scene_dir(), &NameFilter::all()).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// `(name, path)` of every golden scene, sorted by name.
 pub fn scene_paths() -> Vec<(String, PathBuf)> {
-    let dir = scene_dir();
-    let entries = std::fs::read_dir(&dir).unwrap_or_else(|e| panic!("cannot read {}: {e}", dir.display()));
-    let mut scenes: Vec<(String, PathBuf)> = entries
-        .filter_map(|entry| entry.ok().map(|e| e.path()))
-        .filter(|path| path.extension().is_some_and(|ext| ext == "toml"))
-        .filter_map(|path| Some((path.file_stem()?.to_str()?.to_string(), path)))
-        .collect();
-    scenes.sort();
-    scenes
+    golden_scenes().paths().to_vec()
 }
 
 /// The path of golden scene `name`.
 pub fn scene_path(name: &str) -> PathBuf {
     scene_dir().join(format!("{name}.toml"))
-}
-
-/// Loads a scene, the error as text.
-pub fn load_scene(path: &Path) -> Result<Scene, String> {
-    Scene::load(path).map_err(|e| e.to_string())
-}
-
-/// The tolerance the scene's `[golden]` table asks for; a tolerance without
-/// its reason cannot load, so reaching here means it has one.
-pub fn tolerance_of(scene: &Scene) -> Result<gimbal::golden::Tolerance, String> {
-    let settings = scene.golden();
-    if !settings.is_exact() && settings.reason.as_deref().is_none_or(str::is_empty) {
-        return Err(format!("{}: a golden tolerance without a reason", scene.path().display()));
-    }
-    Ok(settings.tolerance())
-}
-
-/// Renders the frame the scene's `[golden]` table names.
-pub fn render_golden(scene: &Scene) -> Result<Pixmap, String> {
-    scene.render(scene.golden().frame).map(|rendered| rendered.color).map_err(|e| e.to_string())
 }

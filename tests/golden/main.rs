@@ -18,26 +18,16 @@ mod golden_claims;
 mod golden_coverage;
 mod golden_support;
 
-use gimbal::golden::{GoldenSuite, Tolerance, suite::DEFAULT_REPORT_DIR};
-use tiny_skia::Pixmap;
+use gimbal::golden::{DEFAULT_REPORT_DIR, GoldenSuite};
 
-use golden_support::{crate_root, golden_dir, load_scene, render_golden, scene_paths, tolerance_of};
+use golden_support::{crate_root, golden_dir, golden_scenes};
 
 #[test]
 fn every_golden_scene_matches_its_golden() {
-    let root = crate_root();
-    let mut suite = GoldenSuite::from_env(golden_dir(), root.join(DEFAULT_REPORT_DIR))
+    let mut suite = GoldenSuite::from_env(golden_dir(), crate_root().join(DEFAULT_REPORT_DIR))
         .unwrap_or_else(|error| panic!("{error}"));
-    let paths = scene_paths();
-    assert!(!paths.is_empty(), "no scenes in assets/scenes/golden/");
-    for (name, path) in &paths {
-        match load_scene(path).and_then(|scene| Ok((tolerance_of(&scene)?, scene))) {
-            Ok((tolerance, scene)) => suite.check_rendered(name, &tolerance, |_| render_golden(&scene)),
-            // A scene that does not load still goes through the suite, so the
-            // failure is named with the others and shown in the report.
-            Err(error) => suite.check_rendered(name, &Tolerance::EXACT, |_| Err::<Pixmap, _>(error)),
-        };
-    }
+    let scenes = golden_scenes();
+    scenes.check_all(&mut suite);
     let summary = suite.finish_or_panic();
-    assert_eq!(summary.passed.len(), paths.len());
+    assert_eq!(summary.passed.len(), scenes.len());
 }

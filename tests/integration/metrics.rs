@@ -6,7 +6,7 @@ use std::path::Path;
 use std::process::{Command, Output};
 
 use gimbal::golden::{
-    FlipPass, FlipRule, Limit, Metric, Tolerance, compare, diff_image, encode_png, flip, load_png,
+    FlipMap, FlipPass, FlipRule, Limit, Metric, Tolerance, compare, diff_image, encode_png, load_png,
 };
 use gimbal::scene::Scene;
 use image::{Rgba, RgbaImage};
@@ -113,8 +113,8 @@ fn flip_error_map_is_magma() {
     let (expected, actual) = one_red_step();
     let tolerance = with(Metric::Flip(FlipRule::default()));
     let map = diff_image(&expected, &actual, &tolerance).unwrap();
-    let errors = flip::evaluate(&expected, &actual, FlipRule::default().pixels_per_degree).unwrap();
-    assert_eq!(map, flip::magma_image(&errors));
+    let errors = FlipMap::evaluate(&expected, &actual, FlipRule::default().pixels_per_degree).unwrap();
+    assert_eq!(map, errors.magma_image());
     // No error is magma's first entry, near black; the changed pixel's error
     // (about 0.03) is a later, brighter entry.
     assert_eq!(map.get_pixel(0, 0).0, [0, 0, 4, 255]);
@@ -214,7 +214,7 @@ fn flip_and_counts_are_the_same_on_one_thread() {
     });
     let ppd = FlipRule::default().pixels_per_degree;
     let run = || {
-        let map = flip::evaluate(&expected, &actual, ppd).unwrap();
+        let map = FlipMap::evaluate(&expected, &actual, ppd).unwrap();
         let yiq = compare(&expected, &actual, &with(Metric::Yiq { threshold: 0.01 })).unwrap();
         let oklab = compare(&expected, &actual, &with(Metric::Oklab { threshold: 0.01 })).unwrap();
         (map, yiq, oklab)

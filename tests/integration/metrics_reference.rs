@@ -12,8 +12,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use gimbal::golden::flip;
-use gimbal::golden::{Limit, Metric, Tolerance, compare, straight_rgba_from_pixmap};
+use gimbal::golden::{FlipMap, FlipRule, Limit, Metric, Tolerance, compare, straight_rgba_from_pixmap};
 use gimbal::scene::Scene;
 use image::{Rgba, RgbaImage};
 
@@ -356,10 +355,10 @@ fn counts_and_flip_means_equal_the_reference_implementations() {
         let actual = dir.path().join(format!("{}.actual.png", pair.name));
         write_png(&expected, &pair.expected);
         write_png(&actual, &pair.actual);
-        let map = flip::evaluate(
+        let map = FlipMap::evaluate(
             &pair.expected,
             &pair.actual,
-            gimbal::golden::metric::flip_default_pixels_per_degree(),
+            FlipRule::default().pixels_per_degree,
         )
         .expect("same sizes");
         let raw = dir.path().join(format!("{}.flip.f32", pair.name));

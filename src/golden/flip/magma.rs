@@ -7,25 +7,27 @@ use super::FlipMap;
 use super::magma_table::MAGMA;
 
 /// The magma colour of one error value in 0..=1 (values outside are clamped).
-pub fn magma(error: f32) -> [u8; 3] {
+fn magma(error: f32) -> [u8; 3] {
     let index = (error.clamp(0.0, 1.0) * 255.0 + 0.5) as usize;
     MAGMA[index.min(255)]
 }
 
-/// The error map as an opaque magma-coloured image, black-purple for no error, pale yellow for 1.
-///
-/// ```
-/// use gimbal::golden::flip::{evaluate, magma_image};
-/// use image::{Rgba, RgbaImage};
-/// let a = RgbaImage::from_pixel(4, 4, Rgba([0, 0, 0, 255]));
-/// let map = magma_image(&evaluate(&a, &a, 67.0).unwrap());
-/// assert_eq!(map.get_pixel(0, 0).0, [0, 0, 4, 255]);
-/// ```
-pub fn magma_image(map: &FlipMap) -> RgbaImage {
-    let mut out = RgbaImage::new(map.width, map.height);
-    for (pixel, &error) in out.pixels_mut().zip(&map.errors) {
-        let [r, g, b] = magma(error);
-        *pixel = Rgba([r, g, b, 255]);
+impl FlipMap {
+    /// The error map as an opaque magma-coloured image, black-purple for no error, pale yellow for 1.
+    ///
+    /// ```
+    /// use gimbal::golden::FlipMap;
+    /// use image::{Rgba, RgbaImage};
+    /// let a = RgbaImage::from_pixel(4, 4, Rgba([0, 0, 0, 255]));
+    /// let map = FlipMap::evaluate(&a, &a, 67.0).unwrap().magma_image();
+    /// assert_eq!(map.get_pixel(0, 0).0, [0, 0, 4, 255]);
+    /// ```
+    pub fn magma_image(&self) -> RgbaImage {
+        let mut out = RgbaImage::new(self.width, self.height);
+        for (pixel, &error) in out.pixels_mut().zip(&self.errors) {
+            let [r, g, b] = magma(error);
+            *pixel = Rgba([r, g, b, 255]);
+        }
+        out
     }
-    out
 }

@@ -22,15 +22,16 @@
 //! gimbal's mean to within 1e-4 of `flip_evaluator.evaluate(…, "LDR")`.
 //!
 //! ```
-//! use gimbal::golden::flip::{evaluate, FlipError};
+//! use gimbal::golden::{FlipError, FlipMap};
 //! use image::{Rgba, RgbaImage};
 //! let grey = RgbaImage::from_pixel(8, 8, Rgba([128, 128, 128, 255]));
-//! let same = evaluate(&grey, &grey, 67.0).unwrap();
+//! let same = FlipMap::evaluate(&grey, &grey, 67.0).unwrap();
 //! assert_eq!(same.figures.mean, 0.0);
 //! let white = RgbaImage::from_pixel(8, 8, Rgba([255, 255, 255, 255]));
-//! let far = evaluate(&grey, &white, 67.0).unwrap();
+//! let far = FlipMap::evaluate(&grey, &white, 67.0).unwrap();
 //! assert!(far.figures.mean > 0.3);
-//! assert!(matches!(evaluate(&grey, &RgbaImage::new(8, 9), 67.0), Err(FlipError::SizeMismatch(_))));
+//! let taller = RgbaImage::new(8, 9);
+//! assert!(matches!(FlipMap::evaluate(&grey, &taller, 67.0), Err(FlipError::SizeMismatch(_))));
 //! ```
 
 mod color;
@@ -47,7 +48,6 @@ use color::{
     hunt_lab_from_filtered, hyab, linear_from_byte, max_colour_distance, xyz_from_linear, ycxcz_from_xyz,
 };
 use filters::{Plane, convolve_columns, convolve_rows, feature_filters, spatial_filters};
-pub use magma::magma_image;
 pub use pooling::FlipFigures;
 
 /// FLIP's exponents and remapping constants (`q_c`, `p_c`, `p_t`, `q_f`).
@@ -80,24 +80,26 @@ pub struct FlipMap {
     pub figures: FlipFigures,
 }
 
-/// LDR-FLIP of `test` against `reference` at `pixels_per_degree`.
-pub fn evaluate(
-    reference: &RgbaImage,
-    test: &RgbaImage,
-    pixels_per_degree: f64,
-) -> Result<FlipMap, FlipError> {
-    if reference.dimensions() != test.dimensions() {
-        return Err(SizeMismatch { expected: reference.dimensions(), actual: test.dimensions() }.into());
+impl FlipMap {
+    /// LDR-FLIP of `test` against `reference` at `pixels_per_degree`.
+    pub fn evaluate(
+        reference: &RgbaImage,
+        test: &RgbaImage,
+        pixels_per_degree: f64,
+    ) -> Result<Self, FlipError> {
+        if reference.dimensions() != test.dimensions() {
+            return Err(SizeMismatch { expected: reference.dimensions(), actual: test.dimensions() }.into());
+        }
+        if !(pixels_per_degree.is_finite() && pixels_per_degree > 0.0) {
+            return Err(FlipError::BadPixelsPerDegree(pixels_per_degree));
+        }
+        let (width, height) = reference.dimensions();
+        let ppd = pixels_per_degree as f32;
+        let (reference, test) = rayon::join(|| Perceived::of(reference, ppd), || Perceived::of(test, ppd));
+        let errors = combine(&reference, &test);
+        let figures = FlipFigures::of(&errors);
+        Ok(Self { width, height, errors, figures })
     }
-    if !(pixels_per_degree.is_finite() && pixels_per_degree > 0.0) {
-        return Err(FlipError::BadPixelsPerDegree(pixels_per_degree));
-    }
-    let (width, height) = reference.dimensions();
-    let ppd = pixels_per_degree as f32;
-    let (reference, test) = rayon::join(|| Perceived::of(reference, ppd), || Perceived::of(test, ppd));
-    let errors = combine(&reference, &test);
-    let figures = FlipFigures::of(&errors);
-    Ok(FlipMap { width, height, errors, figures })
 }
 
 /// What FLIP keeps of one image: its filtered Hunt-adjusted CIELAB and its

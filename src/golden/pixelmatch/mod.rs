@@ -127,17 +127,9 @@ impl<'a> Pixelmatch<'a> {
 
 /// pixelmatch's return value: the number of differing pixels of two images
 /// of `width · height` RGBA8 pixels; `None` when the sizes do not match.
-///
-/// ```
-/// use gimbal::golden::pixelmatch::{count, Distance};
-/// let expected = [255u8; 4 * 4];
-/// let mut actual = expected;
-/// actual[4..8].copy_from_slice(&[0, 0, 0, 255]); // pixel 1 turns black
-/// let yiq = Distance::Yiq { threshold: 0.1 };
-/// assert_eq!(count(&expected, &actual, 2, 2, yiq, true), Some(1));
-/// assert_eq!(count(&expected, &actual, 2, 3, yiq, true), None);
-/// ```
-pub fn count(
+/// (The library counts inside [`compare`](super::compare); this is the tests' view.)
+#[cfg(test)]
+fn count(
     expected: &[u8],
     actual: &[u8],
     width: usize,
@@ -153,4 +145,19 @@ pub fn count(
         }
     }
     Some(differing)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn count_finds_the_pixel_that_turned_black() {
+        let expected = [255u8; 4 * 4];
+        let mut actual = expected;
+        actual[4..8].copy_from_slice(&[0, 0, 0, 255]); // pixel 1 turns black
+        let yiq = Distance::Yiq { threshold: 0.1 };
+        assert_eq!(count(&expected, &actual, 2, 2, yiq, true), Some(1));
+        assert_eq!(count(&expected, &actual, 2, 3, yiq, true), None);
+    }
 }

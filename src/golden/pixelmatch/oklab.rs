@@ -67,11 +67,6 @@ fn tables() -> &'static Tables {
     })
 }
 
-/// The sRGB-to-linear table pixelmatch 8 uses (for the reference test).
-pub fn linear_table() -> &'static [f64; 257] {
-    &tables().linear
-}
-
 /// sRGB → linear for a fractional channel 0..=255, interpolating the table.
 #[inline]
 fn linear_of(tables: &Tables, x: f64) -> f64 {
@@ -143,15 +138,6 @@ fn blend(p: [u8; 4], background: [f64; 3]) -> [f64; 3] {
 
 /// Whether `p` and `q` (pixel number `index`, row-major) are further apart than
 /// `threshold` in HyAB OKLab. Equal bytes never differ.
-///
-/// ```
-/// use gimbal::golden::pixelmatch::oklab::differs;
-/// let black = [0, 0, 0, 255];
-/// let white = [255, 255, 255, 255];
-/// assert!(differs(black, white, 0, 0.999)); // HyAB distance 1 (to table rounding)
-/// assert!(!differs(black, white, 0, 1.001));
-/// assert!(!differs([10, 20, 30, 255], [10, 20, 31, 255], 0, 0.1));
-/// ```
 #[inline]
 pub fn differs(p: [u8; 4], q: [u8; 4], index: usize, threshold: f64) -> bool {
     if p == q {
@@ -229,5 +215,14 @@ mod tests {
         assert!(differs([255, 0, 0, 255], [255, 0, 0, 40], 3, 0.05));
         // Both fully transparent: equal whatever the colour bytes.
         assert!(!differs([255, 0, 0, 0], [0, 9, 0, 0], 3, 0.0));
+    }
+
+    #[test]
+    fn black_and_white_are_hyab_distance_one_apart() {
+        let black = [0, 0, 0, 255];
+        let white = [255, 255, 255, 255];
+        assert!(differs(black, white, 0, 0.999)); // HyAB distance 1 (to table rounding)
+        assert!(!differs(black, white, 0, 1.001));
+        assert!(!differs([10, 20, 30, 255], [10, 20, 31, 255], 0, 0.1));
     }
 }

@@ -47,16 +47,6 @@ fn luma([dr, dg, db]: [f64; 3]) -> f64 {
 
 /// pixelmatch's `colorDelta`: the weighted squared YIQ difference of `p`
 /// and `q`, negative when `q` is darker (the luma difference `p − q` is positive).
-///
-/// ```
-/// use gimbal::golden::pixelmatch::yiq::color_delta;
-/// let black = [0, 0, 0, 255];
-/// let white = [255, 255, 255, 255];
-/// // Black against white: pure luma, 0.5053 · 255² ≈ 32857 (35215 is the most any pair reaches).
-/// assert!((color_delta(white, black).abs() - 0.5053 * 255.0 * 255.0).abs() < 1.0);
-/// assert!(color_delta(white, black) < 0.0); // the second is darker
-/// assert_eq!(color_delta(black, black), 0.0);
-/// ```
 #[inline]
 pub fn color_delta(p: [u8; 4], q: [u8; 4]) -> f64 {
     if p == q {
@@ -111,5 +101,15 @@ mod tests {
         assert!(color_delta([200, 200, 200, 255], [100, 100, 100, 255]) < 0.0);
         assert!(color_delta([100, 100, 100, 255], [200, 200, 200, 255]) > 0.0);
         assert!(brightness_delta([200, 200, 200, 255], [100, 100, 100, 255]) > 0.0);
+    }
+
+    #[test]
+    fn black_against_white_is_pure_luma() {
+        let black = [0, 0, 0, 255];
+        let white = [255, 255, 255, 255];
+        // Black against white: pure luma, 0.5053 · 255² ≈ 32857 (35215 is the most any pair reaches).
+        assert!((color_delta(white, black).abs() - 0.5053 * 255.0 * 255.0).abs() < 1.0);
+        assert!(color_delta(white, black) < 0.0); // the second is darker
+        assert_eq!(color_delta(black, black), 0.0);
     }
 }
