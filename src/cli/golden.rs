@@ -127,7 +127,12 @@ fn check(args: &CheckArgs) -> ExitCode {
         Err(failure) if !failure.report_errors.is_empty() || failure.report.is_none() => {
             return trouble(format_args!("report: {}", failure.report_errors.join("; ")));
         }
-        Err(failure) => (failure.report.unwrap_or_default(), ExitCode::from(DIFFERENT)),
+        Err(failure) => {
+            if let Some(command) = &failure.how_to_bless {
+                println!("to bless after a look at the report: {command}");
+            }
+            (failure.report.unwrap_or_default(), ExitCode::from(DIFFERENT))
+        }
     };
     println!("{summary_line}");
     println!("report: {}", report.display());

@@ -407,3 +407,31 @@ struct Images<'a> {
     actual: Option<&'a RgbaImage>,
     diff: Option<&'a RgbaImage>,
 }
+
+/// Checks one image against `golden_dir/NAME.png` exactly, for a `#[test]`
+/// of your own crate: the one-line form of a [`GoldenSuite`] run with
+/// [`GoldenSuite::from_env`], so `GIMBAL_BLESS=1 cargo test` blesses it. The
+/// report of a failure goes to `target/golden-report/NAME/` (one folder per
+/// name, so tests running in parallel do not share a page).
+///
+/// ```
+/// # let goldens = tempfile::tempdir().unwrap();
+/// # let mut pixmap = tiny_skia::Pixmap::new(3, 2).unwrap();
+/// # pixmap.fill(tiny_skia::Color::BLACK);
+/// # gimbal::golden::write_png(&goldens.path().join("black.png"), &gimbal::golden::straight_rgba_from_pixmap(&pixmap)).unwrap();
+/// # let goldens = goldens.path(); // in a test: "tests/goldens"
+/// gimbal::golden::assert_golden(goldens, "black", &pixmap);
+/// ```
+///
+/// # Panics
+/// When the image does not match (or there is no golden yet), with a message
+/// that names the case, says how to bless it and where the report is; when
+/// `name` is not a valid [`CaseName`]; when `GIMBAL_BLESS` is set in CI.
+pub fn assert_golden<I: GoldenImage + ?Sized>(golden_dir: impl Into<PathBuf>, name: &str, actual: &I) {
+    // Checked first: the name becomes a folder of the report.
+    let case = CaseName::new(name).unwrap_or_else(|error| panic!("{error}"));
+    let report = Path::new(DEFAULT_REPORT_DIR).join(case.as_str());
+    let mut suite = GoldenSuite::from_env(golden_dir, report).unwrap_or_else(|error| panic!("{error}"));
+    suite.check(name, actual, &Tolerance::EXACT);
+    suite.finish_or_panic();
+}

@@ -275,6 +275,13 @@ fn check_lists_missing_and_extra_and_reports_failures() {
         "{text}"
     );
     assert!(text.contains(&format!("report: {}", d.report.join("index.html").display())), "{text}");
+    // The line that blesses the failed case (the missing render cannot be blessed from ACTUAL_DIR).
+    let bless = format!(
+        "to bless after a look at the report: gimbal golden bless --from {} --to {} moved\n",
+        d.report.join("actual").display(),
+        d.golden.display()
+    );
+    assert!(text.contains(&bless), "{text}");
 
     let html = std::fs::read_to_string(d.report.join("index.html")).unwrap();
     let sources: Vec<&str> = html.split("src=\"").skip(1).filter_map(|r| r.split('"').next()).collect();
@@ -371,4 +378,20 @@ fn bless_writes_nothing_when_a_name_is_missing_or_in_ci() {
     assert_eq!(code(&in_ci), 2);
     assert!(stderr(&in_ci).contains("refusing to bless goldens in CI"), "{}", stderr(&in_ci));
     assert!(!d.golden.join("good.png").exists());
+}
+
+#[test]
+fn check_writes_its_report_to_target_golden_report_by_default() {
+    let d = dirs();
+    save(&d.actual.join("a.png"), &gradient(6, 5));
+    save(&d.golden.join("a.png"), &gradient(6, 5));
+    let cwd = d.actual.parent().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_gimbal"))
+        .current_dir(cwd)
+        .args(["golden", "check", "actual", "golden"])
+        .output()
+        .unwrap();
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    assert!(stdout(&out).contains("report: target/golden-report/index.html"), "{}", stdout(&out));
+    assert!(cwd.join("target/golden-report/index.html").is_file());
 }

@@ -32,6 +32,9 @@ fn bless_renders_the_named_scene_and_run_then_passes() {
     let out = gimbal(root, &["golden", "run"]);
     assert_eq!(out.status.code(), Some(1), "{}", text(&out.stdout));
     assert!(text(&out.stdout).contains("rotate_z: no golden"), "{}", text(&out.stdout));
+    // It names the command that blesses both, with the default folders left out.
+    let bless = "to bless after a look at the report: gimbal golden bless rotate_z shear_xy\n";
+    assert!(text(&out.stdout).contains(bless), "{}", text(&out.stdout));
     assert!(root.join("golden/rotate_z.new.png").exists());
     // Bless both by rendering; the review copies go.
     let out = gimbal(root, &["golden", "bless", "rotate_z", "shear_xy.png"]);
@@ -49,6 +52,25 @@ fn bless_renders_the_named_scene_and_run_then_passes() {
     assert!(text(&out.stdout).contains("1 golden(s) match"), "{}", text(&out.stdout));
     let out = gimbal(root, &["golden", "run", "nothing"]);
     assert_eq!(out.status.code(), Some(2));
+    // A comma list selects every name any of its patterns selects.
+    let out = gimbal(root, &["golden", "run", "nothing,rotate_*"]);
+    assert!(text(&out.stdout).contains("1 golden(s) match"), "{}", text(&out.stdout));
+}
+
+#[test]
+fn run_with_other_folders_names_them_in_its_bless_command() {
+    let dir = scratch();
+    let root = dir.path();
+    std::fs::rename(root.join("assets/scenes/golden"), root.join("scenes")).unwrap();
+    let out = gimbal(root, &["golden", "run", "rotate_z", "--scenes", "scenes", "--golden", "my goldens"]);
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
+    let bless = "gimbal golden bless --scenes scenes --to 'my goldens' rotate_z\n";
+    assert!(text(&out.stdout).contains(bless), "{}", text(&out.stdout));
+    // That command, run as printed, blesses the case, and the run then passes.
+    let blessed = gimbal(root, &["golden", "bless", "--scenes", "scenes", "--to", "my goldens", "rotate_z"]);
+    assert!(blessed.status.success(), "{}", text(&blessed.stderr));
+    let out = gimbal(root, &["golden", "run", "rotate_z", "--scenes", "scenes", "--golden", "my goldens"]);
+    assert!(out.status.success(), "{}", text(&out.stdout));
 }
 
 #[test]

@@ -305,6 +305,10 @@ fn without_bless_a_missing_golden_becomes_name_new_png_and_fails() {
     assert_eq!(failure.failing[0].0, "rot/new_case");
     assert!(failure.to_string().contains("rot/new_case"), "{failure}");
     assert!(failure.to_string().contains("index.html"), "{failure}");
+    // It says exactly how to bless the new case.
+    let how = "run the same tests again with GIMBAL_BLESS=rot/new_case set (GIMBAL_BLESS=1 blesses every case that differs)";
+    assert_eq!(failure.how_to_bless.as_deref(), Some(how));
+    assert!(failure.to_string().contains(&format!("to bless after a look at the report: {how}\n")), "{failure}");
     // Only the review copy was written; no golden appeared and none changed.
     assert_eq!(files_in(goldens.path()), ["kept.png", "rot/new_case.new.png"]);
     assert_eq!(load_png(&new_path).unwrap(), solid(99));
@@ -337,6 +341,7 @@ fn blessing_writes_goldens_and_still_fails_the_run() {
     assert!(matches!(suite.check("fresh", &solid(30), &Tolerance::exact()), CaseOutcome::Blessed { .. }));
     let failure = suite.finish().unwrap_err();
     assert!(failure.blessing_run);
+    assert_eq!(failure.how_to_bless, None, "a blessing run has nothing left to bless");
     assert_eq!(failure.blessed, ["changed", "fresh"]);
     assert!(failure.to_string().contains("blessing run"), "{failure}");
     assert_eq!(load_png(&goldens.path().join("changed.png")).unwrap(), solid(11));
@@ -472,4 +477,39 @@ fn a_name_checked_twice_is_trouble() {
     let again = suite.check("twice", &solid(3), &Tolerance::exact());
     assert_eq!(again, CaseOutcome::Trouble("golden `twice` is checked more than once".into()));
     assert!(suite.finish().is_err());
+}
+
+#[test]
+fn only_cases_blessing_would_settle_are_in_the_bless_command() {
+    let goldens = tempfile::tempdir().unwrap();
+    let report = tempfile::tempdir().unwrap();
+    write_golden(goldens.path(), "differs", &solid(10));
+    write_golden(goldens.path(), "small", &RgbaImage::new(2, 2));
+    write_golden(goldens.path(), "same", &solid(20));
+    let mut suite =
+        GoldenSuite::new(goldens.path(), report.path(), BlessMode::Never).with_bless_command("bless-it");
+    suite.check("differs", &solid(11), &Tolerance::exact());
+    suite.check("small", &solid(11), &Tolerance::exact());
+    suite.check("same", &solid(20), &Tolerance::exact());
+    suite.check("new", &solid(1), &Tolerance::exact());
+    suite.check_rendered("broken", &Tolerance::exact(), |_| Err::<Pixmap, _>("no scene"));
+    let failure = suite.finish().unwrap_err();
+    // A render that failed cannot be blessed; the failing, resized and new cases can, in order.
+    assert_eq!(failure.how_to_bless.as_deref(), Some("bless-it differs small new"));
+    assert_eq!(failure.failing.len(), 4);
+    // The report shows the per-case command.
+    let html = std::fs::read_to_string(report.path().join("index.html")).unwrap();
+    assert!(html.contains("<code class=\"bless\">bless-it differs</code>"), "{html}");
+}
+
+#[test]
+fn a_failed_case_in_the_report_has_the_metric_figures() {
+    let goldens = tempfile::tempdir().unwrap();
+    let report = tempfile::tempdir().unwrap();
+    write_golden(goldens.path(), "moved", &solid(10));
+    let mut suite = GoldenSuite::new(goldens.path(), report.path(), BlessMode::Never);
+    suite.check("moved", &solid(12), &Tolerance::exact());
+    assert!(suite.finish().is_err());
+    let html = std::fs::read_to_string(report.path().join("index.html")).unwrap();
+    assert!(html.contains("<tr><th>differing pixels</th><td>48 (100.0000 %)</td></tr>"), "{html}");
 }
