@@ -53,7 +53,11 @@ impl GoldenSuite {
     /// assert_eq!(suite.summary_line(), "2 cases: 1 passed, 1 MISSING");
     /// assert!(suite.finish().is_err());
     /// ```
-    pub fn check_folder(&mut self, actual_dir: &Path, tolerance: &Tolerance) -> Result<DirPairing, FolderError> {
+    pub fn check_folder(
+        &mut self,
+        actual_dir: &Path,
+        tolerance: &Tolerance,
+    ) -> Result<DirPairing, FolderError> {
         self.refuse_report_over(actual_dir)?;
         let golden_dir = self.golden_dir().to_path_buf();
         let pairing = pair_dirs(actual_dir, &golden_dir)?;

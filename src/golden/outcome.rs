@@ -89,7 +89,9 @@ impl CaseOutcome {
             ),
             Self::Missing { new_golden } => format!("no golden; wrote {} for review", new_golden.display()),
             Self::Blessed { golden } => format!("blessed: wrote {}", golden.display()),
-            Self::Unrendered { golden } => format!("no image to compare with the golden {}", golden.display()),
+            Self::Unrendered { golden } => {
+                format!("no image to compare with the golden {}", golden.display())
+            }
             Self::Extra { actual } => format!("no golden for {}", actual.display()),
             Self::Trouble(what) => what.clone(),
         }

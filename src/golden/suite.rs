@@ -355,6 +355,8 @@ impl GoldenSuite {
     /// Writes `index.html` and fails when any case failed, when anything was
     /// blessed or missing, when this was a blessing run at all, or when the
     /// report could not be written.
+    // A run finishes once, so the failure's size costs nothing worth a Box in the API.
+    #[allow(clippy::result_large_err)]
     pub fn finish(self) -> Result<Summary, SuiteFailure> {
         let mut report_errors = self.report_errors;
         let report = match self.report.write_index(&self.title) {
@@ -384,7 +386,9 @@ impl GoldenSuite {
                 let passed = self.outcomes.into_iter().filter(|(_, o)| o.passed()).map(|(name, _)| name);
                 Ok(Summary { passed: passed.collect(), report })
             }
-            report => Err(SuiteFailure { failing, blessed, blessing_run, how_to_bless, report, report_errors }),
+            report => {
+                Err(SuiteFailure { failing, blessed, blessing_run, how_to_bless, report, report_errors })
+            }
         }
     }
 

@@ -65,8 +65,8 @@ impl GoldenScenes {
     /// error when the folder cannot be read or nothing is selected.
     pub fn list(dir: impl Into<PathBuf>, filter: &NameFilter) -> Result<Self, GoldenScenesError> {
         let dir = dir.into();
-        let entries = std::fs::read_dir(&dir)
-            .map_err(|source| GoldenScenesError::Read { dir: dir.clone(), source })?;
+        let entries =
+            std::fs::read_dir(&dir).map_err(|source| GoldenScenesError::Read { dir: dir.clone(), source })?;
         let mut all: Vec<(String, PathBuf)> = entries
             .filter_map(|entry| entry.ok().map(|e| e.path()))
             .filter(|path| path.extension().is_some_and(|ext| ext == "toml"))
@@ -109,7 +109,9 @@ impl GoldenScenes {
     pub fn check_all(&self, suite: &mut GoldenSuite) {
         for (name, path) in &self.scenes {
             match Scene::load(path) {
-                Ok(scene) => suite.check_rendered(name, &scene.golden().tolerance(), |_| scene.render_golden()),
+                Ok(scene) => {
+                    suite.check_rendered(name, &scene.golden().tolerance(), |_| scene.render_golden())
+                }
                 Err(error) => suite.check_rendered(name, &Tolerance::EXACT, |_| Err::<Pixmap, _>(error)),
             };
         }
@@ -122,4 +124,3 @@ impl Scene {
         self.render(self.golden().frame).map(|rendered| rendered.color)
     }
 }
-

@@ -308,7 +308,10 @@ fn without_bless_a_missing_golden_becomes_name_new_png_and_fails() {
     // It says exactly how to bless the new case.
     let how = "run the same tests again with GIMBAL_BLESS=rot/new_case set (GIMBAL_BLESS=1 blesses every case that differs)";
     assert_eq!(failure.how_to_bless.as_deref(), Some(how));
-    assert!(failure.to_string().contains(&format!("to bless after a look at the report: {how}\n")), "{failure}");
+    assert!(
+        failure.to_string().contains(&format!("to bless after a look at the report: {how}\n")),
+        "{failure}"
+    );
     // Only the review copy was written; no golden appeared and none changed.
     assert_eq!(files_in(goldens.path()), ["kept.png", "rot/new_case.new.png"]);
     assert_eq!(load_png(&new_path).unwrap(), solid(99));

@@ -355,12 +355,8 @@ fn counts_and_flip_means_equal_the_reference_implementations() {
         let actual = dir.path().join(format!("{}.actual.png", pair.name));
         write_png(&expected, &pair.expected);
         write_png(&actual, &pair.actual);
-        let map = FlipMap::evaluate(
-            &pair.expected,
-            &pair.actual,
-            FlipRule::default().pixels_per_degree,
-        )
-        .expect("same sizes");
+        let map = FlipMap::evaluate(&pair.expected, &pair.actual, FlipRule::default().pixels_per_degree)
+            .expect("same sizes");
         let raw = dir.path().join(format!("{}.flip.f32", pair.name));
         let bytes: Vec<u8> = map.errors.iter().flat_map(|e| e.to_le_bytes()).collect();
         std::fs::write(&raw, bytes).unwrap();
