@@ -14,14 +14,14 @@
 use std::fmt;
 
 /// pixelmatch's default threshold (both 7 and 8).
-pub const PIXELMATCH_DEFAULT_THRESHOLD: f64 = 0.1;
+pub(crate) const PIXELMATCH_DEFAULT_THRESHOLD: f64 = 0.1;
 
 /// The default FLIP pass rule: a mean FLIP error of at most this.
-pub const FLIP_DEFAULT_MAX_MEAN: f64 = 0.05;
+pub(crate) const FLIP_DEFAULT_MAX_MEAN: f64 = 0.05;
 
 /// FLIP's default observer: 0.7 m from a 0.7 m wide, 3840-pixel monitor,
 /// `0.7 · (3840 / 0.7) · π / 180` ≈ 67.02 pixels per degree (as the reference computes it, in f32).
-pub fn flip_default_pixels_per_degree() -> f64 {
+pub(crate) fn flip_default_pixels_per_degree() -> f64 {
     // The reference's π literal, 3.14159265358979f, is exactly f32's PI.
     let pi = std::f32::consts::PI;
     f64::from(0.7f32 * (3840.0f32 / 0.7f32) * (pi / 180.0f32))
@@ -56,7 +56,7 @@ impl FlipPass {
 /// FLIP's settings: the observer and the pass rule.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FlipRule {
-    /// Pixels per degree of visual angle (67 by default, see [`flip_default_pixels_per_degree`]).
+    /// Pixels per degree of visual angle (by default 67.02: a 0.7 m wide 3840-pixel monitor seen from 0.7 m).
     pub pixels_per_degree: f64,
     /// When the image passes.
     pub pass: FlipPass,

@@ -40,7 +40,7 @@ pub const DEFAULT_REPORT_DIR: &str = "target/golden-report";
 /// What a run that passed checked.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Summary {
-    /// Names of the cases, in the order checked.
+    /// Names of the cases that passed, in the order checked (extra images of a folder check are not cases).
     pub passed: Vec<String>,
     /// Where the report was written.
     pub report: PathBuf,
