@@ -140,21 +140,13 @@ fn check(args: &CheckArgs) -> ExitCode {
 }
 
 fn print_lists(args: &CheckArgs, pairing: &DirPairing) {
-    if !pairing.missing.is_empty() {
-        println!(
-            "missing (in {}, not in {}): {}",
-            args.golden_dir.display(),
-            args.actual_dir.display(),
-            pairing.missing.join(", ")
-        );
-    }
-    if !pairing.extra.is_empty() {
-        println!(
-            "extra (in {}, not in {}): {}",
-            args.actual_dir.display(),
-            args.golden_dir.display(),
-            pairing.extra.join(", ")
-        );
+    let (golden, actual) = (args.golden_dir.display(), args.actual_dir.display());
+    for (what, names, (inside, not_in)) in
+        [("missing", &pairing.missing, (&golden, &actual)), ("extra", &pairing.extra, (&actual, &golden))]
+    {
+        if !names.is_empty() {
+            println!("{what} (in {inside}, not in {not_in}): {}", names.join(", "));
+        }
     }
 }
 
