@@ -38,6 +38,7 @@ pub(crate) mod figure_model;
 mod figure_render;
 mod figure_style;
 mod golden;
+mod golden_scenes;
 pub mod hierarchy;
 mod load;
 pub(crate) mod model;
@@ -60,6 +61,7 @@ use glam::Mat4;
 
 pub use error::{Location, SceneError};
 pub use golden::GoldenSettings;
+pub use golden_scenes::{GOLDEN_SCENES_DIR, GoldenScenes, GoldenScenesError};
 pub use load::{MAX_FRAMES, MAX_SIDE};
 pub use object::SceneObject;
 pub use range::{RangeError, check_range, parse_range};
