@@ -252,6 +252,9 @@ impl Setter<'_> {
         let script_level = (level + 1).min(MAX_LEVEL);
         let single_glyph = matches!(base, Node::Symbol { .. });
         let mut base = self.node(base, level)?;
+        // TeX reads p'_x as p^{\prime}_x: both scripts belong to the base, so the
+        // subscript sits under the prime, at the base's own right edge.
+        let sub_x = base.width;
         // A prime is a raised glyph already: it follows the base at full size, and a superscript follows it.
         let primes = sup.map_or(0, |s| s.iter().take_while(|n| is_prime(n)).count());
         if primes > 0 {
@@ -291,16 +294,16 @@ impl Setter<'_> {
         let (italic, width) = (base.italic, base.width);
         let mut out = Set::default();
         out.push(base);
-        let mut extra: f32 = 0.0;
+        let mut right = width;
         if let (Some(s), Some(u)) = (sup, up) {
-            extra = extra.max(s.width + italic);
+            right = right.max(width + italic + s.width);
             out.place(s, width + italic, u);
         }
         if let (Some(s), Some(d)) = (sub, down) {
-            extra = extra.max(s.width);
-            out.place(s, width, -d);
+            right = right.max(sub_x + s.width);
+            out.place(s, sub_x, -d);
         }
-        out.width = width + extra + c.space_after_script * size;
+        out.width = right + c.space_after_script * size;
         Ok(out)
     }
 

@@ -51,6 +51,7 @@ mod scene_robustness;
 mod text_docs;
 mod text_labels;
 mod text_robustness;
+mod text_scripts;
 mod transform_atomic;
 mod transform_axis;
 mod transform_basis;
