@@ -67,7 +67,7 @@ pub struct FigureArgs {
 }
 
 fn theme(text: &str) -> Result<Theme, String> {
-    Theme::parse(text).ok_or_else(|| format!("expected light or dark, got `{text}`"))
+    text.parse::<Theme>().map_err(|e| e.to_string())
 }
 
 impl FigureArgs {

@@ -36,7 +36,7 @@ pub struct FigureArgs {
 }
 
 fn theme(text: &str) -> Result<Theme, String> {
-    Theme::parse(text).ok_or_else(|| format!("expected light or dark, got `{text}`"))
+    text.parse::<Theme>().map_err(|e| e.to_string())
 }
 
 /// The dark theme's background for a mesh render, sRGB `#202124`.

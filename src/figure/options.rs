@@ -31,6 +31,8 @@ impl FigureOptions {
             (settings.width, settings.height) = (width, height);
         }
         scene.set_settings(settings);
+        // A preset is a figure: its lines scale with the image like its text.
+        scene.set_sizes_in_points();
         if let Some(scale) = self.scale {
             scene.set_figure_scale(scale)?;
         }

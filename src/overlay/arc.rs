@@ -36,6 +36,12 @@ pub enum ArcHeads {
     Both,
 }
 
+crate::keywords!(ArcHeads, "arrow heads", {
+    "end" => ArcHeads::End,
+    "both" => ArcHeads::Both,
+    "none" => ArcHeads::None,
+});
+
 /// An angle arc about `centre` from direction `from` to direction `to`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Arc {
@@ -89,6 +95,21 @@ impl Arc {
                 self.centre + (u * cos + w * sin) * self.radius
             })
             .collect())
+    }
+
+    /// The point halfway along the arc, where its angle is named.
+    ///
+    /// ```
+    /// use gimbal::overlay::{Arc, ArcHeads};
+    /// use glam::Vec3;
+    /// let arc = Arc { centre: Vec3::ZERO, from: Vec3::X, to: Vec3::Y, radius: 2.0, normal: None, heads: ArcHeads::End };
+    /// let middle = arc.middle().unwrap(); // 45° on, 2 out
+    /// assert!((middle - Vec3::new(2.0, 2.0, 0.0) / 2f32.sqrt()).length() < 1e-6);
+    /// ```
+    pub fn middle(&self) -> Result<Vec3, OverlayError> {
+        let ArcFrame { u, w, angle } = self.frame()?;
+        let (sin, cos) = trig::sin_cos(angle / 2.0);
+        Ok(self.centre + (u * cos + w * sin) * self.radius)
     }
 
     fn frame(&self) -> Result<ArcFrame, OverlayError> {

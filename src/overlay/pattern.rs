@@ -39,20 +39,11 @@ impl LinePattern {
             }
         }
     }
-
-    /// Parses `"solid"`, `"dashed"` or `"dotted"`.
-    ///
-    /// ```
-    /// use gimbal::overlay::LinePattern;
-    /// assert_eq!(LinePattern::parse("dotted"), Some(LinePattern::Dotted));
-    /// assert_eq!(LinePattern::parse("wavy"), None);
-    /// ```
-    pub fn parse(text: &str) -> Option<Self> {
-        match text {
-            "solid" => Some(Self::Solid),
-            "dashed" => Some(Self::Dashed),
-            "dotted" => Some(Self::Dotted),
-            _ => None,
-        }
-    }
 }
+
+// `dash = "dotted"`: `"dotted".parse::<LinePattern>()`, one table for scene files and messages.
+crate::keywords!(LinePattern, "dash pattern", {
+    "solid" => LinePattern::Solid,
+    "dashed" => LinePattern::Dashed,
+    "dotted" => LinePattern::Dotted,
+});

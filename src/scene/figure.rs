@@ -41,16 +41,23 @@ pub enum Theme {
     Dark,
 }
 
-impl Theme {
-    /// Parses `"light"` or `"dark"`.
-    pub fn parse(text: &str) -> Option<Self> {
-        match text {
-            "light" => Some(Self::Light),
-            "dark" => Some(Self::Dark),
-            _ => None,
-        }
-    }
+crate::keywords!(Theme, "theme", { "light" => Theme::Light, "dark" => Theme::Dark });
+
+crate::keywords!(FigureMode, "figure mode", { "3d" => FigureMode::ThreeD, "2d" => FigureMode::TwoD });
+
+/// A ghost's look as a scene file names it (`style = "dashed"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GhostStyle {
+    /// The surface, see-through.
+    Translucent,
+    /// The outline edges, dashed.
+    Dashed,
 }
+
+crate::keywords!(GhostStyle, "ghost style", {
+    "translucent" => GhostStyle::Translucent,
+    "dashed" => GhostStyle::Dashed,
+});
 
 /// One figure line drawing, in the frame of [`FigureOverlay::object`].
 #[derive(Debug, Clone, PartialEq)]
@@ -140,8 +147,16 @@ pub struct Figure {
     pub mode: FigureMode,
     /// Light or dark.
     pub theme: Theme,
-    /// Image size and line-width multiplier, > 0.
+    /// Image size multiplier, > 0 (and line-width multiplier when not [`in_points`](Self::in_points)).
     pub scale: f32,
+    /// Line widths and dot sizes are in points, like text: one point is
+    /// [`pixels_per_point`](super::texts::pixels_per_point) of the output height,
+    /// so they scale with the image. Set by a `[figure]` table and by `gimbal figure`;
+    /// otherwise they are pixels times `scale`, as plain scenes (and their goldens) have them.
+    pub in_points: bool,
+    /// The image height at which one point is one pixel
+    /// ([`REFERENCE_HEIGHT`](super::texts::REFERENCE_HEIGHT) unless `[figure] reference_height` says).
+    pub reference_height: f32,
     /// `[camera] fit = true` (always on in 2D mode without an `ortho` height).
     pub fit: bool,
     /// A transparent background whatever the theme (`--transparent`).
@@ -161,12 +176,41 @@ impl Default for Figure {
             mode: FigureMode::ThreeD,
             theme: Theme::Light,
             scale: 1.0,
+            in_points: false,
+            reference_height: super::texts::REFERENCE_HEIGHT,
             fit: false,
             transparent: false,
             overlays: Vec::new(),
             planes: Vec::new(),
             ghosts: Vec::new(),
         }
+    }
+}
+
+impl Figure {
+    /// Pixels per unit of line width and dot size in an image `height` pixels
+    /// high (after the scale): the text's pixels per point in a figure, else `scale`.
+    ///
+    /// ```
+    /// use gimbal::scene::figure::Figure;
+    /// let figure = Figure { in_points: true, ..Figure::default() };
+    /// assert_eq!(figure.line_scale(1080), 2.0); // 1080 / 540
+    /// assert_eq!(Figure { scale: 2.0, ..Figure::default() }.line_scale(1080), 2.0);
+    /// assert_eq!(Figure::default().line_scale(1080), 1.0); // plain scene: pixels
+    /// ```
+    pub fn line_scale(&self, height: u32) -> f32 {
+        if self.in_points { self.pixels_per_point(height) } else { self.scale }
+    }
+
+    /// Pixels per point of text (and, in a figure, of lines) in an image `height` pixels high.
+    ///
+    /// ```
+    /// use gimbal::scene::figure::Figure;
+    /// assert_eq!(Figure::default().pixels_per_point(270), 0.5);
+    /// assert_eq!(Figure { reference_height: 720.0, ..Figure::default() }.pixels_per_point(1440), 2.0);
+    /// ```
+    pub fn pixels_per_point(&self, height: u32) -> f32 {
+        height as f32 / self.reference_height
     }
 }
 

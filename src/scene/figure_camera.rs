@@ -52,6 +52,12 @@ impl Scene {
         Ok(())
     }
 
+    /// Measures line widths and dot sizes in points, like text, so they scale
+    /// with the image ([`Figure::line_scale`](super::figure::Figure::line_scale)); what a `[figure]` table does.
+    pub fn set_sizes_in_points(&mut self) {
+        self.figure.in_points = true;
+    }
+
     /// Draws the figure for a light or a dark slide ([`Theme`]).
     pub fn set_theme(&mut self, theme: Theme) {
         self.figure.theme = theme;

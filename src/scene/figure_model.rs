@@ -23,6 +23,10 @@ pub struct PointSpec {
     pub color: Option<Spanned<String>>,
     /// Behind a surface: `"removed"` (default), `"dashed"` (a ring) or `"shown"`.
     pub hidden: Option<HiddenLines>,
+    /// A name beside the dot, as `"$p_0$"`.
+    pub label: Option<Spanned<String>>,
+    /// Where the name goes: `"above right"` (default), `"below right"`, `"left"`, ... (as a label's `side`).
+    pub label_side: Option<Spanned<String>>,
 }
 
 /// One `[[arc]]`: the angle from `from` to `to` about `center`.
@@ -51,6 +55,8 @@ pub struct ArcSpec {
     pub dash: Option<Spanned<String>>,
     /// Parts behind the surfaces (default `"dashed"`).
     pub hidden: Option<HiddenLines>,
+    /// The angle's name at the arc's middle, outside it, as `"$\\phi$"`.
+    pub label: Option<Spanned<String>>,
 }
 
 /// One `[[plane]]`: a translucent rectangle with its outline.
@@ -110,4 +116,6 @@ pub struct FigureSpec {
     pub theme: Option<Spanned<String>>,
     /// Multiplies the image size and every line width, dot size and font size (default 1).
     pub scale: Option<Spanned<f32>>,
+    /// The image height, before `scale`, at which one point is one pixel (default 540).
+    pub reference_height: Option<Spanned<f32>>,
 }

@@ -102,13 +102,15 @@ fn ghost_layer<'a>(
     Ok(Some(TranslucentItem { item, opacity }))
 }
 
-/// The figure lines over a rendered frame: dashed ghosts' outlines, then dots, arcs and plane outlines.
+/// The figure lines over a rendered frame: dashed ghosts' outlines, then dots, arcs and plane outlines,
+/// their widths times `line_scale` ([`Figure::line_scale`](super::figure::Figure::line_scale)).
 pub(super) fn lines(
     scene: &Scene,
     rendered: &mut Rendered,
     world: &[Mat4],
     view_projection: Mat4,
     index: u32,
+    line_scale: f32,
 ) -> Result<(), SceneError> {
     let overlay_error = |source| SceneError::FigureOverlay { frame: index, source };
     for ghost in &scene.figure.ghosts {
@@ -119,13 +121,13 @@ pub(super) fn lines(
             continue;
         };
         let model = ghost_model(scene, ghost, world)?;
-        let line = styled(&line, scene.figure.scale, scene.figure.theme);
+        let line = styled(&line, line_scale, scene.figure.theme);
         let style = WireframeStyle { line, edges: GHOST_EDGES };
         let Rendered { color, depth } = rendered;
         draw_wireframe_with(color, Some(depth), mesh, view_projection * model, &style, LinePattern::Dashed)
             .map_err(overlay_error)?;
     }
-    let overlays = styled_figure_overlays(&scene.figure.overlays, scene.figure.scale, scene.figure.theme);
+    let overlays = styled_figure_overlays(&scene.figure.overlays, line_scale, scene.figure.theme);
     let Rendered { color, depth } = rendered;
     draw_figure_overlays(color, Some(depth), &overlays, world, view_projection).map_err(overlay_error)
 }

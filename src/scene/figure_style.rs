@@ -1,5 +1,5 @@
 //! A figure's theme and scale applied to what is drawn: line widths and dot sizes
-//! times the scale, neutral greys mirrored in the dark theme (black ink near-white),
+//! times the line scale ([`Figure::line_scale`](super::figure::Figure::line_scale)), neutral greys mirrored in the dark theme (black ink near-white),
 //! and the image size and background of the output.
 //!
 //! The scene keeps the values as written; each frame draws styled copies, so

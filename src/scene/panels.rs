@@ -10,8 +10,8 @@ use tiny_skia::{BlendMode, Pixmap, PixmapPaint, Transform};
 
 use super::Scene;
 use super::error::{Location, SceneError};
-use super::render::{render_frame, text_halo, text_ink};
-use super::texts::{SceneTexts, TextTarget, draw_texts, pixels_per_point};
+use super::render::{legible_background, legible_labels, render_frame, text_halo, text_ink};
+use super::texts::{SceneTexts, TextTarget, draw_texts};
 use crate::pipeline::{Options, Raster};
 use crate::raster::{DepthBuffer, Rendered};
 
@@ -78,11 +78,13 @@ fn draw_image_texts(scene: &Scene, index: u32, color: &mut Pixmap) -> Result<(),
         return Ok(());
     }
     let target = TextTarget {
-        scale: pixels_per_point(color.height()),
+        scale: scene.figure.pixels_per_point(color.height()),
         depth: None,
         default_color: text_ink(scene),
         halo_color: text_halo(scene),
         frame: index,
+        legible_on: legible_background(scene),
+        legible_labels: legible_labels(scene),
     };
     draw_texts(color, &texts, &[], Mat4::IDENTITY, &target)
         .map_err(|source| SceneError::Text { frame: index, source })

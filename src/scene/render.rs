@@ -12,7 +12,7 @@ use super::error::SceneError;
 use super::figure_render;
 use super::figure_style::styled_overlays;
 use super::overlays::draw_overlays;
-use super::texts::{TextTarget, default_text_color, draw_texts, halo_color, pixels_per_point};
+use super::texts::{TextTarget, default_text_color, draw_texts, halo_color, label_boxes};
 use crate::overlay::{WireframeStyle, draw_wireframe};
 use crate::pipeline::Options;
 use crate::raster::Rendered;
@@ -23,8 +23,9 @@ pub(super) fn render_frame(scene: &Scene, index: u32, options: &Options) -> Resu
     let world = scene.world_matrices(index)?;
     let mut rendered = figure_render::surfaces(scene, &frame, &world, index, options)?;
     let view_projection = frame.projection * frame.view;
+    let line_scale = scene.figure.line_scale(rendered.color.height());
     let mut style = WireframeStyle::default();
-    style.line.width *= scene.figure.scale;
+    style.line.width *= line_scale;
     let already_drawn = |i: &usize| options.wireframe.as_ref().is_some_and(|w| w.items.contains(i));
     for item in
         scene.wireframe_items().iter().filter(|i| !already_drawn(i)).filter_map(|&i| frame.items.get(i))
@@ -34,25 +35,60 @@ pub(super) fn render_frame(scene: &Scene, index: u32, options: &Options) -> Resu
             .map_err(|source| SceneError::Overlay { frame: index, source })?;
     }
     if !scene.overlays().is_empty() {
-        let overlays = styled_overlays(scene.overlays(), scene.figure.scale, scene.figure.theme);
+        let overlays = styled_overlays(scene.overlays(), line_scale, scene.figure.theme);
         let Rendered { color, depth } = &mut rendered;
         draw_overlays(color, Some(depth), &overlays, &world, view_projection)
             .map_err(|source| SceneError::FigureOverlay { frame: index, source })?;
     }
-    figure_render::lines(scene, &mut rendered, &world, view_projection, index)?;
+    figure_render::lines(scene, &mut rendered, &world, view_projection, index, line_scale)?;
     if !scene.texts().is_empty() {
         let Rendered { color, depth } = &mut rendered;
         let target = TextTarget {
-            scale: pixels_per_point(color.height()),
+            scale: scene.figure.pixels_per_point(color.height()),
             depth: Some(depth),
             default_color: text_ink(scene),
             halo_color: text_halo(scene),
             frame: index,
+            legible_on: legible_background(scene),
+            legible_labels: legible_labels(scene),
         };
         draw_texts(color, scene.texts(), &world, view_projection, &target)
             .map_err(|source| SceneError::Text { frame: index, source })?;
     }
     Ok(rendered)
+}
+
+impl Scene {
+    /// Where each label of frame `index` lands on the image, as drawn: its
+    /// source text and box in pixels, labels a surface hides (and removes) left
+    /// out. For checking that labels keep clear of each other and of the lines.
+    ///
+    /// ```
+    /// let text = "[output]\nsize = [64, 48]\n[[label]]\ntext = 'p'\nat = [0.0, 0.0, 0.0]\nside = \"center\"\n";
+    /// let scene = gimbal::scene::Scene::parse("s.toml", text).unwrap();
+    /// let boxes = scene.label_boxes(0).unwrap();
+    /// assert_eq!(boxes.len(), 1);
+    /// let (source, rect) = &boxes[0];
+    /// assert_eq!(source, "p");
+    /// assert!((rect.centre().x - 32.0).abs() < 1.0); // centred on the origin's projection
+    /// ```
+    pub fn label_boxes(&self, index: u32) -> Result<Vec<(String, crate::text::TextBox)>, SceneError> {
+        let rendered = render_frame(self, index, &Options::default())?;
+        let frame = self.frame(index)?;
+        let world = self.world_matrices(index)?;
+        let size = (rendered.color.width(), rendered.color.height());
+        let target = TextTarget {
+            scale: self.figure.pixels_per_point(size.1),
+            depth: Some(&rendered.depth),
+            default_color: text_ink(self),
+            halo_color: text_halo(self),
+            frame: index,
+            legible_on: legible_background(self),
+            legible_labels: legible_labels(self),
+        };
+        label_boxes(size, self.texts(), &world, frame.projection * frame.view, &target)
+            .map_err(|source| SceneError::Text { frame: index, source })
+    }
 }
 
 /// The text's default colour: the dark theme's near-white ink (also on a
@@ -65,6 +101,18 @@ pub(super) fn text_ink(scene: &Scene) -> crate::color::LinearRgba {
         return super::figure_style::themed(black, super::figure::Theme::Dark);
     }
     default_text_color(super::figure_style::output_settings(scene).background)
+}
+
+/// A figure's text keeps WCAG contrast 4.5:1 with the background it is drawn on
+/// (the halo's colour: the background, the dark grey of a transparent dark figure,
+/// white of a transparent light one); a plain scene draws its colours as given.
+pub(super) fn legible_background(scene: &Scene) -> Option<glam::Vec3> {
+    scene.figure.in_points.then(|| text_halo(scene).rgb)
+}
+
+/// Whether labels, too, keep 4.5:1 ([`TextTarget::legible_labels`]): in a dark figure.
+pub(super) fn legible_labels(scene: &Scene) -> bool {
+    scene.figure.in_points && scene.figure.theme == super::figure::Theme::Dark
 }
 
 /// The colour of a label's halo (`halo = true`): the background the frame was

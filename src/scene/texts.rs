@@ -15,7 +15,8 @@ use crate::overlay::{Occlusion, Projector};
 use crate::raster::DepthBuffer;
 use crate::raster::settings::Background;
 use crate::text::{
-    Node, Side, TextError, TextLayout, draw_halo, draw_layout, keep_inside, layout, place, place_beyond,
+    Node, Side, TextBox, TextError, TextLayout, draw_halo, draw_layout, keep_inside, layout, legible_on,
+    place, place_beyond,
 };
 
 /// Image height at which one point is one pixel.
@@ -26,6 +27,8 @@ const LABEL_GAP: f32 = 4.0;
 const BORDER_MARGIN: f32 = 6.0;
 /// Halo width around a label's glyphs, in points.
 pub const HALO_RADIUS: f32 = 1.5;
+/// Padding of a figure caption's backing, in ems of its text.
+const CAPTION_PAD_EM: f32 = 0.25;
 /// Opacity of a dimmed label.
 pub const DIMMED_OPACITY: f32 = 0.3;
 
@@ -208,6 +211,13 @@ pub struct TextTarget<'a> {
     pub halo_color: LinearRgba,
     /// Frame number, for warnings.
     pub frame: u32,
+    /// The background the captions, legend and step captions of a figure must be
+    /// legible on ([`legible_on`]); `None` draws colours as given.
+    pub legible_on: Option<Vec3>,
+    /// Labels too must be legible on it: in the dark theme, whose label colours
+    /// were chosen for a white slide. (A label may sit on a surface, so a light
+    /// figure's labels keep the colours given.)
+    pub legible_labels: bool,
 }
 
 /// The halo colour on `background`: the background itself, white when it is transparent.
@@ -254,19 +264,27 @@ fn set(text: &SceneText, target: &TextTarget) -> Result<TextLayout, TextError> {
     layout(&text.nodes, text.size * target.scale)
 }
 
-/// One label: projected, depth-tested at its point, placed on its side, kept inside the image.
-fn draw_label(
-    pixmap: &mut Pixmap,
+/// A label where it lands on an image: its set text, baseline origin and opacity.
+struct PlacedLabel {
+    set: TextLayout,
+    origin: Vec2,
+    opacity: f32,
+}
+
+/// One label: projected, depth-tested at its point, placed on its side, kept
+/// inside the image; `None` when it is not drawn (behind the camera, or covered and removed).
+fn place_label(
+    size: (u32, u32),
     label: &SceneLabel,
     to_clip: Mat4,
     target: &TextTarget,
-) -> Result<(), TextError> {
-    let Ok(projector) = Projector::for_pixmap(to_clip, pixmap) else { return Ok(()) };
+) -> Result<Option<PlacedLabel>, TextError> {
+    let Ok(projector) = Projector::new(to_clip, size.0, size.1) else { return Ok(None) };
     // Behind the camera or beyond the far plane: nothing to label.
-    let Some(point) = projector.project_point(label.at) else { return Ok(()) };
+    let Some(point) = projector.project_point(label.at) else { return Ok(None) };
     let covered = target.depth.is_some_and(|d| !Occlusion::new(d).is_visible(point.x, point.y, point.z));
     let opacity = match (covered, label.hidden) {
-        (true, LabelHidden::Removed) => return Ok(()),
+        (true, LabelHidden::Removed) => return Ok(None),
         (true, LabelHidden::Dimmed) => DIMMED_OPACITY,
         _ => 1.0,
     };
@@ -280,22 +298,62 @@ fn draw_label(
             None => place(&set, anchor, Side::AboveRight, gap),
         },
     } + label.offset * target.scale;
-    let origin = inside(pixmap, &set, origin, &label.text.source, target);
+    let origin = inside(size, &set, origin, &label.text.source, target);
+    Ok(Some(PlacedLabel { set, origin, opacity }))
+}
+
+fn draw_label(
+    pixmap: &mut Pixmap,
+    label: &SceneLabel,
+    to_clip: Mat4,
+    target: &TextTarget,
+) -> Result<(), TextError> {
+    let size = (pixmap.width(), pixmap.height());
+    let Some(PlacedLabel { set, origin, opacity }) = place_label(size, label, to_clip, target)? else {
+        return Ok(());
+    };
     if label.halo {
         // At least a pixel, or a small image would get no rim at all.
         draw_halo(pixmap, &set, origin, target.halo_color, (HALO_RADIUS * target.scale).max(1.0))?;
     }
-    draw_layout(pixmap, &set, origin, color(&label.text, target), opacity)
+    draw_layout(pixmap, &set, origin, label_color(&label.text, target), opacity)
 }
 
+/// Where each drawn label lands on an image of `size` pixels: its source text
+/// and its box, in `texts.labels` order, the labels not drawn left out. The same
+/// placement [`draw_texts`] draws with, so a test or a writer can check that
+/// labels keep clear of each other and of the lines.
+pub fn label_boxes(
+    size: (u32, u32),
+    texts: &SceneTexts,
+    world: &[Mat4],
+    view_projection: Mat4,
+    target: &TextTarget,
+) -> Result<Vec<(String, TextBox)>, TextError> {
+    let mut boxes = Vec::new();
+    for label in &texts.labels {
+        let model = label.object.and_then(|i| world.get(i)).copied().unwrap_or(Mat4::IDENTITY);
+        if let Some(placed) = place_label(size, label, view_projection * model, target)? {
+            boxes.push((label.text.source.clone(), TextBox::of(&placed.set, placed.origin)));
+        }
+    }
+    Ok(boxes)
+}
+
+/// The colour of a caption, legend entry or step caption.
 fn color(text: &SceneText, target: &TextTarget) -> LinearRgba {
-    text.color.unwrap_or(target.default_color)
+    let color = text.color.unwrap_or(target.default_color);
+    target.legible_on.map_or(color, |background| legible_on(color, background))
 }
 
-/// `origin` kept inside the image's margin, with a warning when it had to move.
-fn inside(pixmap: &Pixmap, set: &TextLayout, origin: Vec2, source: &str, target: &TextTarget) -> Vec2 {
+fn label_color(text: &SceneText, target: &TextTarget) -> LinearRgba {
+    if target.legible_labels { color(text, target) } else { text.color.unwrap_or(target.default_color) }
+}
+
+/// `origin` kept inside the margin of an image of `size` pixels, with a warning when it had to move.
+fn inside(size: (u32, u32), set: &TextLayout, origin: Vec2, source: &str, target: &TextTarget) -> Vec2 {
     let margin = BORDER_MARGIN * target.scale;
-    let (moved, changed) = keep_inside(set, origin, pixmap.width(), pixmap.height(), margin);
+    let (moved, changed) = keep_inside(set, origin, size.0, size.1, margin);
     if changed {
         eprintln!(
             "warning: frame {}: the text `{source}` would cross the image border; moved inside",
@@ -316,7 +374,21 @@ fn draw_caption(
     let size = Vec2::new(set.width, set.ascent + set.descent);
     let image = Vec2::new(pixmap.width() as f32, pixmap.height() as f32);
     let corner = position.corner(size, image, BORDER_MARGIN * target.scale);
-    let origin = inside(pixmap, &set, corner + Vec2::new(0.0, set.ascent), &text.source, target);
+    let size = (pixmap.width(), pixmap.height());
+    let origin = inside(size, &set, corner + Vec2::new(0.0, set.ascent), &text.source, target);
+    if target.legible_on.is_some() {
+        // A figure's caption may lie over its lines (a grid at the foot): a
+        // backing of the background colour keeps it legible, as on a slide.
+        let pad = CAPTION_PAD_EM * text.size * target.scale;
+        let backing = TextBox::of(&set, origin);
+        let (width, height) = (backing.right - backing.left, backing.bottom - backing.top);
+        fill_rect(
+            pixmap,
+            Vec2::new(backing.left - pad, backing.top - pad),
+            Vec2::new(width, height) + 2.0 * pad,
+            target.halo_color,
+        );
+    }
     draw_layout(pixmap, &set, origin, color(text, target), 1.0)
 }
 
@@ -359,7 +431,11 @@ fn draw_legend(pixmap: &mut Pixmap, legend: &Legend, target: &TextTarget) -> Res
 }
 
 fn fill_swatch(pixmap: &mut Pixmap, top_left: Vec2, side: f32, color: LinearRgba) {
-    let Some(rect) = Rect::from_xywh(top_left.x, top_left.y, side, side) else { return };
+    fill_rect(pixmap, top_left, Vec2::splat(side), color);
+}
+
+fn fill_rect(pixmap: &mut Pixmap, top_left: Vec2, size: Vec2, color: LinearRgba) {
+    let Some(rect) = Rect::from_xywh(top_left.x, top_left.y, size.x, size.y) else { return };
     let mut paint = Paint { anti_alias: true, ..Paint::default() };
     let srgb = |c: f32| crate::color::linear_to_srgb8(c);
     let alpha = (color.alpha.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;

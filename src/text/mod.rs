@@ -21,6 +21,7 @@
 //! ```
 
 mod constants;
+mod contrast;
 mod error;
 mod fonts;
 mod layout;
@@ -29,6 +30,7 @@ mod place;
 mod raster;
 pub mod symbols;
 
+pub use contrast::{LEGIBLE_CONTRAST, contrast_ratio, legible_on, relative_luminance};
 pub use error::TextError;
 pub use fonts::FaceId;
 pub use layout::{MAX_SIZE, PlacedGlyph, Rule, TextLayout, layout};

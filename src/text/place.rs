@@ -49,6 +49,18 @@ impl Side {
         Self::NAMES.iter().find(|(n, _)| *n == name).map(|&(_, side)| side)
     }
 
+    /// The unit screen direction (x right, y down) from the point towards the
+    /// label; zero for [`Side::Center`].
+    ///
+    /// ```
+    /// use gimbal::text::Side;
+    /// assert_eq!(gimbal::text::Side::Left.outward(), glam::Vec2::new(-1.0, 0.0));
+    /// assert!((Side::AboveRight.outward().length() - 1.0).abs() < 1e-6);
+    /// ```
+    pub fn outward(self) -> glam::Vec2 {
+        self.direction().normalize_or_zero()
+    }
+
     /// The unit-ish screen direction (x right, y down) from the point to the label.
     fn direction(self) -> Vec2 {
         match self {

@@ -42,6 +42,7 @@ ssaa = 1
 ortho = 4
 [figure]
 mode = "2d"
+reference_height = 200  # one point is one pixel: the widths below are measured in pixels
 "##;
 
 #[test]
@@ -370,10 +371,10 @@ fn scale_two_doubles_the_image_and_a_lines_measured_width() {
 #[test]
 fn bad_figure_keys_name_their_place() {
     let cases = [
-        ("[[path]]\npoints = [[0, 0, 0], [1, 0, 0]]\ndash = \"dashy\"\n", "dash must be", 3),
+        ("[[path]]\npoints = [[0, 0, 0], [1, 0, 0]]\ndash = \"dashy\"\n", "unknown dash pattern", 3),
         ("[[arc]]\nfrom = [1, 0, 0]\nto = [-2, 0, 0]\n", "not parallel", 3),
         ("[[plane]]\nplane = \"xw\"\n", "plane must be", 2),
-        ("[figure]\ntheme = \"sepia\"\n", "theme must be", 2),
+        ("[figure]\ntheme = \"sepia\"\n", "unknown theme", 2),
         ("[[ghost]]\nobject = \"nobody\"\n", "no object named", 2),
         ("[[axes]]\nshow = \"xq\"\n", "show lists the axes", 2),
         (
@@ -548,6 +549,7 @@ ssaa = 1
 ortho = 8
 [figure]
 mode = "2d"
+reference_height = 160
 [[object]]
 name = "box"
 primitive = "cube"

@@ -10,6 +10,7 @@ mod cli_matrix;
 mod cli_render;
 mod docs_examples;
 mod figure_gallery_browser;
+mod figure_polish;
 mod figure_presets;
 mod figure_primitives;
 mod fuzz_regressions;

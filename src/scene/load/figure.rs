@@ -3,22 +3,24 @@
 use glam::{Mat4, Vec3};
 use toml::Spanned;
 
-use super::context::{Ctx, suggestion};
+use super::context::Ctx;
 use super::objects::transform;
 use super::overlays::{frame_of, positive};
 use crate::color::LinearRgba;
+use crate::keyword::Keyword;
 use crate::mesh::Mesh;
 use crate::overlay::{Arc, ArcHeads, Dot, HiddenLines, LinePattern, LineStyle};
 use crate::scene::error::SceneError;
 use crate::scene::figure::{
-    Figure, FigureMode, FigureOverlay, FigurePlane, FigureShape, Ghost, GhostLook, GhostPose, Theme,
+    Figure, FigureMode, FigureOverlay, FigurePlane, FigureShape, Ghost, GhostLook, GhostPose, GhostStyle,
+    Theme,
 };
 use crate::scene::figure_model::{ArcSpec, GhostSpec, PlaneSpec, PointSpec};
 use crate::scene::model::SceneFile;
 use crate::scene::object::SceneObject;
 
 /// A dot's diameter when none is given, in points.
-const DEFAULT_DOT: f32 = 8.0;
+pub(super) const DEFAULT_DOT: f32 = 8.0;
 /// An arc's stroke width when none is given, in points.
 const DEFAULT_ARC_WIDTH: f32 = 2.0;
 /// A plane outline's and a dashed ghost's width when none is given, in points.
@@ -30,16 +32,16 @@ const DEFAULT_GHOST_OPACITY: f32 = 0.3;
 /// The largest `scale` accepted (a 16384-pixel side is the rasterizer's limit anyway).
 const MAX_SCALE: f32 = 16.0;
 
+/// A word of `T`'s vocabulary ([`crate::keywords!`]), or `default` when absent;
+/// an unknown word is an error at its place that lists the choices.
+fn keyword<T: Keyword>(ctx: &Ctx, value: Option<&Spanned<String>>, default: T) -> Result<T, SceneError> {
+    let Some(value) = value else { return Ok(default) };
+    crate::keyword::parse(value.get_ref()).map_err(|e| ctx.error(value.span(), e.to_string()))
+}
+
 /// `dash = "solid" | "dashed" | "dotted"`, solid when absent.
 pub(super) fn pattern(ctx: &Ctx, value: &Option<Spanned<String>>) -> Result<LinePattern, SceneError> {
-    let Some(value) = value else { return Ok(LinePattern::Solid) };
-    LinePattern::parse(value.get_ref()).ok_or_else(|| {
-        let hint = suggestion(value.get_ref(), ["solid", "dashed", "dotted"]);
-        ctx.error(
-            value.span(),
-            format!("dash must be \"solid\", \"dashed\" or \"dotted\", got `{}`{hint}", value.get_ref()),
-        )
-    })
+    keyword(ctx, value.as_ref(), LinePattern::Solid)
 }
 
 /// `show = "xy"`: which of the axes' X, Y and Z arrows are drawn; without it all
@@ -77,20 +79,8 @@ pub(super) fn figure(
     size: [u32; 2],
 ) -> Result<Figure, SceneError> {
     let spec = raw.figure.as_ref().map(|f| f.get_ref());
-    let mode = match spec.and_then(|f| f.mode.as_ref()) {
-        None => FigureMode::ThreeD,
-        Some(m) if m.get_ref() == "3d" => FigureMode::ThreeD,
-        Some(m) if m.get_ref() == "2d" => FigureMode::TwoD,
-        Some(m) => {
-            return Err(ctx.error(m.span(), format!("mode must be \"3d\" or \"2d\", got `{}`", m.get_ref())));
-        }
-    };
-    let theme = match spec.and_then(|f| f.theme.as_ref()) {
-        None => Theme::Light,
-        Some(t) => Theme::parse(t.get_ref()).ok_or_else(|| {
-            ctx.error(t.span(), format!("theme must be \"light\" or \"dark\", got `{}`", t.get_ref()))
-        })?,
-    };
+    let mode = keyword(ctx, spec.and_then(|f| f.mode.as_ref()), FigureMode::ThreeD)?;
+    let theme = keyword(ctx, spec.and_then(|f| f.theme.as_ref()), Theme::Light)?;
     let scale = match spec.and_then(|f| f.scale.as_ref()) {
         None => 1.0,
         Some(s) => {
@@ -113,7 +103,20 @@ pub(super) fn figure(
         }
     };
     let fit = raw.camera.fit || (mode == FigureMode::TwoD && raw.camera.ortho.is_none());
-    let mut figure = Figure { mode, theme, scale, fit, ..Figure::default() };
+    let in_points = spec.is_some();
+    let reference_height = match spec.and_then(|f| f.reference_height.as_ref()) {
+        None => crate::scene::texts::REFERENCE_HEIGHT,
+        Some(value) => {
+            let h = ctx.number(value, "the reference height")?;
+            if !(h >= 1.0 && h <= super::MAX_SIDE as f32) {
+                let message =
+                    format!("reference_height must be within 1..={} pixels, got {h}", super::MAX_SIDE);
+                return Err(ctx.error(value.span(), message));
+            }
+            h
+        }
+    };
+    let mut figure = Figure { mode, theme, scale, in_points, reference_height, fit, ..Figure::default() };
     for spec in &raw.points {
         figure.overlays.push(point(ctx, spec.get_ref(), objects)?);
     }
@@ -154,16 +157,19 @@ fn point(ctx: &Ctx, spec: &PointSpec, objects: &[SceneObject]) -> Result<FigureO
 
 fn arc(ctx: &Ctx, spec: &ArcSpec, objects: &[SceneObject]) -> Result<FigureOverlay, SceneError> {
     let object = frame_of(ctx, "arc", &spec.object, objects)?;
-    let heads = match spec.heads.as_ref().map(|h| (h.get_ref().as_str(), h.span())) {
-        None | Some(("end", _)) => ArcHeads::End,
-        Some(("both", _)) => ArcHeads::Both,
-        Some(("none", _)) => ArcHeads::None,
-        Some((other, span)) => {
-            return Err(
-                ctx.error(span, format!("heads must be \"end\", \"both\" or \"none\", got `{other}`"))
-            );
-        }
+    let arc = arc_geometry(ctx, spec)?;
+    let style = LineStyle {
+        color: color_or(ctx, &spec.color, INK)?,
+        width: positive(ctx, &spec.width, "the arc width", DEFAULT_ARC_WIDTH)?,
+        hidden: spec.hidden.unwrap_or(HiddenLines::Dashed),
     };
+    let pattern = pattern(ctx, &spec.dash)?;
+    Ok(FigureOverlay { object, shape: FigureShape::Arc { arc, style, pattern } })
+}
+
+/// The arc an `[[arc]]` table describes, its geometry checked (for the arc and for its label).
+pub(super) fn arc_geometry(ctx: &Ctx, spec: &ArcSpec) -> Result<Arc, SceneError> {
+    let heads = keyword(ctx, spec.heads.as_ref(), ArcHeads::End)?;
     let arc = Arc {
         centre: spec.center.as_ref().map_or(Ok(Vec3::ZERO), |c| ctx.vec3(c, "the arc's `center`"))?,
         from: ctx.vec3(&spec.from, "the arc's `from`")?,
@@ -177,13 +183,7 @@ fn arc(ctx: &Ctx, spec: &ArcSpec, objects: &[SceneObject]) -> Result<FigureOverl
         let span = spec.normal.as_ref().map_or(spec.to.span(), |n| n.span());
         return Err(ctx.error(span, format!("[[arc]]: {e}")));
     }
-    let style = LineStyle {
-        color: color_or(ctx, &spec.color, INK)?,
-        width: positive(ctx, &spec.width, "the arc width", DEFAULT_ARC_WIDTH)?,
-        hidden: spec.hidden.unwrap_or(HiddenLines::Dashed),
-    };
-    let pattern = pattern(ctx, &spec.dash)?;
-    Ok(FigureOverlay { object, shape: FigureShape::Arc { arc, style, pattern } })
+    Ok(arc)
 }
 
 /// The unit edge directions of a plane: from `plane = "xy"`, or from `u` and `v`.
@@ -315,8 +315,8 @@ fn ghost(ctx: &Ctx, spec: &GhostSpec, objects: &[SceneObject], frames: u32) -> R
         (Some(ops), None) => GhostPose::Local(transform(ctx, name, ops)?),
         (None, None) => GhostPose::Local(Mat4::IDENTITY),
     };
-    let look = match spec.style.as_ref().map(|s| (s.get_ref().as_str(), s.span())) {
-        None | Some(("translucent", _)) => {
+    let look = match keyword(ctx, spec.style.as_ref(), GhostStyle::Translucent)? {
+        GhostStyle::Translucent => {
             let opacity = match &spec.opacity {
                 None => DEFAULT_GHOST_OPACITY,
                 Some(value) => {
@@ -330,17 +330,11 @@ fn ghost(ctx: &Ctx, spec: &GhostSpec, objects: &[SceneObject], frames: u32) -> R
             let color = spec.color.as_ref().map(|c| ctx.color(c)).transpose()?.map(|c| c.rgb);
             GhostLook::Translucent { color, opacity }
         }
-        Some(("dashed", _)) => GhostLook::Dashed(LineStyle {
+        GhostStyle::Dashed => GhostLook::Dashed(LineStyle {
             color: color_or(ctx, &spec.color, INK)?,
             width: positive(ctx, &spec.width, "the ghost width", DEFAULT_THIN)?,
             hidden: HiddenLines::Shown,
         }),
-        Some((other, span)) => {
-            return Err(ctx.error(
-                span,
-                format!("a ghost's style must be \"translucent\" or \"dashed\", got `{other}`"),
-            ));
-        }
     };
     Ok(Ghost { object, pose, look })
 }

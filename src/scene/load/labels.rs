@@ -5,6 +5,7 @@ use glam::{Vec2, Vec3};
 use toml::Spanned;
 
 use super::context::Ctx;
+use super::figure::{DEFAULT_DOT, arc_geometry};
 use super::overlays::frame_of;
 use crate::overlay::HiddenLines;
 use crate::scene::error::SceneError;
@@ -78,6 +79,40 @@ pub(super) fn texts(
         };
         placed.push((spec.span().start, label));
     }
+    for spec in &raw.points {
+        let point = spec.get_ref();
+        let Some(name) = &point.label else { continue };
+        let side = side(ctx, &point.label_side)?;
+        // Beside the dot: the text clear of the disc, whatever the dot's size.
+        let radius = point.size.as_ref().map_or(DEFAULT_DOT, |s| *s.get_ref()) / 2.0;
+        let label = SceneLabel {
+            object: frame_of(ctx, "point", &point.object, objects)?,
+            at: ctx.vec3(&point.at, "the point's `at`")?,
+            text: text(ctx, name, None, None, LABEL_SIZE)?,
+            placement: LabelPlacement::Side(side),
+            offset: side.outward() * radius,
+            hidden: line_hidden(Some(point.hidden.unwrap_or(HiddenLines::Removed))),
+            halo: false,
+        };
+        placed.push((spec.span().start, label));
+    }
+    for spec in &raw.arcs {
+        let arc_spec = spec.get_ref();
+        let Some(name) = &arc_spec.label else { continue };
+        let arc = arc_geometry(ctx, arc_spec)?;
+        let middle = arc.middle().map_err(|e| ctx.error(arc_spec.to.span(), format!("[[arc]]: {e}")))?;
+        let label = SceneLabel {
+            object: frame_of(ctx, "arc", &arc_spec.object, objects)?,
+            at: middle,
+            text: text(ctx, name, None, None, LABEL_SIZE)?,
+            // Outside the arc: on from its centre through its middle.
+            placement: LabelPlacement::Beyond { from: arc.centre },
+            offset: Vec2::ZERO,
+            hidden: line_hidden(arc_spec.hidden),
+            halo: false,
+        };
+        placed.push((spec.span().start, label));
+    }
     // A stable sort: an axes table's three names keep their x, y, z order.
     placed.sort_by_key(|(start, _)| *start);
     let captions = raw.captions.iter().map(|c| caption(ctx, c.get_ref())).collect::<Result<_, _>>()?;
@@ -124,17 +159,20 @@ fn line_hidden(spec: Option<HiddenLines>) -> LabelHidden {
     }
 }
 
+/// A `side` key: `"above right"` when absent.
+fn side(ctx: &Ctx, value: &Option<Spanned<String>>) -> Result<Side, SceneError> {
+    let Some(name) = value else { return Ok(Side::AboveRight) };
+    Side::parse(name.get_ref()).ok_or_else(|| {
+        let names: Vec<&str> = Side::NAMES.iter().map(|(n, _)| *n).collect();
+        ctx.error(
+            name.span(),
+            format!("unknown side `{}`: expected one of {}", name.get_ref(), names.join(", ")),
+        )
+    })
+}
+
 fn label(ctx: &Ctx, spec: &LabelSpec, objects: &[SceneObject]) -> Result<SceneLabel, SceneError> {
-    let side = match &spec.side {
-        None => Side::AboveRight,
-        Some(name) => Side::parse(name.get_ref()).ok_or_else(|| {
-            let names: Vec<&str> = Side::NAMES.iter().map(|(n, _)| *n).collect();
-            ctx.error(
-                name.span(),
-                format!("unknown side `{}`: expected one of {}", name.get_ref(), names.join(", ")),
-            )
-        })?,
-    };
+    let side = side(ctx, &spec.side)?;
     let offset = match &spec.offset {
         None => Vec2::ZERO,
         Some(value) => {
