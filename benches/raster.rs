@@ -9,7 +9,7 @@ use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use gimbal::light::Lighting;
-use gimbal::mesh::{Mesh, primitives};
+use gimbal::mesh::{Mesh, MeshData, primitives};
 use gimbal::raster::{Background, Cull, DrawItem, Frame, Rendered, Settings, Shading, Ssaa, render_into};
 use gimbal::transform::trig;
 use glam::{Mat4, Vec3};
@@ -54,7 +54,7 @@ fn lat_long(segments: u32, rings: u32, radius: impl Fn(f32, f32) -> f32) -> Mesh
     for s in 0..segments {
         indices.extend([at(rings - 1, s), south, at(rings - 1, s + 1)]);
     }
-    let mut mesh = Mesh { positions, indices, ..Default::default() };
+    let mut mesh = Mesh::new(MeshData { positions, indices, ..MeshData::default() }).unwrap();
     mesh.compute_smooth_normals();
     mesh
 }
@@ -131,7 +131,13 @@ fn fill(c: &mut Criterion) {
             Vec3::new(9.0, 9.0, z),
             Vec3::new(-9.0, 9.0, z),
         ];
-        Mesh { normals: vec![Vec3::Z; 4], positions, indices: vec![0, 1, 2, 0, 2, 3], ..Default::default() }
+        Mesh::new(MeshData {
+            normals: vec![Vec3::Z; 4],
+            positions,
+            indices: vec![0, 1, 2, 0, 2, 3],
+            ..MeshData::default()
+        })
+        .unwrap()
     };
     let (back, front) = (quad(-2.0), quad(-1.0));
     let mut target = Rendered::new(1920, 1080).unwrap();

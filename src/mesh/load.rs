@@ -70,7 +70,7 @@ impl Mesh {
     /// std::fs::write(&path, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
     /// let mesh = gimbal::mesh::Mesh::load_obj(&path).unwrap();
     /// assert_eq!(mesh.triangle_count(), 1);
-    /// assert_eq!(mesh.normals[0], glam::Vec3::Z); // computed: the face is counter-clockwise seen from +Z
+    /// assert_eq!(mesh.normals()[0], glam::Vec3::Z); // computed: the face is counter-clockwise seen from +Z
     ///
     /// std::fs::write(&path, "v 0 0 0\nf 1 2 3\n").unwrap();
     /// let error = gimbal::mesh::Mesh::load_obj(&path).unwrap_err().to_string();
@@ -89,7 +89,7 @@ impl Mesh {
     /// std::fs::write(&path, "mtllib gone.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n").unwrap();
     /// let options = LoadOptions { normals: NormalMode::Flat };
     /// let (mesh, report) = Mesh::load_obj_with(&path, &options).unwrap();
-    /// assert_eq!((mesh.triangle_count(), mesh.positions.len()), (2, 6));
+    /// assert_eq!((mesh.triangle_count(), mesh.positions().len()), (2, 6));
     /// assert!(report.warnings[0].contains("quad.obj:1"));
     /// ```
     pub fn load_obj_with(path: &Path, options: &LoadOptions) -> Result<(Mesh, LoadReport), MeshError> {

@@ -88,10 +88,47 @@ use crate::texture::Texture;
 ///   `positions`.
 /// - `indices.len()` is a multiple of 3 and every index is `< positions.len()`.
 /// - every index of `lines` and `points` is `< positions.len()` too.
-/// - every position, normal, UV and color is finite.
-/// - `parts` cover `0..triangle_count()` in order without overlap.
+/// - every position, normal, UV and color is finite, and every normal is unit (within
+///   [`UNIT_TOLERANCE`]).
+/// - `parts` cover `0..triangle_count()` in order without overlap, and every part's
+///   material exists.
+///
+/// They hold by construction: the fields are private, [`Mesh::new`] checks a
+/// [`MeshData`] against them, and every method that changes a mesh keeps them. So
+/// the rasterizer indexes a mesh without re-checking it every frame.
+///
+/// ```
+/// use gimbal::mesh::{Mesh, MeshData};
+/// use glam::Vec3;
+/// let data = MeshData {
+///     positions: vec![Vec3::ZERO, Vec3::X, Vec3::Y],
+///     normals: vec![Vec3::Z; 3],
+///     indices: vec![0, 1, 2],
+///     ..MeshData::default()
+/// };
+/// let mesh = Mesh::new(data.clone()).unwrap();
+/// assert_eq!(mesh.triangle_count(), 1);
+/// assert_eq!(mesh.parts().len(), 1, "one part, with the default material, when none is given");
+/// let broken = MeshData { indices: vec![0, 1, 3], ..data };
+/// assert_eq!(Mesh::new(broken).unwrap_err().to_string(), "invalid mesh: index 3 at position 2 is not below 3");
+/// ```
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Mesh {
+    positions: Vec<Vec3>,
+    normals: Vec<Vec3>,
+    uvs: Vec<Vec2>,
+    colors: Vec<Vec3>,
+    indices: Vec<u32>,
+    lines: Vec<[u32; 2]>,
+    points: Vec<u32>,
+    parts: Vec<Part>,
+    materials: Vec<Material>,
+}
+
+/// The contents of a [`Mesh`], unchecked: fill it in, then [`Mesh::new`] checks it
+/// against the mesh's guarantees. [`Mesh::into_data`] gives it back to edit.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct MeshData {
     /// Object-space vertex positions.
     pub positions: Vec<Vec3>,
     /// Unit vertex normals.
@@ -108,7 +145,8 @@ pub struct Mesh {
     pub lines: Vec<[u32; 2]>,
     /// Points (from OBJ `p`), one vertex index each: drawn as depth-tested dots.
     pub points: Vec<u32>,
-    /// Named runs of triangles (OBJ objects and groups) with their material.
+    /// Named runs of triangles (OBJ objects and groups) with their material. Left
+    /// empty, [`Mesh::new`] makes one part of every triangle with the default material.
     pub parts: Vec<Part>,
     /// Materials referenced by `parts`.
     pub materials: Vec<Material>,
@@ -162,8 +200,97 @@ impl Default for Material {
 }
 
 impl Mesh {
+    /// Checks `data` against every guarantee of [`Mesh`] and makes it a mesh; empty
+    /// `parts` become one part named [`UNNAMED_PART`] with the default material.
+    ///
+    /// # Errors
+    /// [`InvalidMesh`], saying which guarantee fails and where.
+    pub fn new(mut data: MeshData) -> Result<Mesh, InvalidMesh> {
+        let triangles = data.indices.len() / 3;
+        if data.parts.is_empty() && triangles > 0 {
+            let triangle_count = u32::try_from(triangles)
+                .map_err(|_| InvalidMesh(format!("{triangles} triangles do not fit one part")))?;
+            data.parts.push(Part {
+                name: UNNAMED_PART.into(),
+                first_triangle: 0,
+                triangle_count,
+                material: None,
+            });
+        }
+        validate::check(&data)?;
+        Ok(Mesh::trusted(data))
+    }
+
+    /// A mesh of data this module built and knows valid (checked in debug builds).
+    pub(crate) fn trusted(data: MeshData) -> Mesh {
+        debug_assert_eq!(validate::check(&data), Ok(()));
+        let MeshData { positions, normals, uvs, colors, indices, lines, points, parts, materials } = data;
+        Mesh { positions, normals, uvs, colors, indices, lines, points, parts, materials }
+    }
+
+    /// The mesh's contents, to edit and check again with [`Mesh::new`].
+    pub fn into_data(self) -> MeshData {
+        let Mesh { positions, normals, uvs, colors, indices, lines, points, parts, materials } = self;
+        MeshData { positions, normals, uvs, colors, indices, lines, points, parts, materials }
+    }
+
     /// Number of triangles.
     pub fn triangle_count(&self) -> usize {
         self.indices.len() / 3
     }
+
+    /// Object-space vertex positions.
+    pub fn positions(&self) -> &[Vec3] {
+        &self.positions
+    }
+
+    /// Unit vertex normals, one per position.
+    pub fn normals(&self) -> &[Vec3] {
+        &self.normals
+    }
+
+    /// Texture coordinates, one per position or none; OBJ convention (v = 0 at the
+    /// bottom of the image).
+    pub fn uvs(&self) -> &[Vec2] {
+        &self.uvs
+    }
+
+    /// Linear RGB vertex colors, one per position or none.
+    pub fn colors(&self) -> &[Vec3] {
+        &self.colors
+    }
+
+    /// Three indices per triangle, counter-clockwise seen from the front.
+    pub fn indices(&self) -> &[u32] {
+        &self.indices
+    }
+
+    /// Line segments, two vertex indices each.
+    pub fn lines(&self) -> &[[u32; 2]] {
+        &self.lines
+    }
+
+    /// Points, one vertex index each.
+    pub fn points(&self) -> &[u32] {
+        &self.points
+    }
+
+    /// Named runs of triangles covering every triangle in order.
+    pub fn parts(&self) -> &[Part] {
+        &self.parts
+    }
+
+    /// Materials referenced by [`Mesh::parts`].
+    pub fn materials(&self) -> &[Material] {
+        &self.materials
+    }
+
+    /// The materials, to edit in place (their number, which parts index by, stays).
+    pub fn materials_mut(&mut self) -> &mut [Material] {
+        &mut self.materials
+    }
 }
+
+/// The name [`Mesh::new`] gives the one part of a mesh built without parts, the
+/// name the OBJ loader gives faces before any `o` or `g` line.
+pub const UNNAMED_PART: &str = "unnamed_object";

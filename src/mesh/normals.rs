@@ -50,10 +50,9 @@ impl Mesh {
     /// ```
     /// // Every vertex of an icosahedron sees five identical triangles around it, so its
     /// // smooth normal points straight out, along its position.
-    /// let mut mesh = gimbal::mesh::primitives::icosphere(0).unwrap();
-    /// mesh.normals.clear();
-    /// mesh.compute_smooth_normals();
-    /// for (n, p) in mesh.normals.iter().zip(&mesh.positions) {
+    /// let mut mesh = gimbal::mesh::primitives::icosphere(0).unwrap().to_flat_shaded();
+    /// mesh.compute_smooth_normals(); // back from faceted to smooth
+    /// for (n, p) in mesh.normals().iter().zip(mesh.positions()) {
     ///     assert!((*n - p.normalize()).length() < 1e-6);
     /// }
     /// ```
@@ -92,9 +91,9 @@ impl Mesh {
     /// ```
     /// use glam::Vec3;
     /// let flat = gimbal::mesh::primitives::icosphere(0).unwrap().to_flat_shaded();
-    /// assert_eq!(flat.positions.len(), 60);
+    /// assert_eq!(flat.positions().len(), 60);
     /// let [a, b, c] = flat.triangle_positions(0);
-    /// assert!((flat.normals[0] - (a + b + c).normalize()).length() < 1e-6);
+    /// assert!((flat.normals()[0] - (a + b + c).normalize()).length() < 1e-6);
     /// ```
     pub fn to_flat_shaded(&self) -> Mesh {
         let corners = self.indices.len();

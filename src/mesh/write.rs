@@ -3,16 +3,13 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use super::{Mesh, validate::InvalidMesh};
+use super::Mesh;
 use crate::atomic_write::{WriteError, write_atomically};
 use crate::texture::Texture;
 
 /// A mesh could not be written.
 #[derive(Debug, thiserror::Error)]
 pub enum MeshWriteError {
-    /// The mesh breaks its guarantees.
-    #[error(transparent)]
-    Invalid(#[from] InvalidMesh),
     /// A part or material name would not survive a round trip through OBJ.
     #[error(
         "{what} name `{name}` cannot be written: names must be non-empty, on one line, without surrounding spaces"
@@ -77,7 +74,6 @@ impl Mesh {
     /// some parts have a material the others get an explicit default one, since in OBJ a
     /// material stays in force across `o` lines.
     pub fn write_obj_with(&self, path: &Path, options: &WriteOptions) -> Result<(), MeshWriteError> {
-        self.validate()?;
         for part in &self.parts {
             check_name("part", &part.name)?;
         }

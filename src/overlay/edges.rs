@@ -32,9 +32,9 @@ fn weld(positions: &[Vec3]) -> Vec<u32> {
 /// Every triangle edge as `(low, high, triangle)`, sorted so equal edges are adjacent.
 /// Edges collapsed to a point by welding are dropped. Triangles for which `keep` is false are skipped.
 fn half_edges(mesh: &Mesh, keep: impl Fn(usize) -> bool) -> Vec<(u32, u32, u32)> {
-    let welded = weld(&mesh.positions);
-    let mut edges = Vec::with_capacity(mesh.indices.len());
-    for (triangle, corners) in mesh.indices.chunks_exact(3).enumerate() {
+    let welded = weld(mesh.positions());
+    let mut edges = Vec::with_capacity(mesh.indices().len());
+    for (triangle, corners) in mesh.indices().chunks_exact(3).enumerate() {
         if !keep(triangle) {
             continue;
         }
@@ -58,7 +58,7 @@ pub(crate) fn unique_edges(mesh: &Mesh) -> Vec<Edge> {
 
 /// The object-space (unnormalized) normal of a triangle, by its winding.
 fn face_normal(mesh: &Mesh, triangle: u32) -> Vec3 {
-    let corner = |k: usize| mesh.positions[mesh.indices[triangle as usize * 3 + k] as usize];
+    let corner = |k: usize| mesh.positions()[mesh.indices()[triangle as usize * 3 + k] as usize];
     (corner(1) - corner(0)).cross(corner(2) - corner(0))
 }
 
@@ -70,7 +70,7 @@ fn face_normal(mesh: &Mesh, triangle: u32) -> Vec3 {
 /// where the screen area does not exist.
 fn faces_viewer(clip: &[Vec4], mesh: &Mesh, triangle: u32) -> bool {
     let corner = |k: usize| {
-        let c = clip[mesh.indices[triangle as usize * 3 + k] as usize];
+        let c = clip[mesh.indices()[triangle as usize * 3 + k] as usize];
         Vec3::new(c.x, c.y, c.w)
     };
     corner(0).dot(corner(1).cross(corner(2))) > 0.0
@@ -106,11 +106,12 @@ pub(crate) fn feature_edges(mesh: &Mesh, clip: &[Vec4], crease_cos: f32) -> Vec<
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::mesh::MeshData;
 
     /// A unit square split along its diagonal, with the corner (1, 1) duplicated
     /// as vertex 4 as an OBJ loader would for a UV seam.
     fn split_square() -> Mesh {
-        Mesh {
+        Mesh::new(MeshData {
             positions: vec![
                 Vec3::new(0.0, 0.0, 0.0),
                 Vec3::new(1.0, 0.0, 0.0),
@@ -120,13 +121,14 @@ mod tests {
             ],
             normals: vec![Vec3::Z; 5],
             indices: vec![0, 1, 2, 0, 4, 3],
-            ..Mesh::default()
-        }
+            ..MeshData::default()
+        })
+        .unwrap()
     }
 
     #[test]
     fn welding_merges_equal_positions_including_negative_zero() {
-        assert_eq!(weld(&split_square().positions), vec![0, 1, 2, 3, 2]);
+        assert_eq!(weld(split_square().positions()), vec![0, 1, 2, 3, 2]);
     }
 
     #[test]
@@ -137,7 +139,7 @@ mod tests {
     #[test]
     fn the_flat_diagonal_is_not_a_feature() {
         let mesh = split_square();
-        let clip: Vec<Vec4> = mesh.positions.iter().map(|p| p.extend(1.0)).collect();
+        let clip: Vec<Vec4> = mesh.positions().iter().map(|p| p.extend(1.0)).collect();
         assert_eq!(feature_edges(&mesh, &clip, 0.9), vec![[0, 1], [0, 3], [1, 2], [2, 3]]);
     }
 }

@@ -60,17 +60,17 @@ pub struct WireframeStyle {
 ///
 /// ```
 /// use gimbal::color::LinearRgba;
-/// use gimbal::mesh::Mesh;
+/// use gimbal::mesh::{Mesh, MeshData};
 /// use gimbal::overlay::{HiddenLines, LineStyle, WireframeStyle, draw_wireframe};
 /// use glam::{Mat4, Vec3};
 ///
 /// // One triangle in NDC (identity matrix) on a 10×10 pixmap.
-/// let mesh = Mesh {
+/// let mesh = Mesh::new(MeshData {
 ///     positions: vec![Vec3::new(-0.9, -0.9, 0.5), Vec3::new(0.9, -0.9, 0.5), Vec3::new(-0.9, 0.9, 0.5)],
 ///     normals: vec![Vec3::Z; 3],
 ///     indices: vec![0, 1, 2],
-///     ..Mesh::default()
-/// };
+///     ..MeshData::default()
+/// }).unwrap();
 /// let mut pixmap = tiny_skia::Pixmap::new(10, 10).unwrap();
 /// let line = LineStyle { color: LinearRgba::opaque(Vec3::ONE), width: 1.0, hidden: HiddenLines::Shown };
 /// let style = WireframeStyle { line, ..WireframeStyle::default() };
@@ -103,7 +103,7 @@ pub fn draw_wireframe_with(
     style.line.validate()?;
     let projector = Projector::for_pixmap(model_view_projection, pixmap)?;
     let mut batch = LineBatch::new(pixmap, depth, style.line.hidden)?.with_pattern(pattern);
-    let clip: Vec<Vec4> = mesh.positions.iter().map(|&p| projector.to_clip(p)).collect();
+    let clip: Vec<Vec4> = mesh.positions().iter().map(|&p| projector.to_clip(p)).collect();
     for [a, b] in selected_edges(mesh, &clip, style)? {
         if let Some((start, end)) = projector.project_clip_segment(clip[a as usize], clip[b as usize]) {
             batch.add(start, end);
@@ -124,17 +124,17 @@ pub fn draw_wireframe_with(
 ///
 /// ```
 /// use gimbal::color::LinearRgba;
-/// use gimbal::mesh::Mesh;
+/// use gimbal::mesh::{Mesh, MeshData};
 /// use gimbal::overlay::{HiddenLines, LineStyle, WireframeStyle, draw_vertex_colored_wireframe};
 /// use glam::{Mat4, Vec3};
 ///
-/// let mesh = Mesh {
+/// let mesh = Mesh::new(MeshData {
 ///     positions: vec![Vec3::new(-0.9, -0.9, 0.5), Vec3::new(0.9, -0.9, 0.5), Vec3::new(-0.9, 0.9, 0.5)],
 ///     normals: vec![Vec3::Z; 3],
 ///     colors: vec![Vec3::X, Vec3::X, Vec3::Z],
 ///     indices: vec![0, 1, 2],
-///     ..Mesh::default()
-/// };
+///     ..MeshData::default()
+/// }).unwrap();
 /// let mut pixmap = tiny_skia::Pixmap::new(10, 10).unwrap();
 /// let line = LineStyle { color: LinearRgba::opaque(Vec3::ONE), width: 1.0, hidden: HiddenLines::Shown };
 /// let style = WireframeStyle { line, ..WireframeStyle::default() };
@@ -150,18 +150,18 @@ pub fn draw_vertex_colored_wireframe(
     model_view_projection: Mat4,
     style: &WireframeStyle,
 ) -> Result<(), OverlayError> {
-    if mesh.colors.len() != mesh.positions.len() {
+    if mesh.colors().len() != mesh.positions().len() {
         return draw_wireframe(pixmap, depth, mesh, model_view_projection, style);
     }
     style.line.validate()?;
     let projector = Projector::for_pixmap(model_view_projection, pixmap)?;
-    let clip: Vec<Vec4> = mesh.positions.iter().map(|&p| projector.to_clip(p)).collect();
+    let clip: Vec<Vec4> = mesh.positions().iter().map(|&p| projector.to_clip(p)).collect();
     let mut by_color: BTreeMap<[u8; 3], LineBatch> = BTreeMap::new();
     for [a, b] in selected_edges(mesh, &clip, style)? {
         let Some((start, end)) = projector.project_clip_segment(clip[a as usize], clip[b as usize]) else {
             continue;
         };
-        let mean = (mesh.colors[a as usize] + mesh.colors[b as usize]) * 0.5;
+        let mean = (mesh.colors()[a as usize] + mesh.colors()[b as usize]) * 0.5;
         let key = mean.to_array().map(linear_to_srgb8);
         let batch = match by_color.entry(key) {
             Entry::Occupied(entry) => entry.into_mut(),
@@ -195,17 +195,17 @@ fn selected_edges(mesh: &Mesh, clip: &[Vec4], style: &WireframeStyle) -> Result<
 ///
 /// ```
 /// use gimbal::light::Lighting;
-/// use gimbal::mesh::Mesh;
+/// use gimbal::mesh::{Mesh, MeshData};
 /// use gimbal::overlay::{LineStyle, WireframeStyle, draw_frame_wireframe};
 /// use gimbal::raster::{DrawItem, Frame, Settings, Shading, render};
 /// use glam::{Mat4, Vec3};
 ///
-/// let mesh = Mesh {
+/// let mesh = Mesh::new(MeshData {
 ///     positions: vec![Vec3::new(-0.5, -0.5, -1.0), Vec3::new(0.5, -0.5, -1.0), Vec3::new(0.0, 0.5, -1.0)],
 ///     normals: vec![Vec3::Z; 3],
 ///     indices: vec![0, 1, 2],
-///     ..Mesh::default()
-/// };
+///     ..MeshData::default()
+/// }).unwrap();
 /// let frame = Frame {
 ///     items: vec![DrawItem { mesh: &mesh, model: Mat4::IDENTITY, shading: Shading::Flat, color: None }],
 ///     view: Mat4::IDENTITY,

@@ -30,12 +30,12 @@ impl SampleSink for CountSink<'_> {
 /// ```
 /// use glam::{Mat4, Vec3};
 /// use gimbal::raster::{coverage::coverage_counts, DrawItem, Frame, Settings, Shading, Ssaa};
-/// let mesh = gimbal::mesh::Mesh {
+/// let mesh = gimbal::mesh::Mesh::new(gimbal::mesh::MeshData {
 ///     positions: vec![Vec3::new(-1.0, -1.0, 0.0), Vec3::new(1.0, -1.0, 0.0), Vec3::new(1.0, 1.0, 0.0), Vec3::new(-1.0, 1.0, 0.0)],
 ///     normals: vec![Vec3::Z; 4],
 ///     indices: vec![0, 1, 2, 0, 2, 3],
 ///     ..Default::default()
-/// };
+/// }).unwrap();
 /// let frame = Frame {
 ///     items: vec![DrawItem { mesh: &mesh, model: Mat4::IDENTITY, shading: Shading::Unlit, color: None }],
 ///     view: Mat4::IDENTITY,

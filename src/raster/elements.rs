@@ -45,20 +45,20 @@ pub(crate) fn draw(items: &[DrawItem], view_projection: Mat4, viewport: &Viewpor
     let default_color = Material::default().diffuse;
     for item in items {
         let mesh = item.mesh;
-        if mesh.lines.is_empty() && mesh.points.is_empty() {
+        if mesh.lines().is_empty() && mesh.points().is_empty() {
             continue;
         }
         let mvp = view_projection * item.model;
         let color_of = |vertex: u32| match item.color {
             Some(color) => color,
-            None => mesh.colors.get(vertex as usize).copied().unwrap_or(default_color),
+            None => mesh.colors().get(vertex as usize).copied().unwrap_or(default_color),
         };
         let mut canvas = Canvas { target, viewport };
-        for &[a, b] in &mesh.lines {
+        for &[a, b] in mesh.lines() {
             let clip = [a, b].map(|v| mvp * position(mesh, v).extend(1.0));
             canvas.line(clip, [color_of(a), color_of(b)]);
         }
-        for &vertex in &mesh.points {
+        for &vertex in mesh.points() {
             canvas.dot(mvp * position(mesh, vertex).extend(1.0), color_of(vertex));
         }
     }
@@ -66,7 +66,7 @@ pub(crate) fn draw(items: &[DrawItem], view_projection: Mat4, viewport: &Viewpor
 
 /// Invariant: indices were validated against `positions` before the frame was drawn.
 fn position(mesh: &Mesh, vertex: u32) -> Vec3 {
-    mesh.positions[vertex as usize]
+    mesh.positions()[vertex as usize]
 }
 
 /// The image being drawn on.

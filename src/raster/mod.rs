@@ -21,15 +21,15 @@
 //! ```
 //! use glam::{Mat4, Vec2, Vec3};
 //! use gimbal::light::Lighting;
-//! use gimbal::mesh::Mesh;
+//! use gimbal::mesh::{Mesh, MeshData};
 //! use gimbal::raster::{render, DrawItem, Frame, Settings, Shading, Ssaa};
 //! // A triangle covering the lower-left half of a 4×4 image, seen orthographically.
-//! let mesh = Mesh {
+//! let mesh = Mesh::new(MeshData {
 //!     positions: vec![Vec3::new(-1.0, -1.0, 0.0), Vec3::new(1.0, -1.0, 0.0), Vec3::new(-1.0, 1.0, 0.0)],
 //!     normals: vec![Vec3::Z; 3],
 //!     indices: vec![0, 1, 2],
-//!     ..Default::default()
-//! };
+//!     ..MeshData::default()
+//! }).unwrap();
 //! let frame = Frame {
 //!     items: vec![DrawItem { mesh: &mesh, model: Mat4::IDENTITY, shading: Shading::Unlit, color: Some(Vec3::ONE) }],
 //!     view: Mat4::IDENTITY,
@@ -141,14 +141,6 @@ pub enum RenderError {
         /// The largest side accepted.
         max: u32,
     },
-    /// A draw item's mesh breaks the guarantees of [`Mesh`].
-    #[error("draw item {item}: invalid mesh: {reason}")]
-    InvalidMesh {
-        /// Index of the draw item in [`Frame::items`].
-        item: usize,
-        /// What is wrong.
-        reason: String,
-    },
     /// More draw chunks than sample ids can address: each draw item takes one
     /// chunk per started [`CHUNK_TRIANGLES`] of its triangles, so the limit is
     /// [`MAX_DRAW_CHUNKS`] objects of up to 4096 triangles each, fewer for bigger ones.
@@ -189,9 +181,9 @@ impl Rendered {
 /// Renders `frame` with the z-buffer.
 ///
 /// # Errors
-/// [`RenderError::BadSize`] for a side of 0 or above 16384, [`RenderError::InvalidMesh`]
-/// for a mesh whose indices or attribute arrays break [`Mesh`]'s guarantees.
-/// Non-finite matrices or vertices never fail: their triangles are culled.
+/// [`RenderError::BadSize`] for a side of 0 or above 16384. A mesh needs no check
+/// here, since [`Mesh`] keeps its guarantees by construction. Non-finite matrices
+/// (or vertices they overflow to infinity) never fail: their triangles are culled.
 pub fn render(frame: &Frame) -> Result<Rendered, RenderError> {
     let mut rendered = Rendered::new(frame.settings.width, frame.settings.height)?;
     render_into(frame, &mut rendered)?;
@@ -251,7 +243,7 @@ pub fn render_into(frame: &Frame, target: &mut Rendered) -> Result<(), RenderErr
                 }
             },
         );
-    if frame.items.iter().any(|item| !item.mesh.lines.is_empty() || !item.mesh.points.is_empty()) {
+    if frame.items.iter().any(|item| !item.mesh.lines().is_empty() || !item.mesh.points().is_empty()) {
         draw_lines_and_points(frame, target)?;
     }
     Ok(())
@@ -263,8 +255,7 @@ pub fn render_into(frame: &Frame, target: &mut Rendered) -> Result<(), RenderErr
 /// drawing, the painter's output) with the depth [`render`] returned.
 ///
 /// # Errors
-/// [`RenderError::BadSize`] when `target` is not the frame's size,
-/// [`RenderError::InvalidMesh`] for an index out of range.
+/// [`RenderError::BadSize`] when `target` is not the frame's size.
 pub fn draw_lines_and_points(frame: &Frame, target: &mut Rendered) -> Result<(), RenderError> {
     let (width, height) = (frame.settings.width, frame.settings.height);
     let viewport = Viewport::new(width, height)?;
@@ -272,9 +263,6 @@ pub fn draw_lines_and_points(frame: &Frame, target: &mut Rendered) -> Result<(),
     if !sized(target.color.width(), target.color.height()) || !sized(target.depth.width, target.depth.height)
     {
         return Err(RenderError::BadSize { width, height, max: viewport::MAX_SIDE });
-    }
-    for (index, item) in frame.items.iter().enumerate() {
-        prepare::validate(index, item.mesh)?;
     }
     elements::draw(&frame.items, frame.projection * frame.view, &viewport, target);
     Ok(())

@@ -86,24 +86,23 @@ type HalfEdge = (EdgeKey, u32, u8);
 /// Renders `frame` with the painter's algorithm into a new pixmap.
 ///
 /// # Errors
-/// [`RenderError::BadSize`] for a side of 0 or above 16384,
-/// [`RenderError::InvalidMesh`] for a mesh whose indices or normals break
-/// [`Mesh`]'s guarantees. Triangles with non-finite coordinates are dropped.
+/// [`RenderError::BadSize`] for a side of 0 or above 16384. Triangles with non-finite
+/// coordinates are dropped.
 ///
 /// ```
 /// use gimbal::light::Lighting;
-/// use gimbal::mesh::Mesh;
+/// use gimbal::mesh::{Mesh, MeshData};
 /// use gimbal::raster::painter::render_painter;
 /// use gimbal::raster::{DrawItem, Frame, Settings, Shading};
 /// use glam::{Mat4, Vec3};
 ///
 /// // A white triangle over the lower-left half of an 8×8 image, orthographic.
-/// let mesh = Mesh {
+/// let mesh = Mesh::new(MeshData {
 ///     positions: vec![Vec3::new(-1.0, -1.0, -1.0), Vec3::new(1.0, -1.0, -1.0), Vec3::new(-1.0, 1.0, -1.0)],
 ///     normals: vec![Vec3::Z; 3],
 ///     indices: vec![0, 1, 2],
-///     ..Mesh::default()
-/// };
+///     ..MeshData::default()
+/// }).unwrap();
 /// let frame = Frame {
 ///     items: vec![DrawItem { mesh: &mesh, model: Mat4::IDENTITY, shading: Shading::Unlit, color: Some(Vec3::ONE) }],
 ///     view: Mat4::IDENTITY,
@@ -123,9 +122,6 @@ pub fn render_painter(frame: &Frame) -> Result<Pixmap, RenderError> {
     let viewport = Viewport::new(width, height)?;
     let mut pixmap =
         Pixmap::new(width, height).ok_or(RenderError::BadSize { width, height, max: MAX_SIDE })?;
-    for (index, item) in frame.items.iter().enumerate() {
-        super::prepare::validate(index, item.mesh)?;
-    }
     fill_background(&mut pixmap, frame.settings.background);
     let lights = LightSet::new(&frame.lighting, Viewer::of_camera(frame.view, frame.projection));
     // At most one fill per triangle: reserved once, so the per-triangle loop never reallocates.
@@ -154,12 +150,12 @@ fn fill_background(pixmap: &mut Pixmap, background: Background) {
 
 /// The material of each triangle: its part's, else the default one.
 pub(crate) fn part_materials(mesh: &Mesh) -> impl Iterator<Item = Option<&Material>> {
-    let mut parts = mesh.parts.iter().peekable();
+    let mut parts = mesh.parts().iter().peekable();
     (0..mesh.triangle_count() as u32).map(move |triangle| {
         // Parts are in order: skip those that end at or before this triangle.
         while parts.next_if(|p| p.first_triangle.saturating_add(p.triangle_count) <= triangle).is_some() {}
         let part = parts.peek().filter(|p| p.first_triangle <= triangle)?;
-        part.material.and_then(|m| mesh.materials.get(m))
+        part.material.and_then(|m| mesh.materials().get(m))
     })
 }
 
@@ -179,9 +175,9 @@ fn collect_item(
     let mirrored = glam::Mat3::from_mat4(item.model).determinant() < 0.0;
     let default_material = Material::default();
     let guard = viewport.guard_band();
-    for (corners, material) in mesh.indices.chunks_exact(3).zip(part_materials(mesh)) {
+    for (corners, material) in mesh.indices().chunks_exact(3).zip(part_materials(mesh)) {
         // Invariant (validated): every index is < positions.len().
-        let object = [0, 1, 2].map(|k| mesh.positions[corners[k] as usize]);
+        let object = [0, 1, 2].map(|k| mesh.positions()[corners[k] as usize]);
         let clip = object.map(|p| model_view_projection * p.extend(1.0));
         let Some(front) = faces_viewer(clip, mirrored) else { continue };
         if frame.settings.cull.discards(front) {
@@ -299,7 +295,7 @@ pub(crate) fn face_diffuse(
 
 /// The mean of a triangle's three vertex colors (linear), if the mesh has colors.
 fn mean_vertex_color(mesh: &Mesh, corners: &[u32]) -> Option<Vec3> {
-    let color = |k: usize| mesh.colors.get(corners[k] as usize).copied();
+    let color = |k: usize| mesh.colors().get(corners[k] as usize).copied();
     Some((color(0)? + color(1)? + color(2)?) * (1.0 / 3.0))
 }
 

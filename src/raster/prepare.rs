@@ -1,4 +1,5 @@
-//! Everything before the tiles: validation, the vertex stage, setup and binning.
+//! Everything before the tiles: the vertex stage, setup and binning. Meshes need no
+//! check: [`Mesh`] keeps its guarantees by construction.
 //!
 //! Triangles are cut into fixed chunks of [`CHUNK_TRIANGLES`] source triangles per
 //! item; chunks are set up and binned in parallel and kept in submission order.
@@ -112,33 +113,6 @@ pub(crate) fn pack_id(chunk: usize, local: u32) -> u32 {
     ((chunk as u32) << LOCAL_BITS) | local
 }
 
-/// Checks that a mesh keeps the guarantees the rasterizer (and the painter) index by.
-pub(crate) fn validate(item: usize, mesh: &Mesh) -> Result<(), RenderError> {
-    let bad = |reason: String| Err(RenderError::InvalidMesh { item, reason });
-    let count = mesh.positions.len();
-    if !mesh.indices.len().is_multiple_of(3) {
-        return bad(format!("{} indices is not a multiple of 3", mesh.indices.len()));
-    }
-    if let Some(&max) = mesh.indices.iter().max()
-        && max as usize >= count
-    {
-        return bad(format!("index {max} is out of range for {count} vertices"));
-    }
-    if mesh.normals.len() != count {
-        return bad(format!("{} normals for {count} positions", mesh.normals.len()));
-    }
-    if !mesh.uvs.is_empty() && mesh.uvs.len() != count {
-        return bad(format!("{} texture coordinates for {count} positions", mesh.uvs.len()));
-    }
-    if !mesh.colors.is_empty() && mesh.colors.len() != count {
-        return bad(format!("{} vertex colors for {count} positions", mesh.colors.len()));
-    }
-    if let Some(&index) = mesh.lines.iter().flatten().chain(&mesh.points).find(|&&i| i as usize >= count) {
-        return bad(format!("line or point index {index} is out of range for {count} vertices"));
-    }
-    Ok(())
-}
-
 fn prepare_item<'a>(item: &super::DrawItem<'a>) -> PreparedItem<'a> {
     let linear = Mat3::from_mat4(item.model);
     let surface = |m: &'a crate::mesh::Material| SurfaceMaterial {
@@ -149,7 +123,7 @@ fn prepare_item<'a>(item: &super::DrawItem<'a>) -> PreparedItem<'a> {
         texture: m.diffuse_texture.as_deref(),
     };
     static DEFAULT: std::sync::LazyLock<crate::mesh::Material> = std::sync::LazyLock::new(Default::default);
-    let materials = item.mesh.materials.iter().chain(std::iter::once(&*DEFAULT)).map(surface).collect();
+    let materials = item.mesh.materials().iter().chain(std::iter::once(&*DEFAULT)).map(surface).collect();
     PreparedItem {
         mesh: item.mesh,
         model: item.model,
@@ -157,17 +131,14 @@ fn prepare_item<'a>(item: &super::DrawItem<'a>) -> PreparedItem<'a> {
         mirrored: linear.determinant() < 0.0,
         shading: item.shading,
         materials,
-        vertex_colored: item.color.is_none() && !item.mesh.colors.is_empty(),
+        vertex_colored: item.color.is_none() && !item.mesh.colors().is_empty(),
     }
 }
 
-/// Validates, transforms, sets up and bins a frame.
+/// Transforms, sets up and bins a frame.
 pub(crate) fn prepare<'a>(frame: &Frame<'a>) -> Result<PreparedFrame<'a>, RenderError> {
     let viewport = Viewport::new(frame.settings.width, frame.settings.height)?;
     let grid = SampleGrid::new(&viewport, frame.settings.ssaa);
-    for (index, item) in frame.items.iter().enumerate() {
-        validate(index, item.mesh)?;
-    }
     let chunks = draw_chunks(frame.items.iter().map(|i| i.mesh.triangle_count()));
     if chunks > MAX_DRAW_CHUNKS {
         return Err(RenderError::TooManyTriangles { items: frame.items.len(), chunks, max: MAX_DRAW_CHUNKS });
@@ -177,7 +148,7 @@ pub(crate) fn prepare<'a>(frame: &Frame<'a>) -> Result<PreparedFrame<'a>, Render
     let vertices: Vec<vertex::ClipVertices> = frame
         .items
         .iter()
-        .map(|item| vertex::transform(&item.mesh.positions, view_projection * item.model, &viewport))
+        .map(|item| vertex::transform(item.mesh.positions(), view_projection * item.model, &viewport))
         .collect();
     let inputs: Vec<SetupInput> = items
         .iter()
@@ -185,9 +156,9 @@ pub(crate) fn prepare<'a>(frame: &Frame<'a>) -> Result<PreparedFrame<'a>, Render
         .enumerate()
         .map(|(index, (item, vertices))| SetupInput {
             item: index as u32,
-            indices: &item.mesh.indices,
+            indices: item.mesh.indices(),
             vertices,
-            parts: &item.mesh.parts,
+            parts: item.mesh.parts(),
             default_material: (item.materials.len() - 1) as u32,
             cull: frame.settings.cull,
             mirrored: item.mirrored,

@@ -277,8 +277,11 @@ impl<'a> Shader<'a> {
         // Invariant: `materials` always ends with the default material, so it is never empty.
         let material = material.unwrap_or(self.cache[s].material);
         let base = 3 * t.triangle as usize;
-        let source =
-            [mesh.indices[base] as usize, mesh.indices[base + 1] as usize, mesh.indices[base + 2] as usize];
+        let source = [
+            mesh.indices()[base] as usize,
+            mesh.indices()[base + 1] as usize,
+            mesh.indices()[base + 2] as usize,
+        ];
         let weights = match t.corners {
             Corners::Same => [Vec3::X, Vec3::Y, Vec3::Z],
             Corners::Swapped => [Vec3::X, Vec3::Z, Vec3::Y],
@@ -292,7 +295,7 @@ impl<'a> Shader<'a> {
         c.inv_w = t.inv_w;
         c.shading = item.shading;
         c.material = material;
-        c.textured = material.texture.is_some() && !mesh.uvs.is_empty();
+        c.textured = material.texture.is_some() && !mesh.uvs().is_empty();
         // Vertex colors are the diffuse color where nothing overrides them: no draw
         // color and no material of its own (the default one, last in the list).
         let vertex_colored = item.vertex_colored && t.material as usize + 1 >= item.materials.len();
@@ -303,17 +306,17 @@ impl<'a> Shader<'a> {
         };
         c.constant = None;
         if c.textured {
-            let uv = source.map(|i| mesh.uvs[i]);
+            let uv = source.map(|i| mesh.uvs()[i]);
             c.uvs = weights.map(|w| mix(w.to_array(), uv));
         }
         if c.diffuse == DiffuseSource::Vertex {
-            c.colors = corner(source.map(|i| mesh.colors[i]));
+            c.colors = corner(source.map(|i| mesh.colors()[i]));
         }
         let constant_color = c.diffuse == DiffuseSource::Material;
         let needs_positions = matches!(item.shading, Shading::Flat | Shading::Gouraud | Shading::Phong);
         let needs_normals = matches!(item.shading, Shading::Gouraud | Shading::Phong | Shading::Normals);
         let world = if needs_positions {
-            source.map(|i| item.model.project_point3(mesh.positions[i]))
+            source.map(|i| item.model.project_point3(mesh.positions()[i]))
         } else {
             [Vec3::ZERO; 3]
         };
@@ -323,7 +326,7 @@ impl<'a> Shader<'a> {
         // Two-sided lighting: seen from behind, light the other side.
         let side = if t.back_facing && item.shading != Shading::Normals { -1.0 } else { 1.0 };
         if needs_normals {
-            let normals = source.map(|i| (item.normal_matrix * mesh.normals[i]).normalize_or_zero());
+            let normals = source.map(|i| (item.normal_matrix * mesh.normals()[i]).normalize_or_zero());
             c.normals = corner(normals).map(|n| n.normalize_or_zero() * side);
         }
         let reflectance = c.reflectance();

@@ -22,12 +22,12 @@ pub struct SetupStats {
 /// ```
 /// use glam::{Mat4, Vec3};
 /// use gimbal::raster::{stats::setup_stats, DrawItem, Frame, Settings, Shading};
-/// let mesh = gimbal::mesh::Mesh {
+/// let mesh = gimbal::mesh::Mesh::new(gimbal::mesh::MeshData {
 ///     positions: vec![Vec3::new(-1.0, -1.0, 0.0), Vec3::new(1.0, -1.0, 0.0), Vec3::new(0.0, 1.0, 0.0)],
 ///     normals: vec![Vec3::Z; 3],
 ///     indices: vec![0, 1, 2],
 ///     ..Default::default()
-/// };
+/// }).unwrap();
 /// let frame = Frame {
 ///     items: vec![DrawItem { mesh: &mesh, model: Mat4::IDENTITY, shading: Shading::Unlit, color: None }],
 ///     view: Mat4::IDENTITY,

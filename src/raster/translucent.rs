@@ -36,19 +36,19 @@ pub struct TranslucentItem<'a> {
 ///
 /// ```
 /// use gimbal::light::Lighting;
-/// use gimbal::mesh::Mesh;
+/// use gimbal::mesh::{Mesh, MeshData};
 /// use gimbal::raster::translucent::{TranslucentItem, composite_translucent};
 /// use gimbal::raster::{Background, DrawItem, Frame, Settings, Shading, Ssaa, render};
 /// use gimbal::color::LinearRgba;
 /// use glam::{Mat4, Vec3};
 ///
 /// // A full-screen red quad at half opacity over a white background.
-/// let quad = Mesh {
+/// let quad = Mesh::new(MeshData {
 ///     positions: vec![Vec3::new(-1.0, -1.0, 0.0), Vec3::new(1.0, -1.0, 0.0), Vec3::new(1.0, 1.0, 0.0), Vec3::new(-1.0, 1.0, 0.0)],
 ///     normals: vec![Vec3::Z; 4],
 ///     indices: vec![0, 1, 2, 0, 2, 3],
-///     ..Default::default()
-/// };
+///     ..MeshData::default()
+/// }).unwrap();
 /// let frame = Frame {
 ///     items: vec![],
 ///     view: Mat4::IDENTITY,

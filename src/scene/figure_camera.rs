@@ -116,7 +116,7 @@ impl Scene {
             }
             for plane in &self.figure.planes {
                 let model = place(plane.object);
-                points.extend(plane.mesh.positions.iter().map(|&p| model.transform_point3(p)));
+                points.extend(plane.mesh.positions().iter().map(|&p| model.transform_point3(p)));
             }
             for ghost in &self.figure.ghosts {
                 let model = match ghost.pose {

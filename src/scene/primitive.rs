@@ -35,7 +35,8 @@ mod tests {
     fn every_listed_name_builds_a_valid_mesh() {
         for name in PRIMITIVE_NAMES {
             let mesh = primitive(name).unwrap_or_else(|| panic!("{name}"));
-            assert!(mesh.validate().is_ok(), "{name}");
+            // Built trusted: check it against the one validator again.
+            assert!(crate::mesh::Mesh::new(mesh.into_data()).is_ok(), "{name}");
         }
         assert_eq!(PRIMITIVE_NAMES[0], "cube");
     }

@@ -128,7 +128,6 @@ pub(crate) fn collect(frame: &Frame) -> Result<Faces, VectorError> {
     let rect = DVec2::new(f64::from(frame.settings.width), f64::from(frame.settings.height));
     let mut order = 0u32;
     for (index, item) in frame.items.iter().enumerate() {
-        crate::raster::prepare::validate(index, item.mesh)?;
         collect_item(frame, index, item, &viewport, &lights, rect, &mut order, &mut faces, &mut group_index)?;
     }
     merge_coplanar_groups(&mut faces);
@@ -193,9 +192,9 @@ fn collect_item(
     let mirrored = glam::Mat3::from_mat4(item.model).determinant() < 0.0;
     let default_material = Material::default();
     let guard = viewport.guard_band();
-    for (corners, material) in mesh.indices.chunks_exact(3).zip(part_materials(mesh)) {
+    for (corners, material) in mesh.indices().chunks_exact(3).zip(part_materials(mesh)) {
         *order += 1;
-        let object = [0, 1, 2].map(|k| mesh.positions[corners[k] as usize]);
+        let object = [0, 1, 2].map(|k| mesh.positions()[corners[k] as usize]);
         let clip = object.map(|p| model_view_projection * p.extend(1.0));
         let Some(front) = faces_viewer(clip, mirrored) else { continue };
         if frame.settings.cull.discards(front) {

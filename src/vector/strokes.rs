@@ -89,7 +89,7 @@ pub(crate) fn wireframe(
     out: &mut Vec<Shape>,
 ) -> Result<(), OverlayError> {
     let mut set = StrokeSet::new(occluders, style.line)?;
-    let clip: Vec<Vec4> = mesh.positions.iter().map(|&p| projector.to_clip(p)).collect();
+    let clip: Vec<Vec4> = mesh.positions().iter().map(|&p| projector.to_clip(p)).collect();
     let edges = match style.edges {
         EdgeSelection::All => unique_edges(mesh),
         EdgeSelection::Feature { crease_angle } => {

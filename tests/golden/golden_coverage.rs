@@ -177,12 +177,12 @@ fn features_of(scene: &Scene) -> BTreeSet<String> {
     let view = camera.view().unwrap_or_else(|e| panic!("{e}"));
     for (object, world) in scene.objects().iter().zip(&world) {
         let Some(mesh) = object.mesh.map(|i| &scene.meshes()[i]) else { continue };
-        if mesh.materials.iter().any(|m| m.diffuse_texture.is_some()) {
+        if mesh.materials().iter().any(|m| m.diffuse_texture.is_some()) {
             found.insert("texture".to_string());
         }
         // The near plane cuts the mesh when some vertex is nearer than it and some farther.
         let depths: Vec<f32> =
-            mesh.positions.iter().map(|&p| -(view * *world).transform_point3(p).z).collect();
+            mesh.positions().iter().map(|&p| -(view * *world).transform_point3(p).z).collect();
         let nearer = depths.iter().any(|&d| d < camera.near());
         let farther = depths.iter().any(|&d| d > camera.near());
         if nearer && farther {

@@ -53,18 +53,21 @@ fn a_written_textured_mesh_loads_back_identical() {
 #[test]
 fn writing_refuses_names_that_would_not_survive() {
     let dir = tempfile::tempdir().unwrap();
-    let mut mesh = primitives::cube();
-    mesh.parts[0].name = "two\nlines".to_string();
-    let error = mesh.write_obj(&dir.path().join("bad.obj")).unwrap_err();
+    let named = |name: &str| {
+        let mut data = primitives::cube().into_data();
+        data.parts[0].name = name.into();
+        Mesh::new(data).unwrap()
+    };
+    let error = named("two\nlines").write_obj(&dir.path().join("bad.obj")).unwrap_err();
     assert!(error.to_string().contains("part name `two\nlines`"), "{error}");
-    mesh.parts[0].name = "tag#1".into();
     assert!(matches!(
-        mesh.write_obj(&dir.path().join("bad.obj")),
+        named("tag#1").write_obj(&dir.path().join("bad.obj")),
         Err(MeshWriteError::BadName { what: "part", .. })
     ));
-    mesh.parts[0].name = "ok".into();
-    mesh.indices[0] = 99;
-    assert!(mesh.write_obj(&dir.path().join("bad.obj")).unwrap_err().to_string().contains("index 99"));
+    // A mesh with an index out of range cannot be built, so it never reaches the writer.
+    let mut data = named("ok").into_data();
+    data.indices[0] = 99;
+    assert!(Mesh::new(data).unwrap_err().to_string().contains("index 99"));
     assert!(!dir.path().join("bad.obj").exists());
 }
 
@@ -72,22 +75,23 @@ fn writing_refuses_names_that_would_not_survive() {
 fn a_partly_painted_mesh_gets_an_explicit_default_material() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("mixed.obj");
-    let mut plane = primitives::airplane();
+    let mut plane = primitives::airplane().into_data();
     plane.parts[1].material = None;
+    let plane = Mesh::new(plane).unwrap();
     plane.write_obj(&path).unwrap();
     let loaded = Mesh::load_obj(&path).unwrap();
-    let material = &loaded.materials[loaded.parts[1].material.unwrap()];
+    let material = &loaded.materials()[loaded.parts()[1].material.unwrap()];
     assert_eq!(material.name, "gimbal_default");
-    assert_eq!(loaded.parts[2].material, plane.parts[2].material, "later parts keep their own");
+    assert_eq!(loaded.parts()[2].material, plane.parts()[2].material, "later parts keep their own");
 }
 
 #[test]
 fn texture_file_names_cannot_escape_their_folder() {
     let dir = tempfile::tempdir().unwrap();
     let mut cube = primitives::textured_cube();
-    cube.materials[0].name = "../up and/away".to_string();
+    cube.materials_mut()[0].name = "../up and/away".to_string();
     cube.write_obj(&dir.path().join("cube.obj")).unwrap();
     assert!(dir.path().join("___up_and_away.png").exists());
     let loaded = Mesh::load_obj(&dir.path().join("cube.obj")).unwrap();
-    assert_eq!(loaded.materials[0].diffuse_texture, cube.materials[0].diffuse_texture);
+    assert_eq!(loaded.materials()[0].diffuse_texture, cube.materials()[0].diffuse_texture);
 }

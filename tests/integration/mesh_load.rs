@@ -178,19 +178,19 @@ fn crlf_comments_polygons_and_every_face_form_load() {
     let (mesh, _) = load_text(text).unwrap();
     // A pentagon fans from its first vertex into three triangles.
     assert_eq!(mesh.triangle_count(), 3);
-    assert_eq!(mesh.positions[4], Vec3::new(0.0, 1.0, 0.0));
-    assert_eq!(mesh.indices, [0, 1, 2, 0, 2, 3, 0, 3, 4]);
-    assert!(mesh.uvs.is_empty());
+    assert_eq!(mesh.positions()[4], Vec3::new(0.0, 1.0, 0.0));
+    assert_eq!(mesh.indices(), [0, 1, 2, 0, 2, 3, 0, 3, 4]);
+    assert!(mesh.uvs().is_empty());
 
     let (with_uvs, _) =
         load_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3\n").unwrap();
-    assert_eq!(with_uvs.uvs, [Vec2::ZERO, Vec2::X, Vec2::Y]);
+    assert_eq!(with_uvs.uvs(), [Vec2::ZERO, Vec2::X, Vec2::Y]);
     let (with_normals, _) = load_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 2\nf 1//1 2//1 3//1\n").unwrap();
-    assert_eq!(with_normals.normals, [Vec3::Z; 3], "file normals are normalized");
+    assert_eq!(with_normals.normals(), [Vec3::Z; 3], "file normals are normalized");
     let (negative, _) =
         load_text("v 9 9 9\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf -3/-1/-1 -2/-1/-1 -1/1/1\n")
             .unwrap();
-    assert_eq!(negative.positions, [Vec3::ZERO, Vec3::X, Vec3::Y]);
+    assert_eq!(negative.positions(), [Vec3::ZERO, Vec3::X, Vec3::Y]);
 }
 
 #[test]
@@ -199,9 +199,9 @@ fn odd_but_valid_statements_are_handled() {
     // w (divided), a polyline and a point (kept as lines and points, not faces).
     let text = "\u{feff}v 0 0 0 1 0 0\nv 2 0 0 2\nv 0 1 0 0 0 1\nl 1 2 3\np 1\ns off\nf 1 2 3\n";
     let (mesh, report) = load_text(text).unwrap();
-    assert_eq!(mesh.positions[..3], [Vec3::ZERO, Vec3::X, Vec3::Y]);
+    assert_eq!(mesh.positions()[..3], [Vec3::ZERO, Vec3::X, Vec3::Y]);
     assert_eq!(mesh.triangle_count(), 1, "the 3-point polyline is not a triangle");
-    assert_eq!((mesh.lines.len(), mesh.points.len(), mesh.colors.len()), (2, 1, 0));
+    assert_eq!((mesh.lines().len(), mesh.points().len(), mesh.colors().len()), (2, 1, 0));
     assert_eq!(report.warnings.len(), 1, "{:?}", report.warnings);
     assert!(report.warnings[0].contains("only 2 of 3 vertices have a color"));
 }
@@ -214,11 +214,11 @@ fn objects_and_groups_become_parts_in_order() {
                 o third\nf 1 2 3 4\n";
     let (mesh, _) = load_text(text).unwrap();
     let parts: Vec<(&str, u32, u32)> =
-        mesh.parts.iter().map(|p| (p.name.as_str(), p.first_triangle, p.triangle_count)).collect();
+        mesh.parts().iter().map(|p| (p.name.as_str(), p.first_triangle, p.triangle_count)).collect();
     assert_eq!(parts, [("first", 0, 2), ("second", 2, 1), ("third", 3, 2)]);
     // Parts have their own vertices: 4 + 3 + 4.
-    assert_eq!(mesh.positions.len(), 11);
-    mesh.validate().unwrap();
+    assert_eq!(mesh.positions().len(), 11);
+    Mesh::new(mesh.clone().into_data()).unwrap();
     assert_eq!(mesh.triangle_positions(2), [Vec3::ZERO, Vec3::X, Vec3::ONE.with_z(0.0)]);
 }
 
@@ -239,8 +239,8 @@ fn mtl_values_and_map_kd_load_relative_to_the_mtl() {
     let path = write(dir.path(), "painted.obj", obj);
     let (mesh, report) = Mesh::load_obj_with(&path, &LoadOptions::default()).unwrap();
     assert!(report.warnings.is_empty(), "{:?}", report.warnings);
-    assert_eq!(mesh.materials.len(), 2);
-    let red = &mesh.materials[mesh.parts[0].material.unwrap()];
+    assert_eq!(mesh.materials().len(), 2);
+    let red = &mesh.materials()[mesh.parts()[0].material.unwrap()];
     assert_eq!(red.name, "red");
     assert_eq!(
         (red.diffuse, red.ambient, red.specular, red.shininess, red.opacity),
@@ -250,7 +250,7 @@ fn mtl_values_and_map_kd_load_relative_to_the_mtl() {
     assert_eq!((texture.width, texture.height), (2, 1));
     assert_eq!(texture.texels[0], glam::Vec4::new(1.0, 0.0, 0.0, 1.0));
     assert_eq!(texture.texels[1], glam::Vec4::new(0.0, 0.0, 1.0, 128.0 / 255.0));
-    let plain = &mesh.materials[mesh.parts[1].material.unwrap()];
+    let plain = &mesh.materials()[mesh.parts()[1].material.unwrap()];
     assert_eq!((plain.diffuse, plain.shininess, plain.diffuse_texture.is_none()), (Vec3::Y, 32.0, true));
 }
 
@@ -266,7 +266,7 @@ fn missing_side_files_are_warnings_naming_file_and_line() {
     assert!(report.warnings[0].contains("gone.mtl"));
     assert!(report.warnings[1].contains("broken_tex.mtl: material `t` is drawn without its map_Kd"));
     assert!(report.warnings[2].starts_with(&format!("{}:7: usemtl `nobody`", path.display())));
-    assert_eq!(mesh.parts[0].material, None, "the unknown material leaves the default");
+    assert_eq!(mesh.parts()[0].material, None, "the unknown material leaves the default");
 }
 
 #[test]
@@ -292,7 +292,7 @@ fn malformed_mtl_lines_are_errors_naming_the_mtl() {
 fn only_some_vertices_with_colors_still_load() {
     // tobj alone fails on this (FaceColorOutOfBounds); colors are not used anyway.
     let (mesh, _) = load_text("v 0 0 0\nv 1 0 0 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
-    assert_eq!(mesh.positions, [Vec3::ZERO, Vec3::X, Vec3::Y]);
+    assert_eq!(mesh.positions(), [Vec3::ZERO, Vec3::X, Vec3::Y]);
 }
 
 #[test]
@@ -306,7 +306,7 @@ fn usemtl_within_an_object_splits_it_into_parts() {
         Mesh::load_obj_with(&write(dir.path(), "m.obj", obj), &LoadOptions::default()).unwrap();
     assert!(report.warnings.is_empty());
     let parts: Vec<(&str, u32, Option<usize>)> =
-        mesh.parts.iter().map(|p| (p.name.as_str(), p.triangle_count, p.material)).collect();
+        mesh.parts().iter().map(|p| (p.name.as_str(), p.triangle_count, p.material)).collect();
     assert_eq!(parts, [("thing", 1, Some(0)), ("thing", 2, Some(1))]);
 }
 
@@ -319,7 +319,8 @@ fn one_mtllib_line_can_name_several_libraries() {
     let (mesh, report) =
         Mesh::load_obj_with(&write(dir.path(), "m.obj", obj), &LoadOptions::default()).unwrap();
     assert!(report.warnings.is_empty(), "{:?}", report.warnings);
-    let diffuse: Vec<Vec3> = mesh.parts.iter().map(|p| mesh.materials[p.material.unwrap()].diffuse).collect();
+    let diffuse: Vec<Vec3> =
+        mesh.parts().iter().map(|p| mesh.materials()[p.material.unwrap()].diffuse).collect();
     assert_eq!(diffuse, [Vec3::Z, Vec3::X]);
 }
 
@@ -327,7 +328,7 @@ fn one_mtllib_line_can_name_several_libraries() {
 fn degenerate_triangles_are_kept_and_counted() {
     let (mesh, report) = load_text(&format!("{TRIANGLE}v 2 0 0\nf 1 2 3\nf 1 2 4\nf 1 1 2\n")).unwrap();
     assert_eq!((mesh.triangle_count(), report.degenerate_triangles), (3, 2));
-    mesh.validate().unwrap();
+    Mesh::new(mesh.clone().into_data()).unwrap();
 }
 
 #[test]
@@ -339,14 +340,14 @@ fn flat_normals_of_a_cube_are_its_face_axes() {
     let path = write(dir.path(), "cube8.obj", text);
     let options = LoadOptions { normals: NormalMode::Flat };
     let (flat, _) = Mesh::load_obj_with(&path, &options).unwrap();
-    assert_eq!(flat.positions.len(), 36);
+    assert_eq!(flat.positions().len(), 36);
     let expected = [Vec3::Z, Vec3::NEG_Z, Vec3::X, Vec3::NEG_X, Vec3::Y, Vec3::NEG_Y];
-    for (t, chunk) in flat.normals.chunks_exact(3).enumerate() {
+    for (t, chunk) in flat.normals().chunks_exact(3).enumerate() {
         assert_eq!(chunk, [expected[t / 2]; 3], "triangle {t}");
     }
     // Smooth normals at a corner shared by three faces point out of the cube's corners.
     let (smooth, _) = Mesh::load_obj_with(&path, &LoadOptions { normals: NormalMode::Smooth }).unwrap();
-    for (p, n) in smooth.positions.iter().zip(&smooth.normals) {
+    for (p, n) in smooth.positions().iter().zip(smooth.normals()) {
         assert!(n.dot(*p) > 0.0 && (n.length() - 1.0).abs() < 1e-6);
         assert!(n.signum() == p.signum(), "{n} points into the corner's octant");
     }
@@ -357,10 +358,10 @@ fn smooth_normals_of_a_sphere_approximate_its_positions() {
     let dir = tempfile::tempdir().unwrap();
     let sphere = primitives::uv_sphere(32, 16).unwrap();
     let mut text = String::new();
-    for p in &sphere.positions {
+    for p in sphere.positions() {
         text += &format!("v {} {} {}\n", p.x, p.y, p.z);
     }
-    for t in sphere.indices.chunks_exact(3) {
+    for t in sphere.indices().chunks_exact(3) {
         text += &format!("f {} {} {}\n", t[0] + 1, t[1] + 1, t[2] + 1);
     }
     let path = write(dir.path(), "bare_sphere.obj", text);
@@ -372,11 +373,11 @@ fn smooth_normals_of_a_sphere_approximate_its_positions() {
         let [a, b, c] = mesh.triangle_positions(t).map(|p| p.as_dvec3());
         let cross = (b - a).cross(c - a);
         for k in 0..3 {
-            *sums.entry(key(mesh.positions[mesh.indices[3 * t + k] as usize])).or_default() += cross;
+            *sums.entry(key(mesh.positions()[mesh.indices()[3 * t + k] as usize])).or_default() += cross;
         }
     }
     let mut first_normal_at: std::collections::HashMap<[u32; 3], Vec3> = Default::default();
-    for (p, n) in mesh.positions.iter().zip(&mesh.normals) {
+    for (p, n) in mesh.positions().iter().zip(mesh.normals()) {
         // The meridian seam and the poles are welded: equal positions, equal normals.
         assert_eq!(*first_normal_at.entry(key(*p)).or_insert(*n), *n);
         let expected = sums[&key(*p)].normalize().as_vec3();
@@ -385,9 +386,9 @@ fn smooth_normals_of_a_sphere_approximate_its_positions() {
     // Area weighting leans toward the larger (equatorward) band beside a vertex, most near
     // the poles; within a quarter of the ring step (π/16) of radial, measured 0.034 rad.
     let worst = mesh
-        .positions
+        .positions()
         .iter()
-        .zip(&mesh.normals)
+        .zip(mesh.normals())
         .map(|(p, n)| n.angle_between(p.normalize()))
         .fold(0.0, f32::max);
     assert!(worst < std::f32::consts::PI / 16.0 / 4.0, "{worst}");
@@ -397,8 +398,8 @@ fn smooth_normals_of_a_sphere_approximate_its_positions() {
 fn zero_file_normals_fall_back_to_smooth_with_a_warning() {
     let (mesh, report) =
         load_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 0\nvn 0 1 0\nf 1//1 2//2 3//2\n").unwrap();
-    assert_eq!(mesh.normals[0], Vec3::Z);
-    assert_eq!(mesh.normals[1], Vec3::Y);
+    assert_eq!(mesh.normals()[0], Vec3::Z);
+    assert_eq!(mesh.normals()[1], Vec3::Y);
     assert!(report.warnings[0].contains("1 `vn` normals have zero length"));
 }
 
@@ -426,7 +427,7 @@ fn check_never_panics(bytes: &[u8]) {
     let dir = tempfile::tempdir().unwrap();
     let path = write(dir.path(), "fuzz.obj", bytes);
     if let Ok((mesh, _)) = Mesh::load_obj_with(&path, &LoadOptions::default()) {
-        mesh.validate().unwrap();
+        Mesh::new(mesh.clone().into_data()).unwrap();
         assert!(mesh.triangle_count() > 0);
     }
 }
@@ -452,7 +453,9 @@ proptest! {
         write(dir.path(), "fuzz.mtl", &mtl);
         let path = write(dir.path(), "m.obj", format!("mtllib fuzz.mtl\n{TRIANGLE}usemtl m\nf 1 2 3\n"));
         match Mesh::load_obj_with(&path, &LoadOptions::default()) {
-            Ok((mesh, _)) => mesh.validate().unwrap(),
+            Ok((mesh, _)) => {
+                Mesh::new(mesh.into_data()).unwrap();
+            }
             Err(error) => prop_assert!(matches!(error, MeshError::Line { .. }), "{error}"),
         }
     }
@@ -482,7 +485,7 @@ proptest! {
         let dir = tempfile::tempdir().unwrap();
         let path = write(dir.path(), "fuzz.obj", tokens.join(" "));
         if let Ok((mesh, _)) = Mesh::load_obj_with(&path, &options) {
-            mesh.validate().unwrap();
+            Mesh::new(mesh.clone().into_data()).unwrap();
         }
     }
 }

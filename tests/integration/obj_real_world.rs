@@ -68,9 +68,9 @@ fn latin1_comments_and_names_load_with_one_warning_per_file() {
     .concat();
     let path = write(dir.path(), "cafe.obj", obj);
     let (mesh, report) = load(&path);
-    assert_eq!(mesh.materials[0].name, "caf\u{e9}");
-    assert_eq!(mesh.materials[0].diffuse, Vec3::X);
-    assert_eq!(mesh.parts[0].material, Some(0), "usemtl and newmtl decode alike, so they match");
+    assert_eq!(mesh.materials()[0].name, "caf\u{e9}");
+    assert_eq!(mesh.materials()[0].diffuse, Vec3::X);
+    assert_eq!(mesh.parts()[0].material, Some(0), "usemtl and newmtl decode alike, so they match");
     assert_eq!(report.warnings.len(), 2, "{:?}", report.warnings);
     assert!(report.warnings[0].starts_with(&format!("{}:1: ", path.display())), "{:?}", report.warnings);
     assert!(report.warnings[0].contains("Latin-1") && report.warnings[0].contains("1 other line"));
@@ -96,7 +96,7 @@ fn utf16_files_with_a_byte_order_mark_load_in_both_byte_orders() {
         ("be.obj", units.iter().flat_map(|u| u.to_be_bytes()).collect()),
     ] {
         let (mesh, report) = load(&write(dir.path(), name, bytes));
-        assert_eq!(mesh.positions, [Vec3::ZERO, Vec3::X, Vec3::Y], "{name}");
+        assert_eq!(mesh.positions(), [Vec3::ZERO, Vec3::X, Vec3::Y], "{name}");
         assert!(report.warnings.is_empty(), "{name}: {:?}", report.warnings);
     }
 }
@@ -132,7 +132,7 @@ fn texels_of(dir: &Path, mtl: &str) -> (Vec<Option<[glam::Vec4; 2]>>, Vec<String
     let obj = format!("mtllib t.mtl\n{TRIANGLE}vt 0 0\nusemtl a\nf 1/1 2/1 3/1\n");
     let (mesh, report) = load(&write(dir, "triangle.obj", obj));
     let texels = mesh
-        .materials
+        .materials()
         .iter()
         .map(|m| m.diffuse_texture.as_ref().map(|t| [t.texels[0], t.texels[1]]))
         .collect();
@@ -176,7 +176,7 @@ fn usemtl_without_a_name_uses_the_default_material_with_a_warning() {
     let obj = format!("mtllib m.mtl\n{TRIANGLE}usemtl red\nf 1 2 3\nusemtl\nf 1 3 2\n");
     let path = write(dir.path(), "m.obj", obj);
     let (mesh, report) = load(&path);
-    let materials: Vec<_> = mesh.parts.iter().map(|p| (p.triangle_count, p.material)).collect();
+    let materials: Vec<_> = mesh.parts().iter().map(|p| (p.triangle_count, p.material)).collect();
     assert_eq!(materials, [(1, Some(0)), (1, None)]);
     assert_eq!(report.warnings.len(), 1, "{:?}", report.warnings);
     assert!(report.warnings[0].starts_with(&format!("{}:7: `usemtl` without a name", path.display())));

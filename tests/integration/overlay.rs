@@ -7,7 +7,7 @@
 
 use gimbal::color::LinearRgba;
 use gimbal::light::Lighting;
-use gimbal::mesh::Mesh;
+use gimbal::mesh::{Mesh, MeshData};
 use gimbal::overlay::{
     Axes, EdgeSelection, Grid, HiddenLines, LineStyle, OverlayError, Projector, WireframeStyle, draw_arrow,
     draw_axes, draw_frame_wireframe, draw_grid, draw_polyline, draw_wireframe,
@@ -43,7 +43,13 @@ fn distance_to_segment(p: Vec2, a: Vec2, b: Vec2) -> f32 {
 }
 
 fn triangle_mesh(a: Vec3, b: Vec3, c: Vec3) -> Mesh {
-    Mesh { positions: vec![a, b, c], normals: vec![Vec3::Z; 3], indices: vec![0, 1, 2], ..Mesh::default() }
+    Mesh::new(MeshData {
+        positions: vec![a, b, c],
+        normals: vec![Vec3::Z; 3],
+        indices: vec![0, 1, 2],
+        ..MeshData::default()
+    })
+    .unwrap()
 }
 
 // ---------------------------------------------------------------- one triangle
@@ -105,7 +111,7 @@ fn a_perspective_triangle_lands_where_glam_projects_it() {
     draw_wireframe(&mut pixmap, None, &mesh, mvp, &wire).unwrap();
 
     let screen: Vec<Vec2> =
-        mesh.positions.iter().map(|&p| screen_of(mvp, p, width, height).truncate()).collect();
+        mesh.positions().iter().map(|&p| screen_of(mvp, p, width, height).truncate()).collect();
     let edges = [(screen[0], screen[1]), (screen[1], screen[2]), (screen[2], screen[0])];
     for &(a, b) in &edges {
         for k in 1..20 {
@@ -147,7 +153,13 @@ fn cube() -> Mesh {
         0, 1, 5, 0, 5, 4, // y = −1
         2, 6, 7, 2, 7, 3, // y = +1
     ];
-    Mesh { normals: positions.iter().map(|p| p.normalize()).collect(), positions, indices, ..Mesh::default() }
+    Mesh::new(MeshData {
+        normals: positions.iter().map(|p| p.normalize()).collect(),
+        positions,
+        indices,
+        ..MeshData::default()
+    })
+    .unwrap()
 }
 
 const CUBE_SIZE: u32 = 160;
@@ -161,12 +173,12 @@ fn cube_mvp() -> Mat4 {
 /// Brute-force depth oracle: the nearest NDC depth of every triangle covering each
 /// pixel centre (NDC depth is affine in screen space across a planar triangle).
 fn oracle_depth(mesh: &Mesh, mvp: Mat4, width: u32, height: u32) -> DepthBuffer {
-    let screen: Vec<Vec3> = mesh.positions.iter().map(|&p| screen_of(mvp, p, width, height)).collect();
+    let screen: Vec<Vec3> = mesh.positions().iter().map(|&p| screen_of(mvp, p, width, height)).collect();
     let mut depth = vec![f32::INFINITY; (width * height) as usize];
     for y in 0..height {
         for x in 0..width {
             let p = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
-            for t in mesh.indices.chunks_exact(3) {
+            for t in mesh.indices().chunks_exact(3) {
                 let [a, b, c] = [screen[t[0] as usize], screen[t[1] as usize], screen[t[2] as usize]];
                 let area = (b - a).truncate().perp_dot((c - a).truncate());
                 if area == 0.0 {
@@ -196,7 +208,7 @@ fn cube_edges() -> (Vec<Segment>, Vec<Segment>) {
     for a in 0..8usize {
         for b in a + 1..8 {
             if (a ^ b).count_ones() == 1 {
-                let edge = (mesh.positions[a], mesh.positions[b]);
+                let edge = (mesh.positions()[a], mesh.positions()[b]);
                 if a == 0 { hidden.push(edge) } else { visible.push(edge) }
             }
         }
@@ -338,12 +350,13 @@ fn cylinder() -> Mesh {
         // Going from angle k to k + 1 turns from +x towards +z; outward winding is b0, t0, t1 / b0, t1, b1.
         indices.extend([b0, t0, t1, b0, t1, b1]);
     }
-    Mesh {
+    Mesh::new(MeshData {
         normals: positions.iter().map(|p| Vec3::new(p.x, 0.0, p.z + 5.0)).collect(),
         positions,
         indices,
-        ..Mesh::default()
-    }
+        ..MeshData::default()
+    })
+    .unwrap()
 }
 
 #[test]

@@ -4,7 +4,7 @@
 
 use gimbal::color::{LinearRgba, linear_to_srgb8};
 use gimbal::light::{Light, Lighting};
-use gimbal::mesh::{Material, Mesh, Part};
+use gimbal::mesh::{Material, Mesh, MeshData, Part};
 use gimbal::raster::painter::render_painter;
 use gimbal::raster::{Background, Cull, DrawItem, Frame, RenderError, Settings, Shading, Ssaa, render};
 use glam::camera::rh::proj::directx::{orthographic, perspective};
@@ -16,7 +16,13 @@ const BLUE: Vec3 = Vec3::Z;
 const SIZE: u32 = 64;
 
 fn triangle(a: Vec3, b: Vec3, c: Vec3) -> Mesh {
-    Mesh { positions: vec![a, b, c], normals: vec![Vec3::Z; 3], indices: vec![0, 1, 2], ..Mesh::default() }
+    Mesh::new(MeshData {
+        positions: vec![a, b, c],
+        normals: vec![Vec3::Z; 3],
+        indices: vec![0, 1, 2],
+        ..MeshData::default()
+    })
+    .unwrap()
 }
 
 fn unlit(mesh: &Mesh, color: Vec3) -> DrawItem<'_> {
@@ -73,22 +79,23 @@ fn triangles_of_one_mesh_are_sorted_too_and_keep_their_part_materials() {
     let material = |name: &str, diffuse| Material { name: name.into(), diffuse, ..Material::default() };
     let both = |near_first: bool| {
         let (first, second) = if near_first { (&near, &far) } else { (&far, &near) };
-        let mut positions = first.positions.clone();
-        positions.extend(&second.positions);
+        let mut positions = first.positions().to_vec();
+        positions.extend(second.positions());
         let part = |index: u32, mesh: &Mesh| Part {
             name: format!("part {index}"),
             first_triangle: index,
             triangle_count: 1,
             material: Some(if std::ptr::eq(mesh, &near) { 1 } else { 0 }),
         };
-        Mesh {
+        Mesh::new(MeshData {
             normals: vec![Vec3::Z; 6],
             positions,
             indices: vec![0, 1, 2, 3, 4, 5],
             parts: vec![part(0, first), part(1, second)],
             materials: vec![material("red", RED), material("blue", BLUE)],
-            ..Mesh::default()
-        }
+            ..MeshData::default()
+        })
+        .unwrap()
     };
     let (a, b) = (both(true), both(false));
     let item = |mesh| DrawItem { mesh, model: Mat4::IDENTITY, shading: Shading::Unlit, color: None };
@@ -214,7 +221,7 @@ fn shared_edges_show_no_seam_of_background() {
     // A square of two triangles on white: filled one after the other, each with
     // anti-aliased edges, the diagonal would let a quarter of the white through.
     // The painter closes shared edges, so every pixel inside the square is the fill color.
-    let quad = Mesh {
+    let quad = Mesh::new(MeshData {
         positions: vec![
             Vec3::new(-0.8, -0.8, -3.0),
             Vec3::new(0.8, -0.8, -3.0),
@@ -225,8 +232,9 @@ fn shared_edges_show_no_seam_of_background() {
         ],
         normals: vec![Vec3::Z; 5],
         indices: vec![0, 1, 2, 4, 2, 3],
-        ..Mesh::default()
-    };
+        ..MeshData::default()
+    })
+    .unwrap();
     let mut frame = ortho_frame(vec![unlit(&quad, BLUE)]);
     frame.settings.background = Background::Color(LinearRgba::opaque(Vec3::ONE));
     let painted = render_painter(&frame).unwrap();
@@ -320,15 +328,16 @@ fn bad_frames_are_errors() {
     frame.settings.width = 100_000;
     assert!(matches!(render_painter(&frame), Err(RenderError::BadSize { width: 100_000, .. })));
 
-    let broken = Mesh { indices: vec![0, 1, 7], ..far.clone() };
-    let frame = ortho_frame(vec![unlit(&far, RED), unlit(&broken, RED)]);
-    let err = render_painter(&frame).unwrap_err();
-    assert!(matches!(&err, RenderError::InvalidMesh { item: 1, .. }), "{err:?}");
+    // A mesh the painter could not index cannot be built at all.
+    let err = Mesh::new(MeshData { indices: vec![0, 1, 7], ..far.clone().into_data() }).unwrap_err();
     assert!(err.to_string().contains("index 7"), "{err}");
+    let nan = MeshData { positions: vec![Vec3::NAN, Vec3::ONE, Vec3::ZERO], ..far.clone().into_data() };
+    assert!(Mesh::new(nan).unwrap_err().to_string().contains("position 0 is not finite"));
 
-    // Non-finite geometry is dropped, not an error and not a panic.
-    let nan = triangle(Vec3::NAN, Vec3::ONE, Vec3::ZERO);
-    let image = render_painter(&ortho_frame(vec![unlit(&nan, RED)])).unwrap();
+    // Geometry the model matrix overflows to infinity is dropped, not an error and not a panic.
+    let huge = triangle(Vec3::splat(f32::MAX), Vec3::ONE, Vec3::ZERO);
+    let item = DrawItem { model: Mat4::from_scale(Vec3::splat(2.0)), ..unlit(&huge, RED) };
+    let image = render_painter(&ortho_frame(vec![item])).unwrap();
     assert!(image.pixels().iter().all(|p| p.alpha() == 0));
 }
 

@@ -1,6 +1,7 @@
 //! Clipping: the near plane, geometry behind the camera, huge triangles, broken matrices.
 
 use crate::raster_support::*;
+use gimbal::mesh::Mesh;
 use gimbal::raster::coverage::coverage_counts;
 use gimbal::raster::{Ssaa, render};
 use glam::{Mat4, Vec2, Vec3, Vec4};
@@ -185,15 +186,16 @@ fn non_finite_matrices_and_vertices_render_nothing_without_panicking() {
 
 #[test]
 fn invalid_meshes_are_errors_not_panics() {
-    let mut bad = rect(0.0, 0.0, 1.0, 1.0, 0.0);
+    // A mesh the rasterizer could not index cannot be built: `Mesh::new` refuses it,
+    // so `render` never sees one.
+    let mut bad = rect(0.0, 0.0, 1.0, 1.0, 0.0).into_data();
     bad.indices[4] = 17;
-    let error =
-        render(&frame(&[&bad], Mat4::IDENTITY, pixel_ortho(4, 4), settings(4, 4, Ssaa::X1))).unwrap_err();
-    assert_eq!(error.to_string(), "draw item 0: invalid mesh: index 17 is out of range for 4 vertices");
-    let mut short = rect(0.0, 0.0, 1.0, 1.0, 0.0);
+    let error = Mesh::new(bad).unwrap_err();
+    assert_eq!(error.to_string(), "invalid mesh: index 17 at position 4 is not below 4");
+    let mut short = rect(0.0, 0.0, 1.0, 1.0, 0.0).into_data();
     short.normals.pop();
-    assert!(render(&frame(&[&short], Mat4::IDENTITY, pixel_ortho(4, 4), settings(4, 4, Ssaa::X1))).is_err());
-    let mut ragged = rect(0.0, 0.0, 1.0, 1.0, 0.0);
+    assert_eq!(Mesh::new(short).unwrap_err().to_string(), "invalid mesh: 3 normals for 4 positions");
+    let mut ragged = rect(0.0, 0.0, 1.0, 1.0, 0.0).into_data();
     ragged.indices.pop();
-    assert!(render(&frame(&[&ragged], Mat4::IDENTITY, pixel_ortho(4, 4), settings(4, 4, Ssaa::X1))).is_err());
+    assert_eq!(Mesh::new(ragged).unwrap_err().to_string(), "invalid mesh: 5 indices is not a multiple of 3");
 }

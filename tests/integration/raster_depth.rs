@@ -2,6 +2,7 @@
 
 use crate::raster_support::*;
 use gimbal::light::Lighting;
+use gimbal::mesh::{Mesh, MeshData};
 use gimbal::raster::{DrawItem, Frame, Shading, Ssaa, render};
 use glam::{Mat4, Vec3};
 
@@ -58,15 +59,16 @@ fn intersecting_quads_give_the_same_image_in_both_orders() {
     let (view, projection) = camera();
     // A vertical quad in z = 0 and one tilted through it: they cross along a line.
     let upright = rect(-1.0, -1.0, 1.0, 1.0, 0.0);
-    let tilted = gimbal::mesh::Mesh {
+    let tilted = Mesh::new(MeshData {
         positions: vec![
             Vec3::new(-1.1, -0.9, -0.73),
             Vec3::new(1.1, -0.9, -0.73),
             Vec3::new(1.1, 0.9, 0.61),
             Vec3::new(-1.1, 0.9, 0.61),
         ],
-        ..upright.clone()
-    };
+        ..upright.clone().into_data()
+    })
+    .unwrap();
     for ssaa in [Ssaa::X1, Ssaa::X16] {
         let a = render(&colored(&[(&upright, RED), (&tilted, BLUE)], view, projection, ssaa)).unwrap();
         let b = render(&colored(&[(&tilted, BLUE), (&upright, RED)], view, projection, ssaa)).unwrap();

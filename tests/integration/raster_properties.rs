@@ -26,7 +26,7 @@
 //!   whole pixels moves the coverage and the rendered pixels by as much.
 
 use gimbal::mesh::primitives::{icosphere, uv_sphere};
-use gimbal::mesh::{Mesh, primitives::cube};
+use gimbal::mesh::{Mesh, MeshData, primitives::cube};
 use gimbal::raster::coverage::coverage_counts;
 use gimbal::raster::painter::render_painter;
 use gimbal::raster::stats::setup_stats;
@@ -58,12 +58,13 @@ fn frame<'a>(mesh: &'a Mesh, model: Mat4, size: (u32, u32), ssaa: Ssaa, cull: Cu
 /// A mesh of independent triangles (three fresh vertices each).
 fn triangles(corners: &[[Vec2; 3]]) -> Mesh {
     let positions: Vec<Vec3> = corners.iter().flatten().map(|p| p.extend(0.0)).collect();
-    Mesh {
+    Mesh::new(MeshData {
         normals: vec![Vec3::Z; positions.len()],
         indices: (0..positions.len() as u32).collect(),
         positions,
-        ..Default::default()
-    }
+        ..MeshData::default()
+    })
+    .unwrap()
 }
 
 fn ssaa() -> impl Strategy<Value = Ssaa> {
@@ -126,12 +127,17 @@ proptest! {
     ) {
         let count = coordinates.len() / 3 * 3;
         let positions: Vec<Vec3> = coordinates[..count].iter().map(|c| Vec3::from_array(*c)).collect();
-        let mesh = Mesh {
+        let finite = positions.iter().all(|p| p.is_finite());
+        let built = Mesh::new(MeshData {
             normals: vec![Vec3::Z; positions.len()],
             indices: (0..count as u32).collect(),
             positions,
-            ..Default::default()
-        };
+            ..MeshData::default()
+        });
+        // A non-finite vertex cannot be in a mesh at all; huge finite ones times the
+        // 1e30 scale still overflow to infinite clip coordinates below.
+        prop_assert_eq!(built.is_ok(), finite);
+        let Ok(mesh) = built else { return Ok(()) };
         // X1 keeps a 4096 × 4096 frame cheap; the sample grid is tested below.
         let ssaa = if width * height > 1 << 16 { Ssaa::X1 } else { Ssaa::X4 };
         let frame = frame(&mesh, Mat4::from_scale(Vec3::splat(scale)), (width, height), ssaa, cull);

@@ -43,12 +43,12 @@ fn rgb(rendered: &gimbal::raster::Rendered, x: u32, y: u32) -> (u8, u8, u8, u8) 
 }
 
 fn matte(diffuse: Vec3) -> Mesh {
-    let mut plane = rect(-2.0, -2.0, 2.0, 2.0, 0.0);
+    let mut plane = rect(-2.0, -2.0, 2.0, 2.0, 0.0).into_data();
     plane.materials =
         vec![Material { diffuse, ambient: Vec3::ZERO, specular: Vec3::ZERO, ..Material::default() }];
     plane.parts =
         vec![Part { name: "plane".into(), first_triangle: 0, triangle_count: 2, material: Some(0) }];
-    plane
+    Mesh::new(plane).unwrap()
 }
 
 #[test]
@@ -115,7 +115,7 @@ fn head_on_light_gives_kd_in_every_lit_mode_and_angles_scale_by_cosine() {
 #[test]
 fn ambient_and_two_sided_lighting() {
     let mut plane = matte(Vec3::splat(0.5));
-    plane.materials[0].ambient = Vec3::new(1.0, 0.0, 0.0);
+    plane.materials_mut()[0].ambient = Vec3::new(1.0, 0.0, 0.0);
     let lighting = Lighting { ambient: Vec3::new(0.25, 0.0, 0.0), lights: vec![] };
     let rendered = render(&single(&plane, Shading::Phong, None, lighting.clone(), ortho())).unwrap();
     assert_eq!(rgb(&rendered, 8, 8), (linear_to_srgb8(0.25), 0, 0, 255));
@@ -133,7 +133,7 @@ fn blinn_phong_highlight_sits_where_the_half_vector_is_the_normal() {
     // A plane z = 0 seen orthographically from +z (viewer direction +z), a point light
     // at (0.5, 0, 1): the half vector equals the normal where l = v, i.e. right under
     // the light at x = 0.5 → pixel column 12 of 16 (ortho −1..1).
-    let mut plane = grid(-1.0, -1.0, 1.0, 1.0, 0.0, 8);
+    let mut plane = grid(-1.0, -1.0, 1.0, 1.0, 0.0, 8).into_data();
     plane.materials = vec![Material {
         diffuse: Vec3::ZERO,
         ambient: Vec3::ZERO,
@@ -142,6 +142,7 @@ fn blinn_phong_highlight_sits_where_the_half_vector_is_the_normal() {
         ..Material::default()
     }];
     plane.parts = vec![Part { name: "p".into(), first_triangle: 0, triangle_count: 128, material: Some(0) }];
+    let plane = Mesh::new(plane).unwrap();
     let lighting = Lighting {
         ambient: Vec3::ZERO,
         lights: vec![Light::Point { position: Vec3::new(0.5, 0.0, 1.0), color: Vec3::ONE }],
@@ -175,7 +176,7 @@ fn checkerboard_at_a_steep_angle_has_its_lines_where_the_projection_puts_them() 
     // perspective-correct UVs the cell boundary z = −1 − 2k projects to the row the
     // viewport gives for (x, 0, −1 − 2k); affine interpolation misses by many pixels.
     let (w, h) = (200u32, 200u32);
-    let mut floor = grid(-4.0, -1.0, 4.0, -17.0, 0.0, 2);
+    let mut floor = grid(-4.0, -1.0, 4.0, -17.0, 0.0, 2).into_data();
     for p in &mut floor.positions {
         *p = Vec3::new(p.x, 0.0, p.y); // the grid's y becomes the floor's z
     }
@@ -187,6 +188,7 @@ fn checkerboard_at_a_steep_angle_has_its_lines_where_the_projection_puts_them() 
     }];
     floor.parts =
         vec![Part { name: "floor".into(), first_triangle: 0, triangle_count: 8, material: Some(0) }];
+    let floor = Mesh::new(floor).unwrap();
     let view =
         glam::camera::rh::view::look_at_mat4(Vec3::new(0.0, 1.0, 0.0), Vec3::new(0.0, 0.0, -4.0), Vec3::Y);
     let projection = glam::camera::rh::proj::directx::perspective(1.0, 1.0, 0.1, 50.0);
@@ -243,7 +245,7 @@ fn flat_is_constant_gouraud_interpolates_vertex_light_and_phong_lights_each_samp
     // angle, so the centre is only as bright as their blend, darker than Phong, which
     // lights the centre head-on.
     let corners = vec![Vec3::new(-0.9, -0.9, 0.0), Vec3::new(0.9, -0.9, 0.0), Vec3::new(0.0, 0.9, 0.0)];
-    let mut tri = mesh(corners, vec![0, 1, 2], Vec3::Z);
+    let mut tri = mesh(corners, vec![0, 1, 2], Vec3::Z).into_data();
     tri.materials = vec![Material {
         diffuse: Vec3::ONE,
         ambient: Vec3::ZERO,
@@ -251,6 +253,7 @@ fn flat_is_constant_gouraud_interpolates_vertex_light_and_phong_lights_each_samp
         ..Material::default()
     }];
     tri.parts = vec![Part { name: "t".into(), first_triangle: 0, triangle_count: 1, material: Some(0) }];
+    let tri = Mesh::new(tri).unwrap();
     let centroid = Vec3::new(0.0, -0.3, 0.0);
     let lighting = Lighting {
         ambient: Vec3::ZERO,

@@ -2,14 +2,14 @@
 #![allow(dead_code)]
 
 use gimbal::light::Lighting;
-use gimbal::mesh::Mesh;
+use gimbal::mesh::{Mesh, MeshData};
 use gimbal::raster::{Background, Cull, DrawItem, Frame, Settings, Shading, Ssaa};
 use glam::{Mat4, Vec2, Vec3};
 
 /// A mesh from positions and triangle indices, all normals `normal`.
 pub fn mesh(positions: Vec<Vec3>, indices: Vec<u32>, normal: Vec3) -> Mesh {
     let normals = vec![normal; positions.len()];
-    Mesh { positions, normals, indices, ..Default::default() }
+    Mesh::new(MeshData { positions, normals, indices, ..MeshData::default() }).unwrap()
 }
 
 /// An axis-aligned rectangle `x0..x1 × y0..y1` at height z, counter-clockwise seen from +z.
@@ -44,9 +44,8 @@ pub fn grid(x0: f32, y0: f32, x1: f32, y1: f32, z: f32, n: u32) -> Mesh {
             ]);
         }
     }
-    let mut m = mesh(positions, indices, Vec3::Z);
-    m.uvs = uvs;
-    m
+    let normals = vec![Vec3::Z; positions.len()];
+    Mesh::new(MeshData { positions, normals, uvs, indices, ..MeshData::default() }).unwrap()
 }
 
 /// A UV sphere of radius `r`, `segments × rings`, outward normals, counter-clockwise from outside.
@@ -76,7 +75,7 @@ pub fn sphere(r: f32, segments: u32, rings: u32) -> Mesh {
     }
     let normals = positions.clone();
     let positions = positions.into_iter().map(|p| p * r).collect();
-    Mesh { positions, normals, indices, ..Default::default() }
+    Mesh::new(MeshData { positions, normals, indices, ..MeshData::default() }).unwrap()
 }
 
 /// Orthographic projection where world `(x, y)` is pixel `(x, height − y)`; z in −10..10 is visible.

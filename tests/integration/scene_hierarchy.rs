@@ -93,7 +93,7 @@ fn a_mesh_file_is_loaded_once_and_keeps_its_materials_unless_overridden() {
     );
     let scene = Scene::parse("planes.toml", &text).unwrap();
     assert_eq!(scene.meshes().len(), 1, "one file, one load");
-    assert!(!scene.meshes()[0].materials.is_empty(), "the MTL materials are loaded");
+    assert!(!scene.meshes()[0].materials().is_empty(), "the MTL materials are loaded");
     let frame = scene.frame(0).unwrap();
     assert_eq!(frame.items[0].color, None, "no override: the MTL colors apply");
     assert_eq!(frame.items[1].color, Some(Vec3::new(1.0, 0.0, 0.0)), "#ff0000 in linear RGB");

@@ -6,7 +6,7 @@ use std::time::Instant;
 
 use crate::vector_support::{Agreement, agreement, dump, have_pdftoppm, rasterize_pdf, rasterize_svg};
 use gimbal::light::Lighting;
-use gimbal::mesh::Mesh;
+use gimbal::mesh::{Mesh, MeshData};
 use gimbal::pipeline::Options;
 use gimbal::raster::{Background, Cull, DrawItem, Frame, Settings, Shading, Ssaa, render};
 use gimbal::scene::Scene;
@@ -312,7 +312,13 @@ shading = "flat"
 
 /// One triangle as its own mesh.
 fn triangle(corners: [Vec3; 3]) -> Mesh {
-    Mesh { positions: corners.to_vec(), normals: vec![Vec3::Z; 3], indices: vec![0, 1, 2], ..Mesh::default() }
+    Mesh::new(MeshData {
+        positions: corners.to_vec(),
+        normals: vec![Vec3::Z; 3],
+        indices: vec![0, 1, 2],
+        ..MeshData::default()
+    })
+    .unwrap()
 }
 
 /// Three long triangles along the sides of a larger one, each tilting away

@@ -36,7 +36,7 @@ const FIN_HALF_X: f32 = 0.015;
 ///
 /// ```
 /// let plane = gimbal::mesh::primitives::airplane();
-/// let names: Vec<&str> = plane.parts.iter().map(|p| p.name.as_str()).collect();
+/// let names: Vec<&str> = plane.parts().iter().map(|p| p.name.as_str()).collect();
 /// assert_eq!(names, ["fuselage", "wing_port", "wing_starboard", "stabilizer", "fin"]);
 /// assert_eq!(plane.bounds().unwrap().min.z, -1.0);
 /// ```

@@ -3,7 +3,7 @@
 use glam::{Vec2, Vec3};
 
 use crate::mesh::normals::{face_cross, unit_or_fallback};
-use crate::mesh::{Material, Mesh, Part};
+use crate::mesh::{Material, Mesh, MeshData, Part};
 
 /// Builds a [`Mesh`] piece by piece.
 #[derive(Default)]
@@ -101,7 +101,8 @@ impl Builder {
             })
             .collect();
         let all_uvs = order.iter().all(|&old| self.uvs[old].is_some());
-        Mesh {
+        // Every primitive is checked against the one validator by the tests.
+        Mesh::trusted(MeshData {
             positions: order.iter().map(|&old| self.positions[old]).collect(),
             normals: order.iter().map(|&old| self.normals[old]).collect(),
             uvs: if all_uvs {
@@ -112,8 +113,8 @@ impl Builder {
             indices,
             parts: self.parts,
             materials: self.materials,
-            ..Mesh::default()
-        }
+            ..MeshData::default()
+        })
     }
 }
 

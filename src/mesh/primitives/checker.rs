@@ -77,7 +77,7 @@ pub(super) fn checker_material() -> Material {
 ///
 /// ```
 /// let plane = gimbal::mesh::primitives::checker_plane(4).unwrap();
-/// assert_eq!(plane.uvs.iter().map(|uv| uv.x).fold(0.0, f32::max), 4.0);
+/// assert_eq!(plane.uvs().iter().map(|uv| uv.x).fold(0.0, f32::max), 4.0);
 /// assert!(gimbal::mesh::primitives::checker_plane(0).is_err());
 /// ```
 pub fn checker_plane(repeats: u32) -> Result<Mesh, PrimitiveError> {

@@ -38,7 +38,7 @@ fn cube_builder() -> Builder {
 ///
 /// ```
 /// let cube = gimbal::mesh::primitives::cube();
-/// assert_eq!((cube.positions.len(), cube.triangle_count()), (24, 12));
+/// assert_eq!((cube.positions().len(), cube.triangle_count()), (24, 12));
 /// assert_eq!(cube.bounds().unwrap().size(), glam::Vec3::splat(2.0));
 /// ```
 pub fn cube() -> Mesh {
@@ -53,8 +53,8 @@ pub fn cube() -> Mesh {
 ///
 /// ```
 /// let cube = gimbal::mesh::primitives::textured_cube();
-/// assert!(cube.materials[0].diffuse_texture.is_some());
-/// assert_eq!(cube.parts[0].material, Some(0));
+/// assert!(cube.materials()[0].diffuse_texture.is_some());
+/// assert_eq!(cube.parts()[0].material, Some(0));
 /// ```
 pub fn textured_cube() -> Mesh {
     let mut b = cube_builder();

@@ -14,7 +14,7 @@ use crate::transform::trig;
 ///
 /// ```
 /// let fan = gimbal::mesh::primitives::fan(64).unwrap();
-/// assert_eq!((fan.positions.len(), fan.triangle_count()), (65, 64));
+/// assert_eq!((fan.positions().len(), fan.triangle_count()), (65, 64));
 /// ```
 pub fn fan(n: u32) -> Result<Mesh, PrimitiveError> {
     check_count("fan", "n", n, 3..=1 << 20, "3..=1048576")?;

@@ -13,7 +13,7 @@ use crate::mesh::Mesh;
 ///
 /// ```
 /// let grid = gimbal::mesh::primitives::grid_quad(4).unwrap();
-/// assert_eq!((grid.positions.len(), grid.triangle_count()), (25, 32));
+/// assert_eq!((grid.positions().len(), grid.triangle_count()), (25, 32));
 /// ```
 pub fn grid_quad(n: u32) -> Result<Mesh, PrimitiveError> {
     check_count("grid_quad", "n", n, 1..=2048, "1..=2048")?;

@@ -57,7 +57,7 @@ const FACES: [[u32; 3]; 20] = [
 ///
 /// ```
 /// let ico = gimbal::mesh::primitives::icosphere(1).unwrap();
-/// assert_eq!((ico.positions.len(), ico.triangle_count()), (42, 80));
+/// assert_eq!((ico.positions().len(), ico.triangle_count()), (42, 80));
 /// ```
 pub fn icosphere(subdivisions: u32) -> Result<Mesh, PrimitiveError> {
     check_count("icosphere", "subdivisions", subdivisions, 0..=8, "0..=8")?;

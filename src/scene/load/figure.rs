@@ -7,7 +7,7 @@ use super::context::{Ctx, suggestion};
 use super::objects::transform;
 use super::overlays::{frame_of, positive};
 use crate::color::LinearRgba;
-use crate::mesh::Mesh;
+use crate::mesh::{InvalidMesh, Mesh, MeshData};
 use crate::overlay::{Arc, ArcHeads, Dot, HiddenLines, LinePattern, LineStyle};
 use crate::scene::error::SceneError;
 use crate::scene::figure::{
@@ -257,7 +257,12 @@ fn plane(
     ];
     let surface = FigurePlane {
         object,
-        mesh: two_sided_quad(corners, u.cross(v)),
+        // Finite center and size can still overflow to infinite corners.
+        mesh: two_sided_quad(corners, u.cross(v)).map_err(|e| {
+            let size = spec.size.as_ref().map(Spanned::span);
+            let span = size.or_else(|| spec.center.as_ref().map(Spanned::span)).unwrap_or_default();
+            ctx.error(span, format!("the plane cannot be drawn: {e}"))
+        })?,
         color: fill.rgb,
         opacity: fill.alpha,
     };
@@ -284,12 +289,17 @@ fn plane(
 
 /// The rectangle `corners` (counter-clockwise about `normal`) as two triangles facing
 /// each way, so back-face culling keeps exactly one side in view.
-fn two_sided_quad(corners: [Vec3; 4], normal: Vec3) -> Mesh {
+fn two_sided_quad(corners: [Vec3; 4], normal: Vec3) -> Result<Mesh, InvalidMesh> {
     let mut positions = corners.to_vec();
     positions.extend_from_slice(&corners);
     let mut normals = vec![normal; 4];
     normals.extend(std::iter::repeat_n(-normal, 4));
-    Mesh { positions, normals, indices: vec![0, 1, 2, 0, 2, 3, 4, 6, 5, 4, 7, 6], ..Mesh::default() }
+    Mesh::new(MeshData {
+        positions,
+        normals,
+        indices: vec![0, 1, 2, 0, 2, 3, 4, 6, 5, 4, 7, 6],
+        ..MeshData::default()
+    })
 }
 
 fn ghost(ctx: &Ctx, spec: &GhostSpec, objects: &[SceneObject], frames: u32) -> Result<Ghost, SceneError> {
