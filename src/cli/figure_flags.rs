@@ -7,7 +7,7 @@ use glam::Vec3;
 
 use gimbal::color::{LinearRgba, srgb8_to_linear};
 use gimbal::mesh::Bounds;
-use gimbal::overlay::{Axes, Grid, HiddenLines, LineStyle, MAX_GRID_CELLS};
+use gimbal::overlay::{GuideOptions, MeshGuides};
 use gimbal::raster::{Background, Frame};
 use gimbal::scene::Scene;
 use gimbal::scene::figure::{Theme, fit_camera_to_points, themed_color};
@@ -29,10 +29,6 @@ pub struct FigureArgs {
     /// A transparent background, whatever the theme or the scene says.
     #[arg(long)]
     pub transparent: bool,
-
-    /// Meshes: the --grid cell side in world units [default: a power of ten giving 2 to 20 cells across the mesh].
-    #[arg(long, value_name = "UNITS", value_parser = values::positive)]
-    pub grid_spacing: Option<f32>,
 }
 
 fn theme(text: &str) -> Result<Theme, String> {
@@ -93,96 +89,72 @@ impl FigureArgs {
     }
 }
 
-/// A mesh's `--axes` and `--grid`, sized to its placed bounds.
-pub struct MeshFigure {
-    /// The world axes, if asked.
-    pub axes: Option<Axes>,
-    /// The ground grid and its style, if asked.
-    pub grid: Option<(Grid, LineStyle)>,
+/// A mesh's guides. A scene draws its own with `[[axes]]` and `[grid]`, so
+/// `gimbal render SCENE.toml` refuses these flags ([`MeshGuideArgs::ids`]).
+#[derive(Debug, Clone, clap::Args)]
+pub struct MeshGuideArgs {
+    /// Meshes: draw the world axes (X red, Y green, Z blue) from the origin, sized to the mesh, hidden parts dashed.
+    #[arg(long)]
+    pub axes: bool,
+
+    /// Meshes: draw a ground grid under the mesh (the plane y = the mesh's lowest point).
+    #[arg(long)]
+    pub grid: bool,
+
+    /// Meshes: the --grid cell side in world units [default: a power of ten giving 2 to 20 cells across the mesh].
+    #[arg(long, value_name = "UNITS", value_parser = values::positive)]
+    pub grid_spacing: Option<f32>,
 }
 
-impl MeshFigure {
-    /// The axes (from the origin, reaching past the mesh) and the grid (under the mesh) the flags ask for.
-    pub fn new(bounds: &Bounds, axes: bool, grid: bool, flags: &FigureArgs) -> Self {
-        let scale = flags.scale();
-        let axes = axes.then(|| {
-            // Far enough out that each arrow's head clears the mesh around the origin.
-            let reach = bounds.min.abs().max(bounds.max.abs()).max_element() * 1.25;
-            let length = if reach > 0.0 && reach.is_finite() { reach } else { 1.0 };
-            let defaults = Axes::default();
-            Axes { length, width: defaults.width * scale, ..defaults }
-        });
-        let grid = grid.then(|| {
-            let (grid, mut style) = ground_grid(bounds, flags.grid_spacing);
-            style.width *= scale;
-            style.color = LinearRgba::opaque(flags.ink(style.color.rgb));
-            (grid, style)
-        });
-        Self { axes, grid }
+impl MeshGuideArgs {
+    /// The clap ids of these flags, read from the type itself.
+    pub fn ids() -> Vec<String> {
+        use clap::Args;
+        Self::augment_args(clap::Command::new("guides"))
+            .get_arguments()
+            .map(|a| a.get_id().to_string())
+            .collect()
     }
 
-    /// The corners and tips the figure draws, for framing.
-    pub fn points(&self) -> Vec<Vec3> {
-        let mut points = Vec::new();
-        if let Some(axes) = &self.axes {
-            points.push(axes.origin);
-            points.extend([Vec3::X, Vec3::Y, Vec3::Z].map(|d| axes.origin + d * axes.length));
+    /// The guides asked for, sized to a mesh whose placed bounds are `bounds`,
+    /// weighted and colored as the `figure` flags say; `None` when none is asked.
+    pub fn guides(&self, bounds: &Bounds, figure: &FigureArgs) -> Option<MeshGuides> {
+        if !(self.axes || self.grid) {
+            return None;
         }
-        if let Some((grid, _)) = &self.grid {
-            let (u, v) = (grid.step_u * grid.cells_u as f32, grid.step_v * grid.cells_v as f32);
-            points.extend([grid.corner, grid.corner + u, grid.corner + v, grid.corner + u + v]);
-        }
-        points
-    }
-
-    /// Reframes `frame`'s camera, when the flags gave none, so the mesh and the figure both fit.
-    pub fn frame(&self, view: &ViewArgs, frame: &mut Frame, mesh_bounds: &Bounds) -> anyhow::Result<()> {
-        let points = self.points();
-        if points.is_empty() || view.eye.is_some() || view.orbit.is_some() {
-            return Ok(());
-        }
-        let (min, max) =
-            points.iter().fold((mesh_bounds.min, mesh_bounds.max), |(lo, hi), &p| (lo.min(p), hi.max(p)));
-        let framing = view.camera(min, max)?;
-        // Tighter than the bounding sphere: every corner and tip inside, the view direction kept.
-        let corners: Vec<Vec3> = (0..8)
-            .map(|i| Vec3::select(glam::BVec3::new(i & 1 == 0, i & 2 == 0, i & 4 == 0), min, max))
-            .chain(points)
-            .collect();
-        let camera = fit_camera_to_points(&framing, &corners, view.aspect()).unwrap_or(framing);
-        frame.view = camera.view().context("the camera")?;
-        frame.projection = camera.projection_matrix(view.aspect()).context("the projection")?;
-        Ok(())
+        let grey = GuideOptions::default().grid_color.rgb;
+        let options = GuideOptions {
+            axes: self.axes,
+            grid: self.grid,
+            grid_spacing: self.grid_spacing,
+            scale: figure.scale(),
+            grid_color: LinearRgba::opaque(figure.ink(grey)),
+        };
+        Some(MeshGuides::new(bounds, &options))
     }
 }
 
-/// A grid on the plane of the mesh's lowest point, `spacing` apart (by default a
-/// power of ten giving 2 to 20 cells across the mesh's largest side), in the
-/// scene `[grid]`'s default grey `#b4b4b4`.
-fn ground_grid(bounds: &Bounds, spacing: Option<f32>) -> (Grid, LineStyle) {
-    let side = bounds.largest_side();
-    let spacing = spacing.unwrap_or_else(|| {
-        let mut spacing = 1.0_f32;
-        // Bounded loops: a finite positive side reaches the range within ~80 steps each way.
-        while side.is_finite() && side > 0.0 && side / spacing >= 20.0 && spacing < 1e30 {
-            spacing *= 10.0;
-        }
-        while side.is_finite() && side > 0.0 && side / spacing < 2.0 && spacing > 1e-30 {
-            spacing /= 10.0;
-        }
-        spacing
-    });
-    let reach = Vec3::new(bounds.min.x, 0.0, bounds.min.z)
-        .abs()
-        .max(Vec3::new(bounds.max.x, 0.0, bounds.max.z).abs());
-    let half_cells =
-        ((reach.max_element() / spacing).ceil() as u32).saturating_add(1).min(MAX_GRID_CELLS / 2);
-    let mut grid = Grid::ground(half_cells, spacing);
-    grid.corner.y = bounds.min.y;
-    let style = LineStyle {
-        color: LinearRgba::opaque(Vec3::splat(srgb8_to_linear(gimbal::overlay::GRID_GREY))),
-        width: 1.0,
-        hidden: HiddenLines::Removed,
-    };
-    (grid, style)
+/// Reframes `frame`'s camera, when the flags gave none, so the mesh and its guides both fit.
+pub fn frame_guides(
+    guides: &MeshGuides,
+    view: &ViewArgs,
+    frame: &mut Frame,
+    mesh_bounds: &Bounds,
+) -> anyhow::Result<()> {
+    let points = guides.points();
+    if points.is_empty() || view.look.eye.is_some() || view.look.orbit.is_some() {
+        return Ok(());
+    }
+    let (min, max) =
+        points.iter().fold((mesh_bounds.min, mesh_bounds.max), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+    let framing = view.camera(min, max)?;
+    // Tighter than the bounding sphere: every corner and tip inside, the view direction kept.
+    let corners: Vec<Vec3> = (0..8)
+        .map(|i| Vec3::select(glam::BVec3::new(i & 1 == 0, i & 2 == 0, i & 4 == 0), min, max))
+        .chain(points)
+        .collect();
+    let camera = fit_camera_to_points(&framing, &corners, view.aspect()).unwrap_or(framing);
+    frame.view = camera.view().context("the camera")?;
+    frame.projection = camera.projection_matrix(view.aspect()).context("the projection")?;
+    Ok(())
 }

@@ -9,17 +9,14 @@ use clap::parser::ValueSource;
 
 use gimbal::color::LinearRgba;
 use gimbal::mesh::{LoadOptions, Mesh};
-use gimbal::overlay::{
-    EdgeSelection, HiddenLines, LineStyle, Projector, WireframeStyle, draw_axes, draw_grid,
-};
+use gimbal::overlay::{EdgeSelection, HiddenLines, LineStyle, MeshGuides, WireframeStyle};
 use gimbal::pipeline::{self, Options, Raster, Surfaces, Wireframe};
 use gimbal::raster::Frame;
-use gimbal::raster::Rendered;
 use gimbal::scene::{Scene, parse_range};
 
-use super::figure_flags::{FigureArgs, MeshFigure};
+use super::figure_flags::{FigureArgs, MeshGuideArgs, frame_guides};
 use super::render_outputs::{self, Outputs};
-use super::view::ViewArgs;
+use super::view::{MeshLookArgs, ViewArgs};
 
 /// Arguments of `gimbal render`.
 #[derive(Debug, clap::Args)]
@@ -61,13 +58,8 @@ pub struct RenderArgs {
     #[arg(long, value_name = "ALGORITHM", default_value = "zbuffer")]
     pub raster: Raster,
 
-    /// Meshes: draw the world axes (X red, Y green, Z blue) from the origin, sized to the mesh, hidden parts dashed.
-    #[arg(long)]
-    pub axes: bool,
-
-    /// Meshes: draw a ground grid under the mesh (the plane y = the mesh's lowest point).
-    #[arg(long)]
-    pub grid: bool,
+    #[command(flatten)]
+    pub guides: MeshGuideArgs,
 
     /// Also write the depth buffer as a 16-bit grayscale PNG (near is white).
     #[arg(long, value_name = "DEPTH.png")]
@@ -100,35 +92,20 @@ pub struct RenderArgs {
     pub figure: FigureArgs,
 }
 
-/// Flags that describe a mesh's camera and look; a scene file says these itself.
-/// (`--fit` on a scene frames its objects and overlays instead: see `render_scene`.)
-const MESH_ONLY_FLAGS: &[&str] = &[
-    "eye",
-    "target",
-    "up",
-    "orbit",
-    "fov",
-    "ortho",
-    "near",
-    "far",
-    "shading",
-    "color",
-    "light",
-    "grid_spacing",
-];
-
 /// Renders a mesh or a scene; `matches` tells which flags the user typed.
 pub fn run(args: RenderArgs, matches: &clap::ArgMatches) -> anyhow::Result<ExitCode> {
     let given = |id: &str| matches!(matches.value_source(id), Some(ValueSource::CommandLine));
     let is_scene = args.input.extension().is_some_and(|e| e.eq_ignore_ascii_case("toml"));
     if is_scene {
-        if let Some(flag) = ["axes", "grid"].iter().find(|id| given(id)) {
+        if let Some(id) = MeshGuideArgs::ids().iter().find(|id| given(id)) {
+            let flag = id.replace('_', "-");
             bail!(
                 "--{flag} applies to a mesh; in a scene such as {} add a `[[axes]]` or `[grid]` table",
                 args.input.display()
             );
         }
-        if let Some(flag) = MESH_ONLY_FLAGS.iter().find(|id| given(id)) {
+        if let Some(id) = MeshLookArgs::ids().iter().find(|id| given(id)) {
+            let flag = id.replace('_', "-");
             bail!(
                 "--{flag} applies to a mesh; {} is a scene, whose camera, lights and materials are in the file",
                 args.input.display()
@@ -181,15 +158,15 @@ fn render_mesh(args: &RenderArgs) -> anyhow::Result<ExitCode> {
     let mut outputs = Outputs::open(args, &render_outputs::plan(args, &report.files))?;
     let mut frame = args.view.frame(&mesh).with_context(|| args.input.display().to_string())?;
     let figure = mesh_figure(args, &frame);
-    if let (Some(figure), Some(bounds)) = (&figure, placed_bounds(&frame)) {
-        figure.frame(&args.view, &mut frame, &bounds)?;
+    if let (Some(guides), Some(bounds)) = (&figure, placed_bounds(&frame)) {
+        frame_guides(guides, &args.view, &mut frame, &bounds)?;
     }
     args.figure.apply_to_frame(&mut frame)?;
     warn_if_camera_inside(&mesh, &frame);
     let options = overlay_options(args, vec![0]);
     let mut rendered = args.view.thread_pool()?.install(|| pipeline::render_frame(&frame, &options))?;
-    if let Some(figure) = &figure {
-        draw_mesh_figure(figure, &frame, &mut rendered)?;
+    if let Some(guides) = &figure {
+        guides.draw(&mut rendered.color, &rendered.depth, frame.projection * frame.view)?;
     }
     outputs.write_still(&rendered)?;
     outputs.commit()?;
@@ -203,24 +180,8 @@ pub(super) fn placed_bounds(frame: &Frame) -> Option<gimbal::mesh::Bounds> {
 }
 
 /// `--axes` and `--grid`, sized to the placed mesh; `None` when neither is asked.
-pub(super) fn mesh_figure(args: &RenderArgs, frame: &Frame) -> Option<MeshFigure> {
-    if !(args.axes || args.grid) {
-        return None;
-    }
-    Some(MeshFigure::new(&placed_bounds(frame)?, args.axes, args.grid, &args.figure))
-}
-
-/// Draws `--grid` and then `--axes` over the rendered mesh, hidden parts as their styles say.
-fn draw_mesh_figure(figure: &MeshFigure, frame: &Frame, rendered: &mut Rendered) -> anyhow::Result<()> {
-    let projector = Projector::for_pixmap(frame.projection * frame.view, &rendered.color)?;
-    let Rendered { color, depth } = rendered;
-    if let Some((grid, style)) = &figure.grid {
-        draw_grid(color, Some(depth), &projector, grid, style)?;
-    }
-    if let Some(axes) = &figure.axes {
-        draw_axes(color, Some(depth), &projector, axes)?;
-    }
-    Ok(())
+pub(super) fn mesh_figure(args: &RenderArgs, frame: &Frame) -> Option<MeshGuides> {
+    args.guides.guides(&placed_bounds(frame)?, &args.figure)
 }
 
 /// Near-plane clipping makes a camera inside the mesh render correctly, but the

@@ -13,8 +13,8 @@ use gimbal::scene::overlays::OverlayShape;
 use gimbal::scene::parse_range;
 use gimbal::vector::{self, Drawing, Figure};
 
-use super::figure_flags::MeshFigure;
 use super::render::{RenderArgs, load_scene, mesh_figure, overlay_options, placed_bounds};
+use gimbal::overlay::MeshGuides;
 
 /// What `-o` writes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -94,12 +94,12 @@ pub fn render_mesh(args: &RenderArgs, format: OutputFormat) -> anyhow::Result<Ex
     let mut frame = args.view.frame(&mesh).with_context(|| args.input.display().to_string())?;
     let figure = mesh_figure(args, &frame);
     if let (Some(figure), Some(bounds)) = (&figure, placed_bounds(&frame)) {
-        figure.frame(&args.view, &mut frame, &bounds)?;
+        super::figure_flags::frame_guides(figure, &args.view, &mut frame, &bounds)?;
     }
     args.figure.apply_to_frame(&mut frame)?;
     let options = overlay_options(args, vec![0]);
     let mut overlays = Vec::new();
-    if let Some(MeshFigure { axes, grid }) = figure {
+    if let Some(MeshGuides { axes, grid }) = figure {
         if let Some((grid, style)) = grid {
             overlays.push((Mat4::IDENTITY, OverlayShape::Grid { grid, style }));
         }

@@ -11,13 +11,11 @@ use gimbal::transform::trig;
 
 use super::values;
 
-/// How a mesh is looked at and shaded.
+/// How a mesh is looked at and lit. A scene file says all of this itself, so
+/// `gimbal render SCENE.toml` refuses every one of these flags
+/// ([`MeshLookArgs::ids`]).
 #[derive(Debug, Clone, clap::Args)]
-pub struct ViewArgs {
-    /// Image size in pixels.
-    #[arg(long, value_name = "WxH", default_value = "960x720", value_parser = values::size)]
-    pub size: (u32, u32),
-
+pub struct MeshLookArgs {
     /// Camera position (world units). Without it the camera frames the mesh.
     #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true, value_parser = values::vec3)]
     pub eye: Option<Vec3>,
@@ -50,11 +48,6 @@ pub struct ViewArgs {
     #[arg(long, value_name = "F", value_parser = values::positive)]
     pub far: Option<f32>,
 
-    /// Meshes: scale and move the mesh into the unit box centred at the origin first.
-    /// Scenes: move the camera so every object and overlay fits (as `[camera] fit = true`).
-    #[arg(long)]
-    pub fit: bool,
-
     /// Surface shading: unlit, flat, gouraud, phong or normals.
     #[arg(long, value_name = "MODE", default_value = "phong")]
     pub shading: Shading,
@@ -66,6 +59,34 @@ pub struct ViewArgs {
     /// Direction TOWARDS a directional key light, replacing the default lights.
     #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true, value_parser = values::direction)]
     pub light: Option<Vec3>,
+}
+
+impl MeshLookArgs {
+    /// The clap ids of these flags, read from the type itself so the refusal
+    /// cannot drift from the fields.
+    pub fn ids() -> Vec<String> {
+        use clap::Args;
+        Self::augment_args(clap::Command::new("look"))
+            .get_arguments()
+            .map(|a| a.get_id().to_string())
+            .collect()
+    }
+}
+
+/// How a mesh is looked at and shaded.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ViewArgs {
+    /// Image size in pixels.
+    #[arg(long, value_name = "WxH", default_value = "960x720", value_parser = values::size)]
+    pub size: (u32, u32),
+
+    #[command(flatten)]
+    pub look: MeshLookArgs,
+
+    /// Meshes: scale and move the mesh into the unit box centred at the origin first.
+    /// Scenes: move the camera so every object and overlay fits (as `[camera] fit = true`).
+    #[arg(long)]
+    pub fit: bool,
 
     /// Background: `transparent` or a color.
     #[arg(long, value_name = "transparent|#RRGGBB", default_value = "transparent", value_parser = values::background)]
@@ -93,29 +114,34 @@ impl ViewArgs {
     /// The camera these flags describe, framing `min..max` (world space) when none is given.
     pub fn camera(&self, min: Vec3, max: Vec3) -> anyhow::Result<Camera> {
         let aspect = self.aspect();
-        let fovy = trig::radians(self.fov);
+        let fovy = trig::radians(self.look.fov);
         if fovy >= std::f32::consts::PI {
-            bail!("--fov must be below 180 degrees, got {}", self.fov);
+            bail!("--fov must be below 180 degrees, got {}", self.look.fov);
         }
         let centre = (min + max) * 0.5;
-        let mut camera = if let Some(eye) = self.eye {
+        let mut camera = if let Some(eye) = self.look.eye {
             let perspective = Projection::Perspective { fovy, near: 0.1, far: 100.0 };
-            Camera { eye, target: self.target.unwrap_or(Vec3::ZERO), up: self.up, projection: perspective }
-        } else if let Some(orbit) = self.orbit {
+            Camera {
+                eye,
+                target: self.look.target.unwrap_or(Vec3::ZERO),
+                up: self.look.up,
+                projection: perspective,
+            }
+        } else if let Some(orbit) = self.look.orbit {
             let perspective = Projection::Perspective { fovy, near: 0.1, far: 100.0 };
-            let target = self.target.unwrap_or(centre);
+            let target = self.look.target.unwrap_or(centre);
             let (azimuth, elevation) = (trig::radians(orbit.x), trig::radians(orbit.y));
             let mut camera =
                 Camera::orbit(target, azimuth, elevation, orbit.z, perspective).context("--orbit")?;
-            camera.up = self.up;
+            camera.up = self.look.up;
             camera
         } else {
             let mut camera = Camera::framing(min, max, fovy, aspect).context("framing the mesh")?;
-            if let Some(target) = self.target {
+            if let Some(target) = self.look.target {
                 camera.eye += target - camera.target;
                 camera.target = target;
             }
-            camera.up = self.up;
+            camera.up = self.look.up;
             camera
         };
         let (default_near, default_far) = match camera.projection {
@@ -123,9 +149,9 @@ impl ViewArgs {
                 (near, far)
             }
         };
-        let near = self.near.unwrap_or(default_near);
-        let far = self.far.unwrap_or(default_far);
-        camera.projection = match self.ortho {
+        let near = self.look.near.unwrap_or(default_near);
+        let far = self.look.far.unwrap_or(default_far);
+        camera.projection = match self.look.ortho {
             Some(height) => Projection::Orthographic { height, near, far },
             None => Projection::Perspective { fovy, near, far },
         };
@@ -139,7 +165,7 @@ impl ViewArgs {
 
     /// The default lights, or one key light from `--light` with a little ambient.
     pub fn lighting(&self) -> Lighting {
-        match self.light {
+        match self.look.light {
             None => Lighting::default(),
             Some(towards) => Lighting {
                 ambient: Vec3::splat(0.12),
@@ -169,7 +195,8 @@ impl ViewArgs {
             self.camera(bounds.min, bounds.max).map_err(|error| too_large_to_frame(error, &bounds))?;
         let view = camera.view().context("the camera")?;
         let projection = camera.projection_matrix(self.aspect()).context("the projection")?;
-        let item = DrawItem { mesh, model, shading: self.shading, color: self.color.map(|c| c.rgb) };
+        let item =
+            DrawItem { mesh, model, shading: self.look.shading, color: self.look.color.map(|c| c.rgb) };
         Ok(Frame {
             items: vec![item],
             view,

@@ -36,6 +36,7 @@ mod arc;
 mod clip;
 pub(crate) mod edges;
 mod error;
+mod guides;
 pub(crate) mod line_batch;
 mod occlusion;
 mod pattern;
@@ -47,6 +48,7 @@ mod wireframe;
 
 pub use arc::{Arc, ArcHeads, draw_arc};
 pub use error::OverlayError;
+pub use guides::{GuideOptions, MeshGuides, ground_grid};
 pub(crate) use occlusion::Occlusion;
 pub use occlusion::{DEPTH_BIAS, DEPTH_SLOPE_FACTOR};
 pub use pattern::LinePattern;

@@ -202,6 +202,33 @@ fn scenes_refuse_mesh_flags_and_meshes_refuse_animation_flags() {
 }
 
 #[test]
+fn a_scene_refuses_every_mesh_camera_look_and_guide_flag_by_its_spelling() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = out(&dir, "x.png");
+    let scene = asset("assets/scenes/demo.toml");
+    let look = ["--eye=1,2,3", "--target=0,0,0", "--up=0,0,1", "--orbit=10,20,3", "--fov=30", "--ortho=2"];
+    let lit = ["--near=0.5", "--far=50", "--shading=flat", "--color=#ff0000", "--light=0,1,0"];
+    for flag in look.iter().chain(&lit) {
+        let run = gimbal(&["render", &scene, "-o", path.to_str().unwrap(), flag]);
+        let name = flag.split('=').next().unwrap();
+        assert_eq!(run.status.code(), Some(1), "{flag}");
+        assert!(stderr(&run).contains(&format!("{name} applies to a mesh;")), "{flag}: {}", stderr(&run));
+        assert!(stderr(&run).contains("camera, lights and materials are in the file"), "{flag}");
+    }
+    for flag in ["--axes", "--grid", "--grid-spacing=0.5"] {
+        let run = gimbal(&["render", &scene, "-o", path.to_str().unwrap(), flag]);
+        let name = flag.split('=').next().unwrap();
+        assert!(
+            stderr(&run).contains(&format!("{name} applies to a mesh; in a scene")),
+            "{flag}: {}",
+            stderr(&run)
+        );
+        assert!(stderr(&run).contains("`[[axes]]` or `[grid]`"), "{flag}");
+    }
+    assert!(!path.exists());
+}
+
+#[test]
 fn bad_input_is_a_clear_error_and_never_destroys_an_existing_output() {
     let dir = tempfile::tempdir().unwrap();
     let path = out(&dir, "keep.png");
