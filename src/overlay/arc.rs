@@ -203,7 +203,7 @@ pub fn draw_arc(
 }
 
 /// The projected length of a 3D polyline in pixels (its visible pieces).
-fn screen_length(projector: &Projector, points: &[Vec3]) -> f32 {
+pub(crate) fn screen_length(projector: &Projector, points: &[Vec3]) -> f32 {
     points
         .windows(2)
         .filter_map(|pair| projector.project_segment(pair[0], pair[1]))
@@ -214,7 +214,11 @@ fn screen_length(projector: &Projector, points: &[Vec3]) -> f32 {
 /// Cuts the polyline's end back to where it is `length` pixels (straight line)
 /// from its projected last point; returns that tip and the cut point on screen.
 /// Nothing is cut, and no head is made, when the tip is not on screen.
-fn trim_for_head(projector: &Projector, points: &mut Vec<Vec3>, length: f32) -> Option<(Vec3, Vec3)> {
+pub(crate) fn trim_for_head(
+    projector: &Projector,
+    points: &mut Vec<Vec3>,
+    length: f32,
+) -> Option<(Vec3, Vec3)> {
     let tip = projector.project_point(*points.last()?)?;
     let distance = |p: Vec3| projector.project_point(p).map(|s| (s - tip).truncate().length());
     for i in (0..points.len() - 1).rev() {

@@ -38,14 +38,15 @@ pub(crate) mod edges;
 mod error;
 pub(crate) mod line_batch;
 mod occlusion;
-mod pattern;
-mod point;
+pub(crate) mod pattern;
+pub(crate) mod point;
 pub(crate) mod primitives;
 mod projector;
 mod style;
 mod wireframe;
 
 pub use arc::{Arc, ArcHeads, draw_arc};
+pub(crate) use arc::{screen_length as arc_screen_length, trim_for_head};
 pub use error::OverlayError;
 pub(crate) use occlusion::Occlusion;
 pub use occlusion::{DEPTH_BIAS, DEPTH_SLOPE_FACTOR};

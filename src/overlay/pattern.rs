@@ -20,11 +20,11 @@ pub enum LinePattern {
 }
 
 /// Dash length of [`LinePattern::Dashed`], in line widths.
-const DASH_ON_WIDTHS: f32 = 4.0;
+pub(crate) const DASH_ON_WIDTHS: f32 = 4.0;
 /// Gap of [`LinePattern::Dashed`], in line widths.
-const DASH_OFF_WIDTHS: f32 = 3.0;
+pub(crate) const DASH_OFF_WIDTHS: f32 = 3.0;
 /// Dot period of [`LinePattern::Dotted`], in line widths.
-const DOT_PERIOD_WIDTHS: f32 = 2.5;
+pub(crate) const DOT_PERIOD_WIDTHS: f32 = 2.5;
 
 impl LinePattern {
     /// The tiny-skia dash array and cap for a line `width` pixels wide; `None` for solid.

@@ -11,7 +11,7 @@ use super::style::{HiddenLines, LineStyle};
 use crate::raster::DepthBuffer;
 
 /// Outline width of a hidden dot drawn as a ring, as a share of its diameter.
-const RING_SHARE: f32 = 0.2;
+pub(crate) const RING_SHARE: f32 = 0.2;
 
 /// A dot: where, how big, and what happens when a surface covers it.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -144,7 +144,7 @@ pub fn draw_arrow_with(
 }
 
 /// The arrowhead's length in pixels for a line `width` wide on a shaft `shaft` pixels long.
-pub(super) fn head_length(width: f32, shaft: f32) -> f32 {
+pub(crate) fn head_length(width: f32, shaft: f32) -> f32 {
     (HEAD_LENGTH_WIDTHS * width).max(HEAD_LENGTH_MIN).min(HEAD_LENGTH_MAX_SHARE * shaft)
 }
 

@@ -79,7 +79,7 @@ pub fn composite_translucent(
 }
 
 /// Layer indices sorted far to near (view-space z ascending: −z is forward), ties by index.
-fn back_to_front(frame: &Frame, layers: &[TranslucentItem]) -> Vec<usize> {
+pub(crate) fn back_to_front(frame: &Frame, layers: &[TranslucentItem]) -> Vec<usize> {
     let depth = |layer: &TranslucentItem| {
         let centre = layer.item.mesh.bounds().map_or(glam::Vec3::ZERO, |b| (b.min + b.max) * 0.5);
         (frame.view * layer.item.model).transform_point3(centre).z

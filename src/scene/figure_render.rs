@@ -30,21 +30,7 @@ pub(super) fn surfaces(
         PipelineError::Render(source) => SceneError::Render { frame: index, source },
         PipelineError::Overlay(source) => SceneError::Overlay { frame: index, source },
     };
-    let drawn = scene.objects.iter().filter(|o| o.mesh.is_some());
-    let (mut opaque, mut layers) = (Vec::new(), Vec::new());
-    for (object, item) in drawn.zip(&frame.items) {
-        if object.opacity < 1.0 {
-            layers.push(TranslucentItem { item: item.clone(), opacity: object.opacity });
-        } else {
-            opaque.push(item.clone());
-        }
-    }
-    layers.extend(plane_layers(scene, world));
-    for ghost in &scene.figure.ghosts {
-        if let Some(layer) = ghost_layer(scene, ghost, world)? {
-            layers.push(layer);
-        }
-    }
+    let (opaque, layers) = split_layers(scene, frame, world)?;
     if layers.is_empty() {
         return pipeline::render_frame(frame, options).map_err(pipeline_error);
     }
@@ -66,6 +52,31 @@ pub(super) fn surfaces(
     Ok(rendered)
 }
 
+/// The frame's items split into the opaque ones and the translucent layers:
+/// objects with an opacity, `[[plane]]`s, then translucent ghosts.
+pub(crate) fn split_layers<'a>(
+    scene: &'a Scene,
+    frame: &Frame<'a>,
+    world: &[Mat4],
+) -> Result<(Vec<DrawItem<'a>>, Vec<TranslucentItem<'a>>), SceneError> {
+    let drawn = scene.objects.iter().filter(|o| o.mesh.is_some());
+    let (mut opaque, mut layers) = (Vec::new(), Vec::new());
+    for (object, item) in drawn.zip(&frame.items) {
+        if object.opacity < 1.0 {
+            layers.push(TranslucentItem { item: item.clone(), opacity: object.opacity });
+        } else {
+            opaque.push(item.clone());
+        }
+    }
+    layers.extend(plane_layers(scene, world));
+    for ghost in &scene.figure.ghosts {
+        if let Some(layer) = ghost_layer(scene, ghost, world)? {
+            layers.push(layer);
+        }
+    }
+    Ok((opaque, layers))
+}
+
 /// Every `[[plane]]` as an unlit translucent item in its frame.
 fn plane_layers<'a>(scene: &'a Scene, world: &[Mat4]) -> impl Iterator<Item = TranslucentItem<'a>> {
     scene.figure.planes.iter().map(move |plane| {
@@ -76,7 +87,7 @@ fn plane_layers<'a>(scene: &'a Scene, world: &[Mat4]) -> impl Iterator<Item = Tr
 }
 
 /// Where `ghost` is in the world at this frame.
-fn ghost_model(scene: &Scene, ghost: &Ghost, world: &[Mat4]) -> Result<Mat4, SceneError> {
+pub(crate) fn ghost_model(scene: &Scene, ghost: &Ghost, world: &[Mat4]) -> Result<Mat4, SceneError> {
     match ghost.pose {
         GhostPose::Local(local) => {
             let parent = scene.objects.get(ghost.object).and_then(|o| o.parent);

@@ -46,7 +46,7 @@ pub(crate) fn styled(style: &LineStyle, scale: f32, theme: Theme) -> LineStyle {
 }
 
 /// The scene's overlays as this figure draws them.
-pub(super) fn styled_overlays(overlays: &[SceneOverlay], scale: f32, theme: Theme) -> Vec<SceneOverlay> {
+pub(crate) fn styled_overlays(overlays: &[SceneOverlay], scale: f32, theme: Theme) -> Vec<SceneOverlay> {
     overlays
         .iter()
         .map(|overlay| {
@@ -70,7 +70,7 @@ pub(super) fn styled_overlays(overlays: &[SceneOverlay], scale: f32, theme: Them
 }
 
 /// The figure's own lines as this figure draws them.
-pub(super) fn styled_figure_overlays(
+pub(crate) fn styled_figure_overlays(
     overlays: &[FigureOverlay],
     scale: f32,
     theme: Theme,

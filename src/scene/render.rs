@@ -59,7 +59,7 @@ pub(super) fn render_frame(scene: &Scene, index: u32, options: &Options) -> Resu
 /// transparent background, which goes onto a dark slide), else black or white
 /// against the background the frame was drawn on (not the file's, which the
 /// theme may have replaced).
-pub(super) fn text_ink(scene: &Scene) -> crate::color::LinearRgba {
+pub(crate) fn text_ink(scene: &Scene) -> crate::color::LinearRgba {
     if scene.figure.theme == super::figure::Theme::Dark {
         let black = crate::color::LinearRgba::opaque(glam::Vec3::ZERO);
         return super::figure_style::themed(black, super::figure::Theme::Dark);
@@ -69,7 +69,7 @@ pub(super) fn text_ink(scene: &Scene) -> crate::color::LinearRgba {
 
 /// The colour of a label's halo (`halo = true`): the background the frame was
 /// drawn on, and the dark theme's grey on a transparent dark-theme figure.
-pub(super) fn text_halo(scene: &Scene) -> crate::color::LinearRgba {
+pub(crate) fn text_halo(scene: &Scene) -> crate::color::LinearRgba {
     let background = super::figure_style::output_settings(scene).background;
     if scene.figure.theme == super::figure::Theme::Dark
         && background == crate::raster::Background::Transparent

@@ -7,7 +7,7 @@
 //! as the overlay lines are) is removed, dimmed or shown as its `hidden` says.
 //! A label that would cross the image border is moved inside, with a warning.
 
-use glam::{Mat4, Vec2, Vec3};
+use glam::{Mat4, UVec2, Vec2, Vec3};
 use tiny_skia::{Paint, Pixmap, Rect, Transform};
 
 use crate::color::LinearRgba;
@@ -226,9 +226,83 @@ pub fn default_text_color(background: Background) -> LinearRgba {
     LinearRgba::opaque(if dark { Vec3::ONE } else { Vec3::ZERO })
 }
 
+/// What text is drawn on: a pixmap, or a vector figure that keeps the glyphs
+/// as outlines. Placement is the same for both; only the drawing differs.
+pub(crate) trait TextCanvas {
+    /// Width and height in pixels.
+    fn size(&self) -> (u32, u32);
+    /// Whether a surface covers the projected point `(x, y, ndc_depth)`.
+    fn covers(&self, point: Vec3, target: &TextTarget) -> bool;
+    /// A halo for the next [`TextCanvas::text`] (see [`draw_halo`]).
+    fn halo(
+        &mut self,
+        set: &TextLayout,
+        origin: Vec2,
+        color: LinearRgba,
+        radius: f32,
+    ) -> Result<(), TextError>;
+    /// The set `source` with its baseline at `origin` (see [`draw_layout`]).
+    fn text(
+        &mut self,
+        set: &TextLayout,
+        origin: Vec2,
+        color: LinearRgba,
+        opacity: f32,
+        source: &str,
+    ) -> Result<(), TextError>;
+    /// A legend's filled square.
+    fn swatch(&mut self, top_left: Vec2, side: f32, color: LinearRgba);
+}
+
+impl TextCanvas for Pixmap {
+    fn size(&self) -> (u32, u32) {
+        (self.width(), self.height())
+    }
+
+    fn covers(&self, point: Vec3, target: &TextTarget) -> bool {
+        target.depth.is_some_and(|d| !Occlusion::new(d).is_visible(point.x, point.y, point.z))
+    }
+
+    fn halo(
+        &mut self,
+        set: &TextLayout,
+        origin: Vec2,
+        color: LinearRgba,
+        radius: f32,
+    ) -> Result<(), TextError> {
+        draw_halo(self, set, origin, color, radius)
+    }
+
+    fn text(
+        &mut self,
+        set: &TextLayout,
+        origin: Vec2,
+        color: LinearRgba,
+        opacity: f32,
+        _source: &str,
+    ) -> Result<(), TextError> {
+        draw_layout(self, set, origin, color, opacity)
+    }
+
+    fn swatch(&mut self, top_left: Vec2, side: f32, color: LinearRgba) {
+        fill_swatch(self, top_left, side, color);
+    }
+}
+
 /// Draws every label, caption, the legend and frame `target.frame`'s step caption.
 pub fn draw_texts(
     pixmap: &mut Pixmap,
+    texts: &SceneTexts,
+    world: &[Mat4],
+    view_projection: Mat4,
+    target: &TextTarget,
+) -> Result<(), TextError> {
+    draw_texts_on(pixmap, texts, world, view_projection, target)
+}
+
+/// [`draw_texts`] on any [`TextCanvas`].
+pub(crate) fn draw_texts_on(
+    pixmap: &mut impl TextCanvas,
     texts: &SceneTexts,
     world: &[Mat4],
     view_projection: Mat4,
@@ -245,7 +319,7 @@ pub fn draw_texts(
         draw_legend(pixmap, legend, target)?;
     }
     if let Some(step) = texts.step_at(target.frame) {
-        draw_step_caption(pixmap, &step.text, target)?;
+        draw_caption(pixmap, &step.text, ImagePosition::Bottom, target)?;
     }
     Ok(())
 }
@@ -256,15 +330,16 @@ fn set(text: &SceneText, target: &TextTarget) -> Result<TextLayout, TextError> {
 
 /// One label: projected, depth-tested at its point, placed on its side, kept inside the image.
 fn draw_label(
-    pixmap: &mut Pixmap,
+    pixmap: &mut impl TextCanvas,
     label: &SceneLabel,
     to_clip: Mat4,
     target: &TextTarget,
 ) -> Result<(), TextError> {
-    let Ok(projector) = Projector::for_pixmap(to_clip, pixmap) else { return Ok(()) };
+    let (width, height) = pixmap.size();
+    let Ok(projector) = Projector::new(to_clip, width, height) else { return Ok(()) };
     // Behind the camera or beyond the far plane: nothing to label.
     let Some(point) = projector.project_point(label.at) else { return Ok(()) };
-    let covered = target.depth.is_some_and(|d| !Occlusion::new(d).is_visible(point.x, point.y, point.z));
+    let covered = pixmap.covers(point, target);
     let opacity = match (covered, label.hidden) {
         (true, LabelHidden::Removed) => return Ok(()),
         (true, LabelHidden::Dimmed) => DIMMED_OPACITY,
@@ -283,9 +358,9 @@ fn draw_label(
     let origin = inside(pixmap, &set, origin, &label.text.source, target);
     if label.halo {
         // At least a pixel, or a small image would get no rim at all.
-        draw_halo(pixmap, &set, origin, target.halo_color, (HALO_RADIUS * target.scale).max(1.0))?;
+        pixmap.halo(&set, origin, target.halo_color, (HALO_RADIUS * target.scale).max(1.0))?;
     }
-    draw_layout(pixmap, &set, origin, color(&label.text, target), opacity)
+    pixmap.text(&set, origin, color(&label.text, target), opacity, &label.text.source)
 }
 
 fn color(text: &SceneText, target: &TextTarget) -> LinearRgba {
@@ -293,9 +368,16 @@ fn color(text: &SceneText, target: &TextTarget) -> LinearRgba {
 }
 
 /// `origin` kept inside the image's margin, with a warning when it had to move.
-fn inside(pixmap: &Pixmap, set: &TextLayout, origin: Vec2, source: &str, target: &TextTarget) -> Vec2 {
+fn inside(
+    pixmap: &impl TextCanvas,
+    set: &TextLayout,
+    origin: Vec2,
+    source: &str,
+    target: &TextTarget,
+) -> Vec2 {
     let margin = BORDER_MARGIN * target.scale;
-    let (moved, changed) = keep_inside(set, origin, pixmap.width(), pixmap.height(), margin);
+    let (width, height) = pixmap.size();
+    let (moved, changed) = keep_inside(set, origin, width, height, margin);
     if changed {
         eprintln!(
             "warning: frame {}: the text `{source}` would cross the image border; moved inside",
@@ -307,17 +389,17 @@ fn inside(pixmap: &Pixmap, set: &TextLayout, origin: Vec2, source: &str, target:
 
 /// A caption at a fixed position of the image.
 fn draw_caption(
-    pixmap: &mut Pixmap,
+    pixmap: &mut impl TextCanvas,
     text: &SceneText,
     position: ImagePosition,
     target: &TextTarget,
 ) -> Result<(), TextError> {
     let set = set(text, target)?;
     let size = Vec2::new(set.width, set.ascent + set.descent);
-    let image = Vec2::new(pixmap.width() as f32, pixmap.height() as f32);
+    let image = UVec2::from(pixmap.size()).as_vec2();
     let corner = position.corner(size, image, BORDER_MARGIN * target.scale);
     let origin = inside(pixmap, &set, corner + Vec2::new(0.0, set.ascent), &text.source, target);
-    draw_layout(pixmap, &set, origin, color(text, target), 1.0)
+    pixmap.text(&set, origin, color(text, target), 1.0, &text.source)
 }
 
 /// A step caption: centred at the bottom of the frame, so the sheet, GIF and frames all carry it.
@@ -335,7 +417,7 @@ pub fn draw_step_caption(
 const SWATCH_EM: f32 = 0.8;
 const ROW_GAP_EM: f32 = 0.35;
 
-fn draw_legend(pixmap: &mut Pixmap, legend: &Legend, target: &TextTarget) -> Result<(), TextError> {
+fn draw_legend(pixmap: &mut impl TextCanvas, legend: &Legend, target: &TextTarget) -> Result<(), TextError> {
     let Some((_, first)) = legend.entries.first() else { return Ok(()) };
     let em = first.size * target.scale;
     let sets = legend.entries.iter().map(|(_, text)| set(text, target)).collect::<Result<Vec<_>, _>>()?;
@@ -346,14 +428,14 @@ fn draw_legend(pixmap: &mut Pixmap, legend: &Legend, target: &TextTarget) -> Res
     let width = text_left + sets.iter().map(|s| s.width).fold(0.0, f32::max);
     let rows = sets.len() as f32;
     let height = rows * row_height + (rows - 1.0) * gap;
-    let image = Vec2::new(pixmap.width() as f32, pixmap.height() as f32);
+    let image = UVec2::from(pixmap.size()).as_vec2();
     let corner = legend.position.corner(Vec2::new(width, height), image, BORDER_MARGIN * target.scale);
     for (row, ((swatch_color, text), set)) in legend.entries.iter().zip(&sets).enumerate() {
         let top = corner.y + row as f32 * (row_height + gap);
         let middle = top + row_height / 2.0;
-        fill_swatch(pixmap, Vec2::new(corner.x, middle - swatch / 2.0), swatch, *swatch_color);
+        pixmap.swatch(Vec2::new(corner.x, middle - swatch / 2.0), swatch, *swatch_color);
         let origin = Vec2::new(corner.x + text_left, middle + (set.ascent - set.descent) / 2.0);
-        draw_layout(pixmap, set, origin, color(text, target), 1.0)?;
+        pixmap.text(set, origin, color(text, target), 1.0, &text.source)?;
     }
     Ok(())
 }

@@ -31,6 +31,7 @@ pub mod symbols;
 
 pub use error::TextError;
 pub use fonts::FaceId;
+pub(crate) use fonts::fonts;
 pub use layout::{MAX_SIZE, PlacedGlyph, Rule, TextLayout, layout};
 pub use math::{Node, parse};
 pub use place::{Side, TextBox, keep_inside, place, place_beyond};

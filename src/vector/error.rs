@@ -18,7 +18,7 @@ pub enum VectorError {
     },
     /// The scene uses something the vector writer does not draw yet; drawing
     /// the rest would silently leave it out.
-    #[error("{what} cannot be drawn in a vector figure yet; render a PNG instead (-o fig.png)")]
+    #[error("{what} cannot be drawn in a vector figure; render a PNG instead (-o fig.png)")]
     Unsupported {
         /// What, in scene-file terms (`[[label]]`, `dash = "dotted"`...).
         what: &'static str,
@@ -29,6 +29,9 @@ pub enum VectorError {
     /// An overlay is invalid (width, color, grid, matrix).
     #[error(transparent)]
     Overlay(#[from] OverlayError),
+    /// A text could not be set (its font, its size).
+    #[error(transparent)]
+    Text(#[from] crate::text::TextError),
     /// The scene could not build the frame.
     #[error(transparent)]
     Scene(#[from] Box<SceneError>),

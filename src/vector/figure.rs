@@ -44,17 +44,73 @@ pub enum Shape {
         /// Each region's paint (opaque), contours and seam band.
         regions: Vec<Region>,
     },
-    /// Open polylines stroked with round caps and joins, or dashed with butt caps.
+    /// Open polylines stroked with round joins, solid or dashed (the dash
+    /// pattern restarts at each polyline, as the PNG's strokes restart at each contour).
     Stroke {
         /// Color and opacity.
         paint: Paint,
         /// Line width in pixels.
         width: f64,
-        /// `[on, off]` dash lengths in pixels; `None` for a solid line.
+        /// `[on, off]` dash lengths in pixels; `None` for a solid line. A zero
+        /// `on` with round caps draws dots one width across.
         dash: Option<[f64; 2]>,
+        /// The ends of the line and of each dash.
+        cap: Cap,
         /// Each at least two points.
         polylines: Vec<Vec<DVec2>>,
     },
+    /// Shapes composited as one layer at an opacity: drawn opaque into the
+    /// layer, then the layer blended over the figure once (as the PNG blends a
+    /// translucent surface rendered on its own), so the pieces of one
+    /// translucent surface neither overlap nor show seams between them.
+    Layer {
+        /// The layer's opacity, 0 transparent to 255 opaque.
+        alpha: u8,
+        /// What the layer holds.
+        shapes: Vec<Shape>,
+    },
+    /// A piece of set text: glyph outlines and rules as filled curves, so it
+    /// looks the same on every machine, with its source text kept for
+    /// accessibility and search (an SVG `aria-label` and `<title>`, a PDF `/ActualText`).
+    Text {
+        /// The text as the scene wrote it (`$p'$`).
+        source: String,
+        /// Ink color and opacity.
+        paint: Paint,
+        /// A rim in this color, this many pixels wide on each side, drawn under the ink.
+        halo: Option<(Paint, f64)>,
+        /// The glyphs' and rules' closed outlines, filled with the non-zero rule.
+        outlines: Vec<Contour>,
+    },
+}
+
+/// How a stroke's ends are drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Cap {
+    /// A half disc past each end.
+    Round,
+    /// Cut square at the end.
+    Butt,
+}
+
+/// One piece of a [`Contour`], from where the previous piece ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Segment {
+    /// A straight line to the point.
+    Line(DVec2),
+    /// A quadratic Bézier curve: control point, end.
+    Quad(DVec2, DVec2),
+    /// A cubic Bézier curve: two control points, end.
+    Cubic(DVec2, DVec2, DVec2),
+}
+
+/// A closed outline of lines and curves (a glyph's contour).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Contour {
+    /// Where it starts (and ends).
+    pub start: DVec2,
+    /// The pieces in order.
+    pub segments: Vec<Segment>,
 }
 
 /// One region of [`Shape::Surfaces`].
@@ -86,15 +142,21 @@ impl Figure {
     /// How many filled regions the figure has (a cube seen from a corner: three),
     /// counting each region of [`Shape::Surfaces`] and each [`Shape::Fill`].
     pub fn fill_count(&self) -> usize {
-        self.shapes
-            .iter()
-            .map(|s| match s {
-                Shape::Fill { .. } => 1,
-                Shape::Surfaces { regions, .. } => regions.len(),
-                Shape::Stroke { .. } => 0,
-            })
-            .sum()
+        fills_in(&self.shapes)
     }
+}
+
+/// The filled regions among `shapes`, layers included.
+fn fills_in(shapes: &[Shape]) -> usize {
+    shapes
+        .iter()
+        .map(|s| match s {
+            Shape::Fill { .. } => 1,
+            Shape::Surfaces { regions, .. } => regions.len(),
+            Shape::Stroke { .. } | Shape::Text { .. } => 0,
+            Shape::Layer { shapes, .. } => fills_in(shapes),
+        })
+        .sum()
 }
 
 /// Builds a stroke's polylines from runs, joining a run to the previous one when it starts where that ended.

@@ -58,20 +58,28 @@ pub mod pdf;
 mod seams;
 mod strokes;
 pub mod svg;
+mod text;
 mod visibility;
 
 pub use error::VectorError;
 pub use faces::MAX_FACES;
-pub use figure::{Figure, Paint, Region as SurfaceRegion, Shape};
+pub use figure::{Cap, Contour, Figure, Paint, Region as SurfaceRegion, Segment, Shape};
 
 use glam::{DVec2, Mat4};
 use i_overlay::i_float::int::point::IntPoint;
 use rayon::prelude::*;
 
+use crate::overlay::{LinePattern, WireframeStyle};
 use crate::pipeline::{Options, Surfaces, Wireframe};
-use crate::raster::{Background, Frame};
+use crate::raster::translucent::TranslucentItem;
+use crate::raster::{Background, DrawItem, Frame};
 use crate::scene::Scene;
+use crate::scene::figure::{FigureShape, GHOST_EDGES, GhostLook};
+use crate::scene::figure_render;
+use crate::scene::figure_style::{styled, styled_figure_overlays, styled_overlays};
 use crate::scene::overlays::OverlayShape;
+use crate::scene::render::{text_halo, text_ink};
+use crate::scene::texts::{TextTarget, pixels_per_point};
 use bins::Bins;
 use lines::Occluders;
 use visibility::{GRID, Region};
@@ -103,30 +111,108 @@ impl<'a> Drawing<'a> {
 /// a bad image size or mesh; the overlays' for a bad width, color or grid.
 pub fn draw(drawing: &Drawing) -> Result<Figure, VectorError> {
     let frame = &drawing.frame;
-    let (width, height) = (frame.settings.width, frame.settings.height);
-    let faces = faces::collect(frame)?;
-    let bins = Bins::new(&faces.faces, width, height);
-    let occluders = Occluders { faces: &faces.faces, bins: &bins };
-    let mut shapes = Vec::new();
+    let mut canvas = Canvas::new(frame)?;
     if drawing.surfaces == Surfaces::Shown {
-        let regions = visibility::visible_regions(&faces, &bins);
-        shapes.extend(ordered_fills(&faces, regions));
+        canvas.surfaces();
     }
-    let view_projection = frame.projection * frame.view;
     for wireframe in &drawing.wireframes {
         for item in wireframe.items.iter().filter_map(|&i| frame.items.get(i)) {
-            let projector = crate::overlay::Projector::new(view_projection * item.model, width, height)?;
-            strokes::wireframe(occluders, item.mesh, &projector, &wireframe.style, &mut shapes)?;
+            canvas.wireframe(item, &wireframe.style, LinePattern::Solid)?;
         }
     }
     for (model, shape) in &drawing.overlays {
-        strokes::overlay(occluders, shape, view_projection * *model, (width, height), &mut shapes)?;
+        canvas.overlay(*model, shape)?;
     }
-    let background = match frame.settings.background {
-        Background::Transparent => None,
-        Background::Color(color) => Some(Paint::from_linear(color)).filter(|p| p.alpha > 0),
-    };
-    Ok(Figure { width, height, background, shapes })
+    Ok(canvas.finish())
+}
+
+/// A figure being drawn over one frame's opaque faces, which hide what is behind them.
+struct Canvas<'f> {
+    frame: &'f Frame<'f>,
+    faces: faces::Faces,
+    bins: Bins,
+    shapes: Vec<Shape>,
+}
+
+impl<'f> Canvas<'f> {
+    /// The faces of `frame`'s items, binned; nothing drawn yet.
+    fn new(frame: &'f Frame<'f>) -> Result<Self, VectorError> {
+        let faces = faces::collect(frame)?;
+        let bins = Bins::new(&faces.faces, frame.settings.width, frame.settings.height);
+        Ok(Self { frame, faces, bins, shapes: Vec::new() })
+    }
+
+    fn size(&self) -> (u32, u32) {
+        (self.frame.settings.width, self.frame.settings.height)
+    }
+
+    fn view_projection(&self) -> Mat4 {
+        self.frame.projection * self.frame.view
+    }
+
+    /// The visible surfaces as fills.
+    fn surfaces(&mut self) {
+        let regions = visibility::visible_regions(&self.faces, &self.bins, |_| true);
+        self.shapes.extend(ordered_fills(&self.faces, regions));
+    }
+
+    /// A translucent surface over what is drawn: its own visible part (it
+    /// hides its own back parts and the opaque faces hide it) composited as one layer.
+    fn layer(&mut self, layer: &TranslucentItem) -> Result<(), VectorError> {
+        let mut items = self.frame.items.clone();
+        items.push(layer.item.clone());
+        let own = items.len() - 1;
+        let with_layer = Frame { items, ..self.frame.clone() };
+        let faces = faces::collect(&with_layer)?;
+        let bins = Bins::new(&faces.faces, self.size().0, self.size().1);
+        let regions = visibility::visible_regions(&faces, &bins, |g| faces.groups[g as usize].item == own);
+        let shapes = ordered_fills(&faces, regions);
+        let alpha = (layer.opacity.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+        if !shapes.is_empty() && alpha > 0 {
+            self.shapes.push(Shape::Layer { alpha, shapes });
+        }
+        Ok(())
+    }
+
+    /// The wireframe of `item` in `style`, its visible part in `pattern`.
+    fn wireframe(
+        &mut self,
+        item: &DrawItem,
+        style: &crate::overlay::WireframeStyle,
+        pattern: LinePattern,
+    ) -> Result<(), VectorError> {
+        let (width, height) = self.size();
+        let projector = crate::overlay::Projector::new(self.view_projection() * item.model, width, height)?;
+        let occluders = Occluders { faces: &self.faces.faces, bins: &self.bins };
+        strokes::wireframe(occluders, item.mesh, &projector, style, pattern, &mut self.shapes)?;
+        Ok(())
+    }
+
+    /// A scene overlay placed by `model`.
+    fn overlay(&mut self, model: Mat4, shape: &OverlayShape) -> Result<(), VectorError> {
+        let occluders = Occluders { faces: &self.faces.faces, bins: &self.bins };
+        let to_clip = self.view_projection() * model;
+        strokes::overlay(occluders, shape, to_clip, self.size(), &mut self.shapes)?;
+        Ok(())
+    }
+
+    /// A figure line drawing (dot, arc, plane outline) placed by `model`.
+    fn figure_shape(&mut self, model: Mat4, shape: &FigureShape) -> Result<(), VectorError> {
+        let occluders = Occluders { faces: &self.faces.faces, bins: &self.bins };
+        let to_clip = self.view_projection() * model;
+        strokes::figure_shape(occluders, shape, to_clip, self.size(), &mut self.shapes)?;
+        Ok(())
+    }
+
+    /// The figure, over the frame's background.
+    fn finish(self) -> Figure {
+        let background = match self.frame.settings.background {
+            Background::Transparent => None,
+            Background::Color(color) => Some(Paint::from_linear(color)).filter(|p| p.alpha > 0),
+        };
+        let (width, height) = self.size();
+        Figure { width, height, background, shapes: self.shapes }
+    }
 }
 
 /// Width of the outline that closes the seams between neighbouring regions, in pixels.
@@ -180,46 +266,96 @@ fn ordered_fills(faces: &faces::Faces, regions: Vec<Region>) -> Vec<Shape> {
     );
     shapes
 }
-/// Refuses a scene with anything [`draw_scene`] would leave out.
+/// Refuses a scene the vector writer cannot draw: `[output] raster` panels
+/// (several algorithms side by side are a comparison of pixels).
 fn refuse_unsupported(scene: &Scene) -> Result<(), VectorError> {
-    let figure = scene.figure();
-    let refused = [
-        (!scene.texts().is_empty(), "text ([[label]], [[caption]], [legend], axis and arrow names)"),
-        (!figure.overlays.is_empty(), "[[point]], [[arc]] and plane outlines"),
-        (!figure.planes.is_empty(), "[[plane]]"),
-        (!figure.ghosts.is_empty(), "[[ghost]]"),
-        (
-            scene.overlays().iter().any(|o| o.pattern != crate::overlay::LinePattern::Solid),
-            "a dashed or dotted overlay (`dash`)",
-        ),
-        (scene.raster().is_some(), "[output] raster (painter panels)"),
-    ];
-    match refused.into_iter().find(|(used, _)| *used) {
-        Some((_, what)) => Err(VectorError::Unsupported { what }),
-        None => Ok(()),
+    if scene.raster().is_some() {
+        return Err(VectorError::Unsupported {
+            what: "`[output] raster` (panels drawn by the painter's algorithm and the z-buffer side by side)",
+        });
     }
+    Ok(())
 }
 
-/// The figure of frame `index` of `scene` with the pipeline's `options`: its
-/// surfaces, the wireframe `options` asks for, the wireframes of objects with
-/// `wireframe = true`, and the scene's overlays, as [`Scene::render_with`] draws them.
+/// The figure of frame `index` of `scene` with the pipeline's `options`, in
+/// the order [`Scene::render_with`] draws: the opaque surfaces, the translucent
+/// layers (objects with an opacity, `[[plane]]`s, translucent ghosts) far to
+/// near, the wireframe `options` asks for and those of objects with
+/// `wireframe = true`, the overlays, dashed ghosts, dots, arcs and plane
+/// outlines, then the text; line widths and colors as the figure's scale and theme set them.
 ///
 /// # Errors
-/// The scene's errors for a bad frame index, and those of [`draw`].
+/// [`VectorError::Unsupported`] for `[output] raster` panels; the scene's
+/// errors for a bad frame index; those of [`draw`]; the text's.
 pub fn draw_scene(scene: &Scene, index: u32, options: &Options) -> Result<Figure, VectorError> {
     refuse_unsupported(scene)?;
-    let frame = scene.frame(index).map_err(Box::new)?;
-    let mut wireframes: Vec<Wireframe> = options.wireframe.iter().cloned().collect();
-    let already = |i: &usize| options.wireframe.as_ref().is_some_and(|w| w.items.contains(i));
-    let own: Vec<usize> = scene.wireframe_items().into_iter().filter(|i| !already(i)).collect();
-    if !own.is_empty() {
-        wireframes.push(Wireframe { items: own, style: Default::default() });
-    }
+    let full = scene.frame(index).map_err(Box::new)?;
     let world = scene.world_matrices(index).map_err(Box::new)?;
-    let overlays = scene
-        .overlays()
-        .iter()
-        .map(|o| (o.object.and_then(|i| world.get(i)).copied().unwrap_or(Mat4::IDENTITY), o.shape.clone()))
-        .collect();
-    draw(&Drawing { frame, surfaces: options.surfaces, wireframes, overlays })
+    let (opaque, layers) = figure_render::split_layers(scene, &full, &world).map_err(Box::new)?;
+    let frame = Frame { items: opaque, ..full.clone() };
+    let mut canvas = Canvas::new(&frame)?;
+    if options.surfaces == Surfaces::Shown {
+        canvas.surfaces();
+        for i in crate::raster::translucent::back_to_front(&frame, &layers) {
+            canvas.layer(&layers[i])?;
+        }
+    }
+    let (scale, theme) = (scene.figure().scale, scene.figure().theme);
+    if let Some(wireframe) = &options.wireframe {
+        for item in wireframe.items.iter().filter_map(|&i| full.items.get(i)) {
+            canvas.wireframe(item, &wireframe.style, LinePattern::Solid)?;
+        }
+    }
+    let mut own = WireframeStyle::default();
+    own.line.width *= scale;
+    let already = |i: &usize| options.wireframe.as_ref().is_some_and(|w| w.items.contains(i));
+    for i in scene.wireframe_items().into_iter().filter(|i| !already(i)) {
+        if let Some(item) = full.items.get(i) {
+            canvas.wireframe(item, &own, LinePattern::Solid)?;
+        }
+    }
+    let place = |object: Option<usize>| object.and_then(|i| world.get(i)).copied().unwrap_or(Mat4::IDENTITY);
+    for overlay in styled_overlays(scene.overlays(), scale, theme) {
+        canvas.overlay(place(overlay.object), &overlay.shape)?;
+    }
+    dashed_ghosts(scene, &world, &mut canvas)?;
+    for overlay in styled_figure_overlays(&scene.figure().overlays, scale, theme) {
+        canvas.figure_shape(place(overlay.object), &overlay.shape)?;
+    }
+    if !scene.texts().is_empty() {
+        let (width, height) = canvas.size();
+        let target = TextTarget {
+            scale: pixels_per_point(height),
+            depth: None,
+            default_color: text_ink(scene),
+            halo_color: text_halo(scene),
+            frame: index,
+        };
+        let occluders = Occluders { faces: &canvas.faces.faces, bins: &canvas.bins };
+        let view_projection = canvas.view_projection();
+        text::texts(
+            scene.texts(),
+            &world,
+            view_projection,
+            &target,
+            (width, height),
+            occluders,
+            &mut canvas.shapes,
+        )?;
+    }
+    Ok(canvas.finish())
+}
+
+/// The outlines of the dashed ghosts, as the PNG's figure lines draw them first.
+fn dashed_ghosts(scene: &Scene, world: &[Mat4], canvas: &mut Canvas) -> Result<(), VectorError> {
+    for ghost in &scene.figure().ghosts {
+        let GhostLook::Dashed(line) = ghost.look else { continue };
+        let object = scene.objects().get(ghost.object);
+        let Some(mesh) = object.and_then(|o| o.mesh).and_then(|m| scene.meshes().get(m)) else { continue };
+        let model = figure_render::ghost_model(scene, ghost, world).map_err(Box::new)?;
+        let line = styled(&line, scene.figure().scale, scene.figure().theme);
+        let item = DrawItem { mesh, model, shading: crate::raster::Shading::Unlit, color: None };
+        canvas.wireframe(&item, &WireframeStyle { line, edges: GHOST_EDGES }, LinePattern::Dashed)?;
+    }
+    Ok(())
 }

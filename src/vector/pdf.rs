@@ -11,9 +11,9 @@ use std::collections::BTreeSet;
 
 use glam::DVec2;
 use pdf_writer::types::{LineCapStyle, LineJoinStyle};
-use pdf_writer::{Content, Name, Pdf, Rect, Ref};
+use pdf_writer::{Content, Name, Pdf, Rect, Ref, TextStr};
 
-use super::figure::{Figure, Paint, Region, Shape};
+use super::figure::{Cap, Contour, Figure, Paint, Region, Segment, Shape};
 
 /// A coordinate rounded to 1/100 point (as the SVG writer rounds), for short numbers.
 fn coordinate(value: f64) -> f32 {
@@ -50,50 +50,154 @@ fn add_path(content: &mut Content, points: &[DVec2], closed: bool) {
     }
 }
 
-/// Draws one shape, inside its own opacity state when it is not opaque.
-fn draw_shape(content: &mut Content, shape: &Shape) {
-    let paint = match shape {
-        Shape::Fill { paint, .. } | Shape::Stroke { paint, .. } => *paint,
-        Shape::Surfaces { regions } => {
-            draw_surfaces(content, regions);
-            return;
+/// Adds curved closed contours (a text's outlines).
+fn add_contours(content: &mut Content, contours: &[Contour]) {
+    let c = |p: DVec2| (coordinate(p.x), coordinate(p.y));
+    for contour in contours {
+        let (x, y) = c(contour.start);
+        content.move_to(x, y);
+        let mut current = contour.start;
+        for segment in &contour.segments {
+            match *segment {
+                Segment::Line(p) => {
+                    let (x, y) = c(p);
+                    content.line_to(x, y);
+                    current = p;
+                }
+                // PDF has no quadratic curve: the same curve as a cubic, its
+                // controls two thirds of the way from each end to the quadratic's.
+                Segment::Quad(control, p) => {
+                    let c1 = current + (control - current) * (2.0 / 3.0);
+                    let c2 = p + (control - p) * (2.0 / 3.0);
+                    let ((x1, y1), (x2, y2), (x3, y3)) = (c(c1), c(c2), c(p));
+                    content.cubic_to(x1, y1, x2, y2, x3, y3);
+                    current = p;
+                }
+                Segment::Cubic(c1, c2, p) => {
+                    let ((x1, y1), (x2, y2), (x3, y3)) = (c(c1), c(c2), c(p));
+                    content.cubic_to(x1, y1, x2, y2, x3, y3);
+                    current = p;
+                }
+            }
         }
-    };
-    if paint.alpha < 255 {
-        content.save_state();
-        content.set_parameters(Name(state_name(paint.alpha).as_bytes()));
+        content.close_path();
     }
+}
+
+/// The page's opacity states and layers, named as the content refers to them.
+struct Resources {
+    /// A layer's form XObject number, in the order [`draw_shape`] meets them.
+    layers: Vec<Vec<u8>>,
+}
+
+/// Sets the opacity state `alpha` (fill and stroke) when it is not opaque; whether it did.
+fn push_alpha(content: &mut Content, alpha: u8) -> bool {
+    if alpha == 255 {
+        return false;
+    }
+    content.save_state();
+    content.set_parameters(Name(state_name(alpha).as_bytes()));
+    true
+}
+
+/// Draws one shape, inside its own opacity state when it is not opaque.
+/// A layer's shapes go into a form XObject of their own (a transparency
+/// group), drawn here at the layer's opacity.
+fn draw_shape(content: &mut Content, shape: &Shape, resources: &mut Resources) {
     match shape {
+        Shape::Surfaces { regions } => draw_surfaces(content, regions),
         Shape::Fill { paint, contours } => {
+            let pushed = push_alpha(content, paint.alpha);
             set_fill(content, *paint);
             for contour in contours {
                 add_path(content, contour, true);
             }
             content.fill_nonzero();
+            if pushed {
+                content.restore_state();
+            }
         }
-        Shape::Surfaces { .. } => {}
-        Shape::Stroke { paint, width, dash, polylines } => {
+        Shape::Stroke { paint, width, dash, cap, polylines } => {
+            let pushed = push_alpha(content, paint.alpha);
             set_stroke(content, *paint);
             content.set_line_width(*width as f32);
             content.set_line_join(LineJoinStyle::RoundJoin);
+            content.set_line_cap(match cap {
+                Cap::Round => LineCapStyle::RoundCap,
+                Cap::Butt => LineCapStyle::ButtCap,
+            });
             match dash {
-                None => {
-                    content.set_line_cap(LineCapStyle::RoundCap);
-                    content.set_dash_pattern([], 0.0);
-                }
-                Some([on, off]) => {
-                    content.set_line_cap(LineCapStyle::ButtCap);
-                    content.set_dash_pattern([*on as f32, *off as f32], 0.0);
-                }
-            }
+                None => content.set_dash_pattern([], 0.0),
+                Some([on, off]) => content.set_dash_pattern([*on as f32, *off as f32], 0.0),
+            };
             for line in polylines {
                 add_path(content, line, false);
             }
             content.stroke();
+            if pushed {
+                content.restore_state();
+            }
+        }
+        Shape::Layer { alpha, shapes } => {
+            let mut inner = Content::new();
+            for shape in shapes {
+                draw_shape(&mut inner, shape, resources);
+            }
+            let name = format!("L{}", resources.layers.len());
+            resources.layers.push(inner.finish().to_vec());
+            let pushed = push_alpha(content, *alpha);
+            content.x_object(Name(name.as_bytes()));
+            if pushed {
+                content.restore_state();
+            }
+        }
+        Shape::Text { source, paint, halo, outlines } => {
+            content
+                .begin_marked_content_with_properties(Name(b"Span"))
+                .properties()
+                .actual_text(TextStr(source));
+            if let Some((rim, width)) = halo {
+                let pushed = push_alpha(content, rim.alpha);
+                set_fill(content, *rim);
+                set_stroke(content, *rim);
+                content.set_line_width((2.0 * width) as f32);
+                content.set_line_join(LineJoinStyle::RoundJoin);
+                content.set_dash_pattern([], 0.0);
+                add_contours(content, outlines);
+                content.fill_nonzero_and_stroke();
+                if pushed {
+                    content.restore_state();
+                }
+            }
+            let pushed = push_alpha(content, paint.alpha);
+            set_fill(content, *paint);
+            add_contours(content, outlines);
+            content.fill_nonzero();
+            if pushed {
+                content.restore_state();
+            }
+            content.end_marked_content();
         }
     }
-    if paint.alpha < 255 {
-        content.restore_state();
+}
+
+/// Every opacity a shape uses (layers and their contents included).
+fn collect_alphas(shapes: &[Shape], out: &mut BTreeSet<u8>) {
+    for shape in shapes {
+        match shape {
+            Shape::Fill { paint, .. } | Shape::Stroke { paint, .. } => {
+                out.insert(paint.alpha);
+            }
+            Shape::Surfaces { .. } => {}
+            Shape::Layer { alpha, shapes } => {
+                out.insert(*alpha);
+                collect_alphas(shapes, out);
+            }
+            Shape::Text { paint, halo, .. } => {
+                out.insert(paint.alpha);
+                out.extend(halo.map(|(rim, _)| rim.alpha));
+            }
+        }
     }
 }
 
@@ -127,18 +231,13 @@ fn draw_surfaces(content: &mut Content, regions: &[Region]) {
 pub fn to_pdf(figure: &Figure) -> Vec<u8> {
     let (catalog_id, pages_id, page_id, content_id) = (Ref::new(1), Ref::new(2), Ref::new(3), Ref::new(4));
     let (width, height) = (figure.width as f32, figure.height as f32);
-    let alphas: BTreeSet<u8> = figure
-        .shapes
-        .iter()
-        .map(|s| match s {
-            Shape::Fill { paint, .. } | Shape::Stroke { paint, .. } => paint.alpha,
-            Shape::Surfaces { .. } => 255,
-        })
-        .chain(figure.background.map(|p| p.alpha))
-        .filter(|&a| a < 255)
-        .collect();
+    let mut alphas = BTreeSet::new();
+    collect_alphas(&figure.shapes, &mut alphas);
+    alphas.extend(figure.background.map(|p| p.alpha));
+    alphas.remove(&255);
 
     let mut content = Content::new();
+    let mut resources = Resources { layers: Vec::new() };
     // Pixel coordinates: origin top-left, y down.
     content.transform([1.0, 0.0, 0.0, -1.0, 0.0, height]);
     if let Some(background) = figure.background {
@@ -151,10 +250,10 @@ pub fn to_pdf(figure: &Figure) -> Vec<u8> {
                 DVec2::new(0.0, f64::from(height)),
             ]],
         };
-        draw_shape(&mut content, &shape);
+        draw_shape(&mut content, &shape, &mut resources);
     }
     for shape in &figure.shapes {
-        draw_shape(&mut content, shape);
+        draw_shape(&mut content, shape, &mut resources);
     }
     let content = content.finish();
 
@@ -167,18 +266,38 @@ pub fn to_pdf(figure: &Figure) -> Vec<u8> {
     page.contents(content_id);
     let state_ids: Vec<(u8, Ref)> =
         alphas.iter().enumerate().map(|(i, &a)| (a, Ref::new(5 + i as i32))).collect();
+    let first_layer = 5 + state_ids.len() as i32;
+    let layer_ids: Vec<Ref> = (0..resources.layers.len()).map(|i| Ref::new(first_layer + i as i32)).collect();
     {
-        let mut resources = page.resources();
-        let mut states = resources.ext_g_states();
+        let mut page_resources = page.resources();
+        let mut states = page_resources.ext_g_states();
         for (alpha, id) in &state_ids {
             states.pair(Name(state_name(*alpha).as_bytes()), *id);
+        }
+        drop(states);
+        if !layer_ids.is_empty() {
+            let mut objects = page_resources.x_objects();
+            for (i, id) in layer_ids.iter().enumerate() {
+                objects.pair(Name(format!("L{i}").as_bytes()), *id);
+            }
         }
     }
     drop(page);
     pdf.stream(content_id, &content);
-    for (alpha, id) in state_ids {
-        let opacity = f32::from(alpha) / 255.0;
-        pdf.ext_graphics(id).non_stroking_alpha(opacity).stroking_alpha(opacity);
+    for (alpha, id) in &state_ids {
+        let opacity = f32::from(*alpha) / 255.0;
+        pdf.ext_graphics(*id).non_stroking_alpha(opacity).stroking_alpha(opacity);
+    }
+    // Each layer a transparency group in the page's pixel coordinates (layers do not nest).
+    for (layer, id) in resources.layers.iter().zip(&layer_ids) {
+        let mut form = pdf.form_xobject(*id, layer);
+        form.bbox(Rect::new(0.0, 0.0, width, height));
+        form.group().transparency().isolated(false).knockout(false);
+        let mut form_resources = form.resources();
+        let mut states = form_resources.ext_g_states();
+        for (alpha, state) in &state_ids {
+            states.pair(Name(state_name(*alpha).as_bytes()), *state);
+        }
     }
     pdf.finish()
 }

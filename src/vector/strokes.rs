@@ -10,15 +10,21 @@
 
 use glam::{DVec2, DVec3, Mat4, Vec3, Vec4};
 
-use super::figure::{Paint, PolylineBuilder, Shape};
+use super::figure::{Cap, Paint, PolylineBuilder, Shape};
 use super::lines::Occluders;
 use crate::mesh::Mesh;
 use crate::overlay::edges::{feature_edges, unique_edges};
 use crate::overlay::line_batch::{DASH_OFF_MIN, DASH_OFF_WIDTHS, DASH_ON_MIN, DASH_ON_WIDTHS};
+use crate::overlay::pattern::{
+    DASH_OFF_WIDTHS as GAP_WIDTHS, DASH_ON_WIDTHS as DASH_WIDTHS, DOT_PERIOD_WIDTHS,
+};
+use crate::overlay::point::RING_SHARE;
 use crate::overlay::primitives::{
     HEAD_HALF_WIDTH_RATIO, HEAD_LENGTH_MAX_SHARE, HEAD_LENGTH_MIN, HEAD_LENGTH_WIDTHS,
 };
+use crate::overlay::{Arc, ArcHeads, Dot, LinePattern, arc_screen_length, trim_for_head};
 use crate::overlay::{EdgeSelection, HiddenLines, LineStyle, OverlayError, Projector, WireframeStyle};
+use crate::scene::figure::FigureShape;
 use crate::scene::overlays::OverlayShape;
 use crate::transform::trig;
 
@@ -31,6 +37,7 @@ fn widen(p: Vec3) -> DVec3 {
 pub(crate) struct StrokeSet<'a> {
     occluders: Occluders<'a>,
     style: LineStyle,
+    pattern: LinePattern,
     visible: PolylineBuilder,
     hidden: PolylineBuilder,
 }
@@ -39,7 +46,19 @@ impl<'a> StrokeSet<'a> {
     /// An empty set in `style`, after checking the style.
     pub(crate) fn new(occluders: Occluders<'a>, style: LineStyle) -> Result<Self, OverlayError> {
         style.validate()?;
-        Ok(Self { occluders, style, visible: PolylineBuilder::default(), hidden: PolylineBuilder::default() })
+        Ok(Self {
+            occluders,
+            style,
+            pattern: LinePattern::Solid,
+            visible: PolylineBuilder::default(),
+            hidden: PolylineBuilder::default(),
+        })
+    }
+
+    /// Strokes the visible runs in `pattern` (hidden ones keep their own dashes).
+    pub(crate) fn with_pattern(mut self, pattern: LinePattern) -> Self {
+        self.pattern = pattern;
+        self
     }
 
     /// Adds a projected segment, split by visibility unless hidden lines are shown.
@@ -67,15 +86,29 @@ impl<'a> StrokeSet<'a> {
     pub(crate) fn finish(self, out: &mut Vec<Shape>) {
         let paint = Paint::from_linear(self.style.color);
         let width = f64::from(self.style.width);
-        let solid = self.visible.finish();
-        if !solid.is_empty() {
-            out.push(Shape::Stroke { paint, width, dash: None, polylines: solid });
+        let visible = self.visible.finish();
+        if !visible.is_empty() {
+            let w = self.style.width;
+            let (dash, cap) = match self.pattern {
+                LinePattern::Solid => (None, Cap::Round),
+                LinePattern::Dashed => (Some([DASH_WIDTHS * w, GAP_WIDTHS * w]), Cap::Butt),
+                // A zero-length dash with a round cap is a dot as wide as the line.
+                LinePattern::Dotted => (Some([0.0, DOT_PERIOD_WIDTHS * w]), Cap::Round),
+            };
+            let dash = dash.map(|d| d.map(f64::from));
+            out.push(Shape::Stroke { paint, width, dash, cap, polylines: visible });
         }
         let dashed = self.hidden.finish();
         if !dashed.is_empty() {
             let on = f64::from((DASH_ON_WIDTHS * self.style.width).max(DASH_ON_MIN));
             let off = f64::from((DASH_OFF_WIDTHS * self.style.width).max(DASH_OFF_MIN));
-            out.push(Shape::Stroke { paint, width, dash: Some([on, off]), polylines: dashed });
+            out.push(Shape::Stroke {
+                paint,
+                width,
+                dash: Some([on, off]),
+                cap: Cap::Butt,
+                polylines: dashed,
+            });
         }
     }
 }
@@ -86,9 +119,10 @@ pub(crate) fn wireframe(
     mesh: &Mesh,
     projector: &Projector,
     style: &WireframeStyle,
+    pattern: LinePattern,
     out: &mut Vec<Shape>,
 ) -> Result<(), OverlayError> {
-    let mut set = StrokeSet::new(occluders, style.line)?;
+    let mut set = StrokeSet::new(occluders, style.line)?.with_pattern(pattern);
     let clip: Vec<Vec4> = mesh.positions.iter().map(|&p| projector.to_clip(p)).collect();
     let edges = match style.edges {
         EdgeSelection::All => unique_edges(mesh),
@@ -196,4 +230,139 @@ fn arrow(
         out.push(Shape::Fill { paint: Paint::from_linear(style.color), contours: vec![contour] });
     }
     Ok(())
+}
+
+/// The shapes of one figure line drawing (a dot, an arc, a plane's outline).
+pub(crate) fn figure_shape(
+    occluders: Occluders,
+    shape: &FigureShape,
+    to_clip: Mat4,
+    size: (u32, u32),
+    out: &mut Vec<Shape>,
+) -> Result<(), OverlayError> {
+    let projector = Projector::new(to_clip, size.0, size.1)?;
+    match shape {
+        FigureShape::Dot(dot) => self::dot(occluders, &projector, dot, out),
+        FigureShape::Arc { arc, style, pattern } => {
+            self::arc(occluders, &projector, arc, style, *pattern, out)
+        }
+        FigureShape::Path { points, style, pattern } => {
+            polyline(occluders, &projector, points, style, *pattern, out)
+        }
+    }
+}
+
+/// An open polyline in `pattern`, as [`crate::overlay::draw_polyline_with`] draws it.
+fn polyline(
+    occluders: Occluders,
+    projector: &Projector,
+    points: &[Vec3],
+    style: &LineStyle,
+    pattern: LinePattern,
+    out: &mut Vec<Shape>,
+) -> Result<(), OverlayError> {
+    if let Some(point) = points.iter().find(|p| !p.is_finite()) {
+        let got = format!("{point}");
+        return Err(OverlayError::BadPrimitive { what: "polyline point", expected: "finite", got });
+    }
+    let mut set = StrokeSet::new(occluders, *style)?.with_pattern(pattern);
+    for pair in points.windows(2) {
+        if let Some((a, b)) = projector.project_segment(pair[0], pair[1]) {
+            set.add(a, b);
+        }
+    }
+    set.finish(out);
+    Ok(())
+}
+
+/// Corners of the polygon a dot's disc is drawn as: the chord's gap is
+/// `r·(1 − cos(π/n))`, under 1/200 of a pixel for any dot up to 16 px across.
+const DISC_CORNERS: usize = 64;
+
+/// The circle of `radius` about `centre` as a closed polygon, counter-clockwise on screen.
+fn circle(centre: DVec2, radius: f64) -> Vec<DVec2> {
+    (0..DISC_CORNERS)
+        .map(|i| {
+            let t = std::f64::consts::TAU * i as f64 / DISC_CORNERS as f64;
+            centre + DVec2::new(libm::cos(t), libm::sin(t)) * radius
+        })
+        .collect()
+}
+
+/// A dot as [`crate::overlay::draw_dot`] draws it: a disc when its centre is in
+/// front of every face (or hidden dots are shown), a ring when hidden and dashed.
+fn dot(
+    occluders: Occluders,
+    projector: &Projector,
+    dot: &Dot,
+    out: &mut Vec<Shape>,
+) -> Result<(), OverlayError> {
+    dot.style.validate()?;
+    if !dot.position.is_finite() {
+        let got = format!("{}", dot.position);
+        return Err(OverlayError::BadPrimitive { what: "dot position", expected: "finite", got });
+    }
+    let Some(centre) = projector.project_point(dot.position) else { return Ok(()) };
+    let visible = occluders.is_visible(widen(centre));
+    let width = f64::from(dot.style.width);
+    let (paint, middle) = (Paint::from_linear(dot.style.color), centre.truncate().as_dvec2());
+    match (visible, dot.style.hidden) {
+        (true, _) | (false, HiddenLines::Shown) => {
+            out.push(Shape::Fill { paint, contours: vec![circle(middle, width * 0.5)] });
+        }
+        (false, HiddenLines::Dashed) => {
+            let ring = width * f64::from(RING_SHARE);
+            let mut line = circle(middle, width * 0.5 - ring * 0.5);
+            line.push(line[0]);
+            out.push(Shape::Stroke { paint, width: ring, dash: None, cap: Cap::Butt, polylines: vec![line] });
+        }
+        (false, HiddenLines::Removed) => {}
+    }
+    Ok(())
+}
+
+/// An angle arc as [`crate::overlay::draw_arc`] draws it: the polyline trimmed
+/// for its heads, then each head filled when its tip shows.
+fn arc(
+    occluders: Occluders,
+    projector: &Projector,
+    arc: &Arc,
+    style: &LineStyle,
+    pattern: LinePattern,
+    out: &mut Vec<Shape>,
+) -> Result<(), OverlayError> {
+    style.validate()?;
+    let mut points = arc.points()?;
+    let length = crate::overlay::primitives::head_length(style.width, arc_screen_length(projector, &points));
+    let mut heads = Vec::new();
+    if matches!(arc.heads, ArcHeads::End | ArcHeads::Both) {
+        heads.extend(trim_for_head(projector, &mut points, length));
+    }
+    if arc.heads == ArcHeads::Both {
+        points.reverse();
+        heads.extend(trim_for_head(projector, &mut points, length));
+        points.reverse();
+    }
+    polyline(occluders, projector, &points, style, pattern, out)?;
+    for (tip, base) in heads {
+        let show = style.hidden != HiddenLines::Removed || occluders.is_visible(widen(tip));
+        let direction = (tip - base).truncate();
+        if show && direction.length() > 0.0 {
+            out.push(head(style, tip, direction / direction.length(), length));
+        }
+    }
+    Ok(())
+}
+
+/// A filled arrowhead with its point at `tip`, pointing along the unit screen `direction`.
+fn head(style: &LineStyle, tip: Vec3, direction: glam::Vec2, length: f32) -> Shape {
+    let tip = tip.truncate().as_dvec2();
+    let direction = direction.as_dvec2();
+    let length = f64::from(length);
+    let base = tip - direction * length;
+    let side = direction.perp() * (length * f64::from(HEAD_HALF_WIDTH_RATIO));
+    Shape::Fill {
+        paint: Paint::from_linear(style.color),
+        contours: vec![vec![tip, base + side, base - side]],
+    }
 }

@@ -10,7 +10,7 @@ use std::fmt::Write;
 
 use glam::DVec2;
 
-use super::figure::{Figure, Paint, Shape};
+use super::figure::{Cap, Contour, Figure, Paint, Segment, Shape};
 
 /// Appends `value` rounded to 1/100, without trailing zeros (`-0` as `0`).
 pub(crate) fn push_number(out: &mut String, value: f64) {
@@ -58,6 +58,135 @@ fn push_opacity(out: &mut String, attribute: &str, paint: Paint) {
     }
 }
 
+/// Appends a path element filling `contours` with `paint`.
+fn push_fill(out: &mut String, paint: Paint, contours: &[Vec<DVec2>]) {
+    let _ = write!(out, "<path fill=\"{}\"", hex(paint));
+    push_opacity(out, "fill-opacity", paint);
+    out.push_str(" d=\"");
+    for contour in contours {
+        push_path(out, contour, true);
+    }
+    out.push_str("\"/>\n");
+}
+
+/// Appends the path data of curved contours.
+fn push_contours(out: &mut String, contours: &[Contour]) {
+    let point = |out: &mut String, p: DVec2| {
+        push_number(out, p.x);
+        out.push(' ');
+        push_number(out, p.y);
+    };
+    for contour in contours {
+        out.push('M');
+        point(out, contour.start);
+        for segment in &contour.segments {
+            match *segment {
+                Segment::Line(p) => {
+                    out.push('L');
+                    point(out, p);
+                }
+                Segment::Quad(c, p) => {
+                    out.push('Q');
+                    point(out, c);
+                    out.push(' ');
+                    point(out, p);
+                }
+                Segment::Cubic(c1, c2, p) => {
+                    out.push('C');
+                    point(out, c1);
+                    out.push(' ');
+                    point(out, c2);
+                    out.push(' ');
+                    point(out, p);
+                }
+            }
+        }
+        out.push('Z');
+    }
+}
+
+/// `text` with the five XML special characters escaped, for an attribute or element.
+fn escaped(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            c if c.is_control() => out.push(' '),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// Appends one shape's elements.
+fn push_shape(out: &mut String, shape: &Shape) {
+    match shape {
+        Shape::Surfaces { regions } => {
+            for region in regions.iter().filter(|r| !r.seams.is_empty()) {
+                push_fill(out, region.paint, &region.seams);
+            }
+            for region in regions {
+                push_fill(out, region.paint, &region.contours);
+            }
+        }
+        Shape::Fill { paint, contours } => push_fill(out, *paint, contours),
+        Shape::Stroke { paint, width, dash, cap, polylines } => {
+            let _ = write!(out, "<path fill=\"none\" stroke=\"{}\"", hex(*paint));
+            push_opacity(out, "stroke-opacity", *paint);
+            out.push_str(" stroke-width=\"");
+            push_number(out, *width);
+            out.push_str("\" stroke-linejoin=\"round\"");
+            if *cap == Cap::Round {
+                out.push_str(" stroke-linecap=\"round\"");
+            }
+            if let Some([on, off]) = dash {
+                out.push_str(" stroke-dasharray=\"");
+                push_number(out, *on);
+                out.push(' ');
+                push_number(out, *off);
+                out.push('"');
+            }
+            out.push_str(" d=\"");
+            for line in polylines {
+                push_path(out, line, false);
+            }
+            out.push_str("\"/>\n");
+        }
+        Shape::Layer { alpha, shapes } => {
+            out.push_str("<g opacity=\"");
+            push_number(out, f64::from(*alpha) / 255.0);
+            out.push_str("\">\n");
+            for shape in shapes {
+                push_shape(out, shape);
+            }
+            out.push_str("</g>\n");
+        }
+        Shape::Text { source, paint, halo, outlines } => {
+            let text = escaped(source);
+            let _ = writeln!(out, "<g role=\"img\" aria-label=\"{text}\"><title>{text}</title>");
+            if let Some((rim, width)) = halo {
+                let _ = write!(out, "<path fill=\"{0}\" stroke=\"{0}\"", hex(*rim));
+                push_opacity(out, "fill-opacity", *rim);
+                push_opacity(out, "stroke-opacity", *rim);
+                out.push_str(" stroke-width=\"");
+                push_number(out, 2.0 * width);
+                out.push_str("\" stroke-linejoin=\"round\" d=\"");
+                push_contours(out, outlines);
+                out.push_str("\"/>\n");
+            }
+            let _ = write!(out, "<path fill=\"{}\"", hex(*paint));
+            push_opacity(out, "fill-opacity", *paint);
+            out.push_str(" d=\"");
+            push_contours(out, outlines);
+            out.push_str("\"/>\n</g>\n");
+        }
+    }
+}
+
 /// The figure as an SVG document.
 ///
 /// ```
@@ -87,54 +216,7 @@ pub fn to_svg(figure: &Figure) -> String {
         out.push_str("/>\n");
     }
     for shape in &figure.shapes {
-        match shape {
-            Shape::Surfaces { regions } => {
-                for region in regions.iter().filter(|r| !r.seams.is_empty()) {
-                    let _ = write!(out, "<path fill=\"{}\" d=\"", hex(region.paint));
-                    for contour in &region.seams {
-                        push_path(&mut out, contour, true);
-                    }
-                    out.push_str("\"/>\n");
-                }
-                for region in regions {
-                    let _ = write!(out, "<path fill=\"{}\" d=\"", hex(region.paint));
-                    for contour in &region.contours {
-                        push_path(&mut out, contour, true);
-                    }
-                    out.push_str("\"/>\n");
-                }
-            }
-            Shape::Fill { paint, contours } => {
-                let _ = write!(out, "<path fill=\"{}\"", hex(*paint));
-                push_opacity(&mut out, "fill-opacity", *paint);
-                out.push_str(" d=\"");
-                for contour in contours {
-                    push_path(&mut out, contour, true);
-                }
-                out.push_str("\"/>\n");
-            }
-            Shape::Stroke { paint, width, dash, polylines } => {
-                let _ = write!(out, "<path fill=\"none\" stroke=\"{}\"", hex(*paint));
-                push_opacity(&mut out, "stroke-opacity", *paint);
-                out.push_str(" stroke-width=\"");
-                push_number(&mut out, *width);
-                match dash {
-                    None => out.push_str("\" stroke-linecap=\"round\" stroke-linejoin=\"round\""),
-                    Some([on, off]) => {
-                        out.push_str("\" stroke-linejoin=\"round\" stroke-dasharray=\"");
-                        push_number(&mut out, *on);
-                        out.push(' ');
-                        push_number(&mut out, *off);
-                        out.push('"');
-                    }
-                }
-                out.push_str(" d=\"");
-                for line in polylines {
-                    push_path(&mut out, line, false);
-                }
-                out.push_str("\"/>\n");
-            }
-        }
+        push_shape(&mut out, shape);
     }
     out.push_str("</svg>\n");
     out

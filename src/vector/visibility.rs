@@ -120,11 +120,21 @@ pub(crate) fn union<'a>(contours: impl Iterator<Item = &'a IntContour<i32>>) -> 
     overlay.overlay(OverlayRule::Subject, FillRule::NonZero)
 }
 
-/// The visible region of every group that shows, in group order.
-pub(crate) fn visible_regions(faces: &Faces, bins: &Bins) -> Vec<Region> {
+/// The visible region of every group that shows and that `wanted` picks, in group order.
+pub(crate) fn visible_regions(
+    faces: &Faces,
+    bins: &Bins,
+    wanted: impl Fn(u32) -> bool + Sync,
+) -> Vec<Region> {
     let parts: Vec<Vec<IntContour<i32>>> = (0..faces.faces.len())
         .into_par_iter()
-        .map_init(Vec::new, |near, index| visible_part(&faces.faces, bins, index, near))
+        .map_init(Vec::new, |near, index| {
+            if wanted(faces.faces[index].group) {
+                visible_part(&faces.faces, bins, index, near)
+            } else {
+                Vec::new()
+            }
+        })
         .collect();
     let mut by_group: Vec<Vec<IntContour<i32>>> = vec![Vec::new(); faces.groups.len()];
     for (face, part) in faces.faces.iter().zip(parts) {
