@@ -46,6 +46,13 @@ fn edges(shapes: &IntShapes<i32>) -> impl Iterator<Item = (Point, Point)> + '_ {
     })
 }
 
+/// The closed edges of some contours.
+fn contour_edges(contours: &[IntContour<i32>]) -> impl Iterator<Item = (Point, Point)> + '_ {
+    contours.iter().flat_map(|contour| {
+        (0..contour.len()).map(move |i| (point(&contour[i]), point(&contour[(i + 1) % contour.len()])))
+    })
+}
+
 /// The bins a segment's bounding box covers.
 fn cells(a: Point, b: Point) -> impl Iterator<Item = (i64, i64)> {
     let (x0, x1) = (a.0.min(b.0).div_euclid(CELL), a.0.max(b.0).div_euclid(CELL));
@@ -85,7 +92,17 @@ impl Silhouette {
     /// The band `width` pixels wide along a region's interior edges, minus a
     /// band as wide along the silhouette (so no seam fill reaches the outline,
     /// whose anti-aliasing stays the fills' own): contours in pixels.
+    ///
+    /// Each shape of the region (an outline with its holes) gets its own band:
+    /// a region of one color may be pieces far apart (the faces of a smooth
+    /// ring that happen to shade alike), and one boolean over all of them
+    /// would take in the silhouette of everything between.
     pub(crate) fn seam_band(&self, region: &IntShapes<i32>, width: f64) -> Vec<Vec<DVec2>> {
+        region.iter().flat_map(|shape| self.shape_band(shape, width)).collect()
+    }
+
+    /// [`Silhouette::seam_band`] of one shape.
+    fn shape_band(&self, region: &[IntContour<i32>], width: f64) -> Vec<Vec<DVec2>> {
         let half = width * 0.5 * GRID;
         let interior = self.interior_grid(region);
         let quads: Vec<IntContour<i32>> = interior.iter().filter_map(|&(a, b)| quad(a, b, half)).collect();
@@ -101,6 +118,14 @@ impl Silhouette {
             ((lo.x as i64 - reach, lo.y as i64 - reach), (hi.x as i64 + reach, hi.y as i64 + reach));
         let mut near: Vec<(Point, Point)> =
             cells(lo, hi).flat_map(|c| self.bins.get(&c).into_iter().flatten().copied()).collect();
+        // Only strips that can reach the quads: a cell is 16 pixels, a face may be one.
+        let reaches = |&(a, b): &(Point, Point)| {
+            a.0.min(b.0) - reach <= hi.0
+                && a.0.max(b.0) + reach >= lo.0
+                && a.1.min(b.1) - reach <= hi.1
+                && a.1.max(b.1) + reach >= lo.1
+        };
+        near.retain(reaches);
         near.sort_unstable();
         near.dedup();
         let strips: Vec<IntContour<i32>> = near
@@ -145,13 +170,13 @@ impl Silhouette {
     /// The interior parts of a region's outline edges, in pixels.
     #[cfg(test)]
     fn interior(&self, region: &IntShapes<i32>) -> Vec<[DVec2; 2]> {
-        self.interior_grid(region).into_iter().map(|(a, b)| [a / GRID, b / GRID]).collect()
+        self.interior_grid(&region.concat()).into_iter().map(|(a, b)| [a / GRID, b / GRID]).collect()
     }
 
     /// The interior parts of a region's outline edges, in grid units.
-    fn interior_grid(&self, region: &IntShapes<i32>) -> Vec<(DVec2, DVec2)> {
+    fn interior_grid(&self, region: &[IntContour<i32>]) -> Vec<(DVec2, DVec2)> {
         let mut out = Vec::new();
-        for (p, q) in edges(region) {
+        for (p, q) in contour_edges(region) {
             if p == q {
                 continue;
             }

@@ -17,9 +17,14 @@ use tiny_skia::Pixmap;
 /// The figure with every shape black and opaque on a white page: what the
 /// PDF renderer covers, as an image whose darkness is coverage.
 fn coverage_figure(figure: &Figure) -> Figure {
+    let shapes = coverage_shapes(&figure.shapes);
+    Figure { background: Some(Paint { rgb: [255; 3], alpha: 255 }), shapes, ..figure.clone() }
+}
+
+/// [`coverage_figure`]'s shapes.
+fn coverage_shapes(shapes: &[Shape]) -> Vec<Shape> {
     let black = Paint { rgb: [0; 3], alpha: 255 };
-    let shapes = figure
-        .shapes
+    shapes
         .iter()
         .map(|shape| match shape.clone() {
             Shape::Fill { contours, .. } => Shape::Fill { paint: black, contours },
@@ -29,12 +34,13 @@ fn coverage_figure(figure: &Figure) -> Figure {
                     .map(|r| gimbal::vector::SurfaceRegion { paint: black, ..r })
                     .collect(),
             },
-            Shape::Stroke { width, dash, polylines, .. } => {
-                Shape::Stroke { paint: black, width, dash, polylines }
+            Shape::Stroke { width, dash, cap, polylines, .. } => {
+                Shape::Stroke { paint: black, width, dash, cap, polylines }
             }
+            Shape::Layer { shapes, .. } => Shape::Layer { alpha: 255, shapes: coverage_shapes(&shapes) },
+            Shape::Text { source, outlines, .. } => Shape::Text { source, paint: black, halo: None, outlines },
         })
-        .collect();
-    Figure { background: Some(Paint { rgb: [255; 3], alpha: 255 }), shapes, ..figure.clone() }
+        .collect()
 }
 
 /// A pdftoppm coverage image (dark is covered) as alpha.
@@ -230,24 +236,24 @@ fn golden_scenes_match_the_zbuffer_in_svg_and_pdf() {
             _ => Case::scene(&name, &scene).check(pdf, false),
         }
     }
-    // Exactly the scenes with text or figure primitives; any other refusal is a regression.
-    assert_eq!(refused, ["figure_primitives", "text_captions", "text_labels"]);
+    // Text and every figure primitive are drawn; any refusal is a regression.
+    assert!(refused.is_empty(), "refused: {refused:?}");
 }
 
 #[test]
-fn labelled_presets_are_refused_not_drawn_without_their_labels() {
+fn raster_panels_are_refused_with_the_key_named_not_drawn_half() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/figures");
-    let scene = Scene::load(dir.join("change_of_basis.toml")).unwrap();
+    let scene = Scene::load(dir.join("painter_vs_zbuffer.toml")).unwrap();
     let error = draw_scene(&scene, 0, &Options::default()).unwrap_err().to_string();
-    assert!(error.contains("[[label]]") && error.contains("render a PNG instead"), "{error}");
+    assert!(error.contains("[output] raster") && error.contains("render a PNG instead"), "{error}");
     let out = tempfile::tempdir().unwrap();
     let svg = out.path().join("fig.svg");
     let run = std::process::Command::new(env!("CARGO_BIN_EXE_gimbal"))
-        .args(["render", dir.join("change_of_basis.toml").to_str().unwrap(), "-o", svg.to_str().unwrap()])
+        .args(["render", dir.join("painter_vs_zbuffer.toml").to_str().unwrap(), "-o", svg.to_str().unwrap()])
         .output()
         .unwrap();
     assert!(!run.status.success());
-    assert!(String::from_utf8_lossy(&run.stderr).contains("cannot be drawn in a vector figure yet"));
+    assert!(String::from_utf8_lossy(&run.stderr).contains("cannot be drawn in a vector figure"));
     assert!(!svg.exists(), "nothing is written");
 }
 
@@ -582,4 +588,63 @@ fn the_cli_writes_svg_and_pdf_by_extension_or_format() {
     let out = run(&["-o", svg.to_str().unwrap(), "--depth-out", "d.png"]);
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("--depth-out makes pixels"));
+}
+
+/// The figure presets (assets/scenes/figures/) the vector writer draws: all
+/// but `painter_vs_zbuffer`, whose `[output] raster` panels are refused.
+fn vector_presets() -> Vec<(String, Scene)> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/figures");
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .map(|p| p.file_stem().unwrap().to_string_lossy().into_owned())
+        .filter(|n| n != "painter_vs_zbuffer")
+        .collect();
+    names.sort();
+    assert_eq!(names.len(), 20, "the presets are there: {names:?}");
+    names.into_iter().map(|n| (n.clone(), Scene::load(dir.join(format!("{n}.toml"))).unwrap())).collect()
+}
+
+/// Every preset's labels, dots, arcs, planes, ghosts and dashes, rasterized by
+/// resvg and pdftoppm, against gimbal's own 16-sample z-buffer PNG. Drawn at a
+/// quarter of the slide size (320 × 180) to keep the suite quick: the text
+/// shrinks with the image, so a label's glyphs are a few pixels tall, all edge.
+#[test]
+fn figure_presets_match_the_zbuffer_in_svg_and_pdf() {
+    let pdf = have_pdftoppm();
+    for (name, mut scene) in vector_presets() {
+        scene.set_settings(Settings { width: 320, height: 180, ..*scene.settings() });
+        Case::scene(&name, &scene).check(pdf, true);
+    }
+}
+
+/// At the slide size: under a second each as SVG, small files, usvg parses
+/// the SVG without a warning, pdftoppm opens the PDF, and the bytes are the
+/// same twice and with one or four threads.
+#[test]
+fn every_preset_is_quick_valid_and_deterministic() {
+    let pdf = have_pdftoppm();
+    let dir = tempfile::tempdir().unwrap();
+    let pool = |threads| rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+    let (one, four) = (pool(1), pool(4));
+    for (name, scene) in vector_presets() {
+        let start = Instant::now();
+        let figure = four.install(|| draw_scene(&scene, 0, &Options::default())).unwrap();
+        let svg = gimbal::vector::svg::to_svg(&figure);
+        let seconds = start.elapsed().as_secs_f64();
+        let pdf_bytes = gimbal::vector::pdf::to_pdf(&figure);
+        eprintln!("{name}: {seconds:.3} s, SVG {} B, PDF {} B", svg.len(), pdf_bytes.len());
+        assert!(seconds < 1.0, "{name}: {seconds:.3} s as SVG");
+        crate::vector_support::parse_svg(&svg);
+        let again = one.install(|| draw_scene(&scene, 0, &Options::default())).unwrap();
+        assert_eq!(
+            (svg.as_str(), pdf_bytes.as_slice()),
+            (gimbal::vector::svg::to_svg(&again).as_str(), gimbal::vector::pdf::to_pdf(&again).as_slice()),
+            "{name}: the same bytes with one thread as with four"
+        );
+        if pdf {
+            rasterize_pdf(&pdf_bytes, 64, 36, 1, false, dir.path());
+        }
+    }
 }
