@@ -4,7 +4,9 @@
 use std::path::Path;
 use std::time::Instant;
 
-use crate::vector_support::{Agreement, agreement, dump, have_pdftoppm, rasterize_pdf, rasterize_svg};
+use crate::vector_support::{
+    Agreement, SPLASH_AA_SAMPLES, agreement, dump, have_pdftoppm, pdf_coverage, rasterize_pdf, rasterize_svg,
+};
 use gimbal::light::Lighting;
 use gimbal::mesh::Mesh;
 use gimbal::pipeline::Options;
@@ -43,13 +45,50 @@ fn coverage_shapes(shapes: &[Shape]) -> Vec<Shape> {
         .collect()
 }
 
-/// A pdftoppm coverage image (dark is covered) as alpha.
-fn darkness_as_alpha(image: &Pixmap) -> Pixmap {
-    let mut out = Pixmap::new(image.width(), image.height()).unwrap();
-    for (o, p) in out.pixels_mut().iter_mut().zip(image.pixels()) {
-        *o = tiny_skia::ColorU8::from_rgba(0, 0, 0, 255 - p.red()).premultiply();
-    }
-    out
+/// The figure moved by `by` pixels (every point of every shape).
+fn shifted(figure: &Figure, by: glam::DVec2) -> Figure {
+    Figure { shapes: shifted_shapes(&figure.shapes, by), ..figure.clone() }
+}
+
+fn shifted_shapes(shapes: &[Shape], by: glam::DVec2) -> Vec<Shape> {
+    use gimbal::vector::{Contour, Segment};
+    let lines = |lines: Vec<Vec<glam::DVec2>>| -> Vec<Vec<glam::DVec2>> {
+        lines.into_iter().map(|l| l.into_iter().map(|p| p + by).collect()).collect()
+    };
+    let segment = |s: Segment| match s {
+        Segment::Line(p) => Segment::Line(p + by),
+        Segment::Quad(c, p) => Segment::Quad(c + by, p + by),
+        Segment::Cubic(c1, c2, p) => Segment::Cubic(c1 + by, c2 + by, p + by),
+    };
+    shapes
+        .iter()
+        .map(|shape| match shape.clone() {
+            Shape::Fill { paint, contours } => Shape::Fill { paint, contours: lines(contours) },
+            Shape::Surfaces { regions } => Shape::Surfaces {
+                regions: regions
+                    .into_iter()
+                    .map(|r| gimbal::vector::SurfaceRegion {
+                        contours: lines(r.contours),
+                        seams: lines(r.seams),
+                        ..r
+                    })
+                    .collect(),
+            },
+            Shape::Stroke { polylines, paint, width, dash, cap } => {
+                Shape::Stroke { paint, width, dash, cap, polylines: lines(polylines) }
+            }
+            Shape::Layer { alpha, shapes } => Shape::Layer { alpha, shapes: shifted_shapes(&shapes, by) },
+            Shape::Text { source, paint, halo, outlines } => Shape::Text {
+                source,
+                paint,
+                halo,
+                outlines: outlines
+                    .into_iter()
+                    .map(|c| Contour { start: c.start + by, segments: c.segments.into_iter().map(segment).collect() })
+                    .collect(),
+            },
+        })
+        .collect()
 }
 
 /// A frame's z-buffer image and vector figure, each drawn whole over the
@@ -118,8 +157,10 @@ impl Case {
         let (w, h) = (self.figure.width, self.figure.height);
         let image = rasterize_pdf(&gimbal::vector::pdf::to_pdf(&self.figure), w, h, samples, false, dir);
         let coverage = coverage_figure(&self.figure_silhouette);
-        let coverage = rasterize_pdf(&gimbal::vector::pdf::to_pdf(&coverage), w, h, samples, true, dir);
-        let coverage = darkness_as_alpha(&coverage);
+        let sample = 1.0 / f64::from(SPLASH_AA_SAMPLES * samples);
+        let shifted = shifted(&coverage, glam::DVec2::splat(-sample));
+        let (coverage, shifted) = (gimbal::vector::pdf::to_pdf(&coverage), gimbal::vector::pdf::to_pdf(&shifted));
+        let coverage = pdf_coverage(&coverage, &shifted, w, h, samples, dir);
         dump(
             &format!("{}_pdf{samples}", self.name),
             &[
@@ -647,4 +688,40 @@ fn every_preset_is_quick_valid_and_deterministic() {
             rasterize_pdf(&pdf_bytes, 64, 36, 1, false, dir.path());
         }
     }
+}
+
+/// Why the PDF silhouettes need [`pdf_coverage`]'s correction: poppler's Splash
+/// covers one of its 4 × 4 anti-aliasing samples too many past a right or a
+/// bottom edge. An L whose edges sit on pixel boundaries comes out with the
+/// column past its right edge and the row below its bottom a quarter covered,
+/// its left and top edges exact.
+#[test]
+fn pdftoppm_covers_one_sample_past_right_and_bottom_edges() {
+    if !have_pdftoppm() {
+        return;
+    }
+    use glam::DVec2;
+    let corners = [(10.0, 10.0), (20.0, 10.0), (20.0, 15.0), (15.0, 15.0), (15.0, 20.0), (10.0, 20.0)];
+    let l_shape: Vec<DVec2> = corners.iter().map(|&(x, y)| DVec2::new(x, y)).collect();
+    let black = Paint { rgb: [0; 3], alpha: 255 };
+    let figure = Figure {
+        width: 30,
+        height: 30,
+        background: Some(Paint { rgb: [255; 3], alpha: 255 }),
+        shapes: vec![Shape::Fill { paint: black, contours: vec![l_shape] }],
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let pdf = gimbal::vector::pdf::to_pdf(&figure);
+    // pdftoppm's own pixels, coverage gamma undone (255: covered).
+    let image = rasterize_pdf(&pdf, 30, 30, 1, true, dir.path());
+    let coverage = |x: u32, y: u32| 255 - image.pixel(x, y).unwrap().red();
+    assert_eq!([coverage(9, 12), coverage(10, 12), coverage(19, 12)], [0, 255, 255], "left edge exact");
+    assert_eq!([coverage(12, 9), coverage(12, 10), coverage(12, 19)], [0, 255, 255], "top edge exact");
+    assert_eq!(coverage(20, 12), 64, "a quarter of the column past the right edge");
+    assert_eq!(coverage(12, 20), 64, "a quarter of the row below the bottom edge");
+    let shifted = shifted(&figure, DVec2::splat(-0.25));
+    let corrected = pdf_coverage(&pdf, &gimbal::vector::pdf::to_pdf(&shifted), 30, 30, 1, dir.path());
+    let alpha = |x: u32, y: u32| corrected.pixel(x, y).unwrap().alpha();
+    assert_eq!([alpha(9, 12), alpha(10, 12), alpha(19, 12), alpha(20, 12)], [0, 255, 255, 0], "corrected across");
+    assert_eq!([alpha(12, 9), alpha(12, 10), alpha(12, 19), alpha(12, 20)], [0, 255, 255, 0], "corrected down");
 }

@@ -133,6 +133,59 @@ pub fn rasterize_pdf(
     pixmap
 }
 
+/// pdftoppm's Splash rasterizer anti-aliases with this many samples per pixel side.
+pub const SPLASH_AA_SAMPLES: u32 = 4;
+
+/// Renders `pdf` with pdftoppm at `width × height` pixels: its RGB bytes, row by row.
+fn pdftoppm_rgb(pdf: &[u8], width: u32, height: u32, dir: &Path) -> Vec<[u8; 3]> {
+    let input = dir.join("figure.pdf");
+    std::fs::write(&input, pdf).unwrap();
+    let prefix = dir.join("page");
+    let status = Command::new("pdftoppm")
+        .args(["-png", "-singlefile", "-scale-to-x", &width.to_string(), "-scale-to-y", &height.to_string()])
+        .arg(&input)
+        .arg(&prefix)
+        .status()
+        .expect("pdftoppm runs");
+    assert!(status.success(), "pdftoppm failed on the PDF");
+    let image = image::open(prefix.with_extension("png")).expect("pdftoppm wrote a PNG").to_rgba8();
+    assert_eq!((image.width(), image.height()), (width, height), "pdftoppm's page size");
+    image.pixels().map(|p| [p.0[0], p.0[1], p.0[2]]).collect()
+}
+
+/// The coverage (as alpha) of a black-on-white PDF at `samples` times
+/// `width × height`, averaged down, with Splash's edge bias undone.
+///
+/// Splash covers one anti-aliasing sample too many past every right and bottom
+/// edge (its spans include their last sample: see
+/// `vector_output::pdftoppm_covers_one_sample_past_right_and_bottom_edges`),
+/// so it draws the shape grown by a quarter of its pixel to the right and
+/// down. `shifted` is the same page moved up and left by that quarter pixel,
+/// whose left and top edges are grown instead; per fine pixel the smaller
+/// coverage of the two is the shape's own, at every edge.
+pub fn pdf_coverage(pdf: &[u8], shifted: &[u8], width: u32, height: u32, samples: u32, dir: &Path) -> Pixmap {
+    let (fine_w, fine_h) = (width * samples, height * samples);
+    let (a, b) = (pdftoppm_rgb(pdf, fine_w, fine_h, dir), pdftoppm_rgb(shifted, fine_w, fine_h, dir));
+    let mut pixmap = Pixmap::new(width, height).unwrap();
+    let n = u32::pow(samples, 2);
+    for y in 0..height {
+        for x in 0..width {
+            let mut sum = 0u32;
+            for sy in 0..samples {
+                for sx in 0..samples {
+                    let i = ((y * samples + sy) * fine_w + x * samples + sx) as usize;
+                    // Darkness is coverage: the lighter of the two is the smaller coverage.
+                    sum += u32::from(255 - linear_coverage(a[i][0].max(b[i][0])));
+                }
+            }
+            let alpha = ((sum + n / 2) / n) as u8;
+            pixmap.pixels_mut()[(y * width + x) as usize] =
+                tiny_skia::ColorU8::from_rgba(0, 0, 0, alpha).premultiply();
+        }
+    }
+    pixmap
+}
+
 /// How a rasterized figure agrees with the z-buffer's image.
 #[derive(Debug, Clone, Copy)]
 pub struct Agreement {
