@@ -19,6 +19,7 @@ use super::values;
 #[command(after_help = "Examples:
   gimbal figure list
   gimbal figure shear -o shear.png --size 1280x720
+  gimbal figure rotation_2d -o rotation_2d.svg      # or .pdf: vector, exact hidden surfaces
   gimbal figure shear -o shear@2x.png --scale 2 --theme dark
   gimbal figure seven_steps --sheet steps.png --gif steps.gif
   gimbal figure all -o gallery/        # every figure, and gallery/index.html
@@ -29,8 +30,8 @@ pub struct FigureArgs {
     #[arg(value_name = "NAME|list|all")]
     pub name: String,
 
-    /// The PNG to write (an animation: its first frame); with `all`, the gallery folder.
-    #[arg(short, long, value_name = "OUT.png|DIR")]
+    /// The PNG, SVG or PDF to write (by its extension; an animation: its first frame); with `all`, the gallery folder.
+    #[arg(short, long, value_name = "OUT.png|OUT.svg|OUT.pdf|DIR")]
     pub output: Option<PathBuf>,
 
     /// Image size in pixels, instead of the preset's slide size.
@@ -130,7 +131,12 @@ fn one(args: &FigureArgs) -> anyhow::Result<ExitCode> {
     }
     let preset = find_preset(&args.figures, &args.name)?;
     for (kind, path) in outputs {
-        write_figure(&preset, &args.options(), kind, path)?;
+        match (kind, super::vector_out::format_of(path)) {
+            (FigureKind::Still, Some(format)) => {
+                super::vector_out::write_preset(&preset, &args.options(), format, path)?
+            }
+            _ => write_figure(&preset, &args.options(), kind, path)?,
+        }
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -37,6 +37,24 @@ pub fn output_format(text: &str) -> Result<OutputFormat, String> {
     }
 }
 
+/// The vector format a path's extension names (`.svg`, `.pdf`), `None` for anything else.
+pub fn format_of(path: &Path) -> Option<OutputFormat> {
+    let extension = path.extension()?.to_str()?.to_ascii_lowercase();
+    output_format(&extension).ok().filter(|f| *f != OutputFormat::Png)
+}
+
+/// `gimbal figure NAME -o fig.svg | fig.pdf`: the preset's first frame as a vector figure.
+pub fn write_preset(
+    preset: &gimbal::figure::Preset,
+    options: &gimbal::figure::FigureOptions,
+    format: OutputFormat,
+    output: &Path,
+) -> anyhow::Result<()> {
+    let scene = gimbal::figure::figure_scene(preset, options)?;
+    let figure = vector::draw_scene(&scene, 0, &gimbal::pipeline::Options::default())?;
+    write(&figure, format, output, scene.input_files())
+}
+
 /// The vector format `-o` asks for (`--format`, else the extension), `None` for PNG.
 pub fn vector_format(args: &RenderArgs) -> Option<OutputFormat> {
     let by_extension = || {

@@ -773,3 +773,31 @@ fn pdftoppm_covers_one_sample_past_right_and_bottom_edges() {
         "corrected down"
     );
 }
+
+#[test]
+fn gimbal_figure_writes_a_preset_as_svg_and_pdf_by_extension() {
+    let dir = tempfile::tempdir().unwrap();
+    for name in ["rotation_2d.svg", "rotation_2d.pdf"] {
+        let path = dir.path().join(name);
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_gimbal"))
+            .args(["figure", "rotation_2d", "-o", path.to_str().unwrap(), "--size", "320x180"])
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let bytes = std::fs::read(&path).unwrap();
+        if name.ends_with(".svg") {
+            let text = String::from_utf8(bytes).unwrap();
+            assert!(text.starts_with("<svg") && text.contains("width=\"320\""), "{text}");
+            // Labels are outlines with their source text kept for search and screen readers.
+            assert!(
+                text.contains("aria-label=\"$\\theta$\"") && text.contains("<title>$\\theta$</title>"),
+                "{text}"
+            );
+            crate::vector_support::parse_svg(&text);
+        } else {
+            assert!(bytes.starts_with(b"%PDF-"));
+            assert!(String::from_utf8_lossy(&bytes).contains("/ActualText"), "the PDF keeps the text");
+        }
+    }
+}
