@@ -218,12 +218,11 @@ impl Case {
 }
 
 /// Golden scenes whose SVG silhouette IoU is below 0.995 and only printed
-/// (their colors are asserted): `op_ortho` (0.991) flattens the F through an
-/// orthographic matrix in its model transform and draws it two-sided, and
-/// `hierarchy` (0.994) has three small Fs whose 1,355 covered pixels are
-/// mostly edge, where resvg's and the 16-sample z-buffer's anti-aliasing
-/// differ by a few percent of a pixel (the signed difference is −2 pixels:
-/// no bias). Not yet understood for `op_ortho`; see the vector docs.
+/// (their colors are asserted): `op_ortho` (0.991: an F flattened by an
+/// orthographic matrix in its model transform, drawn two-sided, its side faces
+/// thin slivers) and `hierarchy` (0.994: three small Fs). Their geometry is
+/// exact; the gap is conflation where regions meet near the outline, shown by
+/// `the_short_svg_silhouettes_are_conflation_not_geometry`.
 const SVG_IOU_REPORTED_ONLY: &[&str] = &["op_ortho", "hierarchy"];
 
 /// pdftoppm renders the PDF at this many times the PNG's size per side, averaged
@@ -695,6 +694,8 @@ fn figure_presets_match_the_zbuffer_in_svg_and_pdf() {
 ///   outline, where the seam bands stop, so resvg's anti-aliased fills meeting
 ///   there leave partial coverage (conflation) along the whole tube.
 /// - `yaw_pitch_roll` (IoU 0.994): the same on the airplanes' thin wings and tails.
+///
+///   Both are conflation, not geometry: `the_short_svg_silhouettes_are_conflation_not_geometry`.
 /// - `reflection` (IoU 0.998, mean delta 2.02): translucent planes. gimbal
 ///   blends a translucent layer in linear light; an SVG renderer composites
 ///   opacity in sRGB, so the planes come out a little darker.
@@ -799,5 +800,55 @@ fn gimbal_figure_writes_a_preset_as_svg_and_pdf_by_extension() {
             assert!(bytes.starts_with(b"%PDF-"));
             assert!(String::from_utf8_lossy(&bytes).contains("/ActualText"), "the PDF keeps the text");
         }
+    }
+}
+
+/// The surfaces of `figure` as one black path: every region's contours in a
+/// single non-zero fill, so no two anti-aliased fills meet anywhere.
+fn as_one_path(figure: &Figure) -> Figure {
+    let contours: Vec<Vec<glam::DVec2>> = figure
+        .shapes
+        .iter()
+        .flat_map(|shape| match shape {
+            Shape::Surfaces { regions } => regions.iter().flat_map(|r| r.contours.clone()).collect(),
+            _ => Vec::new(),
+        })
+        .collect();
+    let black = Paint { rgb: [0; 3], alpha: 255 };
+    Figure { shapes: vec![Shape::Fill { paint: black, contours }], ..figure.clone() }
+}
+
+/// Why `hierarchy`, `op_ortho`, `gimbal_lock` and `yaw_pitch_roll` miss the
+/// SVG silhouette bar: not their geometry, which is exact (the same regions
+/// filled as one path agree with the z-buffer to 0.995 and more), but
+/// conflation: where two regions meet within half a pixel of the outline
+/// (small Fs, thin side faces, thin rings), the seam bands stop, and two
+/// anti-aliased fills each covering part of an edge pixel let the background
+/// through.
+#[test]
+fn the_short_svg_silhouettes_are_conflation_not_geometry() {
+    let mut cases = Vec::new();
+    for name in SVG_IOU_REPORTED_ONLY {
+        cases.push(Case::scene(name, &load(format!("assets/scenes/golden/{name}.toml"))));
+    }
+    for name in ["gimbal_lock", "yaw_pitch_roll"] {
+        let mut scene = load(format!("assets/scenes/figures/{name}.toml"));
+        scene.set_settings(Settings { width: 640, height: 360, ..*scene.settings() });
+        cases.push(Case::scene(name, &scene));
+    }
+    for case in cases {
+        let iou = |figure: &Figure| {
+            let image = rasterize_svg(&gimbal::vector::svg::to_svg(figure), 1.0);
+            let (mut both, mut either) = (0u64, 0u64);
+            for (p, q) in case.reference_silhouette.pixels().iter().zip(image.pixels()) {
+                both += u64::from(p.alpha().min(q.alpha()));
+                either += u64::from(p.alpha().max(q.alpha()));
+            }
+            both as f64 / either as f64
+        };
+        let (regions, one) = (iou(&case.figure_silhouette), iou(&as_one_path(&case.figure_silhouette)));
+        eprintln!("{}: silhouette IoU as regions {regions:.4}, as one path {one:.4}", case.name);
+        assert!(one >= 0.995, "{}: the geometry itself differs: {one}", case.name);
+        assert!(regions < one, "{}: {regions} vs {one}", case.name);
     }
 }
