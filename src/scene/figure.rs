@@ -150,7 +150,7 @@ pub struct Figure {
     /// Image size multiplier, > 0 (and line-width multiplier when not [`in_points`](Self::in_points)).
     pub scale: f32,
     /// Line widths and dot sizes are in points, like text: one point is
-    /// [`pixels_per_point`](super::texts::pixels_per_point) of the output height,
+    /// [`pixels_per_point`](Self::pixels_per_point) of the output height,
     /// so they scale with the image. Set by a `[figure]` table and by `gimbal figure`;
     /// otherwise they are pixels times `scale`, as plain scenes (and their goldens) have them.
     pub in_points: bool,

@@ -95,7 +95,7 @@ impl Scene {
 /// transparent background, which goes onto a dark slide), else black or white
 /// against the background the frame was drawn on (not the file's, which the
 /// theme may have replaced).
-pub(super) fn text_ink(scene: &Scene) -> crate::color::LinearRgba {
+pub(crate) fn text_ink(scene: &Scene) -> crate::color::LinearRgba {
     if scene.figure.theme == super::figure::Theme::Dark {
         let black = crate::color::LinearRgba::opaque(glam::Vec3::ZERO);
         return super::figure_style::themed(black, super::figure::Theme::Dark);
@@ -106,18 +106,18 @@ pub(super) fn text_ink(scene: &Scene) -> crate::color::LinearRgba {
 /// A figure's text keeps WCAG contrast 4.5:1 with the background it is drawn on
 /// (the halo's colour: the background, the dark grey of a transparent dark figure,
 /// white of a transparent light one); a plain scene draws its colours as given.
-pub(super) fn legible_background(scene: &Scene) -> Option<glam::Vec3> {
+pub(crate) fn legible_background(scene: &Scene) -> Option<glam::Vec3> {
     scene.figure.in_points.then(|| text_halo(scene).rgb)
 }
 
 /// Whether labels, too, keep 4.5:1 ([`TextTarget::legible_labels`]): in a dark figure.
-pub(super) fn legible_labels(scene: &Scene) -> bool {
+pub(crate) fn legible_labels(scene: &Scene) -> bool {
     scene.figure.in_points && scene.figure.theme == super::figure::Theme::Dark
 }
 
 /// The colour of a label's halo (`halo = true`): the background the frame was
 /// drawn on, and the dark theme's grey on a transparent dark-theme figure.
-pub(super) fn text_halo(scene: &Scene) -> crate::color::LinearRgba {
+pub(crate) fn text_halo(scene: &Scene) -> crate::color::LinearRgba {
     let background = super::figure_style::output_settings(scene).background;
     if scene.figure.theme == super::figure::Theme::Dark
         && background == crate::raster::Background::Transparent

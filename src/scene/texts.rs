@@ -7,7 +7,7 @@
 //! as the overlay lines are) is removed, dimmed or shown as its `hidden` says.
 //! A label that would cross the image border is moved inside, with a warning.
 
-use glam::{Mat4, Vec2, Vec3};
+use glam::{Mat4, UVec2, Vec2, Vec3};
 use tiny_skia::{Paint, Pixmap, Rect, Transform};
 
 use crate::color::LinearRgba;
@@ -31,11 +31,6 @@ pub const HALO_RADIUS: f32 = 1.5;
 const CAPTION_PAD_EM: f32 = 0.25;
 /// Opacity of a dimmed label.
 pub const DIMMED_OPACITY: f32 = 0.3;
-
-/// Pixels per point for an image `height` pixels high.
-pub fn pixels_per_point(height: u32) -> f32 {
-    height as f32 / REFERENCE_HEIGHT
-}
 
 /// What a label does when a surface covers its point.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -236,9 +231,83 @@ pub fn default_text_color(background: Background) -> LinearRgba {
     LinearRgba::opaque(if dark { Vec3::ONE } else { Vec3::ZERO })
 }
 
+/// What text is drawn on: a pixmap, or a vector figure that keeps the glyphs
+/// as outlines. Placement is the same for both; only the drawing differs.
+pub(crate) trait TextCanvas {
+    /// Width and height in pixels.
+    fn size(&self) -> (u32, u32);
+    /// Whether a surface covers the projected point `(x, y, ndc_depth)`.
+    fn covers(&self, point: Vec3, target: &TextTarget) -> bool;
+    /// A halo for the next [`TextCanvas::text`] (see [`draw_halo`]).
+    fn halo(
+        &mut self,
+        set: &TextLayout,
+        origin: Vec2,
+        color: LinearRgba,
+        radius: f32,
+    ) -> Result<(), TextError>;
+    /// The set `source` with its baseline at `origin` (see [`draw_layout`]).
+    fn text(
+        &mut self,
+        set: &TextLayout,
+        origin: Vec2,
+        color: LinearRgba,
+        opacity: f32,
+        source: &str,
+    ) -> Result<(), TextError>;
+    /// A filled rectangle: a legend's swatch, a caption's backing.
+    fn rect(&mut self, top_left: Vec2, size: Vec2, color: LinearRgba);
+}
+
+impl TextCanvas for Pixmap {
+    fn size(&self) -> (u32, u32) {
+        (self.width(), self.height())
+    }
+
+    fn covers(&self, point: Vec3, target: &TextTarget) -> bool {
+        target.depth.is_some_and(|d| !Occlusion::new(d).is_visible(point.x, point.y, point.z))
+    }
+
+    fn halo(
+        &mut self,
+        set: &TextLayout,
+        origin: Vec2,
+        color: LinearRgba,
+        radius: f32,
+    ) -> Result<(), TextError> {
+        draw_halo(self, set, origin, color, radius)
+    }
+
+    fn text(
+        &mut self,
+        set: &TextLayout,
+        origin: Vec2,
+        color: LinearRgba,
+        opacity: f32,
+        _source: &str,
+    ) -> Result<(), TextError> {
+        draw_layout(self, set, origin, color, opacity)
+    }
+
+    fn rect(&mut self, top_left: Vec2, size: Vec2, color: LinearRgba) {
+        fill_rect(self, top_left, size, color);
+    }
+}
+
 /// Draws every label, caption, the legend and frame `target.frame`'s step caption.
 pub fn draw_texts(
     pixmap: &mut Pixmap,
+    texts: &SceneTexts,
+    world: &[Mat4],
+    view_projection: Mat4,
+    target: &TextTarget,
+) -> Result<(), TextError> {
+    draw_texts_on(pixmap, texts, world, view_projection, target)
+}
+
+/// [`draw_texts`] on any [`TextCanvas`].
+pub(crate) fn draw_texts_on(
+    pixmap: &mut impl TextCanvas,
     texts: &SceneTexts,
     world: &[Mat4],
     view_projection: Mat4,
@@ -255,7 +324,7 @@ pub fn draw_texts(
         draw_legend(pixmap, legend, target)?;
     }
     if let Some(step) = texts.step_at(target.frame) {
-        draw_step_caption(pixmap, &step.text, target)?;
+        draw_caption(pixmap, &step.text, ImagePosition::Bottom, target)?;
     }
     Ok(())
 }
@@ -275,6 +344,7 @@ struct PlacedLabel {
 /// inside the image; `None` when it is not drawn (behind the camera, or covered and removed).
 fn place_label(
     size: (u32, u32),
+    covers: &dyn Fn(Vec3) -> bool,
     label: &SceneLabel,
     to_clip: Mat4,
     target: &TextTarget,
@@ -282,7 +352,7 @@ fn place_label(
     let Ok(projector) = Projector::new(to_clip, size.0, size.1) else { return Ok(None) };
     // Behind the camera or beyond the far plane: nothing to label.
     let Some(point) = projector.project_point(label.at) else { return Ok(None) };
-    let covered = target.depth.is_some_and(|d| !Occlusion::new(d).is_visible(point.x, point.y, point.z));
+    let covered = covers(point);
     let opacity = match (covered, label.hidden) {
         (true, LabelHidden::Removed) => return Ok(None),
         (true, LabelHidden::Dimmed) => DIMMED_OPACITY,
@@ -303,20 +373,21 @@ fn place_label(
 }
 
 fn draw_label(
-    pixmap: &mut Pixmap,
+    pixmap: &mut impl TextCanvas,
     label: &SceneLabel,
     to_clip: Mat4,
     target: &TextTarget,
 ) -> Result<(), TextError> {
-    let size = (pixmap.width(), pixmap.height());
-    let Some(PlacedLabel { set, origin, opacity }) = place_label(size, label, to_clip, target)? else {
+    let covers = |point| pixmap.covers(point, target);
+    let placed = place_label(pixmap.size(), &covers, label, to_clip, target)?;
+    let Some(PlacedLabel { set, origin, opacity }) = placed else {
         return Ok(());
     };
     if label.halo {
         // At least a pixel, or a small image would get no rim at all.
-        draw_halo(pixmap, &set, origin, target.halo_color, (HALO_RADIUS * target.scale).max(1.0))?;
+        pixmap.halo(&set, origin, target.halo_color, (HALO_RADIUS * target.scale).max(1.0))?;
     }
-    draw_layout(pixmap, &set, origin, label_color(&label.text, target), opacity)
+    pixmap.text(&set, origin, label_color(&label.text, target), opacity, &label.text.source)
 }
 
 /// Where each drawn label lands on an image of `size` pixels: its source text
@@ -333,7 +404,10 @@ pub fn label_boxes(
     let mut boxes = Vec::new();
     for label in &texts.labels {
         let model = label.object.and_then(|i| world.get(i)).copied().unwrap_or(Mat4::IDENTITY);
-        if let Some(placed) = place_label(size, label, view_projection * model, target)? {
+        let covers = |point: Vec3| {
+            target.depth.is_some_and(|d| !Occlusion::new(d).is_visible(point.x, point.y, point.z))
+        };
+        if let Some(placed) = place_label(size, &covers, label, view_projection * model, target)? {
             boxes.push((label.text.source.clone(), TextBox::of(&placed.set, placed.origin)));
         }
     }
@@ -365,31 +439,29 @@ fn inside(size: (u32, u32), set: &TextLayout, origin: Vec2, source: &str, target
 
 /// A caption at a fixed position of the image.
 fn draw_caption(
-    pixmap: &mut Pixmap,
+    pixmap: &mut impl TextCanvas,
     text: &SceneText,
     position: ImagePosition,
     target: &TextTarget,
 ) -> Result<(), TextError> {
     let set = set(text, target)?;
     let size = Vec2::new(set.width, set.ascent + set.descent);
-    let image = Vec2::new(pixmap.width() as f32, pixmap.height() as f32);
+    let image = UVec2::from(pixmap.size()).as_vec2();
     let corner = position.corner(size, image, BORDER_MARGIN * target.scale);
-    let size = (pixmap.width(), pixmap.height());
-    let origin = inside(size, &set, corner + Vec2::new(0.0, set.ascent), &text.source, target);
+    let origin = inside(pixmap.size(), &set, corner + Vec2::new(0.0, set.ascent), &text.source, target);
     if target.legible_on.is_some() {
         // A figure's caption may lie over its lines (a grid at the foot): a
         // backing of the background colour keeps it legible, as on a slide.
         let pad = CAPTION_PAD_EM * text.size * target.scale;
         let backing = TextBox::of(&set, origin);
         let (width, height) = (backing.right - backing.left, backing.bottom - backing.top);
-        fill_rect(
-            pixmap,
+        pixmap.rect(
             Vec2::new(backing.left - pad, backing.top - pad),
             Vec2::new(width, height) + 2.0 * pad,
             target.halo_color,
         );
     }
-    draw_layout(pixmap, &set, origin, color(text, target), 1.0)
+    pixmap.text(&set, origin, color(text, target), 1.0, &text.source)
 }
 
 /// A step caption: centred at the bottom of the frame, so the sheet, GIF and frames all carry it.
@@ -407,7 +479,7 @@ pub fn draw_step_caption(
 const SWATCH_EM: f32 = 0.8;
 const ROW_GAP_EM: f32 = 0.35;
 
-fn draw_legend(pixmap: &mut Pixmap, legend: &Legend, target: &TextTarget) -> Result<(), TextError> {
+fn draw_legend(pixmap: &mut impl TextCanvas, legend: &Legend, target: &TextTarget) -> Result<(), TextError> {
     let Some((_, first)) = legend.entries.first() else { return Ok(()) };
     let em = first.size * target.scale;
     let sets = legend.entries.iter().map(|(_, text)| set(text, target)).collect::<Result<Vec<_>, _>>()?;
@@ -418,20 +490,16 @@ fn draw_legend(pixmap: &mut Pixmap, legend: &Legend, target: &TextTarget) -> Res
     let width = text_left + sets.iter().map(|s| s.width).fold(0.0, f32::max);
     let rows = sets.len() as f32;
     let height = rows * row_height + (rows - 1.0) * gap;
-    let image = Vec2::new(pixmap.width() as f32, pixmap.height() as f32);
+    let image = UVec2::from(pixmap.size()).as_vec2();
     let corner = legend.position.corner(Vec2::new(width, height), image, BORDER_MARGIN * target.scale);
     for (row, ((swatch_color, text), set)) in legend.entries.iter().zip(&sets).enumerate() {
         let top = corner.y + row as f32 * (row_height + gap);
         let middle = top + row_height / 2.0;
-        fill_swatch(pixmap, Vec2::new(corner.x, middle - swatch / 2.0), swatch, *swatch_color);
+        pixmap.rect(Vec2::new(corner.x, middle - swatch / 2.0), Vec2::splat(swatch), *swatch_color);
         let origin = Vec2::new(corner.x + text_left, middle + (set.ascent - set.descent) / 2.0);
-        draw_layout(pixmap, set, origin, color(text, target), 1.0)?;
+        pixmap.text(set, origin, color(text, target), 1.0, &text.source)?;
     }
     Ok(())
-}
-
-fn fill_swatch(pixmap: &mut Pixmap, top_left: Vec2, side: f32, color: LinearRgba) {
-    fill_rect(pixmap, top_left, Vec2::splat(side), color);
 }
 
 fn fill_rect(pixmap: &mut Pixmap, top_left: Vec2, size: Vec2, color: LinearRgba) {

@@ -33,6 +33,7 @@ pub mod symbols;
 pub use contrast::{LEGIBLE_CONTRAST, contrast_ratio, legible_on, relative_luminance};
 pub use error::TextError;
 pub use fonts::FaceId;
+pub(crate) use fonts::fonts;
 pub use layout::{MAX_SIZE, PlacedGlyph, Rule, TextLayout, layout};
 pub use math::{Node, parse};
 pub use place::{Side, TextBox, keep_inside, place, place_beyond};

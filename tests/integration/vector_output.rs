@@ -4,7 +4,9 @@
 use std::path::Path;
 use std::time::Instant;
 
-use crate::vector_support::{Agreement, agreement, dump, have_pdftoppm, rasterize_pdf, rasterize_svg};
+use crate::vector_support::{
+    Agreement, SPLASH_AA_SAMPLES, agreement, dump, have_pdftoppm, pdf_coverage, rasterize_pdf, rasterize_svg,
+};
 use gimbal::light::Lighting;
 use gimbal::mesh::{Mesh, MeshData};
 use gimbal::pipeline::Options;
@@ -17,9 +19,14 @@ use tiny_skia::Pixmap;
 /// The figure with every shape black and opaque on a white page: what the
 /// PDF renderer covers, as an image whose darkness is coverage.
 fn coverage_figure(figure: &Figure) -> Figure {
+    let shapes = coverage_shapes(&figure.shapes);
+    Figure { background: Some(Paint { rgb: [255; 3], alpha: 255 }), shapes, ..figure.clone() }
+}
+
+/// [`coverage_figure`]'s shapes.
+fn coverage_shapes(shapes: &[Shape]) -> Vec<Shape> {
     let black = Paint { rgb: [0; 3], alpha: 255 };
-    let shapes = figure
-        .shapes
+    shapes
         .iter()
         .map(|shape| match shape.clone() {
             Shape::Fill { contours, .. } => Shape::Fill { paint: black, contours },
@@ -29,21 +36,64 @@ fn coverage_figure(figure: &Figure) -> Figure {
                     .map(|r| gimbal::vector::SurfaceRegion { paint: black, ..r })
                     .collect(),
             },
-            Shape::Stroke { width, dash, polylines, .. } => {
-                Shape::Stroke { paint: black, width, dash, polylines }
+            Shape::Stroke { width, dash, cap, polylines, .. } => {
+                Shape::Stroke { paint: black, width, dash, cap, polylines }
+            }
+            Shape::Layer { shapes, .. } => Shape::Layer { alpha: 255, shapes: coverage_shapes(&shapes) },
+            Shape::Text { source, outlines, .. } => {
+                Shape::Text { source, paint: black, halo: None, outlines }
             }
         })
-        .collect();
-    Figure { background: Some(Paint { rgb: [255; 3], alpha: 255 }), shapes, ..figure.clone() }
+        .collect()
 }
 
-/// A pdftoppm coverage image (dark is covered) as alpha.
-fn darkness_as_alpha(image: &Pixmap) -> Pixmap {
-    let mut out = Pixmap::new(image.width(), image.height()).unwrap();
-    for (o, p) in out.pixels_mut().iter_mut().zip(image.pixels()) {
-        *o = tiny_skia::ColorU8::from_rgba(0, 0, 0, 255 - p.red()).premultiply();
-    }
-    out
+/// The figure moved by `by` pixels (every point of every shape).
+fn shifted(figure: &Figure, by: glam::DVec2) -> Figure {
+    Figure { shapes: shifted_shapes(&figure.shapes, by), ..figure.clone() }
+}
+
+fn shifted_shapes(shapes: &[Shape], by: glam::DVec2) -> Vec<Shape> {
+    use gimbal::vector::{Contour, Segment};
+    let lines = |lines: Vec<Vec<glam::DVec2>>| -> Vec<Vec<glam::DVec2>> {
+        lines.into_iter().map(|l| l.into_iter().map(|p| p + by).collect()).collect()
+    };
+    let segment = |s: Segment| match s {
+        Segment::Line(p) => Segment::Line(p + by),
+        Segment::Quad(c, p) => Segment::Quad(c + by, p + by),
+        Segment::Cubic(c1, c2, p) => Segment::Cubic(c1 + by, c2 + by, p + by),
+    };
+    shapes
+        .iter()
+        .map(|shape| match shape.clone() {
+            Shape::Fill { paint, contours } => Shape::Fill { paint, contours: lines(contours) },
+            Shape::Surfaces { regions } => Shape::Surfaces {
+                regions: regions
+                    .into_iter()
+                    .map(|r| gimbal::vector::SurfaceRegion {
+                        contours: lines(r.contours),
+                        seams: lines(r.seams),
+                        ..r
+                    })
+                    .collect(),
+            },
+            Shape::Stroke { polylines, paint, width, dash, cap } => {
+                Shape::Stroke { paint, width, dash, cap, polylines: lines(polylines) }
+            }
+            Shape::Layer { alpha, shapes } => Shape::Layer { alpha, shapes: shifted_shapes(&shapes, by) },
+            Shape::Text { source, paint, halo, outlines } => Shape::Text {
+                source,
+                paint,
+                halo,
+                outlines: outlines
+                    .into_iter()
+                    .map(|c| Contour {
+                        start: c.start + by,
+                        segments: c.segments.into_iter().map(segment).collect(),
+                    })
+                    .collect(),
+            },
+        })
+        .collect()
 }
 
 /// A frame's z-buffer image and vector figure, each drawn whole over the
@@ -112,8 +162,11 @@ impl Case {
         let (w, h) = (self.figure.width, self.figure.height);
         let image = rasterize_pdf(&gimbal::vector::pdf::to_pdf(&self.figure), w, h, samples, false, dir);
         let coverage = coverage_figure(&self.figure_silhouette);
-        let coverage = rasterize_pdf(&gimbal::vector::pdf::to_pdf(&coverage), w, h, samples, true, dir);
-        let coverage = darkness_as_alpha(&coverage);
+        let sample = 1.0 / f64::from(SPLASH_AA_SAMPLES * samples);
+        let shifted = shifted(&coverage, glam::DVec2::splat(-sample));
+        let (coverage, shifted) =
+            (gimbal::vector::pdf::to_pdf(&coverage), gimbal::vector::pdf::to_pdf(&shifted));
+        let coverage = pdf_coverage(&coverage, &shifted, w, h, samples, dir);
         dump(
             &format!("{}_pdf{samples}", self.name),
             &[
@@ -165,12 +218,11 @@ impl Case {
 }
 
 /// Golden scenes whose SVG silhouette IoU is below 0.995 and only printed
-/// (their colors are asserted): `op_ortho` (0.991) flattens the F through an
-/// orthographic matrix in its model transform and draws it two-sided, and
-/// `hierarchy` (0.994) has three small Fs whose 1,355 covered pixels are
-/// mostly edge, where resvg's and the 16-sample z-buffer's anti-aliasing
-/// differ by a few percent of a pixel (the signed difference is −2 pixels:
-/// no bias). Not yet understood for `op_ortho`; see the vector docs.
+/// (their colors are asserted): `op_ortho` (0.991: an F flattened by an
+/// orthographic matrix in its model transform, drawn two-sided, its side faces
+/// thin slivers) and `hierarchy` (0.994: three small Fs). Their geometry is
+/// exact; the gap is conflation where regions meet near the outline, shown by
+/// `the_short_svg_silhouettes_are_conflation_not_geometry`.
 const SVG_IOU_REPORTED_ONLY: &[&str] = &["op_ortho", "hierarchy"];
 
 /// pdftoppm renders the PDF at this many times the PNG's size per side, averaged
@@ -230,24 +282,24 @@ fn golden_scenes_match_the_zbuffer_in_svg_and_pdf() {
             _ => Case::scene(&name, &scene).check(pdf, false),
         }
     }
-    // Exactly the scenes with text or figure primitives; any other refusal is a regression.
-    assert_eq!(refused, ["figure_primitives", "text_captions", "text_labels"]);
+    // Text and every figure primitive are drawn; any refusal is a regression.
+    assert!(refused.is_empty(), "refused: {refused:?}");
 }
 
 #[test]
-fn labelled_presets_are_refused_not_drawn_without_their_labels() {
+fn raster_panels_are_refused_with_the_key_named_not_drawn_half() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/figures");
-    let scene = Scene::load(dir.join("change_of_basis.toml")).unwrap();
+    let scene = Scene::load(dir.join("painter_vs_zbuffer.toml")).unwrap();
     let error = draw_scene(&scene, 0, &Options::default()).unwrap_err().to_string();
-    assert!(error.contains("[[label]]") && error.contains("render a PNG instead"), "{error}");
+    assert!(error.contains("[output] raster") && error.contains("render a PNG instead"), "{error}");
     let out = tempfile::tempdir().unwrap();
     let svg = out.path().join("fig.svg");
     let run = std::process::Command::new(env!("CARGO_BIN_EXE_gimbal"))
-        .args(["render", dir.join("change_of_basis.toml").to_str().unwrap(), "-o", svg.to_str().unwrap()])
+        .args(["render", dir.join("painter_vs_zbuffer.toml").to_str().unwrap(), "-o", svg.to_str().unwrap()])
         .output()
         .unwrap();
     assert!(!run.status.success());
-    assert!(String::from_utf8_lossy(&run.stderr).contains("cannot be drawn in a vector figure yet"));
+    assert!(String::from_utf8_lossy(&run.stderr).contains("cannot be drawn in a vector figure"));
     assert!(!svg.exists(), "nothing is written");
 }
 
@@ -588,4 +640,221 @@ fn the_cli_writes_svg_and_pdf_by_extension_or_format() {
     let out = run(&["-o", svg.to_str().unwrap(), "--depth-out", "d.png"]);
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("--depth-out makes pixels"));
+}
+
+/// The figure presets (assets/scenes/figures/) the vector writer draws: all
+/// but `painter_vs_zbuffer`, whose `[output] raster` panels are refused.
+fn vector_presets() -> Vec<(String, Scene)> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/figures");
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .map(|p| p.file_stem().unwrap().to_string_lossy().into_owned())
+        .filter(|n| n != "painter_vs_zbuffer")
+        .collect();
+    names.sort();
+    assert_eq!(names.len(), 20, "the presets are there: {names:?}");
+    names.into_iter().map(|n| (n.clone(), Scene::load(dir.join(format!("{n}.toml"))).unwrap())).collect()
+}
+
+/// Every preset's labels, dots, arcs, planes, ghosts and dashes, rasterized by
+/// resvg and pdftoppm, against gimbal's own 16-sample z-buffer PNG: the SVG at
+/// half the slide size (640 × 360; silhouette and colors asserted), the PDF at
+/// a quarter (its colors asserted, its silhouette printed: see [`PDF_SAMPLES`]),
+/// to keep the suite quick. The text shrinks with the image.
+#[test]
+fn figure_presets_match_the_zbuffer_in_svg_and_pdf() {
+    let pdf = have_pdftoppm();
+    let mut short = Vec::new();
+    for (name, scene) in vector_presets() {
+        let mut half = scene.clone();
+        half.set_settings(Settings { width: 640, height: 360, ..*scene.settings() });
+        let svg = Case::scene(&name, &half).svg_agreement();
+        eprintln!("{name}: SVG at 640 × 360 IoU {:.4}, mean delta {:.3}", svg.iou, svg.mean_delta);
+        if !svg.passes() {
+            short.push(name.clone());
+        }
+        if pdf {
+            let mut quarter = scene;
+            quarter.set_settings(Settings { width: 320, height: 180, ..*quarter.settings() });
+            let case = Case::scene(&name, &quarter);
+            let dir = tempfile::tempdir().unwrap();
+            let agreement = case.pdf_agreement(dir.path(), PDF_SAMPLES);
+            eprintln!(
+                "{name}: PDF at 320 × 180 IoU {:.4}, mean delta {:.3}",
+                agreement.iou, agreement.mean_delta
+            );
+            if agreement.mean_delta > 2.0 {
+                short.push(format!("{name} (PDF colors)"));
+            }
+        }
+    }
+    assert_eq!(short, SVG_PRESETS_REPORTED_ONLY, "presets whose SVG silhouette IoU is under 0.995");
+}
+
+/// Presets that miss the bar at 640 × 360, their numbers printed; any other
+/// preset missing it (or one of these passing) fails the test.
+/// - `gimbal_lock` (IoU 0.989): three Phong-shaded rings 2–3 pixels thick, every
+///   face its own flat color; the interior edges lie within a pixel of the
+///   outline, where the seam bands stop, so resvg's anti-aliased fills meeting
+///   there leave partial coverage (conflation) along the whole tube.
+/// - `yaw_pitch_roll` (IoU 0.994): the same on the airplanes' thin wings and tails.
+///
+///   Both are conflation, not geometry: `the_short_svg_silhouettes_are_conflation_not_geometry`.
+/// - `reflection` (IoU 0.998, mean delta 2.02): translucent planes. gimbal
+///   blends a translucent layer in linear light; an SVG renderer composites
+///   opacity in sRGB, so the planes come out a little darker.
+const SVG_PRESETS_REPORTED_ONLY: &[&str] = &["gimbal_lock", "reflection", "yaw_pitch_roll"];
+
+/// At the slide size: under a second each as SVG, small files, usvg parses
+/// the SVG without a warning, pdftoppm opens the PDF, and the bytes are the
+/// same twice and with one or four threads.
+#[test]
+fn every_preset_is_quick_valid_and_deterministic() {
+    let pdf = have_pdftoppm();
+    let dir = tempfile::tempdir().unwrap();
+    let pool = |threads| rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+    let (one, four) = (pool(1), pool(4));
+    for (name, scene) in vector_presets() {
+        let start = Instant::now();
+        let figure = four.install(|| draw_scene(&scene, 0, &Options::default())).unwrap();
+        let svg = gimbal::vector::svg::to_svg(&figure);
+        let seconds = start.elapsed().as_secs_f64();
+        let pdf_bytes = gimbal::vector::pdf::to_pdf(&figure);
+        eprintln!("{name}: {seconds:.3} s, SVG {} B, PDF {} B", svg.len(), pdf_bytes.len());
+        assert!(seconds < 1.0, "{name}: {seconds:.3} s as SVG");
+        crate::vector_support::parse_svg(&svg);
+        let again = one.install(|| draw_scene(&scene, 0, &Options::default())).unwrap();
+        assert_eq!(
+            (svg.as_str(), pdf_bytes.as_slice()),
+            (gimbal::vector::svg::to_svg(&again).as_str(), gimbal::vector::pdf::to_pdf(&again).as_slice()),
+            "{name}: the same bytes with one thread as with four"
+        );
+        if pdf {
+            rasterize_pdf(&pdf_bytes, 64, 36, 1, false, dir.path());
+        }
+    }
+}
+
+/// Why the PDF silhouettes need [`pdf_coverage`]'s correction: poppler's Splash
+/// covers one of its 4 × 4 anti-aliasing samples too many past a right or a
+/// bottom edge. An L whose edges sit on pixel boundaries comes out with the
+/// column past its right edge and the row below its bottom a quarter covered,
+/// its left and top edges exact.
+#[test]
+fn pdftoppm_covers_one_sample_past_right_and_bottom_edges() {
+    if !have_pdftoppm() {
+        return;
+    }
+    use glam::DVec2;
+    let corners = [(10.0, 10.0), (20.0, 10.0), (20.0, 15.0), (15.0, 15.0), (15.0, 20.0), (10.0, 20.0)];
+    let l_shape: Vec<DVec2> = corners.iter().map(|&(x, y)| DVec2::new(x, y)).collect();
+    let black = Paint { rgb: [0; 3], alpha: 255 };
+    let figure = Figure {
+        width: 30,
+        height: 30,
+        background: Some(Paint { rgb: [255; 3], alpha: 255 }),
+        shapes: vec![Shape::Fill { paint: black, contours: vec![l_shape] }],
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let pdf = gimbal::vector::pdf::to_pdf(&figure);
+    // pdftoppm's own pixels, coverage gamma undone (255: covered).
+    let image = rasterize_pdf(&pdf, 30, 30, 1, true, dir.path());
+    let coverage = |x: u32, y: u32| 255 - image.pixel(x, y).unwrap().red();
+    assert_eq!([coverage(9, 12), coverage(10, 12), coverage(19, 12)], [0, 255, 255], "left edge exact");
+    assert_eq!([coverage(12, 9), coverage(12, 10), coverage(12, 19)], [0, 255, 255], "top edge exact");
+    assert_eq!(coverage(20, 12), 64, "a quarter of the column past the right edge");
+    assert_eq!(coverage(12, 20), 64, "a quarter of the row below the bottom edge");
+    let shifted = shifted(&figure, DVec2::splat(-0.25));
+    let corrected = pdf_coverage(&pdf, &gimbal::vector::pdf::to_pdf(&shifted), 30, 30, 1, dir.path());
+    let alpha = |x: u32, y: u32| corrected.pixel(x, y).unwrap().alpha();
+    assert_eq!(
+        [alpha(9, 12), alpha(10, 12), alpha(19, 12), alpha(20, 12)],
+        [0, 255, 255, 0],
+        "corrected across"
+    );
+    assert_eq!(
+        [alpha(12, 9), alpha(12, 10), alpha(12, 19), alpha(12, 20)],
+        [0, 255, 255, 0],
+        "corrected down"
+    );
+}
+
+#[test]
+fn gimbal_figure_writes_a_preset_as_svg_and_pdf_by_extension() {
+    let dir = tempfile::tempdir().unwrap();
+    for name in ["rotation_2d.svg", "rotation_2d.pdf"] {
+        let path = dir.path().join(name);
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_gimbal"))
+            .args(["figure", "rotation_2d", "-o", path.to_str().unwrap(), "--size", "320x180"])
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let bytes = std::fs::read(&path).unwrap();
+        if name.ends_with(".svg") {
+            let text = String::from_utf8(bytes).unwrap();
+            assert!(text.starts_with("<svg") && text.contains("width=\"320\""), "{text}");
+            // Labels are outlines with their source text kept for search and screen readers.
+            assert!(
+                text.contains("aria-label=\"$\\theta$\"") && text.contains("<title>$\\theta$</title>"),
+                "{text}"
+            );
+            crate::vector_support::parse_svg(&text);
+        } else {
+            assert!(bytes.starts_with(b"%PDF-"));
+            assert!(String::from_utf8_lossy(&bytes).contains("/ActualText"), "the PDF keeps the text");
+        }
+    }
+}
+
+/// The surfaces of `figure` as one black path: every region's contours in a
+/// single non-zero fill, so no two anti-aliased fills meet anywhere.
+fn as_one_path(figure: &Figure) -> Figure {
+    let contours: Vec<Vec<glam::DVec2>> = figure
+        .shapes
+        .iter()
+        .flat_map(|shape| match shape {
+            Shape::Surfaces { regions } => regions.iter().flat_map(|r| r.contours.clone()).collect(),
+            _ => Vec::new(),
+        })
+        .collect();
+    let black = Paint { rgb: [0; 3], alpha: 255 };
+    Figure { shapes: vec![Shape::Fill { paint: black, contours }], ..figure.clone() }
+}
+
+/// Why `hierarchy`, `op_ortho`, `gimbal_lock` and `yaw_pitch_roll` miss the
+/// SVG silhouette bar: not their geometry, which is exact (the same regions
+/// filled as one path agree with the z-buffer to 0.995 and more), but
+/// conflation: where two regions meet within half a pixel of the outline
+/// (small Fs, thin side faces, thin rings), the seam bands stop, and two
+/// anti-aliased fills each covering part of an edge pixel let the background
+/// through.
+#[test]
+fn the_short_svg_silhouettes_are_conflation_not_geometry() {
+    let mut cases = Vec::new();
+    for name in SVG_IOU_REPORTED_ONLY {
+        cases.push(Case::scene(name, &load(format!("assets/scenes/golden/{name}.toml"))));
+    }
+    for name in ["gimbal_lock", "yaw_pitch_roll"] {
+        let mut scene = load(format!("assets/scenes/figures/{name}.toml"));
+        scene.set_settings(Settings { width: 640, height: 360, ..*scene.settings() });
+        cases.push(Case::scene(name, &scene));
+    }
+    for case in cases {
+        let iou = |figure: &Figure| {
+            let image = rasterize_svg(&gimbal::vector::svg::to_svg(figure), 1.0);
+            let (mut both, mut either) = (0u64, 0u64);
+            for (p, q) in case.reference_silhouette.pixels().iter().zip(image.pixels()) {
+                both += u64::from(p.alpha().min(q.alpha()));
+                either += u64::from(p.alpha().max(q.alpha()));
+            }
+            both as f64 / either as f64
+        };
+        let (regions, one) = (iou(&case.figure_silhouette), iou(&as_one_path(&case.figure_silhouette)));
+        eprintln!("{}: silhouette IoU as regions {regions:.4}, as one path {one:.4}", case.name);
+        assert!(one >= 0.995, "{}: the geometry itself differs: {one}", case.name);
+        assert!(regions < one, "{}: {regions} vs {one}", case.name);
+    }
 }
