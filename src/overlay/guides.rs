@@ -55,7 +55,9 @@ impl MeshGuides {
     /// let guides = MeshGuides::new(&bounds, &GuideOptions { axes: true, grid: true, ..Default::default() });
     /// assert_eq!(guides.axes.unwrap().length, 2.5); // 1.25 × the farthest extent
     /// let (grid, _) = guides.grid.unwrap();
-    /// assert_eq!((grid.step_u, grid.corner.y), (1.0, -1.0)); // 4 units across: 1-unit cells, at the floor
+    /// // 4 units across: 1-unit cells, one past the mesh each way, on its floor y = −1.
+    /// assert_eq!((grid.step_u, grid.cells_u), (Vec3::X, 6));
+    /// assert_eq!(grid.corner, Vec3::new(-3.0, -1.0, -3.0));
     /// ```
     pub fn new(bounds: &Bounds, options: &GuideOptions) -> Self {
         let axes = options.axes.then(|| {
