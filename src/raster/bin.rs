@@ -37,7 +37,7 @@ fn tile_span(triangle: &SetupTriangle, grid: &SampleGrid) -> (usize, usize, usiz
 /// Bins `triangles` (chunk-local order) into the grid's tiles.
 pub(crate) fn bin(triangles: &[SetupTriangle], grid: &SampleGrid) -> Bins {
     let tiles_x = grid.tiles_x as usize;
-    let mut start = INDICES.take(grid.tile_count() + 1);
+    let mut start = TILE_STARTS.take(grid.tile_count() + 1);
     start.resize(grid.tile_count() + 1, 0);
     for triangle in triangles {
         let (tx0, ty0, tx1, ty1) = tile_span(triangle, grid);
@@ -50,9 +50,9 @@ pub(crate) fn bin(triangles: &[SetupTriangle], grid: &SampleGrid) -> Bins {
     for t in 1..start.len() {
         start[t] += start[t - 1];
     }
-    let mut fill = INDICES.take(start.len());
+    let mut fill = TILE_STARTS.take(start.len());
     fill.extend_from_slice(&start);
-    let mut list = INDICES.take(start[start.len() - 1] as usize);
+    let mut list = TILE_LISTS.take(start[start.len() - 1] as usize);
     list.resize(start[start.len() - 1] as usize, 0);
     for (index, triangle) in triangles.iter().enumerate() {
         let (tx0, ty0, tx1, ty1) = tile_span(triangle, grid);
@@ -63,16 +63,18 @@ pub(crate) fn bin(triangles: &[SetupTriangle], grid: &SampleGrid) -> Bins {
             }
         }
     }
-    INDICES.give(fill);
+    TILE_STARTS.give(fill);
     Bins { start, triangles: list }
 }
 
-/// Recycled index buffers.
-static INDICES: Pool<u32> = Pool::new();
+/// Recycled per-tile offsets (one more than the tiles), all of one size in a steady state.
+static TILE_STARTS: Pool<u32> = Pool::new();
+/// Recycled triangle lists, sized by how many tiles a chunk's triangles touch.
+static TILE_LISTS: Pool<u32> = Pool::new();
 
 impl Drop for Bins {
     fn drop(&mut self) {
-        INDICES.give(std::mem::take(&mut self.start));
-        INDICES.give(std::mem::take(&mut self.triangles));
+        TILE_STARTS.give(std::mem::take(&mut self.start));
+        TILE_LISTS.give(std::mem::take(&mut self.triangles));
     }
 }

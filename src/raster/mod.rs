@@ -275,14 +275,25 @@ struct TileScratch {
     mask: [u32; tile::MAX_ROW],
 }
 
+/// Recycled tile sample buffers: a scratch is made per rayon split of every frame.
+static SCRATCH_DEPTHS: pool::Pool<f32> = pool::Pool::new();
+static SCRATCH_IDS: pool::Pool<u32> = pool::Pool::new();
+
+impl Drop for TileScratch {
+    fn drop(&mut self) {
+        SCRATCH_DEPTHS.give(std::mem::take(&mut self.depth));
+        SCRATCH_IDS.give(std::mem::take(&mut self.ids));
+    }
+}
+
 impl TileScratch {
     fn new(grid: &grid::SampleGrid) -> Self {
         let samples = (grid.tile * grid.tile) as usize;
-        Self {
-            depth: vec![f32::INFINITY; samples],
-            ids: vec![tile::EMPTY; samples],
-            mask: [0; tile::MAX_ROW],
-        }
+        let mut depth = SCRATCH_DEPTHS.take(samples);
+        depth.resize(samples, f32::INFINITY);
+        let mut ids = SCRATCH_IDS.take(samples);
+        ids.resize(samples, tile::EMPTY);
+        Self { depth, ids, mask: [0; tile::MAX_ROW] }
     }
 
     /// Clears the buffers and runs the visibility pass of every binned triangle;

@@ -22,10 +22,16 @@ impl<T> Pool<T> {
         Self { free: Mutex::new(Vec::new()) }
     }
 
-    /// An empty vector with room for at least `capacity` elements, recycled if possible.
+    /// An empty vector with room for at least `capacity` elements, recycled if possible:
+    /// the smallest free one that is large enough, else the largest (which grows least).
+    /// Handing out any buffer instead made small ones regrow and large ones sit in
+    /// small roles, so a steady state still reallocated every frame.
     pub fn take(&self, capacity: usize) -> Vec<T> {
-        // A poisoned lock only means another thread panicked mid-push: the list is still valid.
-        let recycled = self.free.lock().unwrap_or_else(|e| e.into_inner()).pop();
+        let recycled = {
+            // A poisoned lock only means another thread panicked mid-push: the list is still valid.
+            let mut free = self.free.lock().unwrap_or_else(|e| e.into_inner());
+            best_fit(&free, capacity).map(|at| free.swap_remove(at))
+        };
         let mut buffer = recycled.unwrap_or_default();
         buffer.clear();
         buffer.reserve(capacity);
@@ -41,5 +47,32 @@ impl<T> Pool<T> {
         if free.len() < MAX_POOLED {
             free.push(buffer);
         }
+    }
+}
+
+/// The index in `free` of the smallest buffer holding `capacity` elements, else of the
+/// largest one; `None` when `free` is empty.
+fn best_fit<T>(free: &[Vec<T>], capacity: usize) -> Option<usize> {
+    let fits = free.iter().enumerate().filter(|(_, b)| b.capacity() >= capacity);
+    let smallest_fit = fits.min_by_key(|(_, b)| b.capacity()).map(|(at, _)| at);
+    smallest_fit.or_else(|| free.iter().enumerate().max_by_key(|(_, b)| b.capacity()).map(|(at, _)| at))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn take_hands_out_the_smallest_buffer_that_fits() {
+        let pool: Pool<u8> = Pool::new();
+        for capacity in [100, 10, 1000] {
+            pool.give(Vec::with_capacity(capacity));
+        }
+        let capacities = |taken: Vec<u8>| taken.capacity();
+        assert_eq!(capacities(pool.take(50)), 100);
+        assert_eq!(capacities(pool.take(5)), 10);
+        // None left that fits 2000: the largest grows.
+        assert!(capacities(pool.take(2000)) >= 2000);
+        assert_eq!(capacities(pool.take(0)), 0, "empty pool: a fresh vector");
     }
 }

@@ -12,6 +12,7 @@ use rayon::prelude::*;
 use super::bin::{self, Bins};
 use super::grid::SampleGrid;
 use super::lights::{LightSet, Viewer};
+use super::pool::Pool;
 use super::setup::{self, SetupChunk, SetupInput, SetupTriangle};
 use super::vertex;
 use super::viewport::Viewport;
@@ -93,7 +94,7 @@ pub(crate) struct PreparedFrame<'a> {
     /// The draw items.
     pub items: Vec<PreparedItem<'a>>,
     /// The chunks, in submission order.
-    pub chunks: Vec<Chunk>,
+    pub chunks: Pooled<Chunk>,
     /// Lights and viewer.
     pub lights: LightSet,
 }
@@ -135,53 +136,104 @@ fn prepare_item<'a>(item: &super::DrawItem<'a>) -> PreparedItem<'a> {
     }
 }
 
+/// The item frame chunk `chunk` belongs to, and the frame chunk its first chunk is
+/// (a frame has few items: a scan).
+fn item_of_chunk(items: &[PreparedItem], chunk: usize) -> (usize, usize) {
+    let mut first = 0;
+    for (index, item) in items.iter().enumerate() {
+        let next = first + item.mesh.triangle_count().div_ceil(CHUNK_TRIANGLES);
+        if chunk < next {
+            return (index, first);
+        }
+        first = next;
+    }
+    // Invariant: chunk < draw_chunks(items), so the loop returned.
+    (items.len() - 1, first)
+}
+
+/// A vector from a pool that goes back to it when dropped.
+pub(crate) struct Pooled<T: 'static> {
+    vec: Vec<T>,
+    pool: &'static Pool<T>,
+}
+
+impl<T> Pooled<T> {
+    fn take(pool: &'static Pool<T>, capacity: usize) -> Self {
+        Self { vec: pool.take(capacity), pool }
+    }
+}
+
+impl<T: std::fmt::Debug> std::fmt::Debug for Pooled<T> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.vec.fmt(f)
+    }
+}
+
+impl<T> std::ops::Deref for Pooled<T> {
+    type Target = Vec<T>;
+    fn deref(&self) -> &Vec<T> {
+        &self.vec
+    }
+}
+
+impl<T> std::ops::DerefMut for Pooled<T> {
+    fn deref_mut(&mut self) -> &mut Vec<T> {
+        &mut self.vec
+    }
+}
+
+impl<T> Drop for Pooled<T> {
+    fn drop(&mut self) {
+        // Dropping the elements first returns their own buffers to their pools.
+        self.vec.clear();
+        self.pool.give(std::mem::take(&mut self.vec));
+    }
+}
+
+/// Recycled per-frame lists, so that a steady state allocates nothing per frame for them.
+static CHUNK_LISTS: Pool<Chunk> = Pool::new();
+static VERTEX_LISTS: Pool<vertex::ClipVertices> = Pool::new();
+
 /// Transforms, sets up and bins a frame.
 pub(crate) fn prepare<'a>(frame: &Frame<'a>) -> Result<PreparedFrame<'a>, RenderError> {
     let viewport = Viewport::new(frame.settings.width, frame.settings.height)?;
     let grid = SampleGrid::new(&viewport, frame.settings.ssaa);
-    let chunks = draw_chunks(frame.items.iter().map(|i| i.mesh.triangle_count()));
-    if chunks > MAX_DRAW_CHUNKS {
-        return Err(RenderError::TooManyTriangles { items: frame.items.len(), chunks, max: MAX_DRAW_CHUNKS });
+    let chunk_count = draw_chunks(frame.items.iter().map(|i| i.mesh.triangle_count()));
+    if chunk_count > MAX_DRAW_CHUNKS {
+        let items = frame.items.len();
+        return Err(RenderError::TooManyTriangles { items, chunks: chunk_count, max: MAX_DRAW_CHUNKS });
     }
     let items: Vec<PreparedItem> = frame.items.iter().map(prepare_item).collect();
     let view_projection = frame.projection * frame.view;
-    let vertices: Vec<vertex::ClipVertices> = frame
-        .items
-        .iter()
-        .map(|item| vertex::transform(item.mesh.positions(), view_projection * item.model, &viewport))
-        .collect();
-    let inputs: Vec<SetupInput> = items
-        .iter()
-        .zip(&vertices)
-        .enumerate()
-        .map(|(index, (item, vertices))| SetupInput {
-            item: index as u32,
-            indices: item.mesh.indices(),
-            vertices,
-            parts: item.mesh.parts(),
-            default_material: (item.materials.len() - 1) as u32,
-            cull: frame.settings.cull,
-            mirrored: item.mirrored,
-        })
-        .collect();
-    let jobs: Vec<(usize, std::ops::Range<usize>)> = inputs
-        .iter()
-        .enumerate()
-        .flat_map(|(index, input)| {
-            let triangles = input.indices.len() / 3;
-            (0..triangles)
-                .step_by(CHUNK_TRIANGLES)
-                .map(move |s| (index, s..(s + CHUNK_TRIANGLES).min(triangles)))
-        })
-        .collect();
-    let chunks = jobs
-        .into_par_iter()
-        .map(|(index, range)| {
-            let setup = setup::setup_range(&inputs[index], range, &grid, &viewport);
-            let bins = bin::bin(&setup.triangles, &grid);
-            Chunk { setup, bins }
-        })
-        .collect();
+    let mut vertices = Pooled::take(&VERTEX_LISTS, items.len());
+    vertices.extend(
+        frame
+            .items
+            .iter()
+            .map(|item| vertex::transform(item.mesh.positions(), view_projection * item.model, &viewport)),
+    );
+    let input = |index: usize| SetupInput {
+        item: index as u32,
+        indices: items[index].mesh.indices(),
+        vertices: &vertices[index],
+        parts: items[index].mesh.parts(),
+        default_material: (items[index].materials.len() - 1) as u32,
+        cull: frame.settings.cull,
+        mirrored: items[index].mirrored,
+    };
+    // Chunk `c` of the frame is chunk `c − first` of its item: found by a scan of
+    // the few items rather than from a list of jobs, so nothing is allocated per chunk.
+    let mut chunks = Pooled::take(&CHUNK_LISTS, chunk_count);
+    chunks.par_extend((0..chunk_count).into_par_iter().map(|c| {
+        let (index, first) = item_of_chunk(&items, c);
+        let triangles = items[index].mesh.triangle_count();
+        let start = (c - first) * CHUNK_TRIANGLES;
+        let range = start..(start + CHUNK_TRIANGLES).min(triangles);
+        let setup = setup::setup_range(&input(index), range, &grid, &viewport);
+        let bins = bin::bin(&setup.triangles, &grid);
+        Chunk { setup, bins }
+    }));
+    drop(vertices);
     let lights = LightSet::new(&frame.lighting, Viewer::of_camera(frame.view, frame.projection));
     Ok(PreparedFrame { grid, items, chunks, lights })
 }

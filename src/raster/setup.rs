@@ -88,10 +88,15 @@ pub(crate) struct SetupChunk {
 
 /// Recycled triangle buffers.
 static TRIANGLES: Pool<SetupTriangle> = Pool::new();
+/// Room for clipped triangles a chunk's weight buffer starts with.
+const CHUNK_WEIGHTS: usize = 256;
+/// Recycled corner-weight buffers of clipped triangles.
+static WEIGHTS: Pool<[Vec3; 3]> = Pool::new();
 
 impl Drop for SetupChunk {
     fn drop(&mut self) {
         TRIANGLES.give(std::mem::take(&mut self.triangles));
+        WEIGHTS.give(std::mem::take(&mut self.weights));
     }
 }
 
@@ -188,6 +193,10 @@ fn setup_clipped(
                 Corners::Swapped => [weights[0], weights[2], weights[1]],
                 _ => weights,
             };
+            if chunk.weights.capacity() == 0 {
+                // Only chunks that clip take a recycled buffer.
+                chunk.weights = WEIGHTS.take(CHUNK_WEIGHTS);
+            }
             chunk.weights.push(ordered);
             chunk.triangles.push(SetupTriangle { corners: Corners::Clipped(slot), ..t });
         }

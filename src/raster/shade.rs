@@ -76,8 +76,8 @@ pub(crate) struct Shader<'a> {
     /// `cached[s]`: the id whose data `cache[s]` holds, `EMPTY` for none; triangle
     /// `id` lives in slot `id % CACHE_SLOTS`. A row of a tile crosses several
     /// triangles and comes back to them on the next row: one slot reloaded each time.
-    cached: Vec<u32>,
-    cache: Vec<TriangleCache<'a>>,
+    cached: [u32; CACHE_SLOTS],
+    cache: [TriangleCache<'a>; CACHE_SLOTS],
     /// Direct-mapped memo of encoded pixels of constant-colored triangles, by id:
     /// rows of a tile cross the same triangles again and again.
     constant_pixels: [(u32, PremultipliedColorU8); CONSTANT_SLOTS],
@@ -134,8 +134,9 @@ impl<'a> Shader<'a> {
         let constant_pixels = [(super::tile::EMPTY, PremultipliedColorU8::TRANSPARENT); CONSTANT_SLOTS];
         Self {
             frame,
-            cached: vec![super::tile::EMPTY; CACHE_SLOTS],
-            cache: vec![cache; CACHE_SLOTS],
+            // Arrays, not vectors: a shader is made per rayon split of every frame.
+            cached: [super::tile::EMPTY; CACHE_SLOTS],
+            cache: [cache; CACHE_SLOTS],
             constant_pixels,
         }
     }

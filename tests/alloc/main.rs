@@ -1,0 +1,127 @@
+//! Allocation per frame in the steady state: a counting global allocator (which
+//! applies to this whole binary, hence its own) counts every allocation made while
+//! the same frame is rendered again and again into the same target, after a warm-up.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+use gimbal::light::{Light, Lighting};
+use gimbal::mesh::{Mesh, primitives};
+use gimbal::raster::{Background, Cull, DrawItem, Frame, Rendered, Settings, Shading, Ssaa, render_into};
+use glam::{Mat4, Vec3};
+
+/// The system allocator, counting allocations and reallocations while `COUNTING` is set.
+struct Counting;
+
+static COUNTING: AtomicBool = AtomicBool::new(false);
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+// SAFETY: every method forwards its arguments unchanged to `System`, which upholds
+// `GlobalAlloc`'s contract; the counter has no effect on memory. (The library forbids
+// unsafe; this test binary needs it only because `GlobalAlloc` is an unsafe trait.)
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        if COUNTING.load(Ordering::Relaxed) {
+            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        }
+        unsafe { System.alloc(layout) }
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        if COUNTING.load(Ordering::Relaxed) {
+            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        }
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static ALLOCATOR: Counting = Counting;
+
+/// Allocations made by `f`, on any thread.
+fn allocations_in(f: impl FnOnce()) -> usize {
+    ALLOCATIONS.store(0, Ordering::SeqCst);
+    COUNTING.store(true, Ordering::SeqCst);
+    f();
+    COUNTING.store(false, Ordering::SeqCst);
+    ALLOCATIONS.load(Ordering::SeqCst)
+}
+
+/// Allocations per frame of `frame` rendered again and again into one target on
+/// `threads` threads, after a warm-up, checking that every frame gives the same bytes.
+fn steady_allocations_per_frame(frame: &Frame, threads: usize) -> usize {
+    const FRAMES: usize = 5;
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+    let mut target = Rendered::new(1, 1).unwrap();
+    pool.install(|| {
+        for _ in 0..3 {
+            render_into(frame, &mut target).unwrap();
+        }
+    });
+    let warm = target.color.data().to_vec();
+    assert!(warm.chunks(4).any(|p| p[3] == 255), "the frame shows something");
+    let count = allocations_in(|| {
+        pool.install(|| {
+            for _ in 0..FRAMES {
+                render_into(frame, &mut target).unwrap();
+            }
+        })
+    });
+    assert_eq!(target.color.data(), &warm[..], "the same frame gives the same bytes");
+    assert_eq!(count % FRAMES, 0, "every frame allocates alike: {count} in {FRAMES}");
+    count / FRAMES
+}
+
+fn frame<'a>(items: Vec<DrawItem<'a>>) -> Frame<'a> {
+    let lighting = Lighting {
+        ambient: Vec3::splat(0.1),
+        lights: vec![Light::Directional { direction: Vec3::new(-1.0, -1.0, -1.0), color: Vec3::ONE }],
+    };
+    Frame {
+        items,
+        view: Mat4::from_translation(Vec3::new(0.0, 0.0, -4.0)),
+        projection: glam::camera::rh::proj::directx::perspective(0.8, 1.5, 0.1, 20.0),
+        lighting,
+        settings: Settings {
+            width: 300,
+            height: 200,
+            ssaa: Ssaa::X4,
+            background: Background::Transparent,
+            cull: Cull::Back,
+        },
+    }
+}
+
+fn phong(mesh: &Mesh) -> DrawItem<'_> {
+    DrawItem { mesh, model: Mat4::IDENTITY, shading: Shading::Phong, color: None }
+}
+
+/// In the steady state a frame allocates only its few per-item lists (the prepared
+/// items, the lights, each item's materials: they borrow the frame, so they cannot
+/// be recycled across frames): nothing per triangle, chunk, tile, thread or
+/// rayon split. Every large buffer (vertices, set-up triangles, bins, tile samples)
+/// comes back from the pools.
+#[test]
+fn a_steady_frame_allocates_per_item_only_not_per_triangle_tile_or_thread() {
+    let small = primitives::uv_sphere(96, 48).unwrap(); // 3 draw chunks
+    let large = primitives::uv_sphere(256, 128).unwrap(); // 16 draw chunks
+    let cube = primitives::textured_cube();
+    // The cube crosses the near plane, so clipping runs too.
+    let clipped = DrawItem {
+        model: Mat4::from_translation(Vec3::new(0.8, 0.0, 3.0)),
+        shading: Shading::Gouraud,
+        ..phong(&cube)
+    };
+    // The items list, the lights list and one materials list per item.
+    let expected = |items: usize| 2 + items;
+    for threads in [1, 2] {
+        assert_eq!(steady_allocations_per_frame(&frame(vec![phong(&small)]), threads), expected(1));
+        assert_eq!(steady_allocations_per_frame(&frame(vec![phong(&large)]), threads), expected(1));
+        let two = frame(vec![phong(&large), clipped.clone()]);
+        assert_eq!(steady_allocations_per_frame(&two, threads), expected(2));
+    }
+}
