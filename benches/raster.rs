@@ -1,9 +1,19 @@
-//! Rasterizer benchmarks on the reference frames: 1920×1080, SSAA 1, no culling,
-//! camera at (0, 1, 3) looking at the origin, vertical fov 45°, near 0.1, far 100
-//! (the same frames as ../shared/reference/compare_perf.py).
+//! Rasterizer benchmarks on the reference frames: SSAA 1, no culling, camera at
+//! (0, 1, 3) looking at the origin, vertical fov 45°, near 0.1, far 100 (the frames
+//! of ../shared/reference/compare_perf.py at 1920×1080).
 //!
 //! Meshes are deterministic: the library's UV sphere (3,968 triangles) and torus
 //! (16,384), and a bumpy sphere of 1,000,000 generated here.
+//!
+//! The groups separate what a frame costs per triangle from what it costs per pixel:
+//! - `vertex_stage`: the vertex transform alone (the meshes' vertices, no triangles);
+//! - `setup_bin_1920x1080`: everything before the tiles (vertex stage, clip, setup, binning);
+//! - `fill_1920x1080`: four screen-sized triangles, against a plain clear of the buffers;
+//! - `frame`: whole frames at 640×360, 1920×1080 and 3840×2160, so per-pixel cost
+//!   shows as growth along the sizes and per-triangle cost as growth along the meshes.
+//!
+//! Sample sizes are small so `cargo bench --bench raster` runs in a few minutes;
+//! filter with e.g. `cargo bench --bench raster -- vertex_stage`.
 
 use std::hint::black_box;
 
@@ -54,13 +64,21 @@ fn lat_long(segments: u32, rings: u32, radius: impl Fn(f32, f32) -> f32) -> Mesh
     for s in 0..segments {
         indices.extend([at(rings - 1, s), south, at(rings - 1, s + 1)]);
     }
-    let mut mesh = Mesh::new(MeshData { positions, indices, ..MeshData::default() }).unwrap();
+    // Placeholder normals (the mesh needs one per vertex), replaced by the smooth ones.
+    let normals = vec![Vec3::Y; positions.len()];
+    let mut mesh = Mesh::new(MeshData { positions, normals, indices, ..MeshData::default() }).unwrap();
     mesh.compute_smooth_normals();
     mesh
 }
 
+/// The three frame sizes of the `frame` group: 0.23, 2.07 and 8.29 megapixels.
+const SIZES: [(u32, u32); 3] = [(640, 360), (1920, 1080), (3840, 2160)];
+
 fn frame(mesh: &Mesh, shading: Shading) -> Frame<'_> {
-    let (width, height) = (1920, 1080);
+    sized_frame(mesh, shading, (1920, 1080))
+}
+
+fn sized_frame(mesh: &Mesh, shading: Shading, (width, height): (u32, u32)) -> Frame<'_> {
     Frame {
         items: vec![DrawItem { mesh, model: Mat4::IDENTITY, shading, color: None }],
         view: glam::camera::rh::view::look_at_mat4(Vec3::new(0.0, 1.0, 3.0), Vec3::ZERO, Vec3::Y),
@@ -93,16 +111,40 @@ fn meshes() -> Vec<(&'static str, Mesh)> {
 }
 
 fn whole_frames(c: &mut Criterion) {
-    let mut group = c.benchmark_group("frame_1920x1080");
+    let mut group = c.benchmark_group("frame");
     group.sample_size(10);
-    let mut target = Rendered::new(1920, 1080).unwrap();
+    group.warm_up_time(std::time::Duration::from_millis(500));
+    group.measurement_time(std::time::Duration::from_secs(2));
+    let mut target = Rendered::new(1, 1).unwrap();
     for (name, mesh) in meshes() {
-        for shading in [Shading::Unlit, Shading::Normals, Shading::Phong] {
-            let frame = frame(&mesh, shading);
-            group.bench_with_input(BenchmarkId::new(name, format!("{shading:?}")), &frame, |b, frame| {
-                b.iter(|| render_into(black_box(frame), &mut target).unwrap())
-            });
+        for shading in [Shading::Unlit, Shading::Phong] {
+            for size in SIZES {
+                let frame = sized_frame(&mesh, shading, size);
+                let id = BenchmarkId::new(format!("{name}/{shading:?}"), format!("{}x{}", size.0, size.1));
+                group.bench_with_input(id, &frame, |b, frame| {
+                    b.iter(|| render_into(black_box(frame), &mut target).unwrap())
+                });
+            }
         }
+    }
+    group.finish();
+}
+
+fn vertex_stage(c: &mut Criterion) {
+    // The meshes' vertices without their triangles: setup and binning then have
+    // nothing to do, so what remains is the vertex transform (and a frame's constant).
+    let mut group = c.benchmark_group("vertex_stage");
+    group.sample_size(10);
+    for (name, mesh) in meshes() {
+        let data = mesh.into_data();
+        let vertices = data.positions.len();
+        let points =
+            Mesh::new(MeshData { positions: data.positions, normals: data.normals, ..MeshData::default() })
+                .expect("positions and normals of a valid mesh");
+        let frame = frame(&points, Shading::Unlit);
+        group.bench_with_input(BenchmarkId::new(name, vertices), &frame, |b, frame| {
+            b.iter(|| gimbal::raster::stats::setup_stats(black_box(frame)).unwrap())
+        });
     }
     group.finish();
 }
@@ -160,5 +202,5 @@ fn fill(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, whole_frames, setup_and_binning, fill);
+criterion_group!(benches, vertex_stage, setup_and_binning, fill, whole_frames);
 criterion_main!(benches);
