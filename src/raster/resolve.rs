@@ -12,7 +12,7 @@ use tiny_skia::PremultipliedColorU8;
 
 use super::grid::SampleGrid;
 use super::shade::{Shader, SpanKind};
-use super::srgb_encode::SRGB8;
+use super::srgb_encode::{SRGB8, Srgb8Encoder};
 use super::tile::{EMPTY, TileRect};
 use crate::color::LinearRgba;
 
@@ -35,8 +35,9 @@ pub(crate) fn encode_pixel(average: Vec4) -> PremultipliedColorU8 {
         return PremultipliedColorU8::TRANSPARENT;
     }
     let straight = average.truncate() / alpha;
+    let encoder = &*SRGB8;
     let channel = |linear: f32| {
-        let code = u32::from(SRGB8.encode(linear));
+        let code = u32::from(encoder.encode(linear));
         // code·a/255 rounded; ≤ alpha8 because code ≤ 255.
         if alpha8 == 255 { code as u8 } else { ((code * alpha8 + 127) / 255) as u8 }
     };
@@ -55,7 +56,13 @@ pub(crate) fn encode_pixel(average: Vec4) -> PremultipliedColorU8 {
 /// which encodes as 0 either way) and the 8-bit premultiply is the identity.
 #[inline]
 pub(crate) fn encode_opaque(rgb: glam::Vec3) -> PremultipliedColorU8 {
-    let encoder = &*SRGB8;
+    encode_opaque_with(&SRGB8, rgb)
+}
+
+/// [`encode_opaque`] with the encoder passed in: the hot loops look the shared
+/// one up once, not once per pixel.
+#[inline]
+fn encode_opaque_with(encoder: &Srgb8Encoder, rgb: glam::Vec3) -> PremultipliedColorU8 {
     // Channels ≤ 255 = alpha, so this is always Some.
     PremultipliedColorU8::from_rgba(encoder.encode(rgb.x), encoder.encode(rgb.y), encoder.encode(rgb.z), 255)
         .unwrap_or(PremultipliedColorU8::TRANSPARENT)
@@ -148,6 +155,7 @@ fn resolve_single(
     out: &mut TileOutput,
 ) {
     let row_width = grid.pixel_width as usize;
+    let encoder = &*SRGB8;
     let background_pixel = encode_pixel(background);
     let columns = (tile.x1 - tile.x0) as usize;
     let mut last_rgb = glam::Vec3::NAN;
@@ -190,7 +198,7 @@ fn resolve_single(
                         shader.phong4(id, x, y)
                     };
                     for (color, rgb) in color_row[start..end.min(start + 4)].iter_mut().zip(rgb) {
-                        *color = encode_opaque(rgb);
+                        *color = encode_opaque_with(encoder, rgb);
                     }
                 }
                 column = end;
@@ -200,7 +208,7 @@ fn resolve_single(
                 let rgb = shader.shade(id, x, y);
                 if rgb != last_rgb {
                     last_rgb = rgb;
-                    last_pixel = encode_opaque(rgb);
+                    last_pixel = encode_opaque_with(encoder, rgb);
                 }
                 shader.remember(id, last_pixel);
                 color_row[column] = last_pixel;

@@ -1,71 +1,106 @@
-//! Fast, exact linear → 8-bit sRGB encoding for the resolve.
+//! Fast, exact linear → 8-bit sRGB encoding for the resolve: a table lookup and
+//! one compare, no branch.
 //!
 //! [`crate::color::linear_to_srgb8`] calls `powf` per channel, too slow per pixel.
-//! This table stores, for each code `c`, the smallest f32 that `linear_to_srgb8`
-//! maps to `c` or above (found by bisection on the f32 bit patterns, which order
-//! like the values for non-negative floats), so `encode` gives exactly the same
-//! code for every input, NaN included.
+//! For a non-negative f32 the bit pattern orders like the value, so its top bits
+//! (exponent and the first [`MANTISSA_BITS`] of the mantissa) cut `[0, 1]` into
+//! buckets whose width is at most 2⁻⁷ of their start. The codes' decision
+//! thresholds are further apart than that everywhere (the steepest place of the
+//! curve, relative to the value, is at 1: 1 / (255 · 0.44) ≈ 0.0089 > 2⁻⁷), so a
+//! bucket holds at most one threshold. [`Srgb8Encoder::build`] stores per bucket
+//! the code of its first value and that threshold (found by bisection against
+//! `linear_to_srgb8` itself), and `encode` is `base + (x ≥ threshold)`: the same
+//! code as `linear_to_srgb8` for every input by construction, NaN included. The
+//! construction checks the one-threshold property; the tests check the result at
+//! every threshold and its neighbouring floats and on many other values.
 
 use std::sync::LazyLock;
 
 use crate::color::linear_to_srgb8;
 
-/// Buckets of the coarse first guess over 0..1 (a power of two).
-const BUCKETS: usize = 4096;
+/// Mantissa bits kept in the bucket index.
+const MANTISSA_BITS: u32 = 7;
+/// Right shift from an f32's bits to its bucket key.
+const SHIFT: u32 = 23 - MANTISSA_BITS;
+/// The first key with a bucket of its own: every value below 2⁻¹⁴ (far below the
+/// first threshold, ≈ 1.5 · 10⁻⁴) shares bucket 0 with it.
+const FIRST_KEY: u32 = (1.0f32 / 16384.0).to_bits() >> SHIFT;
+/// The key of 1.0, the last bucket (inputs are clamped to `[0, 1]`).
+const LAST_KEY: u32 = 1.0f32.to_bits() >> SHIFT;
+/// Number of buckets.
+const BUCKETS: usize = (LAST_KEY - FIRST_KEY + 1) as usize;
 
-/// Thresholds and a coarse index for [`Srgb8Encoder::encode`].
-pub(crate) struct Srgb8Encoder {
-    /// `threshold[c]`: smallest input encoded as `c` or above (`threshold[0] = 0`).
-    threshold: [f32; 256],
-    /// `guess[i]`: the code of `i / BUCKETS`, a lower bound for the bucket.
-    guess: [u8; BUCKETS],
+/// One bucket: the code of its first value, and the input from which on it is one more.
+#[derive(Debug, Clone, Copy)]
+struct Bucket {
+    /// Smallest input of the bucket encoded as `base + 1` (∞ when none is).
+    threshold: f32,
+    /// Code of the bucket's first value.
+    base: u8,
 }
 
-/// The shared encoder, built once (≈ 8k `powf` calls).
+/// The bucket table for [`Srgb8Encoder::encode`].
+pub(crate) struct Srgb8Encoder {
+    buckets: Box<[Bucket; BUCKETS]>,
+}
+
+/// The shared encoder, built once (≈ 3k `powf` calls plus bisections in ≈ 250 buckets).
 pub(crate) static SRGB8: LazyLock<Srgb8Encoder> = LazyLock::new(Srgb8Encoder::build);
+
+/// The bucket index of an input already clamped to `[0, 1]` (NaN mapped to 0).
+#[inline]
+fn bucket_of(clamped: f32) -> usize {
+    // Keys below FIRST_KEY go to bucket 0; clamped ≤ 1 keeps the index < BUCKETS.
+    ((clamped.to_bits() >> SHIFT).saturating_sub(FIRST_KEY) as usize).min(BUCKETS - 1)
+}
+
+/// `[first, last]` bit patterns of bucket `index` (bucket 0 starts at +0).
+fn bucket_bits(index: usize) -> (u32, u32) {
+    let key = FIRST_KEY + index as u32;
+    let first = if index == 0 { 0 } else { key << SHIFT };
+    let last = if key == LAST_KEY { 1.0f32.to_bits() } else { ((key + 1) << SHIFT) - 1 };
+    (first, last)
+}
 
 impl Srgb8Encoder {
     fn build() -> Self {
-        let mut threshold = [0.0f32; 256];
-        for (code, slot) in threshold.iter_mut().enumerate().skip(1) {
-            // Smallest bit pattern in [0, 1] whose code is ≥ `code`.
-            let (mut low, mut high) = (0u32, 1.0f32.to_bits());
-            while low < high {
-                let middle = low + (high - low) / 2;
-                if usize::from(linear_to_srgb8(f32::from_bits(middle))) >= code {
-                    high = middle;
-                } else {
-                    low = middle + 1;
+        let code = |bits: u32| linear_to_srgb8(f32::from_bits(bits));
+        let mut buckets = Box::new([Bucket { threshold: f32::INFINITY, base: 0 }; BUCKETS]);
+        for (index, bucket) in buckets.iter_mut().enumerate() {
+            let (first, last) = bucket_bits(index);
+            let base = code(first);
+            // The property the table rests on (see the module docs); the tests check it.
+            debug_assert!(code(last) <= base.saturating_add(1), "two thresholds in bucket {index}");
+            let threshold = if code(last) == base {
+                f32::INFINITY
+            } else {
+                // Smallest bit pattern in (first, last] whose code is above `base`.
+                let (mut low, mut high) = (first + 1, last);
+                while low < high {
+                    let middle = low + (high - low) / 2;
+                    if code(middle) > base {
+                        high = middle;
+                    } else {
+                        low = middle + 1;
+                    }
                 }
-            }
-            *slot = f32::from_bits(low);
+                f32::from_bits(low)
+            };
+            *bucket = Bucket { threshold, base };
         }
-        let mut guess = [0u8; BUCKETS];
-        for (i, slot) in guess.iter_mut().enumerate() {
-            *slot = linear_to_srgb8(i as f32 / BUCKETS as f32);
-        }
-        Self { threshold, guess }
+        Self { buckets }
     }
 
-    /// The same code as `linear_to_srgb8(linear)`, without `powf`.
+    /// The same code as `linear_to_srgb8(linear)`, without `powf` or a branch.
     #[inline]
     pub fn encode(&self, linear: f32) -> u8 {
-        if linear.is_nan() || linear <= 0.0 {
-            return 0; // negative, zero and NaN
-        }
-        if linear >= 1.0 {
-            return 255;
-        }
-        // 0 < linear < 1: `linear · BUCKETS` is exact (a power of two) and in
-        // 0..BUCKETS, so the i32 conversion truncates it like a usize one would, and
-        // the mask changes nothing; both are far cheaper than the saturating f32 →
-        // usize cast and the bounds check.
-        let bucket = (linear * BUCKETS as f32) as i32 as usize & (BUCKETS - 1);
-        let mut code = self.guess[bucket];
-        while code < 255 && linear >= self.threshold[usize::from(code) + 1] {
-            code += 1;
-        }
-        code
+        // Written as selects so they compile to maxss/minss: NaN and negatives
+        // become 0 (`NaN > 0` is false), values above 1 become 1; both encode the
+        // same as the original input does.
+        let positive = if linear > 0.0 { linear } else { 0.0 };
+        let clamped = if positive < 1.0 { positive } else { 1.0 };
+        let bucket = self.buckets[bucket_of(clamped)];
+        bucket.base + u8::from(clamped >= bucket.threshold)
     }
 }
 
@@ -73,23 +108,80 @@ impl Srgb8Encoder {
 mod tests {
     use super::*;
 
+    fn check(encoder: &Srgb8Encoder, x: f32) {
+        assert_eq!(encoder.encode(x), linear_to_srgb8(x), "at {x:e} (bits {:#x})", x.to_bits());
+    }
+
     #[test]
-    fn encode_matches_the_reference_transfer_function() {
-        let encoder = &*SRGB8;
-        // Every 97th f32 in [0, 1], plus every threshold and its neighbours.
-        let mut bits = 0u32;
-        while bits <= 1.0f32.to_bits() {
-            let x = f32::from_bits(bits);
-            assert_eq!(encoder.encode(x), linear_to_srgb8(x), "at {x:e}");
-            bits += 97;
+    fn every_bucket_holds_at_most_one_threshold() {
+        for index in 0..BUCKETS {
+            let (first, last) = bucket_bits(index);
+            let (a, b) = (linear_to_srgb8(f32::from_bits(first)), linear_to_srgb8(f32::from_bits(last)));
+            assert!(b == a || b == a + 1, "bucket {index}: codes {a}..={b}");
         }
-        for t in encoder.threshold {
-            for x in [t, f32::from_bits(t.to_bits().saturating_sub(1)), f32::from_bits(t.to_bits() + 1)] {
-                assert_eq!(encoder.encode(x), linear_to_srgb8(x), "at {x:e}");
+        // The buckets tile [0, 1] without a gap.
+        for index in 1..BUCKETS {
+            assert_eq!(bucket_bits(index).0, bucket_bits(index - 1).1 + 1);
+        }
+    }
+
+    #[test]
+    fn encode_matches_the_reference_at_every_threshold_and_its_neighbours() {
+        let encoder = &*SRGB8;
+        // The decision thresholds of the reference itself, found by bisection over
+        // all of [0, 1] independently of the bucket table.
+        for code in 1..=255u8 {
+            let (mut low, mut high) = (0u32, 1.0f32.to_bits());
+            while low < high {
+                let middle = low + (high - low) / 2;
+                if linear_to_srgb8(f32::from_bits(middle)) >= code {
+                    high = middle;
+                } else {
+                    low = middle + 1;
+                }
+            }
+            for bits in low.saturating_sub(3)..=low + 3 {
+                check(encoder, f32::from_bits(bits));
             }
         }
-        for x in [f32::NAN, -1.0, 2.0, f32::INFINITY, f32::NEG_INFINITY] {
-            assert_eq!(encoder.encode(x), linear_to_srgb8(x));
+        // Every bucket's edges and its stored threshold's neighbours.
+        for (index, bucket) in encoder.buckets.iter().enumerate() {
+            let (first, last) = bucket_bits(index);
+            for bits in [first, first + 1, last.saturating_sub(1), last] {
+                check(encoder, f32::from_bits(bits));
+            }
+            if bucket.threshold.is_finite() {
+                let t = bucket.threshold.to_bits();
+                for bits in t - 2..=t + 2 {
+                    check(encoder, f32::from_bits(bits));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn encode_matches_the_reference_on_many_values() {
+        let encoder = &*SRGB8;
+        // Every 97th f32 in [0, 1].
+        let mut bits = 0u32;
+        while bits <= 1.0f32.to_bits() {
+            check(encoder, f32::from_bits(bits));
+            bits += 97;
+        }
+        // Pseudo-random bit patterns over all f32 (xorshift), and decimal values.
+        let mut state = 0x9E37_79B9u32;
+        for _ in 0..200_000 {
+            state ^= state << 13;
+            state ^= state >> 17;
+            state ^= state << 5;
+            check(encoder, f32::from_bits(state));
+        }
+        for i in 0..=100_000 {
+            check(encoder, i as f32 / 100_000.0);
+        }
+        let specials = [f32::NAN, -f32::NAN, -1.0, -0.0, 0.0, 1.0, 2.0, f32::MIN_POSITIVE, f32::INFINITY];
+        for x in specials.into_iter().chain([f32::NEG_INFINITY, f32::from_bits(1), 1.0 + f32::EPSILON]) {
+            check(encoder, x);
         }
     }
 }
