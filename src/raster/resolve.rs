@@ -12,6 +12,7 @@ use tiny_skia::PremultipliedColorU8;
 
 use super::grid::SampleGrid;
 use super::shade::{Shader, SpanKind};
+use super::simd;
 use super::srgb_encode::{SRGB8, Srgb8Encoder};
 use super::tile::{EMPTY, TileRect};
 use crate::color::LinearRgba;
@@ -89,8 +90,44 @@ pub(crate) fn fill_tile(grid: &SampleGrid, tile: &TileRect, background: Vec4, ou
     }
 }
 
-/// Shades and resolves the samples of `tile` into `out`.
+/// Shades and resolves the samples of `tile` into `out`, with the CPU's widest
+/// vectors (see [`simd`]).
 pub(crate) fn resolve_tile(
+    grid: &SampleGrid,
+    tile: &TileRect,
+    depth: &[f32],
+    ids: &[u32],
+    background: Vec4,
+    shader: &mut Shader,
+    out: &mut TileOutput,
+) {
+    simd::vectorized(ResolveTile { grid, tile, depth, ids, background, shader, out });
+}
+
+/// The arguments of [`resolve_tile`], as the work handed to [`simd::vectorized`].
+struct ResolveTile<'a, 'b, 'c> {
+    grid: &'a SampleGrid,
+    tile: &'a TileRect,
+    depth: &'a [f32],
+    ids: &'a [u32],
+    background: Vec4,
+    shader: &'a mut Shader<'b>,
+    out: &'a mut TileOutput<'c>,
+}
+
+impl pulp::WithSimd for ResolveTile<'_, '_, '_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<V: pulp::Simd>(self, _instruction_set: V) {
+        let ResolveTile { grid, tile, depth, ids, background, shader, out } = self;
+        resolve_tile_inlined(grid, tile, depth, ids, background, shader, out);
+    }
+}
+
+/// [`resolve_tile`] itself, inlined into the instruction-set-specific copies.
+#[inline(always)]
+fn resolve_tile_inlined(
     grid: &SampleGrid,
     tile: &TileRect,
     depth: &[f32],
@@ -145,6 +182,7 @@ pub(crate) fn resolve_tile(
 
 /// The one-sample case: no averaging, and constant-colored triangles (unlit, flat)
 /// reuse their memoised pixel without calling the shader.
+#[inline(always)]
 fn resolve_single(
     grid: &SampleGrid,
     tile: &TileRect,
@@ -156,6 +194,7 @@ fn resolve_single(
 ) {
     let row_width = grid.pixel_width as usize;
     let encoder = &*SRGB8;
+    let eight_lanes = simd::eight_lanes();
     let background_pixel = encode_pixel(background);
     let columns = (tile.x1 - tile.x0) as usize;
     let mut last_rgb = glam::Vec3::NAN;
@@ -189,9 +228,20 @@ fn resolve_single(
                 while end < columns && ids_row[end] == id {
                     end += 1;
                 }
-                for start in (column..end).step_by(4) {
-                    // Lanes past the span repeat its last pixel and are dropped.
-                    let x = [0, 1, 2, 3].map(|i| first_x + (start + i).min(end - 1) as i64 * step);
+                // Lanes past the span repeat its last pixel and are dropped.
+                let lane_x = |start: usize, i: usize| first_x + (start + i).min(end - 1) as i64 * step;
+                let mut start = column;
+                while start < end {
+                    if kind == SpanKind::Phong && eight_lanes && end - start > 4 {
+                        // Eight at a time (AVX2) while more than four remain.
+                        let rgb = shader.phong8(id, std::array::from_fn(|i| lane_x(start, i)), y);
+                        for (color, rgb) in color_row[start..end.min(start + 8)].iter_mut().zip(rgb) {
+                            *color = encode_opaque_with(encoder, rgb);
+                        }
+                        start += 8;
+                        continue;
+                    }
+                    let x = [0, 1, 2, 3].map(|i| lane_x(start, i));
                     let rgb = if kind == SpanKind::Normals {
                         shader.normals4(id, x, y)
                     } else {
@@ -200,6 +250,7 @@ fn resolve_single(
                     for (color, rgb) in color_row[start..end.min(start + 4)].iter_mut().zip(rgb) {
                         *color = encode_opaque_with(encoder, rgb);
                     }
+                    start += 4;
                 }
                 column = end;
                 continue;

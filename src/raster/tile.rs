@@ -11,6 +11,7 @@
 
 use super::grid::SampleGrid;
 use super::setup::SetupTriangle;
+use super::simd;
 
 /// Receives the covered samples of a triangle, one row at a time.
 pub(crate) trait SampleSink {
@@ -86,9 +87,42 @@ impl Edge {
     }
 }
 
-/// Rasterizes `triangle` within `tile`, calling `sink` for every covered sample.
+/// Rasterizes `triangle` within `tile`, calling `sink` for every covered sample,
+/// with the CPU's widest vectors (see [`simd`]).
 #[inline]
 pub(crate) fn rasterize<S: SampleSink>(
+    triangle: &SetupTriangle,
+    tile: &TileRect,
+    grid: &SampleGrid,
+    id: u32,
+    mask: &mut [u32; MAX_ROW],
+    sink: &mut S,
+) {
+    simd::vectorized(Rasterize { triangle, tile, grid, id, mask, sink });
+}
+
+/// The arguments of [`rasterize`], as the work handed to [`simd::vectorized`].
+struct Rasterize<'a, S> {
+    triangle: &'a SetupTriangle,
+    tile: &'a TileRect,
+    grid: &'a SampleGrid,
+    id: u32,
+    mask: &'a mut [u32; MAX_ROW],
+    sink: &'a mut S,
+}
+
+impl<S: SampleSink> pulp::WithSimd for Rasterize<'_, S> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<V: pulp::Simd>(self, _instruction_set: V) {
+        rasterize_inlined(self.triangle, self.tile, self.grid, self.id, self.mask, self.sink);
+    }
+}
+
+/// [`rasterize`] itself, inlined into the instruction-set-specific copies.
+#[inline(always)]
+fn rasterize_inlined<S: SampleSink>(
     triangle: &SetupTriangle,
     tile: &TileRect,
     grid: &SampleGrid,
@@ -168,7 +202,7 @@ pub(crate) fn rasterize<S: SampleSink>(
 
 /// Coverage of one row: 1 where all three edge functions are ≥ 0 (their OR has a
 /// clear sign bit). Written flat so it vectorises: small triangles take this path.
-#[inline]
+#[inline(always)]
 fn row_mask_i32(start: [i32; 3], steps: [i32; 3], out: &mut [u32]) {
     let [mut e0, mut e1, mut e2] = start;
     for covered in out {
@@ -181,7 +215,7 @@ fn row_mask_i32(start: [i32; 3], steps: [i32; 3], out: &mut [u32]) {
 }
 
 /// The same as [`row_mask_i32`] for edge values beyond i32 (huge triangles).
-#[inline]
+#[inline(always)]
 fn row_mask_i64(start: [i64; 3], steps: [i64; 3], out: &mut [u32]) {
     let [mut e0, mut e1, mut e2] = start;
     for covered in out {
@@ -228,7 +262,7 @@ pub(crate) struct DepthSink<'a> {
 pub(crate) const EMPTY: u32 = u32::MAX;
 
 impl SampleSink for DepthSink<'_> {
-    #[inline]
+    #[inline(always)]
     fn cover_row(&mut self, base: usize, covered: &[u32], row_depth: f32, per_column: f32, id: u32) {
         let n = covered.len();
         let depths = &mut self.depth[base..base + n];

@@ -34,6 +34,7 @@ mod raster_coverage;
 mod raster_depth;
 mod raster_properties;
 mod raster_shading;
+mod raster_simd_paths;
 mod robust_errors;
 mod robust_limits;
 mod robust_outputs;
