@@ -173,23 +173,24 @@ fn rasterize_inlined<S: SampleSink>(
     let mut row_start = [edges[0].origin, edges[1].origin, edges[2].origin];
     for row in 0..rows {
         let base = first + row * tile.stride;
-        let covered: &[u32] = if fully_inside {
-            &ALL_COVERED[..columns]
+        // `any_covered`: the OR of the row's mask, gathered while it is computed.
+        let (covered, any_covered): (&[u32], u32) = if fully_inside {
+            (&ALL_COVERED[..columns], 1)
         } else if fits_i32 {
             // In range by the check above: every value in the box fits i32.
             let start = row_start.map(|e| e as i32);
             let steps = [edges[0].step_x as i32, edges[1].step_x as i32, edges[2].step_x as i32];
-            row_mask_i32(start, steps, &mut mask[..columns]);
-            &mask[..columns]
+            let any = row_mask_i32(start, steps, &mut mask[..columns]);
+            (&mask[..columns], any)
         } else {
-            row_mask_i64(
+            let any = row_mask_i64(
                 row_start,
                 [edges[0].step_x, edges[1].step_x, edges[2].step_x],
                 &mut mask[..columns],
             );
-            &mask[..columns]
+            (&mask[..columns], any)
         };
-        if fully_inside || covered.iter().any(|&inside| inside != 0) {
+        if any_covered != 0 {
             let plane = *depth.get_or_insert_with(|| DepthPlane::new(triangle, x, y, step));
             let row_depth = plane.origin + plane.per_row * row as f32;
             sink.cover_row(base, covered, row_depth, plane.per_column, id);
@@ -201,29 +202,36 @@ fn rasterize_inlined<S: SampleSink>(
 }
 
 /// Coverage of one row: 1 where all three edge functions are ≥ 0 (their OR has a
-/// clear sign bit). Written flat so it vectorises: small triangles take this path.
+/// clear sign bit); returns the OR of the row (0: nothing covered). Written flat so
+/// it vectorises: small triangles take this path.
 #[inline(always)]
-fn row_mask_i32(start: [i32; 3], steps: [i32; 3], out: &mut [u32]) {
+fn row_mask_i32(start: [i32; 3], steps: [i32; 3], out: &mut [u32]) -> u32 {
     let [mut e0, mut e1, mut e2] = start;
+    let mut any = 0;
     for covered in out {
         *covered = u32::from((e0 | e1 | e2) >= 0);
+        any |= *covered;
         // The value after the last column is never used and may leave the range.
         e0 = e0.wrapping_add(steps[0]);
         e1 = e1.wrapping_add(steps[1]);
         e2 = e2.wrapping_add(steps[2]);
     }
+    any
 }
 
 /// The same as [`row_mask_i32`] for edge values beyond i32 (huge triangles).
 #[inline(always)]
-fn row_mask_i64(start: [i64; 3], steps: [i64; 3], out: &mut [u32]) {
+fn row_mask_i64(start: [i64; 3], steps: [i64; 3], out: &mut [u32]) -> u32 {
     let [mut e0, mut e1, mut e2] = start;
+    let mut any = 0;
     for covered in out {
         *covered = u32::from((e0 | e1 | e2) >= 0);
+        any |= *covered;
         e0 += steps[0];
         e1 += steps[1];
         e2 += steps[2];
     }
+    any
 }
 
 /// Depth as a plane over sample indices, relative to the box origin.
