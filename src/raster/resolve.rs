@@ -12,7 +12,8 @@ use tiny_skia::PremultipliedColorU8;
 
 use super::grid::SampleGrid;
 use super::shade::{Shader, SpanKind};
-use super::srgb_encode::SRGB8;
+use super::simd;
+use super::srgb_encode::{SRGB8, Srgb8Encoder};
 use super::tile::{EMPTY, TileRect};
 use crate::color::LinearRgba;
 
@@ -35,8 +36,9 @@ pub(crate) fn encode_pixel(average: Vec4) -> PremultipliedColorU8 {
         return PremultipliedColorU8::TRANSPARENT;
     }
     let straight = average.truncate() / alpha;
+    let encoder = &*SRGB8;
     let channel = |linear: f32| {
-        let code = u32::from(SRGB8.encode(linear));
+        let code = u32::from(encoder.encode(linear));
         // code·a/255 rounded; ≤ alpha8 because code ≤ 255.
         if alpha8 == 255 { code as u8 } else { ((code * alpha8 + 127) / 255) as u8 }
     };
@@ -55,7 +57,13 @@ pub(crate) fn encode_pixel(average: Vec4) -> PremultipliedColorU8 {
 /// which encodes as 0 either way) and the 8-bit premultiply is the identity.
 #[inline]
 pub(crate) fn encode_opaque(rgb: glam::Vec3) -> PremultipliedColorU8 {
-    let encoder = &*SRGB8;
+    encode_opaque_with(&SRGB8, rgb)
+}
+
+/// [`encode_opaque`] with the encoder passed in: the hot loops look the shared
+/// one up once, not once per pixel.
+#[inline]
+fn encode_opaque_with(encoder: &Srgb8Encoder, rgb: glam::Vec3) -> PremultipliedColorU8 {
     // Channels ≤ 255 = alpha, so this is always Some.
     PremultipliedColorU8::from_rgba(encoder.encode(rgb.x), encoder.encode(rgb.y), encoder.encode(rgb.z), 255)
         .unwrap_or(PremultipliedColorU8::TRANSPARENT)
@@ -82,8 +90,44 @@ pub(crate) fn fill_tile(grid: &SampleGrid, tile: &TileRect, background: Vec4, ou
     }
 }
 
-/// Shades and resolves the samples of `tile` into `out`.
+/// Shades and resolves the samples of `tile` into `out`, with the CPU's widest
+/// vectors (see [`simd`]).
 pub(crate) fn resolve_tile(
+    grid: &SampleGrid,
+    tile: &TileRect,
+    depth: &[f32],
+    ids: &[u32],
+    background: Vec4,
+    shader: &mut Shader,
+    out: &mut TileOutput,
+) {
+    simd::vectorized(ResolveTile { grid, tile, depth, ids, background, shader, out });
+}
+
+/// The arguments of [`resolve_tile`], as the work handed to [`simd::vectorized`].
+struct ResolveTile<'a, 'b, 'c> {
+    grid: &'a SampleGrid,
+    tile: &'a TileRect,
+    depth: &'a [f32],
+    ids: &'a [u32],
+    background: Vec4,
+    shader: &'a mut Shader<'b>,
+    out: &'a mut TileOutput<'c>,
+}
+
+impl pulp::WithSimd for ResolveTile<'_, '_, '_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<V: pulp::Simd>(self, _instruction_set: V) {
+        let ResolveTile { grid, tile, depth, ids, background, shader, out } = self;
+        resolve_tile_inlined(grid, tile, depth, ids, background, shader, out);
+    }
+}
+
+/// [`resolve_tile`] itself, inlined into the instruction-set-specific copies.
+#[inline(always)]
+fn resolve_tile_inlined(
     grid: &SampleGrid,
     tile: &TileRect,
     depth: &[f32],
@@ -138,6 +182,7 @@ pub(crate) fn resolve_tile(
 
 /// The one-sample case: no averaging, and constant-colored triangles (unlit, flat)
 /// reuse their memoised pixel without calling the shader.
+#[inline(always)]
 fn resolve_single(
     grid: &SampleGrid,
     tile: &TileRect,
@@ -148,6 +193,8 @@ fn resolve_single(
     out: &mut TileOutput,
 ) {
     let row_width = grid.pixel_width as usize;
+    let encoder = &*SRGB8;
+    let eight_lanes = simd::eight_lanes();
     let background_pixel = encode_pixel(background);
     let columns = (tile.x1 - tile.x0) as usize;
     let mut last_rgb = glam::Vec3::NAN;
@@ -181,17 +228,29 @@ fn resolve_single(
                 while end < columns && ids_row[end] == id {
                     end += 1;
                 }
-                for start in (column..end).step_by(4) {
-                    // Lanes past the span repeat its last pixel and are dropped.
-                    let x = [0, 1, 2, 3].map(|i| first_x + (start + i).min(end - 1) as i64 * step);
+                // Lanes past the span repeat its last pixel and are dropped.
+                let lane_x = |start: usize, i: usize| first_x + (start + i).min(end - 1) as i64 * step;
+                let mut start = column;
+                while start < end {
+                    if kind == SpanKind::Phong && eight_lanes && end - start > 4 {
+                        // Eight at a time (AVX2) while more than four remain.
+                        let rgb = shader.phong8(id, std::array::from_fn(|i| lane_x(start, i)), y);
+                        for (color, rgb) in color_row[start..end.min(start + 8)].iter_mut().zip(rgb) {
+                            *color = encode_opaque_with(encoder, rgb);
+                        }
+                        start += 8;
+                        continue;
+                    }
+                    let x = [0, 1, 2, 3].map(|i| lane_x(start, i));
                     let rgb = if kind == SpanKind::Normals {
                         shader.normals4(id, x, y)
                     } else {
                         shader.phong4(id, x, y)
                     };
                     for (color, rgb) in color_row[start..end.min(start + 4)].iter_mut().zip(rgb) {
-                        *color = encode_opaque(rgb);
+                        *color = encode_opaque_with(encoder, rgb);
                     }
+                    start += 4;
                 }
                 column = end;
                 continue;
@@ -200,7 +259,7 @@ fn resolve_single(
                 let rgb = shader.shade(id, x, y);
                 if rgb != last_rgb {
                     last_rgb = rgb;
-                    last_pixel = encode_opaque(rgb);
+                    last_pixel = encode_opaque_with(encoder, rgb);
                 }
                 shader.remember(id, last_pixel);
                 color_row[column] = last_pixel;
