@@ -6,11 +6,9 @@
 //! [`raster`](crate::raster) fills the color and depth buffers, then
 //! [`overlay`](crate::overlay) strokes lines over them, testing against that depth.
 
-use tiny_skia::Pixmap;
-
 use crate::overlay::{OverlayError, WireframeStyle, draw_vertex_colored_wireframe, draw_wireframe};
 use crate::raster::painter::render_painter;
-use crate::raster::{Frame, RenderError, Rendered, render};
+use crate::raster::{Frame, RenderError, Rendered, render, render_depth};
 
 /// Which algorithm hides surfaces.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -96,16 +94,22 @@ pub enum PipelineError {
 /// assert!(rendered.color.pixels().iter().any(|p| p.alpha() == 255));
 /// ```
 pub fn render_frame(frame: &Frame, options: &Options) -> Result<Rendered, PipelineError> {
-    let mut rendered = render(frame)?;
-    match (options.surfaces, options.raster) {
-        (Surfaces::Hidden, _) => rendered.color = background_only(frame)?,
-        (Surfaces::Shown, Raster::ZBuffer) => {}
-        (Surfaces::Shown, Raster::Painter) => rendered.color = render_painter(frame)?,
-    }
+    // One z-buffer pass of the kind the output needs: shaded when its colour is
+    // the picture, depth only when the colour is the background (a line drawing)
+    // or the painter's (whose hidden lines still need the exact depth).
+    let mut rendered = match (options.surfaces, options.raster) {
+        (Surfaces::Shown, Raster::ZBuffer) => render(frame)?,
+        (Surfaces::Hidden, _) => render_depth(frame)?,
+        (Surfaces::Shown, Raster::Painter) => {
+            let mut rendered = render_depth(frame)?;
+            rendered.color = render_painter(frame)?;
+            rendered
+        }
+    };
     if options.surfaces == Surfaces::Hidden || options.raster == Raster::Painter {
-        // The meshes' own lines and points (OBJ `l`, `p`) are part of a line drawing
-        // and of a painter's figure too: drawn again over the new color, against the
-        // z-buffer's depth (where they already are, so they pass where they showed).
+        // The depth pass leaves out the meshes' own lines and points (OBJ `l`,
+        // `p`): they are part of a line drawing and of a painter's figure too,
+        // drawn over its colour as the shaded pass draws them.
         crate::raster::draw_lines_and_points(frame, &mut rendered)?;
     }
     if let Some(wireframe) = &options.wireframe {
@@ -123,10 +127,4 @@ pub fn render_frame(frame: &Frame, options: &Options) -> Result<Rendered, Pipeli
         }
     }
     Ok(rendered)
-}
-
-/// The frame's background exactly as the rasterizer paints it, with nothing drawn.
-fn background_only(frame: &Frame) -> Result<Pixmap, RenderError> {
-    let empty = Frame { items: Vec::new(), ..frame.clone() };
-    Ok(render(&empty)?.color)
 }

@@ -210,6 +210,47 @@ pub fn render(frame: &Frame) -> Result<Rendered, RenderError> {
 /// assert_eq!((target.color.width(), target.depth.depth.len()), (8, 64));
 /// ```
 pub fn render_into(frame: &Frame, target: &mut Rendered) -> Result<(), RenderError> {
+    render_pass(frame, target, Pass::Shaded)
+}
+
+/// Renders only `frame`'s depth: the same [`DepthBuffer`] as [`render`], and a
+/// colour of nothing but the background, with no sample shaded. This is the pass
+/// of a line drawing and of the painter's figure, whose colour comes from elsewhere.
+///
+/// ```
+/// # use gimbal::mesh::primitives::cube;
+/// # use gimbal::raster::{render, render_depth, DrawItem, Frame, Settings, Shading};
+/// let cube = cube();
+/// let frame = Frame {
+///     items: vec![DrawItem { mesh: &cube, model: glam::Mat4::from_scale(glam::Vec3::splat(0.5)), shading: Shading::Phong, color: None }],
+///     view: glam::Mat4::from_translation(glam::Vec3::new(0.0, 0.0, -0.5)),
+///     projection: glam::camera::rh::proj::directx::orthographic(-1.0, 1.0, -1.0, 1.0, 0.0, 2.0),
+///     lighting: Default::default(),
+///     settings: Settings { width: 16, height: 16, ..Settings::default() },
+/// };
+/// let (depth_only, full) = (render_depth(&frame).unwrap(), render(&frame).unwrap());
+/// assert_eq!(depth_only.depth, full.depth);
+/// assert!(depth_only.color.pixels().iter().all(|p| p.alpha() == 0)); // the transparent background
+/// ```
+///
+/// # Errors
+/// As [`render`].
+pub fn render_depth(frame: &Frame) -> Result<Rendered, RenderError> {
+    let mut rendered = Rendered::new(frame.settings.width, frame.settings.height)?;
+    render_pass(frame, &mut rendered, Pass::DepthOnly)?;
+    Ok(rendered)
+}
+
+/// What a pass writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Pass {
+    /// Shaded colour and depth.
+    Shaded,
+    /// Depth, and the background as colour.
+    DepthOnly,
+}
+
+fn render_pass(frame: &Frame, target: &mut Rendered, pass: Pass) -> Result<(), RenderError> {
     let prepared = prepare::prepare(frame)?;
     let (width, height) = (frame.settings.width, frame.settings.height);
     if target.color.width() != width || target.color.height() != height {
@@ -238,6 +279,8 @@ pub fn render_into(frame: &Frame, target: &mut Rendered) -> Result<(), RenderErr
                     let rect = tile::TileRect::new(&grid, tile_column, tile_row as u32);
                     if scratch.rasterize(&prepared, &rect) == 0 {
                         resolve::fill_tile(&grid, &rect, background, &mut out);
+                    } else if pass == Pass::DepthOnly {
+                        resolve::resolve_depth_only(&grid, &rect, &scratch.depth, background, &mut out);
                     } else {
                         let (depth, ids) = (&scratch.depth, &scratch.ids);
                         resolve::resolve_tile(&grid, &rect, depth, ids, background, shader, &mut out);
@@ -245,7 +288,8 @@ pub fn render_into(frame: &Frame, target: &mut Rendered) -> Result<(), RenderErr
                 }
             },
         );
-    if frame.items.iter().any(|item| !item.mesh.lines().is_empty() || !item.mesh.points().is_empty()) {
+    let has_elements = |item: &DrawItem| !item.mesh.lines().is_empty() || !item.mesh.points().is_empty();
+    if pass == Pass::Shaded && frame.items.iter().any(has_elements) {
         draw_lines_and_points(frame, target)?;
     }
     Ok(())

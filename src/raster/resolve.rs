@@ -90,6 +90,39 @@ pub(crate) fn fill_tile(grid: &SampleGrid, tile: &TileRect, background: Vec4, ou
     }
 }
 
+/// Resolves only the depth of `tile`'s samples (each pixel's nearest, as
+/// [`resolve_tile`] does) and paints the background: the pass of a frame whose
+/// colour comes from elsewhere (a line drawing, the painter's algorithm), so no
+/// sample is shaded.
+pub(crate) fn resolve_depth_only(
+    grid: &SampleGrid,
+    tile: &TileRect,
+    depth: &[f32],
+    background: Vec4,
+    out: &mut TileOutput,
+) {
+    let n = grid.per_axis;
+    let pixel = encode_pixel(background);
+    let row_width = grid.pixel_width as usize;
+    let (px0, px1) = ((tile.x0 / n) as usize, (tile.x1 / n) as usize);
+    for py in 0..((tile.y1 - tile.y0) / n) as usize {
+        let row = py * row_width;
+        out.color[row + px0..row + px1].fill(pixel);
+        for (column, out_depth) in out.depth[row + px0..row + px1].iter_mut().enumerate() {
+            // Empty samples hold ∞, covered ones their clamped depth: the minimum
+            // is the nearest covered sample, exactly as the shading resolve finds it.
+            let (sx, sy) = (column * n as usize, py * n as usize);
+            let mut nearest = f32::INFINITY;
+            for row_samples in depth[sy * tile.stride..].chunks(tile.stride).take(n as usize) {
+                for &sample in &row_samples[sx..sx + n as usize] {
+                    nearest = nearest.min(sample);
+                }
+            }
+            *out_depth = nearest;
+        }
+    }
+}
+
 /// Shades and resolves the samples of `tile` into `out`, with the CPU's widest
 /// vectors (see [`simd`]).
 pub(crate) fn resolve_tile(

@@ -135,3 +135,25 @@ fn one_thread_and_eight_threads_give_identical_bytes() {
         assert!(one.color.pixels().iter().filter(|p| p.alpha() == 255).count() > 30_000);
     }
 }
+
+#[test]
+fn the_depth_only_pass_resolves_exactly_the_shaded_pass_depth_and_paints_only_the_background() {
+    let (view, projection) = camera();
+    let (ball, floor) = (sphere(0.8, 24, 12), grid(-1.5, -1.5, 1.5, 1.5, -0.3, 7));
+    let grey = gimbal::color::LinearRgba::opaque(Vec3::splat(0.25));
+    for ssaa in [Ssaa::X1, Ssaa::X4, Ssaa::X16] {
+        for shading in [Shading::Unlit, Shading::Phong, Shading::Normals] {
+            let mut frame = colored(&[(&ball, RED), (&floor, BLUE)], view, projection, ssaa);
+            frame.settings.background = gimbal::raster::Background::Color(grey);
+            frame.items.iter_mut().for_each(|item| item.shading = shading);
+            let (depth_only, shaded) =
+                (gimbal::raster::render_depth(&frame).unwrap(), render(&frame).unwrap());
+            assert_eq!(depth_only.depth, shaded.depth, "{ssaa:?} {shading:?}");
+            let background = depth_only.color.pixel(0, 0).unwrap();
+            assert!(depth_only.color.pixels().iter().all(|p| *p == background), "{ssaa:?} {shading:?}");
+            // The grey background, sRGB 137 (linear 0.25), opaque; and the scene is really there.
+            assert_eq!((background.red(), background.alpha()), (137, 255));
+            assert!(shaded.depth.depth.iter().filter(|d| d.is_finite()).count() > 2000);
+        }
+    }
+}
