@@ -34,7 +34,7 @@ pub mod mesh;
 pub mod number;
 pub mod output_plan;
 pub mod overlay;
-pub mod pipeline;
+pub mod passes;
 pub mod raster;
 pub mod scene;
 pub mod text;

@@ -16,7 +16,7 @@ use gimbal::camera::Camera;
 use gimbal::golden::{Limit, Metric, Tolerance, compare, diff_image, load_png};
 use gimbal::light::Lighting;
 use gimbal::mesh::{LoadOptions, Mesh};
-use gimbal::pipeline::{Options, Wireframe, render_frame};
+use gimbal::passes::{Options, Wireframe, render_frame};
 use gimbal::raster::painter::render_painter;
 use gimbal::raster::{DrawItem, Frame, Settings, Shading};
 use gimbal::scene::Scene;

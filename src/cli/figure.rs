@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use anyhow::{Context, bail};
 
 use gimbal::figure::{
-    DEFAULT_FIGURES_DIR, FigureKind, FigureOptions, find_preset, gallery::INDEX, load_presets, write_figure,
+    DEFAULT_FIGURES_DIR, FigureKind, FigureOptions, GALLERY_INDEX, find_preset, load_presets, write_figure,
     write_gallery,
 };
 
@@ -120,7 +120,7 @@ fn all(args: &FigureArgs) -> anyhow::Result<ExitCode> {
     let dir = args.output.as_deref().context("no gallery folder: give -o DIR")?;
     let presets = load_presets(&args.figures)?;
     let entries = write_gallery(dir, &presets, &args.options())?;
-    eprintln!("wrote {} figures and {}", entries.len(), dir.join(INDEX).display());
+    eprintln!("wrote {} figures and {}", entries.len(), dir.join(GALLERY_INDEX).display());
     Ok(ExitCode::SUCCESS)
 }
 

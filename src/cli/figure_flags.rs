@@ -69,7 +69,7 @@ impl FigureArgs {
         let scale = self.scale();
         let scaled = |side: u32| (side as f32 * scale).round();
         let (width, height) = (scaled(frame.settings.width), scaled(frame.settings.height));
-        let max = gimbal::raster::viewport::MAX_SIDE as f32;
+        let max = gimbal::raster::MAX_SIDE as f32;
         if !(width >= 1.0 && height >= 1.0 && width <= max && height <= max) {
             bail!("--scale {scale} makes the image {width}×{height}; each side must be 1..={max}");
         }

@@ -10,7 +10,7 @@ use clap::parser::ValueSource;
 use gimbal::color::LinearRgba;
 use gimbal::mesh::{LoadOptions, Mesh};
 use gimbal::overlay::{EdgeSelection, HiddenLines, LineStyle, MeshGuides, WireframeStyle};
-use gimbal::pipeline::{self, Options, Raster, Surfaces, Wireframe};
+use gimbal::passes::{self, Options, Raster, Surfaces, Wireframe};
 use gimbal::raster::Frame;
 use gimbal::scene::{Scene, parse_range};
 
@@ -164,7 +164,7 @@ fn render_mesh(args: &RenderArgs) -> anyhow::Result<ExitCode> {
     args.figure.apply_to_frame(&mut frame)?;
     warn_if_camera_inside(&mesh, &frame);
     let options = overlay_options(args, vec![0]);
-    let mut rendered = args.view.thread_pool()?.install(|| pipeline::render_frame(&frame, &options))?;
+    let mut rendered = args.view.thread_pool()?.install(|| passes::render_frame(&frame, &options))?;
     if let Some(guides) = &figure {
         guides.draw(&mut rendered.color, &rendered.depth, frame.projection * frame.view)?;
     }

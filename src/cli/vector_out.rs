@@ -51,7 +51,7 @@ pub fn write_preset(
     output: &Path,
 ) -> anyhow::Result<()> {
     let scene = gimbal::figure::figure_scene(preset, options)?;
-    let figure = vector::draw_scene(&scene, 0, &gimbal::pipeline::Options::default())?;
+    let figure = vector::draw_scene(&scene, 0, &gimbal::passes::Options::default())?;
     write(&figure, format, output, scene.input_files())
 }
 
@@ -73,7 +73,7 @@ fn check_flags(args: &RenderArgs) -> anyhow::Result<&Path> {
         ("--gif", args.gif.is_some()),
         ("--apng", args.apng.is_some()),
         ("--sheet", args.sheet.is_some()),
-        ("--raster painter", args.raster != gimbal::pipeline::Raster::ZBuffer),
+        ("--raster painter", args.raster != gimbal::passes::Raster::ZBuffer),
     ];
     if let Some((flag, _)) = pixel_only.iter().find(|(_, given)| *given) {
         bail!(

@@ -24,7 +24,7 @@ fn label_color() -> Color {
 }
 
 /// The largest side of a sheet: the rasterizer's own image limit.
-pub const MAX_SHEET_SIDE: u32 = crate::raster::viewport::MAX_SIDE;
+pub const MAX_SHEET_SIDE: u32 = crate::raster::MAX_SIDE;
 /// The smallest cell side a sheet is scaled down to; below it the sheet is refused.
 pub const MIN_CELL_SIDE: u32 = 8;
 

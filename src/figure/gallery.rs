@@ -12,9 +12,9 @@ use super::render::{FigureKind, write_figure};
 use crate::atomic_write::write_atomically;
 
 /// The gallery page's file name inside the gallery folder.
-pub const INDEX: &str = "index.html";
+pub const GALLERY_INDEX: &str = "index.html";
 /// The folder, inside the gallery folder, that holds the copies of the scene files.
-pub const SCENES: &str = "scenes";
+pub const GALLERY_SCENES: &str = "scenes";
 
 /// One figure of a gallery; paths are relative to the gallery folder, as the page links them.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -39,7 +39,7 @@ impl GalleryEntry {
         let command =
             format!("gimbal figure {name} {} {image}{}", gallery_kind(preset).flag(), options.flags());
         Self {
-            scene: format!("{SCENES}/{name}.toml"),
+            scene: format!("{GALLERY_SCENES}/{name}.toml"),
             description: preset.description().to_string(),
             name,
             image,
@@ -60,7 +60,7 @@ pub fn write_gallery(
     presets: &[Preset],
     options: &FigureOptions,
 ) -> Result<Vec<GalleryEntry>, FigureError> {
-    let scenes = dir.join(SCENES);
+    let scenes = dir.join(GALLERY_SCENES);
     std::fs::create_dir_all(&scenes)
         .map_err(|source| FigureError::CreateDir { dir: scenes.clone(), source })?;
     let mut entries = Vec::with_capacity(presets.len());
@@ -70,7 +70,7 @@ pub fn write_gallery(
         copy_scene(preset.path(), &dir.join(&entry.scene))?;
         entries.push(entry);
     }
-    write_atomically(&dir.join(INDEX), gallery_html(&entries).as_bytes())?;
+    write_atomically(&dir.join(GALLERY_INDEX), gallery_html(&entries).as_bytes())?;
     Ok(entries)
 }
 

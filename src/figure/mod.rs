@@ -15,14 +15,14 @@
 //! ```
 
 mod error;
-pub mod gallery;
+mod gallery;
 mod html;
 mod options;
 mod preset;
 mod render;
 
 pub use error::FigureError;
-pub use gallery::{GalleryEntry, gallery_kind, write_gallery};
+pub use gallery::{GALLERY_INDEX, GALLERY_SCENES, GalleryEntry, gallery_kind, write_gallery};
 pub use html::{escape_html, gallery_html};
 pub use options::FigureOptions;
 pub use preset::{DEFAULT_FIGURES_DIR, Preset, find_preset, load_presets, preset_paths};

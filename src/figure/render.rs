@@ -51,7 +51,7 @@ pub fn render_still(preset: &Preset, options: &FigureOptions) -> Result<Pixmap, 
 /// Every frame of the figure, in order (one for a still).
 pub fn render_frames(preset: &Preset, options: &FigureOptions) -> Result<Vec<Pixmap>, FigureError> {
     let scene = figure_scene(preset, options)?;
-    let options = crate::pipeline::Options::default();
+    let options = crate::passes::Options::default();
     let frames = scene.render_range(0..scene.frame_count(), &options)?;
     Ok(frames.map(|(_, rendered)| rendered.map(|r| r.color)).collect::<Result<_, _>>()?)
 }

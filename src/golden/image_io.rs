@@ -67,11 +67,11 @@ pub fn load_png(path: &Path) -> Result<RgbaImage, ImageError> {
 }
 
 /// The decoder's memory limit: room for a 16-bit RGBA image of
-/// [`MAX_SIDE`](crate::raster::viewport::MAX_SIDE)² pixels, so anything gimbal
+/// [`MAX_SIDE`](crate::raster::MAX_SIDE)² pixels, so anything gimbal
 /// can render (16384 × 16384) can be compared; the image crate's default of
 /// 512 MiB stops at about 11585².
 fn decode_limits() -> image::Limits {
-    let side = u64::from(crate::raster::viewport::MAX_SIDE);
+    let side = u64::from(crate::raster::MAX_SIDE);
     let mut limits = image::Limits::default();
     limits.max_alloc = Some(side * side * 8);
     limits

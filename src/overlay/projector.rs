@@ -42,7 +42,7 @@ impl Projector {
         let viewport = Viewport::new(width, height).map_err(|_| OverlayError::BadViewport {
             width,
             height,
-            max: crate::raster::viewport::MAX_SIDE,
+            max: crate::raster::MAX_SIDE,
         })?;
         Ok(Self { to_clip, viewport })
     }

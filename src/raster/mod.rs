@@ -45,6 +45,8 @@
 
 mod bin;
 pub(crate) mod clip;
+/// Test scaffolding: per-sample coverage counts through the real setup.
+#[doc(hidden)]
 pub mod coverage;
 pub mod depth_image;
 mod elements;
@@ -56,22 +58,24 @@ pub mod painter;
 mod pool;
 pub(crate) mod prepare;
 mod resolve;
-pub mod settings;
+mod settings;
 mod setup;
 mod shade;
 mod simd;
 mod srgb_encode;
+/// Benchmark scaffolding: what setup and binning made of a frame.
+#[doc(hidden)]
 pub mod stats;
 pub mod texture_sample;
 mod tile;
 pub mod translucent;
 mod vertex;
-pub mod viewport;
+mod viewport;
 
 pub use grid::TILE_PIXELS;
 pub use prepare::{CHUNK_TRIANGLES, MAX_DRAW_CHUNKS, draw_chunks};
 pub use settings::{Background, Cull, Settings, Shading, Ssaa};
-pub use viewport::{ScreenPoint, Viewport};
+pub use viewport::{GUARD_BAND_PX, MAX_SIDE, SUBPIXEL_BITS, SUBPIXEL_ONE, ScreenPoint, Viewport};
 
 use glam::{Mat4, Vec3, Vec4};
 use rayon::prelude::*;

@@ -9,19 +9,23 @@
 //! IEEE add and multiply, which round the same in every lane width, and no
 //! multiply-add is ever fused (Rust does not contract floating point).
 //!
-//! `GIMBAL_SIMD=scalar` in the environment forces the baseline path, so both
-//! paths can be run and compared on one machine.
+//! The baseline is the default: on the 2-core Xeon the benchmarks run on, the AVX2
+//! copies execute fewer instructions but take 5–12 % longer per frame (Phong sphere
+//! 1920×1080, one thread: 30.2–31.1 ms against 27.1–27.3 ms; bumpy_1m unlit 145–151
+//! against 138–139 ms), so they are opt-in: `GIMBAL_SIMD=avx2` in the environment
+//! runs them where the CPU has AVX2. Both paths give the same bytes (a test renders
+//! every shading mode through both).
 
 use std::sync::LazyLock;
 
 /// The instruction set chosen for this process, once.
 static ARCH: LazyLock<Option<pulp::Arch>> = LazyLock::new(|| {
-    let forced_scalar = std::env::var_os("GIMBAL_SIMD").is_some_and(|value| value == "scalar");
-    (!forced_scalar).then(pulp::Arch::new)
+    let wide = std::env::var_os("GIMBAL_SIMD").is_some_and(|value| value == "avx2");
+    wide.then(pulp::Arch::new)
 });
 
-/// Runs `work` with the widest instruction set the CPU offers (unless
-/// `GIMBAL_SIMD=scalar`). `work` is a [`pulp::WithSimd`] rather than a closure:
+/// Runs `work` with the baseline instruction set, or with the widest the CPU
+/// offers under `GIMBAL_SIMD=avx2`. `work` is a [`pulp::WithSimd`] rather than a closure:
 /// its `with_simd` is `#[inline(always)]` and generic, so each instruction set gets
 /// its own copy of the loops (a closure, called from every arm, is compiled once,
 /// for the baseline).

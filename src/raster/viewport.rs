@@ -46,7 +46,7 @@ impl Viewport {
     /// A viewport of `width × height` pixels; each side must be 1..=[`MAX_SIDE`].
     ///
     /// ```
-    /// use gimbal::raster::viewport::Viewport;
+    /// use gimbal::raster::Viewport;
     /// let viewport = Viewport::new(200, 100).unwrap();
     /// // NDC (0, 0) is the image centre, NDC (-1, 1) its top-left corner.
     /// let centre = viewport.clip_to_screen(glam::Vec4::new(0.0, 0.0, 0.5, 1.0)).unwrap();
@@ -88,7 +88,7 @@ impl Viewport {
     ///
     /// ```
     /// use glam::{Mat4, Vec3};
-    /// use gimbal::raster::viewport::Viewport;
+    /// use gimbal::raster::Viewport;
     /// let viewport = Viewport::new(64, 64).unwrap();
     /// let projection = glam::camera::rh::proj::directx::orthographic(-1.0, 1.0, -1.0, 1.0, 0.0, 10.0);
     /// let p = viewport.project(projection, Vec3::new(0.5, 0.5, -5.0)).unwrap();

@@ -12,12 +12,12 @@ use super::error::SceneError;
 use super::figure::{GHOST_EDGES, Ghost, GhostLook, GhostPose, draw_figure_overlays};
 use super::figure_style::{styled, styled_figure_overlays};
 use crate::overlay::{LinePattern, WireframeStyle, draw_wireframe, draw_wireframe_with};
-use crate::pipeline::{self, Options, PipelineError, Surfaces};
+use crate::passes::{self, Options, PassError, Surfaces};
 use crate::raster::translucent::{TranslucentItem, composite_translucent};
 use crate::raster::{DrawItem, Frame, Rendered, Shading};
 
-/// The frame's surfaces: opaque ones through the pipeline as `options` say, then
-/// the translucent ones blended back to front, then the pipeline's wireframe over
+/// The frame's surfaces: opaque ones through [`passes::render_frame`] as `options` say, then
+/// the translucent ones blended back to front, then its wireframe over
 /// every item. `world` holds every object's world matrix at frame `index`.
 pub(super) fn surfaces(
     scene: &Scene,
@@ -26,17 +26,17 @@ pub(super) fn surfaces(
     index: u32,
     options: &Options,
 ) -> Result<Rendered, SceneError> {
-    let pipeline_error = |error| match error {
-        PipelineError::Render(source) => SceneError::Render { frame: index, source },
-        PipelineError::Overlay(source) => SceneError::Overlay { frame: index, source },
+    let pass_error = |error| match error {
+        PassError::Render(source) => SceneError::Render { frame: index, source },
+        PassError::Overlay(source) => SceneError::Overlay { frame: index, source },
     };
     let (opaque, layers) = split_layers(scene, frame, world)?;
     if layers.is_empty() {
-        return pipeline::render_frame(frame, options).map_err(pipeline_error);
+        return passes::render_frame(frame, options).map_err(pass_error);
     }
     let opaque_frame = Frame { items: opaque, ..frame.clone() };
     let surfaces_only = Options { wireframe: None, ..options.clone() };
-    let mut rendered = pipeline::render_frame(&opaque_frame, &surfaces_only).map_err(pipeline_error)?;
+    let mut rendered = passes::render_frame(&opaque_frame, &surfaces_only).map_err(pass_error)?;
     if options.surfaces == Surfaces::Shown {
         composite_translucent(&opaque_frame, &layers, &mut rendered)
             .map_err(|source| SceneError::Render { frame: index, source })?;

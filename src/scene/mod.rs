@@ -82,7 +82,7 @@ pub struct Scene {
     /// The file's one-line `description`, when it has one.
     description: Option<String>,
     /// `[output] raster`: the surface algorithm of each side-by-side panel, when the file says.
-    raster: Option<Vec<crate::pipeline::Raster>>,
+    raster: Option<Vec<crate::passes::Raster>>,
     settings: Settings,
     camera: Camera,
     lighting: Lighting,
@@ -137,7 +137,7 @@ impl Scene {
 
     /// `[output] raster`: the surface algorithm of each panel, left to right,
     /// when the file names it (then it wins over the options a caller passes).
-    pub fn raster(&self) -> Option<&[crate::pipeline::Raster]> {
+    pub fn raster(&self) -> Option<&[crate::passes::Raster]> {
         self.raster.as_deref()
     }
 
@@ -242,10 +242,10 @@ impl Scene {
     /// assert_eq!(image.pixel(0, 0).unwrap().red(), 0);
     /// ```
     pub fn render(&self, frame: u32) -> Result<crate::raster::Rendered, SceneError> {
-        panels::render(self, frame, &crate::pipeline::Options::default())
+        panels::render(self, frame, &crate::passes::Options::default())
     }
 
-    /// Renders frame `frame` with the pipeline's options (painter's algorithm,
+    /// Renders frame `frame` with [`passes::Options`](crate::passes::Options) (painter's algorithm,
     /// line drawing, wireframe over the items listed there); objects with
     /// `wireframe = true` still get their own overlay. A scene whose `[output]`
     /// names its `raster` is drawn by that algorithm (or those, side by side)
@@ -253,7 +253,7 @@ impl Scene {
     pub fn render_with(
         &self,
         frame: u32,
-        options: &crate::pipeline::Options,
+        options: &crate::passes::Options,
     ) -> Result<crate::raster::Rendered, SceneError> {
         panels::render(self, frame, options)
     }
@@ -284,7 +284,7 @@ impl Scene {
     ///
     /// ```
     /// let scene = gimbal::scene::Scene::parse("s.toml", "[output]\nsize = [8, 8]\n[animation]\nframes = 3\n").unwrap();
-    /// let options = gimbal::pipeline::Options::default();
+    /// let options = gimbal::passes::Options::default();
     /// let indices: Vec<u32> = scene.render_range(1..3, &options).unwrap().map(|(i, _)| i).collect();
     /// assert_eq!(indices, vec![1, 2]);
     /// assert!(scene.render_range(2..4, &options).is_err());
@@ -292,7 +292,7 @@ impl Scene {
     pub fn render_range<'a>(
         &'a self,
         range: std::ops::Range<u32>,
-        options: &'a crate::pipeline::Options,
+        options: &'a crate::passes::Options,
     ) -> Result<
         impl ExactSizeIterator<Item = (u32, Result<crate::raster::Rendered, SceneError>)> + 'a,
         SceneError,

@@ -12,7 +12,7 @@ use super::Scene;
 use super::error::{Location, SceneError};
 use super::render::{legible_background, legible_labels, render_frame, text_halo, text_ink};
 use super::texts::{SceneTexts, TextTarget, draw_texts};
-use crate::pipeline::{Options, Raster};
+use crate::passes::{Options, Raster};
 use crate::raster::{DepthBuffer, Rendered};
 
 /// Renders frame `index` as the scene's `raster` says, or with `options` alone when it says nothing.

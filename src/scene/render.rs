@@ -1,4 +1,4 @@
-//! Rendering a scene frame: the pipeline (surfaces, then any wireframe the
+//! Rendering a scene frame: its passes (surfaces, then any wireframe the
 //! caller asks for), then the wireframe overlays of the objects whose scene
 //! entry says `wireframe = true` (drawn over the shaded image, hidden lines
 //! removed with the frame's depth buffer), then the figure overlays in file
@@ -14,7 +14,7 @@ use super::figure_style::styled_overlays;
 use super::overlays::draw_overlays;
 use super::texts::{TextTarget, default_text_color, draw_texts, halo_color, label_boxes};
 use crate::overlay::{WireframeStyle, draw_wireframe};
-use crate::pipeline::Options;
+use crate::passes::Options;
 use crate::raster::Rendered;
 
 /// Renders frame `index` of `scene` with `options`.

@@ -12,8 +12,8 @@ use tiny_skia::{Paint, Pixmap, Rect, Transform};
 
 use crate::color::LinearRgba;
 use crate::overlay::{Occlusion, Projector};
+use crate::raster::Background;
 use crate::raster::DepthBuffer;
-use crate::raster::settings::Background;
 use crate::text::{
     Node, Side, TextBox, TextError, TextLayout, draw_halo, draw_layout, keep_inside, layout, legible_on,
     place, place_beyond,

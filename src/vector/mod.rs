@@ -70,7 +70,7 @@ use i_overlay::i_float::int::point::IntPoint;
 use rayon::prelude::*;
 
 use crate::overlay::{LinePattern, WireframeStyle};
-use crate::pipeline::{Options, Surfaces, Wireframe};
+use crate::passes::{Options, Surfaces, Wireframe};
 use crate::raster::translucent::TranslucentItem;
 use crate::raster::{Background, DrawItem, Frame};
 use crate::scene::Scene;
@@ -277,7 +277,7 @@ fn refuse_unsupported(scene: &Scene) -> Result<(), VectorError> {
     Ok(())
 }
 
-/// The figure of frame `index` of `scene` with the pipeline's `options`, in
+/// The figure of frame `index` of `scene` with the passes' `options`, in
 /// the order [`Scene::render_with`] draws: the opaque surfaces, the translucent
 /// layers (objects with an opacity, `[[plane]]`s, translucent ghosts) far to
 /// near, the wireframe `options` asks for and those of objects with

@@ -3,7 +3,7 @@
 
 use gimbal::keyword::Keyword;
 use gimbal::overlay::HiddenLines;
-use gimbal::pipeline::Raster;
+use gimbal::passes::Raster;
 use gimbal::raster::{Cull, Shading, Ssaa};
 use gimbal::scene::Scene;
 use gimbal::scene::animation::{Interpolation, Timing};

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use gimbal::color::{linear_to_srgb8, srgb_to_linear};
 use gimbal::light::Lighting;
 use gimbal::mesh::{LoadOptions, LoadReport, Mesh};
-use gimbal::pipeline::{Options, Raster, Surfaces, Wireframe, render_frame};
+use gimbal::passes::{Options, Raster, Surfaces, Wireframe, render_frame};
 use gimbal::raster::painter::render_painter;
 use gimbal::raster::{Background, DrawItem, Frame, Settings, Shading, Ssaa, render};
 use glam::{Mat4, Vec3};

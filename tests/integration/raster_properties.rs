@@ -3,7 +3,7 @@
 //! Triangles are given in pixel coordinates through a projection that maps
 //! pixel `(x, y)` to clip space exactly: for power-of-two image sides and
 //! coordinates on a 1/256-pixel grid (the rasterizer's fixed-point step, see
-//! `raster::viewport::SUBPIXEL_BITS`) every float operation on the way is exact,
+//! `raster::SUBPIXEL_BITS`) every float operation on the way is exact,
 //! so the rasterizer sees the very points the test chose. Coverage is counted
 //! with [`coverage_counts`], which runs the renderer's own setup, binning and
 //! tile traversal with the depth test replaced by additive counting.

@@ -1,5 +1,5 @@
-//! The vectorised per-sample loops (AVX2 where the CPU has it) and the baseline
-//! path forced by `GIMBAL_SIMD=scalar` give the same bytes: every shading mode,
+//! The vectorised per-sample loops (AVX2 where the CPU has it, asked for with
+//! `GIMBAL_SIMD=avx2`) and the default baseline path give the same bytes: every shading mode,
 //! every sample count, one and two threads, through the real binary.
 
 use std::path::Path;
@@ -9,17 +9,17 @@ fn asset(relative: &str) -> String {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(relative).display().to_string()
 }
 
-/// Renders `args` into `dir/name` (colour and depth), with `GIMBAL_SIMD=scalar` or
-/// without, and returns the two files' bytes.
+/// Renders `args` into `dir/name` (colour and depth), on the baseline path (`scalar`)
+/// or with `GIMBAL_SIMD=avx2`, and returns the two files' bytes.
 fn render(dir: &Path, name: &str, args: &[&str], scalar: bool) -> (Vec<u8>, Vec<u8>) {
     let color = dir.join(format!("{name}.png"));
     let depth = dir.join(format!("{name}.depth.png"));
     let mut command = Command::new(env!("CARGO_BIN_EXE_gimbal"));
     command.arg("render").args(args).arg("-o").arg(&color).arg("--depth-out").arg(&depth);
     if scalar {
-        command.env("GIMBAL_SIMD", "scalar");
-    } else {
         command.env_remove("GIMBAL_SIMD");
+    } else {
+        command.env("GIMBAL_SIMD", "avx2");
     }
     let output = command.output().expect("the gimbal binary runs");
     assert!(output.status.success(), "{args:?}: {}", String::from_utf8_lossy(&output.stderr));

@@ -4,7 +4,7 @@
 use std::path::Path;
 use std::process::Command;
 
-use gimbal::pipeline::{Options, Raster};
+use gimbal::passes::{Options, Raster};
 use gimbal::scene::Scene;
 
 /// Two bars crossing through each other, `raster_line` in `[output]`, `width` pixels wide.

@@ -123,7 +123,7 @@ fn rendering_is_deterministic_and_wireframes_draw() {
 #[test]
 fn a_range_renders_its_frames_in_order_numbered_as_in_the_whole_sequence() {
     let scene = Scene::parse("two.toml", TWO_COLORS).unwrap();
-    let options = gimbal::pipeline::Options::default();
+    let options = gimbal::passes::Options::default();
     let frames: Vec<_> = scene.render_range(1..3, &options).unwrap().collect();
     assert_eq!(frames.iter().map(|(i, _)| *i).collect::<Vec<_>>(), [1, 2]);
     for (i, rendered) in frames {

@@ -9,7 +9,7 @@ use crate::vector_support::{
 };
 use gimbal::light::Lighting;
 use gimbal::mesh::{Mesh, MeshData};
-use gimbal::pipeline::Options;
+use gimbal::passes::Options;
 use gimbal::raster::{Background, Cull, DrawItem, Frame, Settings, Shading, Ssaa, render};
 use gimbal::scene::Scene;
 use gimbal::vector::{Drawing, Figure, Paint, Shape, VectorError, draw, draw_scene};
@@ -518,7 +518,7 @@ fn cube_frame(cube: &Mesh) -> Frame<'_> {
 #[test]
 fn a_cube_is_three_paths_with_its_three_hidden_edges_dashed() {
     use gimbal::overlay::{EdgeSelection, HiddenLines, LineStyle, WireframeStyle};
-    use gimbal::pipeline::{Surfaces, Wireframe};
+    use gimbal::passes::{Surfaces, Wireframe};
     let cube = gimbal::mesh::primitives::cube();
     let frame = cube_frame(&cube);
     let viewport = gimbal::raster::Viewport::new(320, 240).unwrap();

@@ -40,7 +40,7 @@ use parents::link_parents;
 use raster::raster;
 
 /// The largest image side a scene may ask for: the rasterizer's limit.
-pub const MAX_SIDE: u32 = crate::raster::viewport::MAX_SIDE;
+pub const MAX_SIDE: u32 = crate::raster::MAX_SIDE;
 /// The most frames an animation may have.
 pub const MAX_FRAMES: u32 = 100_000;
 

@@ -3,7 +3,7 @@
 use toml::Spanned;
 
 use super::context::Ctx;
-use crate::pipeline::Raster;
+use crate::passes::Raster;
 use crate::scene::error::SceneError;
 
 /// At most this many panels side by side: a comparison, not a mosaic.

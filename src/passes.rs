@@ -1,5 +1,8 @@
-//! One frame, end to end: a surface pass (z-buffer or painter's algorithm), then
-//! the wireframe overlays.
+//! The passes of one frame, chosen up front: one z-buffer pass (shaded, or depth
+//! only when the colour is the background or the painter's), the painter's fill
+//! when asked, then the wireframe overlays. (The rasterizer's own stages, vertex
+//! to resolve, are [`raster`](crate::raster)'s pipeline; this module sequences
+//! whole passes.)
 //!
 //! This is what `gimbal render` does for a mesh; scenes do the same through
 //! [`Scene::render`](crate::scene::Scene::render). Data flows one way:
@@ -57,7 +60,7 @@ pub struct Options {
 
 /// Why [`render_frame`] failed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum PipelineError {
+pub enum PassError {
     /// The surface pass.
     #[error(transparent)]
     Render(#[from] RenderError),
@@ -71,7 +74,7 @@ pub enum PipelineError {
 /// ```
 /// use gimbal::light::Lighting;
 /// use gimbal::mesh::primitives::cube;
-/// use gimbal::pipeline::{Options, Surfaces, Wireframe, render_frame};
+/// use gimbal::passes::{Options, Surfaces, Wireframe, render_frame};
 /// use gimbal::raster::{Background, DrawItem, Frame, Settings, Shading};
 /// use glam::{Mat4, Vec3};
 ///
@@ -93,7 +96,7 @@ pub enum PipelineError {
 /// assert_eq!(rendered.color.pixel(32, 32).unwrap().alpha(), 0);
 /// assert!(rendered.color.pixels().iter().any(|p| p.alpha() == 255));
 /// ```
-pub fn render_frame(frame: &Frame, options: &Options) -> Result<Rendered, PipelineError> {
+pub fn render_frame(frame: &Frame, options: &Options) -> Result<Rendered, PassError> {
     // One z-buffer pass of the kind the output needs: shaded when its colour is
     // the picture, depth only when the colour is the background (a line drawing)
     // or the painter's (whose hidden lines still need the exact depth).
