@@ -275,9 +275,14 @@ fn render_pass(frame: &Frame, target: &mut Rendered, pass: Pass) -> Result<(), R
         .par_chunks_mut(rows_per_task)
         .zip(target.depth.depth.par_chunks_mut(rows_per_task))
         .enumerate()
-        .for_each_init(
-            || (TileScratch::new(&grid), shade::Shader::new(&prepared)),
-            |(scratch, shader), (tile_row, (color, depth))| {
+        .for_each(|(tile_row, (color, depth))| {
+            // One scratch per worker thread, kept across frames: rayon's splits vary
+            // from frame to frame, so per-split buffers would make a steady frame
+            // allocate whenever the splitting reached a new high-water mark. A tile
+            // row runs no rayon work, so the borrow is never re-entered.
+            SCRATCH.with_borrow_mut(|scratch| {
+                scratch.fit(&grid);
+                let shader = &mut shade::Shader::new(&prepared);
                 let mut out = resolve::TileOutput { color, depth };
                 for tile_column in 0..grid.tiles_x {
                     let rect = tile::TileRect::new(&grid, tile_column, tile_row as u32);
@@ -290,8 +295,8 @@ fn render_pass(frame: &Frame, target: &mut Rendered, pass: Pass) -> Result<(), R
                         resolve::resolve_tile(&grid, &rect, depth, ids, background, shader, &mut out);
                     }
                 }
-            },
-        );
+            })
+        });
     let has_elements = |item: &DrawItem| !item.mesh.lines().is_empty() || !item.mesh.points().is_empty();
     if pass == Pass::Shaded && frame.items.iter().any(has_elements) {
         draw_lines_and_points(frame, target)?;
@@ -325,25 +330,19 @@ struct TileScratch {
     mask: [u32; tile::MAX_ROW],
 }
 
-/// Recycled tile sample buffers: a scratch is made per rayon split of every frame.
-static SCRATCH_DEPTHS: pool::Pool<f32> = pool::Pool::new();
-static SCRATCH_IDS: pool::Pool<u32> = pool::Pool::new();
-
-impl Drop for TileScratch {
-    fn drop(&mut self) {
-        SCRATCH_DEPTHS.give(std::mem::take(&mut self.depth));
-        SCRATCH_IDS.give(std::mem::take(&mut self.ids));
-    }
+thread_local! {
+    /// This thread's tile sample buffers, grown to the largest tile seen.
+    static SCRATCH: std::cell::RefCell<TileScratch> = const {
+        std::cell::RefCell::new(TileScratch { depth: Vec::new(), ids: Vec::new(), mask: [0; tile::MAX_ROW] })
+    };
 }
 
 impl TileScratch {
-    fn new(grid: &grid::SampleGrid) -> Self {
+    /// Sizes the buffers for `grid`'s tiles (allocating only to grow).
+    fn fit(&mut self, grid: &grid::SampleGrid) {
         let samples = (grid.tile * grid.tile) as usize;
-        let mut depth = SCRATCH_DEPTHS.take(samples);
-        depth.resize(samples, f32::INFINITY);
-        let mut ids = SCRATCH_IDS.take(samples);
-        ids.resize(samples, tile::EMPTY);
-        Self { depth, ids, mask: [0; tile::MAX_ROW] }
+        self.depth.resize(samples, f32::INFINITY);
+        self.ids.resize(samples, tile::EMPTY);
     }
 
     /// Clears the buffers and runs the visibility pass of every binned triangle;

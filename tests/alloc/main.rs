@@ -62,6 +62,10 @@ fn steady_allocations_per_frame(frame: &Frame, threads: usize) -> usize {
             render_into(frame, &mut target).unwrap();
         }
     });
+    // Every worker renders a frame of its own once: a worker always runs part of
+    // the parallel work it starts, so each one grows its tile scratch (a one-time,
+    // per-thread allocation) before counting starts, whichever rows rayon hands it.
+    pool.broadcast(|_| render_into(frame, &mut Rendered::new(1, 1).unwrap()).unwrap());
     let warm = target.color.data().to_vec();
     assert!(warm.chunks(4).any(|p| p[3] == 255), "the frame shows something");
     let count = allocations_in(|| {
