@@ -92,10 +92,11 @@ pub fn parse(source: &str) -> Result<Vec<Node>, TextError> {
     while let Some((position, ch)) = chars.next() {
         match ch {
             '\\' => match chars.next() {
-                Some((_, '$')) => {
-                    if text.is_empty() {
-                        text_start = position;
-                    }
+                Some((dollar, '$')) => {
+                    // A new run from the `$` itself: every run maps byte for byte
+                    // onto the source, so a later character's place stays exact.
+                    flush_text(&mut nodes, &mut text, text_start);
+                    text_start = dollar;
                     text.push('$');
                 }
                 _ => return Err(unsupported(source, position)),
@@ -388,9 +389,14 @@ mod tests {
     }
 
     #[test]
-    fn plain_text_stays_one_run() {
+    fn plain_text_is_one_run_and_an_escaped_dollar_starts_the_next() {
         assert_eq!(parse("Step 3").unwrap(), vec![Node::Text { text: "Step 3".into(), position: 0 }]);
-        assert_eq!(parse("cost \\$5 $\\$$").unwrap()[0], Node::Text { text: "cost $5 ".into(), position: 0 });
+        let nodes = parse("cost \\$5 $\\$$").unwrap();
+        assert_eq!(nodes[0], Node::Text { text: "cost ".into(), position: 0 });
+        assert_eq!(nodes[1], Node::Text { text: "$5 ".into(), position: 6 }); // the `$` is byte 6
+        // A character after an escape is placed at its own byte: φ is bytes 2..4, 😀 byte 4.
+        let error = crate::text::set("\\$φ😀", 12.0).unwrap_err();
+        assert!(matches!(error, TextError::MissingGlyph { position: 4, .. }), "{error}");
     }
 
     /// The nodes of the one formula `source` holds.
