@@ -9,7 +9,8 @@ use super::figure::{DEFAULT_DOT, arc_geometry};
 use super::overlays::frame_of;
 use crate::overlay::HiddenLines;
 use crate::scene::error::SceneError;
-use crate::scene::model::SceneFile;
+use crate::scene::figure_model::{ArcSpec, PointSpec};
+use crate::scene::model::{ArrowSpec, AxesSpec, SceneFile};
 use crate::scene::object::SceneObject;
 use crate::scene::text_model::{CaptionSpec, LabelSpec, LegendSpec, StepCaptionSpec};
 use crate::scene::texts::{
@@ -36,82 +37,24 @@ pub(super) fn texts(
     objects: &[SceneObject],
     frame_count: u32,
 ) -> Result<SceneTexts, SceneError> {
+    // Each label keeps the byte offset of its table, so one sort restores file order.
     let mut placed: Vec<(usize, SceneLabel)> = Vec::new();
     for spec in &raw.labels {
         placed.push((spec.span().start, label(ctx, spec.get_ref(), objects)?));
     }
     for spec in &raw.axes {
-        let axes = spec.get_ref();
-        let Some(names) = &axes.labels else { continue };
-        let object = frame_of(ctx, "axes", &axes.object, objects)?;
-        let origin = axes.origin.as_ref().map_or(Vec3::ZERO, |o| Vec3::from_array(*o.get_ref()));
-        let length = axes.length.as_ref().map_or(1.0, |l| *l.get_ref());
-        if !(2..=3).contains(&names.get_ref().len()) {
-            let message =
-                format!("axes `labels` needs 2 or 3 names (x, y[, z]), got {}", names.get_ref().len());
-            return Err(ctx.error(names.span(), message));
-        }
-        for (name, direction) in names.get_ref().iter().zip([Vec3::X, Vec3::Y, Vec3::Z]) {
-            let text = text(ctx, name, None, None, LABEL_SIZE)?;
-            let label = SceneLabel {
-                object,
-                at: origin + direction * length,
-                text,
-                placement: LabelPlacement::Beyond { from: origin },
-                offset: Vec2::ZERO,
-                hidden: line_hidden(axes.hidden),
-                halo: false,
-            };
+        for label in axes_labels(ctx, spec.get_ref(), objects)? {
             placed.push((spec.span().start, label));
         }
     }
     for spec in &raw.arrows {
-        let arrow = spec.get_ref();
-        let Some(name) = &arrow.label else { continue };
-        let label = SceneLabel {
-            object: frame_of(ctx, "arrow", &arrow.object, objects)?,
-            at: Vec3::from_array(*arrow.to.get_ref()),
-            text: text(ctx, name, None, None, LABEL_SIZE)?,
-            placement: LabelPlacement::Beyond { from: Vec3::from_array(*arrow.from.get_ref()) },
-            offset: Vec2::ZERO,
-            hidden: line_hidden(arrow.hidden),
-            halo: false,
-        };
-        placed.push((spec.span().start, label));
+        placed.extend(arrow_label(ctx, spec.get_ref(), objects)?.map(|l| (spec.span().start, l)));
     }
     for spec in &raw.points {
-        let point = spec.get_ref();
-        let Some(name) = &point.label else { continue };
-        let side = side(ctx, &point.label_side)?;
-        // Beside the dot: the text clear of the disc, whatever the dot's size.
-        let radius = point.size.as_ref().map_or(DEFAULT_DOT, |s| *s.get_ref()) / 2.0;
-        let label = SceneLabel {
-            object: frame_of(ctx, "point", &point.object, objects)?,
-            at: ctx.vec3(&point.at, "the point's `at`")?,
-            text: text(ctx, name, None, None, LABEL_SIZE)?,
-            placement: LabelPlacement::Side(side),
-            offset: side.outward() * radius,
-            hidden: line_hidden(Some(point.hidden.unwrap_or(HiddenLines::Removed))),
-            halo: false,
-        };
-        placed.push((spec.span().start, label));
+        placed.extend(point_label(ctx, spec.get_ref(), objects)?.map(|l| (spec.span().start, l)));
     }
     for spec in &raw.arcs {
-        let arc_spec = spec.get_ref();
-        let Some(name) = &arc_spec.label else { continue };
-        let arc = arc_geometry(ctx, arc_spec)?;
-        let middle = arc.middle().map_err(|e| ctx.error(arc_spec.to.span(), format!("[[arc]]: {e}")))?;
-        let label = SceneLabel {
-            object: frame_of(ctx, "arc", &arc_spec.object, objects)?,
-            at: middle,
-            text: text(ctx, name, None, None, LABEL_SIZE)?,
-            // Outside the arc: on from its centre through its middle.
-            placement: LabelPlacement::Beyond { from: arc.centre },
-            offset: Vec2::ZERO,
-            hidden: line_hidden(arc_spec.hidden),
-            halo: false,
-        };
-        placed.push((spec.span().start, label));
+        placed.extend(arc_label(ctx, spec.get_ref(), objects)?.map(|l| (spec.span().start, l)));
     }
     // A stable sort: an axes table's three names keep their x, y, z order.
     placed.sort_by_key(|(start, _)| *start);
@@ -124,7 +67,96 @@ pub(super) fn texts(
     Ok(SceneTexts { labels: placed.into_iter().map(|(_, l)| l).collect(), captions, legend, steps })
 }
 
-/// A text's notation parsed, its size and colour checked.
+/// A label set `LABEL_SIZE` at `at`, not offset and without a halo.
+fn overlay_label(
+    object: Option<usize>,
+    at: Vec3,
+    text: SceneText,
+    placement: LabelPlacement,
+    hidden: LabelHidden,
+) -> SceneLabel {
+    SceneLabel { object, at, text, placement, offset: Vec2::ZERO, hidden, halo: false }
+}
+
+/// An axes table's `labels`: one name beyond the tip of each arrow.
+fn axes_labels(ctx: &Ctx, axes: &AxesSpec, objects: &[SceneObject]) -> Result<Vec<SceneLabel>, SceneError> {
+    let Some(names) = &axes.labels else { return Ok(Vec::new()) };
+    let object = frame_of(ctx, "axes", &axes.object, objects)?;
+    let origin = axes.origin.as_ref().map_or(Vec3::ZERO, |o| Vec3::from_array(*o.get_ref()));
+    let length = axes.length.as_ref().map_or(1.0, |l| *l.get_ref());
+    if !(2..=3).contains(&names.get_ref().len()) {
+        let message = format!("axes `labels` needs 2 or 3 names (x, y[, z]), got {}", names.get_ref().len());
+        return Err(ctx.error(names.span(), message));
+    }
+    let beyond = LabelPlacement::Beyond { from: origin };
+    let hidden = line_hidden(axes.hidden);
+    names
+        .get_ref()
+        .iter()
+        .zip([Vec3::X, Vec3::Y, Vec3::Z])
+        .map(|(name, direction)| {
+            let text = text(ctx, name, None, None, LABEL_SIZE)?;
+            Ok(overlay_label(object, origin + direction * length, text, beyond, hidden))
+        })
+        .collect()
+}
+
+/// An arrow's `label`, beyond its head.
+fn arrow_label(
+    ctx: &Ctx,
+    arrow: &ArrowSpec,
+    objects: &[SceneObject],
+) -> Result<Option<SceneLabel>, SceneError> {
+    let Some(name) = &arrow.label else { return Ok(None) };
+    Ok(Some(overlay_label(
+        frame_of(ctx, "arrow", &arrow.object, objects)?,
+        Vec3::from_array(*arrow.to.get_ref()),
+        text(ctx, name, None, None, LABEL_SIZE)?,
+        LabelPlacement::Beyond { from: Vec3::from_array(*arrow.from.get_ref()) },
+        line_hidden(arrow.hidden),
+    )))
+}
+
+/// A point's `label`, on its `label_side` of the dot.
+fn point_label(
+    ctx: &Ctx,
+    point: &PointSpec,
+    objects: &[SceneObject],
+) -> Result<Option<SceneLabel>, SceneError> {
+    let Some(name) = &point.label else { return Ok(None) };
+    let side = side(ctx, &point.label_side)?;
+    // Beside the dot: the text clear of the disc, whatever the dot's size.
+    let radius = point.size.as_ref().map_or(DEFAULT_DOT, |s| *s.get_ref()) / 2.0;
+    Ok(Some(SceneLabel {
+        offset: side.outward() * radius,
+        ..overlay_label(
+            frame_of(ctx, "point", &point.object, objects)?,
+            ctx.vec3(&point.at, "the point's `at`")?,
+            text(ctx, name, None, None, LABEL_SIZE)?,
+            LabelPlacement::Side(side),
+            line_hidden(Some(point.hidden.unwrap_or(HiddenLines::Removed))),
+        )
+    }))
+}
+
+/// An arc's `label`, outside the arc: on from its centre through its middle.
+fn arc_label(
+    ctx: &Ctx,
+    arc_spec: &ArcSpec,
+    objects: &[SceneObject],
+) -> Result<Option<SceneLabel>, SceneError> {
+    let Some(name) = &arc_spec.label else { return Ok(None) };
+    let arc = arc_geometry(ctx, arc_spec)?;
+    let middle = arc.middle().map_err(|e| ctx.error(arc_spec.to.span(), format!("[[arc]]: {e}")))?;
+    Ok(Some(overlay_label(
+        frame_of(ctx, "arc", &arc_spec.object, objects)?,
+        middle,
+        text(ctx, name, None, None, LABEL_SIZE)?,
+        LabelPlacement::Beyond { from: arc.centre },
+        line_hidden(arc_spec.hidden),
+    )))
+}
+
 fn text(
     ctx: &Ctx,
     source: &Spanned<String>,
