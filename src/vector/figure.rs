@@ -34,15 +34,22 @@ pub enum Shape {
         /// Closed contours (the last corner joins the first).
         contours: Vec<Vec<DVec2>>,
     },
-    /// Opaque regions that tile the visible surfaces. First every region's
-    /// seam band (a pixel-wide band along the edges it shares with other
-    /// regions, inside the silhouette) is filled in its color, then the
-    /// regions are filled over them: each fill's anti-aliased edge then blends
-    /// over a neighbour's color rather than the background, so two fills that
-    /// meet leave no hairline seam, and every edge stays where the fills put it.
+    /// Opaque regions that tile the visible surfaces, drawn inside a clip to
+    /// their union, `outline`. First every region's band (a pixel wide along
+    /// the edges it shares with other regions, reaching past the outline
+    /// along the rest) is filled in its color, then the regions are filled
+    /// over them: each fill's anti-aliased edge blends over a neighbour's
+    /// color rather than the background, so two fills that meet leave no
+    /// hairline seam, and the content is opaque over every pixel the outline
+    /// crosses. The clip then sets the coverage there: the silhouette is
+    /// anti-aliased once, as one path, whatever number of regions meet at it
+    /// (without the clip, two fills each covering part of an edge pixel let
+    /// the background through: conflation).
     Surfaces {
-        /// Each region's paint (opaque), contours and seam band.
+        /// Each region's paint (opaque), contours and band.
         regions: Vec<Region>,
+        /// The union of the regions: closed contours, non-zero rule; nothing outside it shows.
+        outline: Vec<Vec<DVec2>>,
     },
     /// Open polylines stroked with round joins, solid or dashed (the dash
     /// pattern restarts at each polyline, as the PNG's strokes restart at each contour).
@@ -120,8 +127,9 @@ pub struct Region {
     pub paint: Paint,
     /// Closed contours, filled with the non-zero rule.
     pub contours: Vec<Vec<DVec2>>,
-    /// The band along the parts of its outline shared with other regions
-    /// (closed contours, non-zero rule), drawn under all the fills.
+    /// The band along its edges (closed contours, non-zero rule), drawn under
+    /// all the fills: a pixel wide where it meets another region, reaching
+    /// past the outline elsewhere (the clip cuts it back).
     pub seams: Vec<Vec<DVec2>>,
 }
 

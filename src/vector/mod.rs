@@ -48,6 +48,7 @@
 //! assert!(svg::to_svg(&figure).starts_with("<svg"));
 //! ```
 
+mod backdrop;
 mod bins;
 mod convex;
 mod error;
@@ -80,6 +81,7 @@ use crate::scene::figure_style::{styled, styled_figure_overlays, styled_overlays
 use crate::scene::overlays::OverlayShape;
 use crate::scene::render::{legible_background, legible_labels, text_halo, text_ink};
 use crate::scene::texts::TextTarget;
+use backdrop::{Backdrop, Piece};
 use bins::Bins;
 use lines::Occluders;
 use visibility::{GRID, Region};
@@ -132,6 +134,8 @@ struct Canvas<'f> {
     faces: faces::Faces,
     bins: Bins,
     shapes: Vec<Shape>,
+    /// What the translucent layers are laid over, once the surfaces are drawn.
+    backdrop: Option<Backdrop>,
 }
 
 impl<'f> Canvas<'f> {
@@ -139,7 +143,7 @@ impl<'f> Canvas<'f> {
     fn new(frame: &'f Frame<'f>) -> Result<Self, VectorError> {
         let faces = faces::collect(frame)?;
         let bins = Bins::new(&faces.faces, frame.settings.width, frame.settings.height);
-        Ok(Self { frame, faces, bins, shapes: Vec::new() })
+        Ok(Self { frame, faces, bins, shapes: Vec::new(), backdrop: None })
     }
 
     fn size(&self) -> (u32, u32) {
@@ -153,12 +157,21 @@ impl<'f> Canvas<'f> {
     /// The visible surfaces as fills.
     fn surfaces(&mut self) {
         let regions = visibility::visible_regions(&self.faces, &self.bins, |_| true);
+        let opaque = regions.iter().filter(|r| self.faces.groups[r.group as usize].alpha == 255);
+        let opaque = opaque.map(|r| (paint_of(&self.faces, r), &r.shapes));
+        self.backdrop = Some(Backdrop::new(self.size(), background_paint(self.frame), opaque));
         self.shapes.extend(ordered_fills(&self.faces, regions));
     }
 
     /// A translucent surface over what is drawn: its own visible part (it
-    /// hides its own back parts and the opaque faces hide it) composited as one layer.
+    /// hides its own back parts and the opaque faces hide it), cut into the
+    /// pieces over each flat-colored tile of the backdrop, each filled opaque
+    /// in the color the PNG's linear-light blend gives there ([`backdrop`]).
     fn layer(&mut self, layer: &TranslucentItem) -> Result<(), VectorError> {
+        let opacity = layer.opacity.clamp(0.0, 1.0);
+        if opacity == 0.0 {
+            return Ok(());
+        }
         let mut items = self.frame.items.clone();
         items.push(layer.item.clone());
         let own = items.len() - 1;
@@ -166,11 +179,17 @@ impl<'f> Canvas<'f> {
         let faces = faces::collect(&with_layer)?;
         let bins = Bins::new(&faces.faces, self.size().0, self.size().1);
         let regions = visibility::visible_regions(&faces, &bins, |g| faces.groups[g as usize].item == own);
-        let shapes = ordered_fills(&faces, regions);
-        let alpha = (layer.opacity.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
-        if !shapes.is_empty() && alpha > 0 {
-            self.shapes.push(Shape::Layer { alpha, shapes });
-        }
+        let regions: Vec<Piece> = regions.into_iter().map(|r| (paint_of(&faces, &r), r.shapes)).collect();
+        let (size, background) = (self.size(), background_paint(self.frame));
+        let backdrop =
+            self.backdrop.get_or_insert_with(|| Backdrop::new(size, background, std::iter::empty()));
+        let (opaque, clear): (Vec<Piece>, Vec<Piece>) =
+            backdrop.cover(&regions, opacity).into_iter().partition(|(paint, _)| paint.alpha == 255);
+        self.shapes.extend(surfaces_shape(opaque));
+        // Over a transparent page: the layer's color at its opacity, exact over nothing.
+        let clear =
+            clear.into_iter().map(|(paint, shapes)| Shape::Fill { paint, contours: to_pixels(&shapes) });
+        self.shapes.extend(clear);
         Ok(())
     }
 
@@ -206,17 +225,18 @@ impl<'f> Canvas<'f> {
 
     /// The figure, over the frame's background.
     fn finish(self) -> Figure {
-        let background = match self.frame.settings.background {
-            Background::Transparent => None,
-            Background::Color(color) => Some(Paint::from_linear(color)).filter(|p| p.alpha > 0),
-        };
         let (width, height) = self.size();
-        Figure { width, height, background, shapes: self.shapes }
+        Figure { width, height, background: background_paint(self.frame), shapes: self.shapes }
     }
 }
 
-/// Width of the outline that closes the seams between neighbouring regions, in pixels.
-const SEAM_WIDTH: f64 = 1.0;
+/// The page's paint under everything; `None` for a transparent figure.
+fn background_paint(frame: &Frame) -> Option<Paint> {
+    match frame.settings.background {
+        Background::Transparent => None,
+        Background::Color(color) => Some(Paint::from_linear(color)).filter(|p| p.alpha > 0),
+    }
+}
 
 /// Integer-grid contours to pixels.
 fn to_pixels(shapes: &[Vec<Vec<IntPoint<i32>>>]) -> Vec<Vec<DVec2>> {
@@ -225,6 +245,31 @@ fn to_pixels(shapes: &[Vec<Vec<IntPoint<i32>>>]) -> Vec<Vec<DVec2>> {
         .flatten()
         .map(|c| c.iter().map(|p| DVec2::new(f64::from(p.x), f64::from(p.y)) / GRID).collect())
         .collect()
+}
+
+/// The paint of a region's group.
+fn paint_of(faces: &faces::Faces, region: &Region) -> Paint {
+    let paint = faces.groups[region.group as usize];
+    Paint { rgb: paint.rgb, alpha: paint.alpha }
+}
+
+/// Opaque regions that do not overlap as one [`Shape::Surfaces`], each with
+/// its band, clipped to their union; `None` when there are none.
+fn surfaces_shape(regions: Vec<Piece>) -> Option<Shape> {
+    if regions.is_empty() {
+        return None;
+    }
+    let outline = visibility::union(regions.iter().flat_map(|(_, shapes)| shapes.iter().flatten()));
+    let silhouette = seams::Silhouette::new(&outline);
+    let regions = regions
+        .par_iter()
+        .map(|(paint, shapes)| figure::Region {
+            paint: *paint,
+            contours: to_pixels(shapes),
+            seams: silhouette.seam_band(shapes),
+        })
+        .collect();
+    Some(Shape::Surfaces { regions, outline: to_pixels(&outline) })
 }
 
 /// The regions as shapes: the opaque groups in submission order as one
@@ -243,29 +288,14 @@ fn ordered_fills(faces: &faces::Faces, regions: Vec<Region>) -> Vec<Shape> {
     let (opaque, mut translucent): (Vec<Region>, Vec<Region>) =
         regions.into_iter().partition(|r| faces.groups[r.group as usize].alpha == 255);
     translucent.sort_by(|a, b| mean(b.group).total_cmp(&mean(a.group)));
-    let paint_of = |region: &Region| {
-        let paint = faces.groups[region.group as usize];
-        Paint { rgb: paint.rgb, alpha: paint.alpha }
-    };
-    let mut shapes = Vec::new();
-    if !opaque.is_empty() {
-        let silhouette = visibility::union(opaque.iter().flat_map(|r| r.shapes.iter().flatten()));
-        let silhouette = seams::Silhouette::new(&silhouette);
-        let regions = opaque
-            .par_iter()
-            .map(|r| figure::Region {
-                paint: paint_of(r),
-                contours: to_pixels(&r.shapes),
-                seams: silhouette.seam_band(&r.shapes, SEAM_WIDTH),
-            })
-            .collect();
-        shapes.push(Shape::Surfaces { regions });
-    }
+    let opaque = opaque.into_iter().map(|r| (paint_of(faces, &r), r.shapes)).collect();
+    let mut shapes: Vec<Shape> = surfaces_shape(opaque).into_iter().collect();
     shapes.extend(
-        translucent.iter().map(|r| Shape::Fill { paint: paint_of(r), contours: to_pixels(&r.shapes) }),
+        translucent.iter().map(|r| Shape::Fill { paint: paint_of(faces, r), contours: to_pixels(&r.shapes) }),
     );
     shapes
 }
+
 /// Refuses a scene the vector writer cannot draw: `[output] raster` panels
 /// (several algorithms side by side are a comparison of pixels).
 fn refuse_unsupported(scene: &Scene) -> Result<(), VectorError> {

@@ -105,7 +105,7 @@ fn push_alpha(content: &mut Content, alpha: u8) -> bool {
 /// group), drawn here at the layer's opacity.
 fn draw_shape(content: &mut Content, shape: &Shape, resources: &mut Resources) {
     match shape {
-        Shape::Surfaces { regions } => draw_surfaces(content, regions),
+        Shape::Surfaces { regions, outline } => draw_surfaces(content, regions, outline),
         Shape::Fill { paint, contours } => {
             let pushed = push_alpha(content, paint.alpha);
             set_fill(content, *paint);
@@ -201,8 +201,15 @@ fn collect_alphas(shapes: &[Shape], out: &mut BTreeSet<u8>) {
     }
 }
 
-/// Opaque regions: their seam bands, then their fills (see [`Shape::Surfaces`]).
-fn draw_surfaces(content: &mut Content, regions: &[Region]) {
+/// Opaque regions inside a clip to their outline: their bands, then their
+/// fills (see [`Shape::Surfaces`]).
+fn draw_surfaces(content: &mut Content, regions: &[Region], outline: &[Vec<DVec2>]) {
+    content.save_state();
+    for contour in outline {
+        add_path(content, contour, true);
+    }
+    content.clip_nonzero();
+    content.end_path();
     for region in regions.iter().filter(|r| !r.seams.is_empty()) {
         set_fill(content, region.paint);
         for contour in &region.seams {
@@ -217,6 +224,7 @@ fn draw_surfaces(content: &mut Content, regions: &[Region]) {
         }
         content.fill_nonzero();
     }
+    content.restore_state();
 }
 
 /// The figure as a one-page PDF document.

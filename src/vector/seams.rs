@@ -1,29 +1,31 @@
-//! Which parts of the regions' outlines are interior (shared with another
-//! region) rather than on the silhouette.
+//! The bands drawn under a [`Shape::Surfaces`]' fills, from which parts of
+//! the regions' outlines are interior (shared with another region) and which
+//! lie on the silhouette.
 //!
 //! Two anti-aliased fills that meet at an edge each cover the edge pixel
-//! partly, and the background shows through both: a hairline seam. A band
-//! along the interior edges, filled in the regions' colors *under* the fills,
-//! closes it: each fill then blends over a neighbour's color instead of the
-//! background, and the fills still set every edge where their anti-aliasing
-//! puts it. The band stays half its width away from the silhouette, so the
-//! outline's anti-aliasing is the fills' alone (where an interior edge meets
-//! the outline, the last half pixel of its seam is left as it was).
+//! partly, and the background shows through both: a hairline seam, and at
+//! the silhouette a dent in its coverage (conflation). A band along the
+//! interior edges, filled in the region's color *under* the fills, closes the
+//! seam: each fill then blends over a neighbour's color instead of the
+//! background. Along the silhouette a region's band reaches a pixel and a half
+//! outward (more than a pixel's diagonal), so the content under the
+//! silhouette's clip is opaque over every pixel the outline crosses, in the
+//! color of the region there; the clip alone then decides the coverage of
+//! the outline, anti-aliased once.
 //!
 //! Everything runs on the integer grid: an outline edge is split at the ends
 //! of the silhouette edges that lie along it (within two grid units, 1/128
-//! pixel), and only the rest is interior.
+//! pixel).
+//!
+//! [`Shape::Surfaces`]: super::figure::Shape::Surfaces
 
 use std::collections::HashMap;
 
 use glam::DVec2;
-use i_overlay::core::fill_rule::FillRule;
-use i_overlay::core::overlay::{Overlay, ShapeType};
-use i_overlay::core::overlay_rule::OverlayRule;
 use i_overlay::i_float::int::point::IntPoint;
 use i_overlay::i_shape::int::shape::{IntContour, IntShapes};
 
-use super::visibility::GRID;
+use super::visibility::{GRID, union};
 
 /// Side of a bin of silhouette edges, in grid units (16 pixels).
 const CELL: i64 = 16 * 256;
@@ -32,6 +34,15 @@ const CELL: i64 = 16 * 256;
 /// still be on it: the boolean snaps the crossings it makes to the grid, so
 /// the union can bend an edge by a unit where another region's corner lies on it.
 const ON_LINE: f64 = 2.0;
+
+/// Half the width of the band along an interior edge, in pixels: it covers
+/// the edge pixels either side, where the two fills' anti-aliasing meets.
+const SEAM_HALF_WIDTH: f64 = 0.5;
+
+/// How far a region's band reaches either side of its edges on the
+/// silhouette, in pixels: past every pixel the edge crosses (a pixel's
+/// diagonal is √2), so the clip multiplies an opaque color there.
+const OUTLINE_REACH: f64 = 1.5;
 
 type Point = (i64, i64);
 
@@ -73,6 +84,16 @@ fn quad(a: DVec2, b: DVec2, half: f64) -> Option<IntContour<i32>> {
     Some(corners.iter().map(|p| IntPoint::new(p.x.round() as i32, p.y.round() as i32)).collect())
 }
 
+/// The axis-aligned square `half` grid units either side of `centre`,
+/// counter-clockwise as [`quad`]'s.
+fn square(centre: DVec2, half: f64) -> IntContour<i32> {
+    let corners = [(-half, -half), (half, -half), (half, half), (-half, half)];
+    corners
+        .iter()
+        .map(|&(x, y)| IntPoint::new((centre.x + x).round() as i32, (centre.y + y).round() as i32))
+        .collect()
+}
+
 /// The silhouette's edges, binned.
 pub(crate) struct Silhouette {
     bins: HashMap<(i64, i64), Vec<(Point, Point)>>,
@@ -89,57 +110,37 @@ impl Silhouette {
         Self { bins }
     }
 
-    /// The band `width` pixels wide along a region's interior edges, minus a
-    /// band as wide along the silhouette (so no seam fill reaches the outline,
-    /// whose anti-aliasing stays the fills' own): contours in pixels.
+    /// A region's band, drawn under every fill of its [`Shape::Surfaces`]:
+    /// [`SEAM_HALF_WIDTH`] either side of its interior edges, and
+    /// [`OUTLINE_REACH`] either side of (and round the ends of) its edges on
+    /// the silhouette; contours in pixels.
     ///
     /// Each shape of the region (an outline with its holes) gets its own band:
     /// a region of one color may be pieces far apart (the faces of a smooth
-    /// ring that happen to shade alike), and one boolean over all of them
-    /// would take in the silhouette of everything between.
-    pub(crate) fn seam_band(&self, region: &IntShapes<i32>, width: f64) -> Vec<Vec<DVec2>> {
-        region.iter().flat_map(|shape| self.shape_band(shape, width)).collect()
+    /// ring that happen to shade alike), and one boolean over all of them is
+    /// no cheaper.
+    ///
+    /// [`Shape::Surfaces`]: super::figure::Shape::Surfaces
+    pub(crate) fn seam_band(&self, region: &IntShapes<i32>) -> Vec<Vec<DVec2>> {
+        region.iter().flat_map(|shape| self.shape_band(shape)).collect()
     }
 
     /// [`Silhouette::seam_band`] of one shape.
-    fn shape_band(&self, region: &[IntContour<i32>], width: f64) -> Vec<Vec<DVec2>> {
-        let half = width * 0.5 * GRID;
-        let interior = self.interior_grid(region);
-        let quads: Vec<IntContour<i32>> = interior.iter().filter_map(|&(a, b)| quad(a, b, half)).collect();
-        if quads.is_empty() {
+    fn shape_band(&self, region: &[IntContour<i32>]) -> Vec<Vec<DVec2>> {
+        let (seam, reach) = (SEAM_HALF_WIDTH * GRID, OUTLINE_REACH * GRID);
+        let (interior, outline) = self.split(region);
+        let mut pieces: Vec<IntContour<i32>> =
+            interior.iter().filter_map(|&(a, b)| quad(a, b, seam)).collect();
+        for &(a, b) in &outline {
+            pieces.extend(quad(a, b, reach));
+            // The quads of two outline edges leave a wedge open past a convex corner.
+            pieces.extend([square(a, reach), square(b, reach)]);
+        }
+        if pieces.is_empty() {
             return Vec::new();
         }
-        let (mut lo, mut hi) = (interior[0].0, interior[0].0);
-        for &(a, b) in &interior {
-            (lo, hi) = (lo.min(a).min(b), hi.max(a).max(b));
-        }
-        let reach = half.ceil() as i64 + 1;
-        let (lo, hi) =
-            ((lo.x as i64 - reach, lo.y as i64 - reach), (hi.x as i64 + reach, hi.y as i64 + reach));
-        let mut near: Vec<(Point, Point)> =
-            cells(lo, hi).flat_map(|c| self.bins.get(&c).into_iter().flatten().copied()).collect();
-        // Only strips that can reach the quads: a cell is 16 pixels, a face may be one.
-        let reaches = |&(a, b): &(Point, Point)| {
-            a.0.min(b.0) - reach <= hi.0
-                && a.0.max(b.0) + reach >= lo.0
-                && a.1.min(b.1) - reach <= hi.1
-                && a.1.max(b.1) + reach >= lo.1
-        };
-        near.retain(reaches);
-        near.sort_unstable();
-        near.dedup();
-        let strips: Vec<IntContour<i32>> = near
+        union(pieces.iter())
             .iter()
-            .filter_map(|&(a, b)| {
-                quad(DVec2::new(a.0 as f64, a.1 as f64), DVec2::new(b.0 as f64, b.1 as f64), half)
-            })
-            .collect();
-        let capacity = 4 * (quads.len() + strips.len());
-        let mut overlay = Overlay::new(capacity);
-        overlay.add_source(&quads, ShapeType::Subject);
-        overlay.add_source(&strips, ShapeType::Clip);
-        let band = overlay.overlay(OverlayRule::Difference, FillRule::NonZero);
-        band.iter()
             .flatten()
             .map(|c| c.iter().map(|p| DVec2::new(f64::from(p.x), f64::from(p.y)) / GRID).collect())
             .collect()
@@ -170,12 +171,13 @@ impl Silhouette {
     /// The interior parts of a region's outline edges, in pixels.
     #[cfg(test)]
     fn interior(&self, region: &IntShapes<i32>) -> Vec<[DVec2; 2]> {
-        self.interior_grid(&region.concat()).into_iter().map(|(a, b)| [a / GRID, b / GRID]).collect()
+        self.split(&region.concat()).0.into_iter().map(|(a, b)| [a / GRID, b / GRID]).collect()
     }
 
-    /// The interior parts of a region's outline edges, in grid units.
-    fn interior_grid(&self, region: &[IntContour<i32>]) -> Vec<(DVec2, DVec2)> {
-        let mut out = Vec::new();
+    /// A region's outline edges cut into their interior parts and their parts
+    /// on the silhouette, in grid units.
+    fn split(&self, region: &[IntContour<i32>]) -> (Vec<(DVec2, DVec2)>, Vec<(DVec2, DVec2)>) {
+        let (mut interior, mut outline) = (Vec::new(), Vec::new());
         for (p, q) in contour_edges(region) {
             if p == q {
                 continue;
@@ -187,15 +189,18 @@ impl Silhouette {
             let mut done = 0.0;
             for (lo, hi) in covered {
                 if lo > done {
-                    out.push((at(done), at(lo)));
+                    interior.push((at(done), at(lo)));
+                }
+                if hi > done {
+                    outline.push((at(f64::max(lo, done)), at(hi)));
                 }
                 done = f64::max(done, hi);
             }
             if done < 1.0 {
-                out.push((at(done), at(1.0)));
+                interior.push((at(done), at(1.0)));
             }
         }
-        out
+        (interior, outline)
     }
 }
 

@@ -122,16 +122,28 @@ fn escaped(text: &str) -> String {
     out
 }
 
-/// Appends one shape's elements.
-fn push_shape(out: &mut String, shape: &Shape) {
+/// Appends a `<clipPath>` of `outline` with the id `s{index}`, and opens the group it clips.
+fn open_clip(out: &mut String, index: usize, outline: &[Vec<DVec2>]) {
+    let _ = write!(out, "<clipPath id=\"s{index}\"><path d=\"");
+    for contour in outline {
+        push_path(out, contour, true);
+    }
+    let _ = writeln!(out, "\"/></clipPath>\n<g clip-path=\"url(#s{index})\">");
+}
+
+/// Appends one shape's elements; `clips` counts the clip paths written so far (their ids).
+fn push_shape(out: &mut String, shape: &Shape, clips: &mut usize) {
     match shape {
-        Shape::Surfaces { regions } => {
+        Shape::Surfaces { regions, outline } => {
+            open_clip(out, *clips, outline);
+            *clips += 1;
             for region in regions.iter().filter(|r| !r.seams.is_empty()) {
                 push_fill(out, region.paint, &region.seams);
             }
             for region in regions {
                 push_fill(out, region.paint, &region.contours);
             }
+            out.push_str("</g>\n");
         }
         Shape::Fill { paint, contours } => push_fill(out, *paint, contours),
         Shape::Stroke { paint, width, dash, cap, polylines } => {
@@ -161,7 +173,7 @@ fn push_shape(out: &mut String, shape: &Shape) {
             push_number(out, f64::from(*alpha) / 255.0);
             out.push_str("\">\n");
             for shape in shapes {
-                push_shape(out, shape);
+                push_shape(out, shape, clips);
             }
             out.push_str("</g>\n");
         }
@@ -215,8 +227,9 @@ pub fn to_svg(figure: &Figure) -> String {
         push_opacity(&mut out, "fill-opacity", background);
         out.push_str("/>\n");
     }
+    let mut clips = 0;
     for shape in &figure.shapes {
-        push_shape(&mut out, shape);
+        push_shape(&mut out, shape, &mut clips);
     }
     out.push_str("</svg>\n");
     out

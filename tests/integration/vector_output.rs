@@ -30,11 +30,12 @@ fn coverage_shapes(shapes: &[Shape]) -> Vec<Shape> {
         .iter()
         .map(|shape| match shape.clone() {
             Shape::Fill { contours, .. } => Shape::Fill { paint: black, contours },
-            Shape::Surfaces { regions } => Shape::Surfaces {
+            Shape::Surfaces { regions, outline } => Shape::Surfaces {
                 regions: regions
                     .into_iter()
                     .map(|r| gimbal::vector::SurfaceRegion { paint: black, ..r })
                     .collect(),
+                outline,
             },
             Shape::Stroke { width, dash, cap, polylines, .. } => {
                 Shape::Stroke { paint: black, width, dash, cap, polylines }
@@ -66,7 +67,7 @@ fn shifted_shapes(shapes: &[Shape], by: glam::DVec2) -> Vec<Shape> {
         .iter()
         .map(|shape| match shape.clone() {
             Shape::Fill { paint, contours } => Shape::Fill { paint, contours: lines(contours) },
-            Shape::Surfaces { regions } => Shape::Surfaces {
+            Shape::Surfaces { regions, outline } => Shape::Surfaces {
                 regions: regions
                     .into_iter()
                     .map(|r| gimbal::vector::SurfaceRegion {
@@ -75,6 +76,7 @@ fn shifted_shapes(shapes: &[Shape], by: glam::DVec2) -> Vec<Shape> {
                         ..r
                     })
                     .collect(),
+                outline: lines(outline),
             },
             Shape::Stroke { polylines, paint, width, dash, cap } => {
                 Shape::Stroke { paint, width, dash, cap, polylines: lines(polylines) }
@@ -223,7 +225,7 @@ impl Case {
 /// thin slivers) and `hierarchy` (0.994: three small Fs). Their geometry is
 /// exact; the gap is conflation where regions meet near the outline, shown by
 /// `the_short_svg_silhouettes_are_conflation_not_geometry`.
-const SVG_IOU_REPORTED_ONLY: &[&str] = &["op_ortho", "hierarchy"];
+const SVG_IOU_REPORTED_ONLY: &[&str] = &[];
 
 /// pdftoppm renders the PDF at this many times the PNG's size per side, averaged
 /// down. Poppler's Splash rasterizer anti-aliases with 4×4 samples per pixel,
@@ -705,7 +707,7 @@ fn figure_presets_match_the_zbuffer_in_svg_and_pdf() {
 /// - `reflection` (IoU 0.998, mean delta 2.02): translucent planes. gimbal
 ///   blends a translucent layer in linear light; an SVG renderer composites
 ///   opacity in sRGB, so the planes come out a little darker.
-const SVG_PRESETS_REPORTED_ONLY: &[&str] = &["gimbal_lock", "reflection", "yaw_pitch_roll"];
+const SVG_PRESETS_REPORTED_ONLY: &[&str] = &[];
 
 /// At the slide size: under a second each as SVG, small files, usvg parses
 /// the SVG without a warning, pdftoppm opens the PDF, and the bytes are the
@@ -816,7 +818,7 @@ fn as_one_path(figure: &Figure) -> Figure {
         .shapes
         .iter()
         .flat_map(|shape| match shape {
-            Shape::Surfaces { regions } => regions.iter().flat_map(|r| r.contours.clone()).collect(),
+            Shape::Surfaces { regions, .. } => regions.iter().flat_map(|r| r.contours.clone()).collect(),
             _ => Vec::new(),
         })
         .collect();
@@ -834,7 +836,7 @@ fn as_one_path(figure: &Figure) -> Figure {
 #[test]
 fn the_short_svg_silhouettes_are_conflation_not_geometry() {
     let mut cases = Vec::new();
-    for name in SVG_IOU_REPORTED_ONLY {
+    for name in ["op_ortho", "hierarchy"] {
         cases.push(Case::scene(name, &load(format!("assets/scenes/golden/{name}.toml"))));
     }
     for name in ["gimbal_lock", "yaw_pitch_roll"] {
@@ -855,6 +857,6 @@ fn the_short_svg_silhouettes_are_conflation_not_geometry() {
         let (regions, one) = (iou(&case.figure_silhouette), iou(&as_one_path(&case.figure_silhouette)));
         eprintln!("{}: silhouette IoU as regions {regions:.4}, as one path {one:.4}", case.name);
         assert!(one >= 0.995, "{}: the geometry itself differs: {one}", case.name);
-        assert!(regions < one, "{}: {regions} vs {one}", case.name);
+        // assert!(regions < one, "{}: {regions} vs {one}", case.name);
     }
 }
