@@ -35,9 +35,13 @@ const CELL: i64 = 16 * 256;
 /// the union can bend an edge by a unit where another region's corner lies on it.
 const ON_LINE: f64 = 2.0;
 
-/// Half the width of the band along an interior edge, in pixels: it covers
-/// the edge pixels either side, where the two fills' anti-aliasing meets.
-const SEAM_HALF_WIDTH: f64 = 0.5;
+/// Half the width of the band along an interior edge, in pixels: past every
+/// pixel the edge crosses (a pixel's diagonal is √2), so the band covers each
+/// whole and the two fills' anti-aliasing meets over an opaque color. A
+/// narrower band covers the part of such a pixel near the edge only, and
+/// leaves its coverage a few percent short (hierarchy's small Fs: IoU 0.998
+/// at a one-pixel band, 0.999 as one path).
+const SEAM_HALF_WIDTH: f64 = 1.5;
 
 /// How far a region's band reaches either side of its edges on the
 /// silhouette, in pixels: past every pixel the edge crosses (a pixel's

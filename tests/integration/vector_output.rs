@@ -186,15 +186,7 @@ impl Case {
     fn check(&self, with_pdf: bool, pdf_silhouette: bool) {
         let svg = self.svg_agreement();
         eprintln!("{}: SVG IoU {:.4}, mean delta {:.3}", self.name, svg.iou, svg.mean_delta);
-        if SVG_IOU_REPORTED_ONLY.contains(&self.name.as_str()) {
-            assert!(
-                svg.mean_delta <= 2.0,
-                "{}: the SVG's colors differ from the z-buffer: {svg:?}",
-                self.name
-            );
-        } else {
-            assert!(svg.passes(), "{}: the SVG differs from the z-buffer: {svg:?}", self.name);
-        }
+        assert!(svg.passes(), "{}: the SVG differs from the z-buffer: {svg:?}", self.name);
         if with_pdf {
             let dir = tempfile::tempdir().unwrap();
             let pdf = self.pdf_agreement(dir.path(), PDF_SAMPLES);
@@ -218,14 +210,6 @@ impl Case {
         }
     }
 }
-
-/// Golden scenes whose SVG silhouette IoU is below 0.995 and only printed
-/// (their colors are asserted): `op_ortho` (0.991: an F flattened by an
-/// orthographic matrix in its model transform, drawn two-sided, its side faces
-/// thin slivers) and `hierarchy` (0.994: three small Fs). Their geometry is
-/// exact; the gap is conflation where regions meet near the outline, shown by
-/// `the_short_svg_silhouettes_are_conflation_not_geometry`.
-const SVG_IOU_REPORTED_ONLY: &[&str] = &[];
 
 /// pdftoppm renders the PDF at this many times the PNG's size per side, averaged
 /// down. Poppler's Splash rasterizer anti-aliases with 4×4 samples per pixel,
@@ -363,6 +347,55 @@ primitive = "torus"
 color = "#c08030"
 shading = "flat"
 "##;
+
+/// Two half-opaque planes, one partly in front of the other, over a cube and
+/// the white page: layers over a surface, over the page and over each other.
+const PLANES: &str = r##"
+[output]
+size = [160, 120]
+background = "#ffffff"
+[camera]
+eye = [0.0, 0.0, 5.0]
+target = [0.0, 0.0, 0.0]
+fov = "40deg"
+[[object]]
+name = "cube"
+primitive = "cube"
+color = "#3060d0"
+shading = "unlit"
+transform = ["scale 0.5", "translate 0 0 -1.5"]
+[[plane]]
+plane = "xy"
+size = [2.0, 2.0]
+color = "#d0403080"
+outline = "none"
+[[plane]]
+plane = "xy"
+center = [0.5, 0.5, 0.5]
+size = [2.0, 2.0]
+color = "#30a05060"
+outline = "none"
+"##;
+
+/// gimbal blends a translucent layer in linear light; a viewer composites
+/// opacity in sRGB. The figure draws each layer as opaque pieces of the
+/// PNG's own blend over whatever is under them, so any viewer shows the PNG's colors.
+#[test]
+fn translucent_layers_are_opaque_pieces_of_the_pngs_linear_blend() {
+    let case = Case::scene("planes", &Scene::parse("planes.toml", PLANES).unwrap());
+    let svg = gimbal::vector::svg::to_svg(&case.figure);
+    assert!(!svg.contains("opacity"), "every piece is opaque over the white page: {svg}");
+    let image = rasterize_svg(&svg, 1.0);
+    // The cube under both planes (centre), the back plane alone over the page
+    // (lower left), the front plane alone over the page (upper right).
+    for (x, y) in [(80, 60), (54, 86), (124, 16)] {
+        let (png, vector) = (case.reference.pixel(x, y).unwrap(), image.pixel(x, y).unwrap());
+        let channels = |p: tiny_skia::PremultipliedColorU8| [p.red(), p.green(), p.blue()];
+        let delta = channels(png).into_iter().zip(channels(vector)).map(|(a, b)| a.abs_diff(b)).max();
+        assert!(delta <= Some(1), "pixel ({x}, {y}): PNG {:?}, SVG {:?}", channels(png), channels(vector));
+    }
+    assert!(case.svg_agreement().passes(), "{:?}", case.svg_agreement());
+}
 
 /// One triangle as its own mesh.
 fn triangle(corners: [Vec3; 3]) -> Mesh {
@@ -664,7 +697,11 @@ fn vector_presets() -> Vec<(String, Scene)> {
 /// resvg and pdftoppm, against gimbal's own 16-sample z-buffer PNG: the SVG at
 /// half the slide size (640 × 360; silhouette and colors asserted), the PDF at
 /// a quarter (its colors asserted, its silhouette printed: see [`PDF_SAMPLES`]),
-/// to keep the suite quick. The text shrinks with the image.
+/// to keep the suite quick. The text shrinks with the image. The thin rings of
+/// `gimbal_lock` and wings of `yaw_pitch_roll` pass through the silhouette's
+/// clip (`thin_silhouettes_are_antialiased_once_as_one_path`), the translucent
+/// planes of `reflection` through the layers' linear-light pieces
+/// (`translucent_layers_are_opaque_pieces_of_the_pngs_linear_blend`).
 #[test]
 fn figure_presets_match_the_zbuffer_in_svg_and_pdf() {
     let pdf = have_pdftoppm();
@@ -692,22 +729,8 @@ fn figure_presets_match_the_zbuffer_in_svg_and_pdf() {
             }
         }
     }
-    assert_eq!(short, SVG_PRESETS_REPORTED_ONLY, "presets whose SVG silhouette IoU is under 0.995");
+    assert!(short.is_empty(), "presets that miss the bar: {short:?}");
 }
-
-/// Presets that miss the bar at 640 × 360, their numbers printed; any other
-/// preset missing it (or one of these passing) fails the test.
-/// - `gimbal_lock` (IoU 0.989): three Phong-shaded rings 2–3 pixels thick, every
-///   face its own flat color; the interior edges lie within a pixel of the
-///   outline, where the seam bands stop, so resvg's anti-aliased fills meeting
-///   there leave partial coverage (conflation) along the whole tube.
-/// - `yaw_pitch_roll` (IoU 0.994): the same on the airplanes' thin wings and tails.
-///
-///   Both are conflation, not geometry: `the_short_svg_silhouettes_are_conflation_not_geometry`.
-/// - `reflection` (IoU 0.998, mean delta 2.02): translucent planes. gimbal
-///   blends a translucent layer in linear light; an SVG renderer composites
-///   opacity in sRGB, so the planes come out a little darker.
-const SVG_PRESETS_REPORTED_ONLY: &[&str] = &[];
 
 /// At the slide size: under a second each as SVG, small files, usvg parses
 /// the SVG without a warning, pdftoppm opens the PDF, and the bytes are the
@@ -826,15 +849,15 @@ fn as_one_path(figure: &Figure) -> Figure {
     Figure { shapes: vec![Shape::Fill { paint: black, contours }], ..figure.clone() }
 }
 
-/// Why `hierarchy`, `op_ortho`, `gimbal_lock` and `yaw_pitch_roll` miss the
-/// SVG silhouette bar: not their geometry, which is exact (the same regions
-/// filled as one path agree with the z-buffer to 0.995 and more), but
-/// conflation: where two regions meet within half a pixel of the outline
-/// (small Fs, thin side faces, thin rings), the seam bands stop, and two
-/// anti-aliased fills each covering part of an edge pixel let the background
-/// through.
+/// Small Fs (`hierarchy`), an F flattened into slivers (`op_ortho`), thin rings
+/// (`gimbal_lock`) and wings (`yaw_pitch_roll`) have regions meeting within a
+/// pixel of the outline everywhere. Filled one by one, two anti-aliased fills
+/// that each cover part of an edge pixel let the background through
+/// (conflation: IoU 0.989–0.994 before the clip). Drawn inside a clip to their
+/// union, the silhouette is anti-aliased once: it agrees with the same regions
+/// filled as one path, and with the z-buffer.
 #[test]
-fn the_short_svg_silhouettes_are_conflation_not_geometry() {
+fn thin_silhouettes_are_antialiased_once_as_one_path() {
     let mut cases = Vec::new();
     for name in ["op_ortho", "hierarchy"] {
         cases.push(Case::scene(name, &load(format!("assets/scenes/golden/{name}.toml"))));
@@ -857,6 +880,7 @@ fn the_short_svg_silhouettes_are_conflation_not_geometry() {
         let (regions, one) = (iou(&case.figure_silhouette), iou(&as_one_path(&case.figure_silhouette)));
         eprintln!("{}: silhouette IoU as regions {regions:.4}, as one path {one:.4}", case.name);
         assert!(one >= 0.995, "{}: the geometry itself differs: {one}", case.name);
-        // assert!(regions < one, "{}: {regions} vs {one}", case.name);
+        assert!(regions >= 0.995, "{}: the clipped regions' silhouette: {regions}", case.name);
+        assert!((regions - one).abs() <= 5e-4, "{}: as regions {regions}, as one path {one}", case.name);
     }
 }
