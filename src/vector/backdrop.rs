@@ -173,9 +173,11 @@ fn merge_by_paint(pieces: impl Iterator<Item = Piece>) -> Vec<Piece> {
         });
         entry.extend(shapes.into_iter().flatten());
     }
-    order
+    let grouped: Vec<(Paint, Vec<IntContour<i32>>)> =
+        order.into_iter().map(|paint| (paint, contours.remove(&paint).unwrap_or_default())).collect();
+    grouped
         .into_par_iter()
-        .map(|paint| (paint, union(contours[&paint].iter())))
+        .map(|(paint, contours)| (paint, union(contours.iter())))
         .filter(|(_, shapes)| !shapes.is_empty())
         .collect()
 }

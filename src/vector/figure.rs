@@ -67,9 +67,9 @@ pub enum Shape {
         polylines: Vec<Vec<DVec2>>,
     },
     /// Shapes composited as one layer at an opacity: drawn opaque into the
-    /// layer, then the layer blended over the figure once (as the PNG blends a
-    /// translucent surface rendered on its own), so the pieces of one
-    /// translucent surface neither overlap nor show seams between them.
+    /// layer, then the layer blended over the figure once by the viewer (in
+    /// sRGB). [`super::draw_scene`] does not make these: it draws a translucent
+    /// surface as opaque pieces of the PNG's linear-light blend instead.
     Layer {
         /// The layer's opacity, 0 transparent to 255 opaque.
         alpha: u8,

@@ -14,10 +14,16 @@
 //!    from it; then each merge group (one item, one paint) united into as few
 //!    polygons as possible, on a 1/256-pixel integer grid so neighbours share
 //!    their corners exactly.
-//! 3. `lines.rs`, `strokes.rs`: wireframe edges and the scene overlays (axes,
+//! 3. `seams.rs`: the opaque regions are drawn clipped to their union, each
+//!    over a band in its color that reaches past every pixel its edges cross,
+//!    so neighbours meet without seams and the outline is anti-aliased once.
+//!    `backdrop.rs`: a translucent layer (an object's `opacity`, a plane, a
+//!    ghost) is cut into its pieces over the flat-colored tiles already drawn,
+//!    each filled opaque in the color of the PNG's linear-light blend.
+//! 4. `lines.rs`, `strokes.rs`: wireframe edges and the scene overlays (axes,
 //!    arrows, grids, paths) split where they pass behind a face: visible runs
 //!    solid, hidden runs dashed or dropped, as the PNG overlays style them.
-//! 4. `svg.rs`, `pdf.rs`: the [`Figure`] written out, byte-for-byte the same
+//! 5. `svg.rs`, `pdf.rs`: the [`Figure`] written out, byte-for-byte the same
 //!    for the same input and any thread count.
 //!
 //! Gouraud and Phong shading become one flat fill per polygon, the lit color

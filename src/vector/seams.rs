@@ -50,6 +50,9 @@ const OUTLINE_REACH: f64 = 1.5;
 
 type Point = (i64, i64);
 
+/// A straight piece of an edge, from one grid point to another.
+type Run = (DVec2, DVec2);
+
 fn point(p: &IntPoint<i32>) -> Point {
     (i64::from(p.x), i64::from(p.y))
 }
@@ -180,7 +183,7 @@ impl Silhouette {
 
     /// A region's outline edges cut into their interior parts and their parts
     /// on the silhouette, in grid units.
-    fn split(&self, region: &[IntContour<i32>]) -> (Vec<(DVec2, DVec2)>, Vec<(DVec2, DVec2)>) {
+    fn split(&self, region: &[IntContour<i32>]) -> (Vec<Run>, Vec<Run>) {
         let (mut interior, mut outline) = (Vec::new(), Vec::new());
         for (p, q) in contour_edges(region) {
             if p == q {
