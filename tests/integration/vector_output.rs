@@ -219,9 +219,15 @@ impl Case {
 /// edge: 0.98–0.99 IoU on the 192-pixel golden scenes (colors agree at 1×,
 /// asserted). Averaging 8× renders takes most of that out (0.996–0.999 on the
 /// figure and painter scenes, asserted), but Splash's scanline coverage of
-/// nearly horizontal edges leaves the smallest golden scenes at 0.993–0.999,
-/// so for those the PDF's IoU is printed and its colors asserted; the
-/// geometry is the same [`Figure`] whose SVG passes.
+/// nearly horizontal edges leaves the smallest golden scenes at 0.990–0.998
+/// (9 of 75 under 0.995: `hierarchy` 0.990, `op_ortho` 0.990, `ortho`,
+/// `general_o_corner`, `scale_uniform` 0.992–0.993, ...), so for those the
+/// PDF's IoU is printed and its colors asserted. Poppler is the limit, not
+/// the figure: it is the same [`Figure`] whose SVG passes at 0.999 and more,
+/// and drawing the surfaces inside one clipping path (which took the SVG's
+/// conflation out) left the 8× numbers where they were (±0.0005; at 1× they
+/// fell by about 0.005: Splash applies a clipping path's coverage otherwise
+/// than a fill's, which [`pdf_coverage`]'s correction does not model).
 const PDF_SAMPLES: u32 = 8;
 
 fn load(path: impl AsRef<Path>) -> Scene {
