@@ -5,6 +5,7 @@
 use glam::DVec2;
 
 use crate::color::{LinearRgba, linear_to_srgb8};
+use crate::text::FaceId;
 
 /// An sRGB color with opacity.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -71,7 +72,10 @@ pub enum Shape {
     },
     /// A piece of set text: glyph outlines and rules as filled curves, so it
     /// looks the same on every machine, with its source text kept for
-    /// accessibility and search (an SVG `aria-label` and `<title>`, a PDF `/ActualText`).
+    /// accessibility and search (an SVG `aria-label` and `<title>`, a PDF
+    /// `/ActualText`). The same glyphs as font text (`glyphs`)
+    /// and rules (`rules`) are what a writer uses that can embed
+    /// the font (the PDF); `outlines` is their union as curves, for one that cannot.
     Text {
         /// The text as the scene wrote it (`$p'$`).
         source: String,
@@ -81,7 +85,25 @@ pub enum Shape {
         halo: Option<(Paint, f64)>,
         /// The glyphs' and rules' closed outlines, filled with the non-zero rule.
         outlines: Vec<Contour>,
+        /// The glyphs, in the order the layout placed them.
+        glyphs: Vec<FontGlyph>,
+        /// The rules (fraction bars, radical rules): closed corner polygons, non-zero rule.
+        rules: Vec<Vec<DVec2>>,
     },
+}
+
+/// One glyph of a [`Shape::Text`] as font text: the very glyph of the very
+/// face the PNG draws, its size and its pen position.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FontGlyph {
+    /// The face it comes from.
+    pub face: FaceId,
+    /// Glyph index in that face.
+    pub glyph: u16,
+    /// Size in pixels per em.
+    pub size: f64,
+    /// Pen position on the baseline, in pixels (y down).
+    pub origin: DVec2,
 }
 
 /// How a stroke's ends are drawn.

@@ -55,6 +55,7 @@ mod faces;
 mod figure;
 mod lines;
 pub mod pdf;
+mod pdf_font;
 mod seams;
 mod strokes;
 pub mod svg;
@@ -63,7 +64,7 @@ mod visibility;
 
 pub use error::VectorError;
 pub use faces::MAX_FACES;
-pub use figure::{Cap, Contour, Figure, Paint, Region as SurfaceRegion, Segment, Shape};
+pub use figure::{Cap, Contour, Figure, FontGlyph, Paint, Region as SurfaceRegion, Segment, Shape};
 
 use glam::{DVec2, Mat4};
 use i_overlay::i_float::int::point::IntPoint;

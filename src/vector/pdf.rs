@@ -6,14 +6,24 @@
 //! the figure's size in points (1 px = 1 pt); y is flipped once by the
 //! page's first `cm` so the figure's top-left origin carries over. Opacity
 //! goes through one extended graphics state per opacity used (`/ca`, `/CA`).
+//!
+//! Text is real text: each glyph the layout placed is shown (`BT`, `Tf`, `Tm`,
+//! `TJ`) in an embedded subset of the face the PNG uses ([`super::pdf_font`]),
+//! a run per baseline and size, each glyph at the layout's pen position; rules
+//! (fraction bars, radical rules) are filled rectangles. A `/Span` with the
+//! label's source as `/ActualText` holds each piece, so copying or extracting
+//! it gives what the scene wrote. Translucent text is drawn opaque into a
+//! group composited once at its opacity, as the PNG composites one coverage
+//! mask, so where glyphs and rules touch they are not darkened twice.
 
 use std::collections::BTreeSet;
 
 use glam::DVec2;
-use pdf_writer::types::{LineCapStyle, LineJoinStyle};
-use pdf_writer::{Content, Name, Pdf, Rect, Ref, TextStr};
+use pdf_writer::types::{LineCapStyle, LineJoinStyle, TextRenderingMode};
+use pdf_writer::{Content, Name, Pdf, Rect, Ref, Str, TextStr};
 
-use super::figure::{Cap, Contour, Figure, Paint, Region, Segment, Shape};
+use super::figure::{Cap, Contour, Figure, FontGlyph, Paint, Region, Segment, Shape};
+use super::pdf_font::PdfFonts;
 
 /// A coordinate rounded to 1/100 point (as the SVG writer rounds), for short numbers.
 fn coordinate(value: f64) -> f32 {
@@ -85,9 +95,11 @@ fn add_contours(content: &mut Content, contours: &[Contour]) {
 }
 
 /// The page's opacity states and layers, named as the content refers to them.
-struct Resources {
+struct Resources<'f> {
     /// A layer's form XObject number, in the order [`draw_shape`] meets them.
     layers: Vec<Vec<u8>>,
+    /// The embedded fonts text is shown in.
+    fonts: &'f PdfFonts,
 }
 
 /// Sets the opacity state `alpha` (fill and stroke) when it is not opaque; whether it did.
@@ -151,7 +163,19 @@ fn draw_shape(content: &mut Content, shape: &Shape, resources: &mut Resources) {
                 content.restore_state();
             }
         }
-        Shape::Text { source, paint, halo, outlines } => {
+        Shape::Text { source, paint, halo, glyphs, rules, .. } if resources.fonts.shows_all(glyphs) => {
+            content
+                .begin_marked_content_with_properties(Name(b"Span"))
+                .properties()
+                .actual_text(TextStr(source));
+            let text = FontText { glyphs, rules, fonts: resources.fonts };
+            if let Some((rim, width)) = halo {
+                draw_grouped(content, resources, rim.alpha, |c| text.draw(c, rim.rgb, Some(*width)));
+            }
+            draw_grouped(content, resources, paint.alpha, |c| text.draw(c, paint.rgb, None));
+            content.end_marked_content();
+        }
+        Shape::Text { source, paint, halo, outlines, .. } => {
             content
                 .begin_marked_content_with_properties(Name(b"Span"))
                 .properties()
@@ -177,6 +201,109 @@ fn draw_shape(content: &mut Content, shape: &Shape, resources: &mut Resources) {
                 content.restore_state();
             }
             content.end_marked_content();
+        }
+    }
+}
+
+/// Draws what `draw` writes: directly when `alpha` is opaque, else opaque
+/// into a transparency group (a form XObject, as a layer) composited at `alpha`.
+fn draw_grouped(content: &mut Content, resources: &mut Resources, alpha: u8, draw: impl Fn(&mut Content)) {
+    if alpha == 255 {
+        draw(content);
+        return;
+    }
+    let mut inner = Content::new();
+    draw(&mut inner);
+    let name = format!("L{}", resources.layers.len());
+    resources.layers.push(inner.finish().to_vec());
+    let pushed = push_alpha(content, alpha);
+    content.x_object(Name(name.as_bytes()));
+    if pushed {
+        content.restore_state();
+    }
+}
+
+/// One piece of text as font text and filled rules.
+struct FontText<'t> {
+    glyphs: &'t [FontGlyph],
+    rules: &'t [Vec<DVec2>],
+    fonts: &'t PdfFonts,
+}
+
+impl FontText<'_> {
+    /// Draws the glyphs and rules in `rgb`, opaque; with `rim`, their outlines
+    /// are also stroked this many pixels out on each side (a halo).
+    fn draw(&self, content: &mut Content, rgb: [u8; 3], rim: Option<f64>) {
+        content.save_state();
+        set_fill(content, Paint { rgb, alpha: 255 });
+        let mode = match rim {
+            None => TextRenderingMode::Fill,
+            Some(width) => {
+                set_stroke(content, Paint { rgb, alpha: 255 });
+                // Text is stroked with the line width in user space (pixels), as paths are.
+                content.set_line_width((2.0 * width) as f32);
+                content.set_line_join(LineJoinStyle::RoundJoin);
+                content.set_dash_pattern([], 0.0);
+                TextRenderingMode::FillStroke
+            }
+        };
+        self.show_glyphs(content, mode);
+        if !self.rules.is_empty() {
+            for rule in self.rules {
+                add_path(content, rule, true);
+            }
+            match rim {
+                None => content.fill_nonzero(),
+                Some(_) => content.fill_nonzero_and_stroke(),
+            };
+        }
+        content.restore_state();
+    }
+
+    /// One text object: a run of glyphs per face, size and baseline, each run
+    /// one `TJ` whose adjustments put every glyph at the layout's pen position.
+    fn show_glyphs(&self, content: &mut Content, mode: TextRenderingMode) {
+        if self.glyphs.is_empty() {
+            return;
+        }
+        content.begin_text();
+        content.set_text_rendering_mode(mode);
+        for run in self.glyphs.chunk_by(|a, b| a.face == b.face && a.size == b.size && a.origin.y == b.origin.y) {
+            self.show_run(content, run);
+        }
+        content.end_text();
+    }
+
+    /// One run (same face, size and baseline; `run` is not empty).
+    fn show_run(&self, content: &mut Content, run: &[FontGlyph]) {
+        let Some(font) = self.fonts.get(run[0].face) else { return };
+        let size = run[0].size;
+        let (x, y) = (coordinate(run[0].origin.x), coordinate(run[0].origin.y));
+        content.set_font(Name(font.resource.as_bytes()), 1.0);
+        // One em is `size` pixels; the page's y-down flip is undone so glyphs stand upright.
+        content.set_text_matrix([size as f32, 0.0, 0.0, -size as f32, x, y]);
+        let mut shown = content.show_positioned();
+        let mut items = shown.items();
+        // Where the viewer's pen is, in pixels, as it adds the widths and adjustments written.
+        let mut pen = f64::from(x);
+        let mut codes = Vec::new();
+        for glyph in run {
+            let Some(code) = font.code(glyph.glyph) else { continue };
+            // A TJ number moves the pen back by thousandths of an em.
+            let adjust = (((pen - glyph.origin.x) * 1000.0 / size) * 100.0).round() / 100.0;
+            if adjust != 0.0 {
+                if !codes.is_empty() {
+                    items.show(Str(&codes));
+                    codes.clear();
+                }
+                items.adjust(adjust as f32);
+                pen -= adjust / 1000.0 * size;
+            }
+            codes.extend(code.to_be_bytes());
+            pen += f64::from(font.width(code)) / 1000.0 * size;
+        }
+        if !codes.is_empty() {
+            items.show(Str(&codes));
         }
     }
 }
@@ -236,8 +363,9 @@ pub fn to_pdf(figure: &Figure) -> Vec<u8> {
     alphas.extend(figure.background.map(|p| p.alpha));
     alphas.remove(&255);
 
+    let fonts = PdfFonts::for_shapes(&figure.shapes);
     let mut content = Content::new();
-    let mut resources = Resources { layers: Vec::new() };
+    let mut resources = Resources { layers: Vec::new(), fonts: &fonts };
     // Pixel coordinates: origin top-left, y down.
     content.transform([1.0, 0.0, 0.0, -1.0, 0.0, height]);
     if let Some(background) = figure.background {
@@ -268,6 +396,9 @@ pub fn to_pdf(figure: &Figure) -> Vec<u8> {
         alphas.iter().enumerate().map(|(i, &a)| (a, Ref::new(5 + i as i32))).collect();
     let first_layer = 5 + state_ids.len() as i32;
     let layer_ids: Vec<Ref> = (0..resources.layers.len()).map(|i| Ref::new(first_layer + i as i32)).collect();
+    let first_font = first_layer + layer_ids.len() as i32;
+    let font_ids: Vec<(String, Ref)> =
+        fonts.numbered(first_font).into_iter().map(|(font, id)| (font.resource.clone(), id)).collect();
     {
         let mut page_resources = page.resources();
         let mut states = page_resources.ext_g_states();
@@ -275,6 +406,7 @@ pub fn to_pdf(figure: &Figure) -> Vec<u8> {
             states.pair(Name(state_name(*alpha).as_bytes()), *id);
         }
         drop(states);
+        add_fonts(&mut page_resources, &font_ids);
         if !layer_ids.is_empty() {
             let mut objects = page_resources.x_objects();
             for (i, id) in layer_ids.iter().enumerate() {
@@ -298,6 +430,20 @@ pub fn to_pdf(figure: &Figure) -> Vec<u8> {
         for (alpha, state) in &state_ids {
             states.pair(Name(state_name(*alpha).as_bytes()), *state);
         }
+        drop(states);
+        add_fonts(&mut form_resources, &font_ids);
     }
+    fonts.write(&mut pdf, first_font);
     pdf.finish()
+}
+
+/// The `/Font` resources, when there are fonts.
+fn add_fonts(resources: &mut pdf_writer::writers::Resources, fonts: &[(String, Ref)]) {
+    if fonts.is_empty() {
+        return;
+    }
+    let mut dict = resources.fonts();
+    for (name, id) in fonts {
+        dict.pair(Name(name.as_bytes()), *id);
+    }
 }

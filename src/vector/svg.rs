@@ -165,7 +165,7 @@ fn push_shape(out: &mut String, shape: &Shape) {
             }
             out.push_str("</g>\n");
         }
-        Shape::Text { source, paint, halo, outlines } => {
+        Shape::Text { source, paint, halo, outlines, .. } => {
             let text = escaped(source);
             let _ = writeln!(out, "<g role=\"img\" aria-label=\"{text}\"><title>{text}</title>");
             if let Some((rim, width)) = halo {

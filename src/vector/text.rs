@@ -1,18 +1,21 @@
 //! Text in a vector figure: the scene's labels, captions, legend and step
 //! caption, placed exactly as the PNG places them ([`draw_texts_on`] is the
-//! PNG's own placement), each drawn as its glyph outlines.
+//! PNG's own placement), each recorded both as its placed glyphs (face, glyph,
+//! size, pen position) and as their outlines.
 //!
-//! Outlines rather than font text: an SVG's `<text>` is set by whatever fonts
-//! the viewer has, and the figure's formulas are placed glyph by glyph from the
-//! OpenType MATH table, so outlines are the only way the file looks the same on
-//! every machine. The source text stays in the file for search and screen
-//! readers ([`Shape::Text`]). A label whose point a face covers is removed,
-//! dimmed or shown as its `hidden` says, tested against the faces exactly.
+//! The PDF shows the glyphs as real text in an embedded subset of the very
+//! face the PNG uses ([`super::pdf_font`]). The SVG draws the outlines: its
+//! `<text>` would be set by whatever fonts the viewer has, and the figure's
+//! formulas are placed glyph by glyph from the OpenType MATH table, so
+//! outlines are the only way an SVG looks the same on every machine. The
+//! source text stays in both files for search and screen readers
+//! ([`Shape::Text`]). A label whose point a face covers is removed, dimmed or
+//! shown as its `hidden` says, tested against the faces exactly.
 
 use ab_glyph::{Font, GlyphId, OutlineCurve};
 use glam::{DVec2, Mat4, Vec2, Vec3};
 
-use super::figure::{Contour, Paint, Segment, Shape};
+use super::figure::{Contour, FontGlyph, Paint, Segment, Shape};
 use super::lines::Occluders;
 use crate::color::LinearRgba;
 use crate::scene::texts::{SceneTexts, TextCanvas, TextTarget, draw_texts_on};
@@ -79,7 +82,9 @@ impl TextCanvas for Recorder<'_, '_> {
             return Ok(());
         }
         let paint = Paint::from_linear(LinearRgba { alpha: color.alpha * opacity.clamp(0.0, 1.0), ..color });
-        self.shapes.push(Shape::Text { source: source.to_string(), paint, halo, outlines });
+        let glyphs = font_glyphs(set, origin);
+        let rules = rules(set, origin).into_iter().map(Vec::from).collect();
+        self.shapes.push(Shape::Text { source: source.to_string(), paint, halo, outlines, glyphs, rules });
         Ok(())
     }
 
@@ -102,6 +107,7 @@ fn signed_area(contour: &Contour) -> f64 {
 /// The glyphs' and rules' outlines of `set` with its baseline starting at `origin`, in pixels.
 fn outlines(set: &TextLayout, origin: Vec2) -> Result<Vec<Contour>, TextError> {
     let fonts = fonts()?;
+    let rule_corners = rules(set, origin);
     let origin = origin.as_dvec2();
     let mut contours = Vec::new();
     for placed in &set.glyphs {
@@ -121,17 +127,41 @@ fn outlines(set: &TextLayout, origin: Vec2) -> Result<Vec<Contour>, TextError> {
         .map(|c| (signed_area(c).abs(), signed_area(c) > 0.0))
         .max_by(|a, b| a.0.total_cmp(&b.0));
     let positive = clockwise.is_none_or(|(_, positive)| positive);
-    for rule in &set.rules {
-        let (x0, x1) = (origin.x + f64::from(rule.x), origin.x + f64::from(rule.x + rule.width));
-        let (y0, y1) = (origin.y - f64::from(rule.y + rule.height), origin.y - f64::from(rule.y));
-        let mut corners = [DVec2::new(x1, y0), DVec2::new(x1, y1), DVec2::new(x0, y1)];
-        if !positive {
-            corners = [DVec2::new(x0, y1), DVec2::new(x1, y1), DVec2::new(x1, y0)];
-        }
+    for [start, a, b, c] in rule_corners {
+        let corners = if positive { [a, b, c] } else { [c, b, a] };
         let segments = corners.iter().map(|&p| Segment::Line(p)).collect();
-        contours.push(Contour { start: DVec2::new(x0, y0), segments });
+        contours.push(Contour { start, segments });
     }
     Ok(contours)
+}
+
+/// The rules of `set` with its baseline starting at `origin`, in pixels: each
+/// rectangle's corners from its top left, clockwise on the screen.
+fn rules(set: &TextLayout, origin: Vec2) -> Vec<[DVec2; 4]> {
+    let origin = origin.as_dvec2();
+    set.rules
+        .iter()
+        .map(|rule| {
+            let (x0, x1) = (origin.x + f64::from(rule.x), origin.x + f64::from(rule.x + rule.width));
+            let (y0, y1) = (origin.y - f64::from(rule.y + rule.height), origin.y - f64::from(rule.y));
+            [DVec2::new(x0, y0), DVec2::new(x1, y0), DVec2::new(x1, y1), DVec2::new(x0, y1)]
+        })
+        .collect()
+}
+
+/// The glyphs of `set` with its baseline starting at `origin`, as font text.
+fn font_glyphs(set: &TextLayout, origin: Vec2) -> Vec<FontGlyph> {
+    let origin = origin.as_dvec2();
+    set.glyphs
+        .iter()
+        .map(|placed| FontGlyph {
+            face: placed.face,
+            glyph: placed.glyph,
+            size: f64::from(placed.size),
+            // Layout y is up, the figure's pixels y down.
+            origin: origin + DVec2::new(f64::from(placed.x), -f64::from(placed.y)),
+        })
+        .collect()
 }
 
 /// Appends a glyph's closed contours: a new one wherever a curve does not start where the last ended.

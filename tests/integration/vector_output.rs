@@ -40,8 +40,8 @@ fn coverage_shapes(shapes: &[Shape]) -> Vec<Shape> {
                 Shape::Stroke { paint: black, width, dash, cap, polylines }
             }
             Shape::Layer { shapes, .. } => Shape::Layer { alpha: 255, shapes: coverage_shapes(&shapes) },
-            Shape::Text { source, outlines, .. } => {
-                Shape::Text { source, paint: black, halo: None, outlines }
+            Shape::Text { source, outlines, glyphs, rules, .. } => {
+                Shape::Text { source, paint: black, halo: None, outlines, glyphs, rules }
             }
         })
         .collect()
@@ -80,10 +80,15 @@ fn shifted_shapes(shapes: &[Shape], by: glam::DVec2) -> Vec<Shape> {
                 Shape::Stroke { paint, width, dash, cap, polylines: lines(polylines) }
             }
             Shape::Layer { alpha, shapes } => Shape::Layer { alpha, shapes: shifted_shapes(&shapes, by) },
-            Shape::Text { source, paint, halo, outlines } => Shape::Text {
+            Shape::Text { source, paint, halo, outlines, glyphs, rules } => Shape::Text {
                 source,
                 paint,
                 halo,
+                glyphs: glyphs
+                    .into_iter()
+                    .map(|g| gimbal::vector::FontGlyph { origin: g.origin + by, ..g })
+                    .collect(),
+                rules: lines(rules),
                 outlines: outlines
                     .into_iter()
                     .map(|c| Contour {
