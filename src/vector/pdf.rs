@@ -163,7 +163,9 @@ fn draw_shape(content: &mut Content, shape: &Shape, resources: &mut Resources) {
                 content.restore_state();
             }
         }
-        Shape::Text { source, paint, halo, glyphs, rules, .. } if resources.fonts.shows_all(glyphs) => {
+        Shape::Text { source, paint, halo, glyphs, rules, .. }
+            if !glyphs.is_empty() && resources.fonts.shows_all(glyphs) =>
+        {
             content
                 .begin_marked_content_with_properties(Name(b"Span"))
                 .properties()
@@ -268,7 +270,9 @@ impl FontText<'_> {
         }
         content.begin_text();
         content.set_text_rendering_mode(mode);
-        for run in self.glyphs.chunk_by(|a, b| a.face == b.face && a.size == b.size && a.origin.y == b.origin.y) {
+        for run in
+            self.glyphs.chunk_by(|a, b| a.face == b.face && a.size == b.size && a.origin.y == b.origin.y)
+        {
             self.show_run(content, run);
         }
         content.end_text();
@@ -445,5 +449,176 @@ fn add_fonts(resources: &mut pdf_writer::writers::Resources, fonts: &[(String, R
     let mut dict = resources.fonts();
     for (name, id) in fonts {
         dict.pair(Name(name.as_bytes()), *id);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::text::FaceId;
+
+    /// A token of a content stream: a number, a string's bytes, a name, `[`, `]` or an operator.
+    #[derive(Debug, Clone, PartialEq)]
+    enum Token {
+        Number(f64),
+        Bytes(Vec<u8>),
+        Word(String),
+    }
+
+    /// The literal string starting after its `(`: its bytes, and where it ends.
+    fn literal(bytes: &[u8], mut i: usize) -> (Vec<u8>, usize) {
+        let (mut out, mut depth) = (Vec::new(), 0);
+        while i < bytes.len() {
+            let b = bytes[i];
+            i += 1;
+            match b {
+                b'\\' => {
+                    let e = bytes[i];
+                    i += 1;
+                    let simple = [(b'n', b'\n'), (b'r', b'\r'), (b't', b'\t'), (b'b', 8), (b'f', 12)];
+                    if let Some(&(_, v)) = simple.iter().find(|(k, _)| *k == e) {
+                        out.push(v);
+                    } else if e.is_ascii_digit() {
+                        let mut value = u32::from(e - b'0');
+                        while i < bytes.len() && bytes[i].is_ascii_digit() && value < 32 {
+                            value = value * 8 + u32::from(bytes[i] - b'0');
+                            i += 1;
+                        }
+                        out.push(value as u8);
+                    } else {
+                        out.push(e);
+                    }
+                }
+                b'(' => {
+                    depth += 1;
+                    out.push(b);
+                }
+                b')' if depth == 0 => return (out, i),
+                b')' => {
+                    depth -= 1;
+                    out.push(b);
+                }
+                _ => out.push(b),
+            }
+        }
+        (out, i)
+    }
+
+    fn tokens(bytes: &[u8]) -> Vec<Token> {
+        let (mut out, mut i) = (Vec::new(), 0);
+        while i < bytes.len() {
+            let b = bytes[i];
+            if b.is_ascii_whitespace() {
+                i += 1;
+            } else if b == b'(' {
+                let (s, end) = literal(bytes, i + 1);
+                out.push(Token::Bytes(s));
+                i = end;
+            } else if b == b'<' {
+                let end = i + bytes[i..].iter().position(|&c| c == b'>').unwrap();
+                let hex = std::str::from_utf8(&bytes[i + 1..end]).unwrap();
+                let parsed =
+                    (0..hex.len()).step_by(2).map(|k| u8::from_str_radix(&hex[k..k + 2], 16).unwrap());
+                out.push(Token::Bytes(parsed.collect()));
+                i = end + 1;
+            } else if b == b'[' || b == b']' {
+                out.push(Token::Word(char::from(b).to_string()));
+                i += 1;
+            } else {
+                let len = bytes[i..].iter().position(|c| c.is_ascii_whitespace() || b"[]()<".contains(c));
+                let end = i + len.unwrap_or(bytes.len() - i);
+                let word = std::str::from_utf8(&bytes[i..end]).unwrap().to_string();
+                out.push(word.parse().map(Token::Number).unwrap_or(Token::Word(word)));
+                i = end;
+            }
+        }
+        out
+    }
+
+    /// Where a viewer puts each shown glyph of `content` (codes with their pen
+    /// positions in the page's pixel space), by the PDF rules for `Tf`, `Tm`
+    /// and `TJ`: a glyph moves the pen by its `/W` width times the font size,
+    /// a number moves it back by that many thousandths of the size.
+    fn shown(content: &[u8], fonts: &PdfFonts) -> Vec<(String, u16, DVec2)> {
+        let faces = [FaceId::Math, FaceId::Text].map(|f| fonts.get(f));
+        let (mut numbers, mut out) = (Vec::new(), Vec::new());
+        let (mut font, mut size, mut matrix) = (None, 0.0, [0.0; 6]);
+        let (mut array, mut last_array): (Option<Vec<Token>>, Vec<Token>) = (None, Vec::new());
+        for token in tokens(content) {
+            if let Some(items) = array.as_mut() {
+                match token {
+                    Token::Word(w) if w == "]" => last_array = array.take().unwrap(),
+                    other => items.push(other),
+                }
+                continue;
+            }
+            match token {
+                Token::Number(v) => numbers.push(v),
+                Token::Word(w) if w == "[" => array = Some(Vec::new()),
+                Token::Word(w) if w.starts_with('/') => {
+                    font = faces.into_iter().flatten().find(|f| f.resource == w[1..]);
+                }
+                Token::Word(w) => {
+                    match w.as_str() {
+                        "Tf" => size = *numbers.last().unwrap(),
+                        "Tm" => matrix = numbers[numbers.len() - 6..].try_into().unwrap(),
+                        "TJ" => {
+                            let font = font.expect("a font is set");
+                            let mut tx = 0.0;
+                            for item in last_array.drain(..) {
+                                match item {
+                                    Token::Number(n) => tx -= n / 1000.0 * size,
+                                    Token::Bytes(b) => {
+                                        for pair in b.chunks(2) {
+                                            let code = u16::from_be_bytes([pair[0], pair[1]]);
+                                            let at = DVec2::new(
+                                                matrix[4] + matrix[0] * tx,
+                                                matrix[5] + matrix[1] * tx,
+                                            );
+                                            out.push((font.resource.clone(), code, at));
+                                            tx += f64::from(font.width(code)) / 1000.0 * size;
+                                        }
+                                    }
+                                    Token::Word(_) => {}
+                                }
+                            }
+                        }
+                        _ => {}
+                    }
+                    numbers.clear();
+                }
+                Token::Bytes(_) => {}
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn a_viewer_puts_every_glyph_at_the_layouts_pen_position() {
+        // Scripts, a prime, upright operator names, a fraction bar, and text: many runs, kerned and shifted.
+        let set =
+            crate::text::set(r"Step 3: $p'_x = \frac{1}{2} p_x \cos\varphi$ and $q^{-1}$", 23.7).unwrap();
+        let glyphs = super::super::text::font_glyphs(&set, glam::Vec2::new(10.37, 40.71));
+        let shape = Shape::Text {
+            source: String::new(),
+            paint: Paint { rgb: [0; 3], alpha: 255 },
+            halo: None,
+            outlines: Vec::new(),
+            glyphs: glyphs.clone(),
+            rules: Vec::new(),
+        };
+        let fonts = PdfFonts::for_shapes(std::slice::from_ref(&shape));
+        assert!(fonts.shows_all(&glyphs));
+        let mut content = Content::new();
+        FontText { glyphs: &glyphs, rules: &[], fonts: &fonts }
+            .show_glyphs(&mut content, TextRenderingMode::Fill);
+        let shown = shown(&content.finish(), &fonts);
+        assert_eq!(shown.len(), glyphs.len());
+        for ((resource, code, at), glyph) in shown.iter().zip(&glyphs) {
+            let font = fonts.get(glyph.face).unwrap();
+            assert_eq!((resource, Some(*code)), (&font.resource, font.code(glyph.glyph)));
+            // Tm's origin is rounded to 1/100 pixel, the adjustments to 1/100 of a thousandth of an em.
+            assert!(at.distance(glyph.origin) < 0.008, "{at} vs {}", glyph.origin);
+        }
     }
 }

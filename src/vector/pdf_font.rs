@@ -148,7 +148,15 @@ fn embed(face: FaceId, glyphs: &BTreeSet<u16>, resource: String) -> Option<Embed
     let name = postscript_name(face)?;
     let base_font = format!("{}+{name}", subset_tag(&name, glyphs));
     let to_unicode = to_unicode(face, &codes);
-    Some(EmbeddedFont { resource, base_font, codes, widths, program, to_unicode, metrics: metrics(face, per_mille) })
+    Some(EmbeddedFont {
+        resource,
+        base_font,
+        codes,
+        widths,
+        program,
+        to_unicode,
+        metrics: metrics(face, per_mille),
+    })
 }
 
 fn metrics(face: &Face, per_mille: f32) -> Metrics {
@@ -175,7 +183,8 @@ fn postscript_name(face: &Face) -> Option<String> {
 /// different subsets of one face almost never share one.
 fn subset_tag(name: &str, glyphs: &BTreeSet<u16>) -> String {
     let bytes = name.bytes().chain(glyphs.iter().flat_map(|g| g.to_be_bytes()));
-    let mut hash = bytes.fold(0xcbf2_9ce4_8422_2325_u64, |h, b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3));
+    let mut hash =
+        bytes.fold(0xcbf2_9ce4_8422_2325_u64, |h, b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3));
     (0..6)
         .map(|_| {
             let letter = b'A' + (hash % 26) as u8;
@@ -226,7 +235,8 @@ fn system_info() -> SystemInfo<'static> {
 
 /// The font's five objects from `id` on: Type0 font, CIDFont, descriptor, program, ToUnicode.
 fn write_font(pdf: &mut Pdf, font: &EmbeddedFont, id: Ref) {
-    let (cid_id, descriptor_id, program_id, cmap_id) = (id.next(), id.next().next(), Ref::new(id.get() + 3), Ref::new(id.get() + 4));
+    let (cid_id, descriptor_id, program_id, cmap_id) =
+        (id.next(), id.next().next(), Ref::new(id.get() + 3), Ref::new(id.get() + 4));
     let name = Name(font.base_font.as_bytes());
     pdf.type0_font(id)
         .base_font(name)
@@ -268,10 +278,29 @@ mod tests {
     }
 
     #[test]
-    fn a_math_italic_glyph_and_its_script_variant_map_back_to_the_letter() {
+    fn a_math_italic_letter_and_a_script_prime_map_back_to_their_characters() {
         let face = &fonts().unwrap().math.face;
-        let p = face.glyph_index('\u{1D45D}').unwrap().0;
-        let found = characters(face, [p].into_iter());
-        assert_eq!(found.get(&p), Some(&'\u{1D45D}'));
+        let set = crate::text::set("$p'$", 20.0).unwrap();
+        let glyphs: Vec<u16> = set.glyphs.iter().map(|g| g.glyph).collect();
+        let found = characters(face, glyphs.iter().copied());
+        let text: String = glyphs.iter().filter_map(|g| found.get(g)).collect();
+        // Math italic p, then the prime (its script-size variant, set as a superscript).
+        assert_eq!(text, "\u{1D45D}\u{2032}", "{glyphs:?}");
+    }
+
+    #[test]
+    fn widths_are_the_faces_advances_in_thousandths_of_an_em() {
+        let set = crate::text::set("Step 3: $x$", 20.0).unwrap();
+        let glyphs: BTreeSet<u16> =
+            set.glyphs.iter().filter(|g| g.face == FaceId::Text).map(|g| g.glyph).collect();
+        let font = embed(FaceId::Text, &glyphs, "F1".into()).unwrap();
+        let loaded = &fonts().unwrap().text;
+        for &g in &glyphs {
+            let advance = f32::from(loaded.face.glyph_hor_advance(GlyphId(g)).unwrap());
+            assert_eq!(font.width(font.code(g).unwrap()), advance * 1000.0 / loaded.units_per_em);
+        }
+        // Only the glyphs drawn (and .notdef) are in the subset, numbered in order.
+        assert_eq!(font.widths.len(), glyphs.len() + 1);
+        assert!(font.codes.values().copied().eq(1..=glyphs.len() as u16));
     }
 }

@@ -150,7 +150,7 @@ fn rules(set: &TextLayout, origin: Vec2) -> Vec<[DVec2; 4]> {
 }
 
 /// The glyphs of `set` with its baseline starting at `origin`, as font text.
-fn font_glyphs(set: &TextLayout, origin: Vec2) -> Vec<FontGlyph> {
+pub(crate) fn font_glyphs(set: &TextLayout, origin: Vec2) -> Vec<FontGlyph> {
     let origin = origin.as_dvec2();
     set.glyphs
         .iter()

@@ -29,6 +29,7 @@ mod ops;
 mod ops_planar;
 mod overlay;
 mod painter;
+mod pdf_font;
 mod raster_bounds;
 mod raster_clip;
 mod raster_coverage;
