@@ -235,8 +235,7 @@ fn system_info() -> SystemInfo<'static> {
 
 /// The font's five objects from `id` on: Type0 font, CIDFont, descriptor, program, ToUnicode.
 fn write_font(pdf: &mut Pdf, font: &EmbeddedFont, id: Ref) {
-    let (cid_id, descriptor_id, program_id, cmap_id) =
-        (id.next(), id.next().next(), Ref::new(id.get() + 3), Ref::new(id.get() + 4));
+    let [cid_id, descriptor_id, program_id, cmap_id] = [1, 2, 3, 4].map(|k| Ref::new(id.get() + k));
     let name = Name(font.base_font.as_bytes());
     pdf.type0_font(id)
         .base_font(name)
