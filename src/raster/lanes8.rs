@@ -125,6 +125,12 @@ impl F32x8 {
 }
 
 impl Mask8 {
+    /// Whether any lane is selected.
+    #[inline(always)]
+    pub fn any(self) -> bool {
+        self.0.iter().fold(0, |any, &lane| any | lane) != 0
+    }
+
     /// Both masks per lane.
     #[inline(always)]
     pub fn and(self, b: Self) -> Self {

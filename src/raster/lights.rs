@@ -145,6 +145,12 @@ impl LightSet {
             };
             let n_dot_l = normal.dot(to_light);
             let lit = n_dot_l.cmpgt(Vec4::ZERO);
+            if !lit.any() {
+                // No lane faces this light: the selects below would keep every lane's
+                // terms as they are, so skipping the half vector and the lobe changes
+                // no bit (on the Phong sphere the fill light misses most groups).
+                continue;
+            }
             let diffuse = terms.diffuse.add(Vec3x4::splat(color).scale(n_dot_l));
             let half = to_light.add(to_viewer).normalize_or_zero();
             // `f32::max(x, 0)` and `maxps(x, 0)` agree, NaN included (both give 0);
@@ -189,6 +195,10 @@ impl LightSet {
             };
             let n_dot_l = normal.dot(to_light);
             let lit = n_dot_l.gt(F32x8::ZERO);
+            if !lit.any() {
+                // As in `terms4`: every select would keep the old terms.
+                continue;
+            }
             let diffuse = terms.diffuse.add(Vec3x8::splat(color).scale(n_dot_l));
             let half = to_light.add(to_viewer).normalize_or_zero();
             // As in `terms4`: `maxps(x, 0)`, equal to `f32::max(x, 0)` up to a zero's sign.
@@ -202,11 +212,21 @@ impl LightSet {
     }
 }
 
+/// The exponent as a whole number when [`power`] takes it by repeated squaring:
+/// an integer in `0..=65536`. `exponent as u32` truncates, and every whole number
+/// up to 2²⁴ is an f32, so the round trip is exact precisely for integers; the
+/// same test as `exponent == exponent.trunc()`, without the `truncf` call that
+/// baseline x86-64 (no SSE4.1 `roundss`) makes for `trunc` once per four pixels.
+#[inline]
+fn integer_exponent(exponent: f32) -> Option<u32> {
+    let whole = exponent as u32;
+    ((0.0..=65536.0).contains(&exponent) && whole as f32 == exponent).then_some(whole)
+}
+
 /// [`power`] of each of eight lanes.
 #[inline(always)]
 fn power8(base: F32x8, exponent: f32) -> F32x8 {
-    if (0.0..=65536.0).contains(&exponent) && exponent == exponent.trunc() {
-        let mut n = exponent as u32;
+    if let Some(mut n) = integer_exponent(exponent) {
         let mut result = F32x8::ONE;
         let mut square = base;
         while n > 0 {
@@ -225,8 +245,7 @@ fn power8(base: F32x8, exponent: f32) -> F32x8 {
 /// [`power`] of each lane.
 #[inline]
 fn power4(base: Vec4, exponent: f32) -> Vec4 {
-    if (0.0..=65536.0).contains(&exponent) && exponent == exponent.trunc() {
-        let mut n = exponent as u32;
+    if let Some(mut n) = integer_exponent(exponent) {
         let mut result = Vec4::ONE;
         let mut square = base;
         while n > 0 {
@@ -247,8 +266,7 @@ fn power4(base: Vec4, exponent: f32) -> Vec4 {
 /// through `libm::powf`.
 #[inline]
 pub(crate) fn power(base: f32, exponent: f32) -> f32 {
-    if (0.0..=65536.0).contains(&exponent) && exponent == exponent.trunc() {
-        let mut n = exponent as u32;
+    if let Some(mut n) = integer_exponent(exponent) {
         let mut result = 1.0f32;
         let mut square = base;
         while n > 0 {
@@ -340,6 +358,81 @@ mod tests {
                         "specular, lane {i}, {viewer:?}, Ns {shininess}"
                     );
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn integer_exponent_is_the_trunc_test_it_replaces() {
+        let trunc_test = |e: f32| ((0.0..=65536.0).contains(&e) && e == e.trunc()).then_some(e as u32);
+        let mut exponents = vec![
+            -0.0,
+            0.0,
+            0.5,
+            1.0,
+            31.999998,
+            32.0,
+            32.000004,
+            65535.5,
+            65536.0,
+            65536.01,
+            -1.0,
+            1e-45,
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            4e9,
+            -4e9,
+        ];
+        // Every f32 step near the integers where the representation gets coarse.
+        for bits in (0..=65537.0f32.to_bits()).step_by(997) {
+            exponents.push(f32::from_bits(bits));
+        }
+        for e in exponents {
+            assert_eq!(integer_exponent(e), trunc_test(e), "exponent {e}");
+        }
+    }
+
+    #[test]
+    fn a_light_no_lane_faces_adds_nothing_in_any_lane_width() {
+        let lighting = Lighting {
+            ambient: Vec3::ZERO,
+            lights: vec![
+                // Behind every normal below: no lane is lit, the lanes skip it.
+                Light::Directional { direction: Vec3::Z, color: Vec3::ONE },
+                Light::Directional { direction: Vec3::new(0.3, -0.2, -1.0), color: Vec3::splat(0.7) },
+            ],
+        };
+        let set = LightSet::new(&lighting, Viewer::Point(Vec3::new(0.0, 1.0, 3.0)));
+        let reflectance = Reflectance { specular: Vec3::splat(0.25), shininess: 32.0 };
+        let normals: [Vec3; 8] =
+            std::array::from_fn(|i| Vec3::new(i as f32 * 0.1 - 0.35, 0.2, 1.0).normalize());
+        let positions: [Vec3; 8] = std::array::from_fn(|i| Vec3::new(0.1 * i as f32, -0.3, 0.5));
+        let four = |a: &[Vec3]| Vec3x4 {
+            x: Vec4::from_array(std::array::from_fn(|i| a[i].x)),
+            y: Vec4::from_array(std::array::from_fn(|i| a[i].y)),
+            z: Vec4::from_array(std::array::from_fn(|i| a[i].z)),
+        };
+        let eight = |a: &[Vec3; 8]| Vec3x8 {
+            x: F32x8(a.map(|v| v.x)),
+            y: F32x8(a.map(|v| v.y)),
+            z: F32x8(a.map(|v| v.z)),
+        };
+        let bits = |v: Vec3| v.to_array().map(f32::to_bits);
+        let terms8 = set.terms8(eight(&positions), eight(&normals), &reflectance);
+        let (diffuse8, specular8) = (terms8.diffuse.lanes(), terms8.specular.lanes());
+        for half in [0, 4] {
+            let range = half..half + 4;
+            let terms4 = set.terms4(four(&positions[range.clone()]), four(&normals[range]), &reflectance);
+            let (diffuse4, specular4) = (terms4.diffuse.lanes(), terms4.specular.lanes());
+            for lane in 0..4 {
+                let i = half + lane;
+                let one = set.terms(positions[i], normals[i], &reflectance);
+                assert!(one.diffuse.x > 0.0, "the second light reaches lane {i}");
+                assert_eq!(bits(diffuse4[lane]), bits(one.diffuse), "diffuse, 4 lanes, pixel {i}");
+                assert_eq!(bits(specular4[lane]), bits(one.specular), "specular, 4 lanes, pixel {i}");
+                assert_eq!(bits(diffuse8[i]), bits(one.diffuse), "diffuse, 8 lanes, pixel {i}");
+                assert_eq!(bits(specular8[i]), bits(one.specular), "specular, 8 lanes, pixel {i}");
             }
         }
     }
