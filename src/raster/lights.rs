@@ -129,7 +129,7 @@ impl LightSet {
     /// [`LightSet::terms`] of four pixels, lane by lane bit-identical: the same
     /// operations in the same order, a light's contribution added only in the
     /// lanes where `n·l > 0` (computed in all, kept by a select).
-    #[inline]
+    #[inline(always)]
     pub fn terms4(&self, position: Vec3x4, normal: Vec3x4, reflectance: &Reflectance) -> LightTerms4 {
         let to_viewer = match self.viewer {
             Viewer::Point(eye) => Vec3x4::splat(eye).sub(position).normalize_or_zero(),

@@ -221,7 +221,7 @@ impl<'a> Shader<'a> {
     /// [`Shader::shade`] of untextured Phong triangle `id` (see [`Shader::span_kind`])
     /// at four samples of row `y`, one pixel per lane, each bit-identical to the
     /// scalar path: the same operations in the same order (see [`Vec3x4`]).
-    #[inline]
+    #[inline(always)]
     pub fn phong4(&self, id: u32, x: [i64; 4], y: i64) -> [Vec3; 4] {
         let c = &self.cache[slot(id)];
         let [p0, p1, p2] = c.screen_weights_over_w4(x, y);
