@@ -29,6 +29,11 @@ const FIRST_KEY: u32 = (1.0f32 / 16384.0).to_bits() >> SHIFT;
 const LAST_KEY: u32 = 1.0f32.to_bits() >> SHIFT;
 /// Number of buckets.
 const BUCKETS: usize = (LAST_KEY - FIRST_KEY + 1) as usize;
+/// Table entries: the buckets padded to a power of two, so a mask bounds the index
+/// and the lookup needs no bounds check (the padding is never reached).
+const TABLE: usize = BUCKETS.next_power_of_two();
+/// The smallest value of the first bucket with a key of its own (2⁻¹⁴).
+const FIRST_VALUE: f32 = f32::from_bits(FIRST_KEY << SHIFT);
 
 /// One bucket: the code of its first value, and the input from which on it is one more.
 #[derive(Debug, Clone, Copy)]
@@ -41,7 +46,7 @@ struct Bucket {
 
 /// The bucket table for [`Srgb8Encoder::encode`].
 pub(crate) struct Srgb8Encoder {
-    buckets: Box<[Bucket; BUCKETS]>,
+    buckets: Box<[Bucket; TABLE]>,
 }
 
 /// The shared encoder, built once (≈ 3k `powf` calls plus bisections in ≈ 250 buckets).
@@ -50,8 +55,12 @@ pub(crate) static SRGB8: LazyLock<Srgb8Encoder> = LazyLock::new(Srgb8Encoder::bu
 /// The bucket index of an input already clamped to `[0, 1]` (NaN mapped to 0).
 #[inline]
 fn bucket_of(clamped: f32) -> usize {
-    // Keys below FIRST_KEY go to bucket 0; clamped ≤ 1 keeps the index < BUCKETS.
-    ((clamped.to_bits() >> SHIFT).saturating_sub(FIRST_KEY) as usize).min(BUCKETS - 1)
+    // Values below FIRST_VALUE belong to bucket 0: lifting them to it with a float
+    // max (one maxss) leaves the key at least FIRST_KEY, so a plain subtraction
+    // replaces the saturating one; clamped ≤ 1 keeps the index < BUCKETS, and the
+    // mask only tells the compiler so.
+    let lifted = if clamped > FIRST_VALUE { clamped } else { FIRST_VALUE };
+    ((lifted.to_bits() >> SHIFT) - FIRST_KEY) as usize & (TABLE - 1)
 }
 
 /// `[first, last]` bit patterns of bucket `index` (bucket 0 starts at +0).
@@ -65,8 +74,8 @@ fn bucket_bits(index: usize) -> (u32, u32) {
 impl Srgb8Encoder {
     fn build() -> Self {
         let code = |bits: u32| linear_to_srgb8(f32::from_bits(bits));
-        let mut buckets = Box::new([Bucket { threshold: f32::INFINITY, base: 0 }; BUCKETS]);
-        for (index, bucket) in buckets.iter_mut().enumerate() {
+        let mut buckets = Box::new([Bucket { threshold: f32::INFINITY, base: 0 }; TABLE]);
+        for (index, bucket) in buckets[..BUCKETS].iter_mut().enumerate() {
             let (first, last) = bucket_bits(index);
             let base = code(first);
             // The property the table rests on (see the module docs); the tests check it.
@@ -113,6 +122,18 @@ mod tests {
     }
 
     #[test]
+    fn bucket_of_is_the_saturating_index_it_replaces() {
+        let saturating =
+            |x: f32| ((x.to_bits() >> SHIFT).saturating_sub(FIRST_KEY) as usize).min(BUCKETS - 1);
+        // The domain is what `encode` passes: +0 up to 1 (its clamp turns -0 into +0).
+        let edges = [0.0, f32::from_bits(1), FIRST_VALUE, f32::from_bits(FIRST_VALUE.to_bits() - 1), 1.0];
+        let every_61st = (0..=1.0f32.to_bits()).step_by(61).map(f32::from_bits);
+        for x in edges.into_iter().chain(every_61st) {
+            assert_eq!(bucket_of(x), saturating(x), "at {x:e}");
+        }
+    }
+
+    #[test]
     fn every_bucket_holds_at_most_one_threshold() {
         for index in 0..BUCKETS {
             let (first, last) = bucket_bits(index);
@@ -145,7 +166,7 @@ mod tests {
             }
         }
         // Every bucket's edges and its stored threshold's neighbours.
-        for (index, bucket) in encoder.buckets.iter().enumerate() {
+        for (index, bucket) in encoder.buckets[..BUCKETS].iter().enumerate() {
             let (first, last) = bucket_bits(index);
             for bits in [first, first + 1, last.saturating_sub(1), last] {
                 check(encoder, f32::from_bits(bits));
