@@ -10,7 +10,6 @@
 use glam::{Mat4, Vec3, Vec4};
 
 use super::lanes::Vec3x4;
-use super::lanes8::{F32x8, Vec3x8};
 use crate::light::{Light, Lighting};
 
 /// Where the viewer is, for the half vector.
@@ -167,51 +166,6 @@ impl LightSet {
     }
 }
 
-/// [`LightTerms`] of eight pixels, one per lane.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct LightTerms8 {
-    /// Σ light · max(n·l, 0).
-    pub diffuse: Vec3x8,
-    /// Σ light · Ks · max(n·h, 0)^Ns.
-    pub specular: Vec3x8,
-}
-
-impl LightSet {
-    /// [`LightSet::terms4`] with eight lanes: the same operations in the same order,
-    /// lane by lane bit-identical to [`LightSet::terms`].
-    #[inline(always)]
-    pub fn terms8(&self, position: Vec3x8, normal: Vec3x8, reflectance: &Reflectance) -> LightTerms8 {
-        let to_viewer = match self.viewer {
-            Viewer::Point(eye) => Vec3x8::splat(eye).sub(position).normalize_or_zero(),
-            Viewer::Direction(direction) => Vec3x8::splat(direction),
-        };
-        let mut terms = LightTerms8 { diffuse: Vec3x8::ZERO, specular: Vec3x8::ZERO };
-        for light in &self.lights {
-            let (to_light, color) = match *light {
-                PreparedLight::Directional { to_light, color } => (Vec3x8::splat(to_light), color),
-                PreparedLight::Point { position: at, color } => {
-                    (Vec3x8::splat(at).sub(position).normalize_or_zero(), color)
-                }
-            };
-            let n_dot_l = normal.dot(to_light);
-            let lit = n_dot_l.gt(F32x8::ZERO);
-            if !lit.any() {
-                // As in `terms4`: every select would keep the old terms.
-                continue;
-            }
-            let diffuse = terms.diffuse.add(Vec3x8::splat(color).scale(n_dot_l));
-            let half = to_light.add(to_viewer).normalize_or_zero();
-            // As in `terms4`: `maxps(x, 0)`, equal to `f32::max(x, 0)` up to a zero's sign.
-            let n_dot_h = normal.dot(half).max_zero();
-            let lobe = power8(n_dot_h, reflectance.shininess);
-            let specular = terms.specular.add(Vec3x8::splat(color * reflectance.specular).scale(lobe));
-            terms.diffuse = Vec3x8::select(lit, diffuse, terms.diffuse);
-            terms.specular = Vec3x8::select(lit, specular, terms.specular);
-        }
-        terms
-    }
-}
-
 /// The exponent as a whole number when [`power`] takes it by repeated squaring:
 /// an integer in `0..=65536`. `exponent as u32` truncates, and every whole number
 /// up to 2²⁴ is an f32, so the round trip is exact precisely for integers; the
@@ -221,25 +175,6 @@ impl LightSet {
 fn integer_exponent(exponent: f32) -> Option<u32> {
     let whole = exponent as u32;
     ((0.0..=65536.0).contains(&exponent) && whole as f32 == exponent).then_some(whole)
-}
-
-/// [`power`] of each of eight lanes.
-#[inline(always)]
-fn power8(base: F32x8, exponent: f32) -> F32x8 {
-    if let Some(mut n) = integer_exponent(exponent) {
-        let mut result = F32x8::ONE;
-        let mut square = base;
-        while n > 0 {
-            if n & 1 == 1 {
-                result = result.mul(square);
-            }
-            square = square.mul(square);
-            n >>= 1;
-        }
-        result
-    } else {
-        F32x8(base.0.map(|b| libm::powf(b, exponent)))
-    }
 }
 
 /// [`power`] of each lane.
@@ -301,7 +236,7 @@ mod tests {
     }
 
     #[test]
-    fn four_and_eight_lane_terms_are_the_scalar_terms_bit_for_bit() {
+    fn four_lane_terms_are_the_scalar_terms_bit_for_bit() {
         let lighting = Lighting {
             ambient: Vec3::splat(0.1),
             lights: vec![
@@ -319,34 +254,15 @@ mod tests {
             y: Vec4::new(a[0].y, a[1].y, a[2].y, a[3].y),
             z: Vec4::new(a[0].z, a[1].z, a[2].z, a[3].z),
         };
-        // Eight lanes: the four cases twice, the second time in reverse order.
-        let pack8 = |a: [Vec3; 4]| {
-            let lanes = [a[0], a[1], a[2], a[3], a[3], a[2], a[1], a[0]];
-            Vec3x8 {
-                x: F32x8(lanes.map(|v| v.x)),
-                y: F32x8(lanes.map(|v| v.y)),
-                z: F32x8(lanes.map(|v| v.z)),
-            }
-        };
         let bits = |v: Vec3| v.to_array().map(f32::to_bits);
         for viewer in [Viewer::Point(Vec3::new(0.0, 1.0, 3.0)), Viewer::Direction(Vec3::Y)] {
             let set = LightSet::new(&lighting, viewer);
             for shininess in [0.0, 1.0, 32.0, 7.5] {
                 let reflectance = Reflectance { specular: Vec3::new(0.5, 0.25, 1.0), shininess };
-                let eight = set.terms8(pack8(positions), pack8(normals), &reflectance);
-                let (diffuse8, specular8) = (eight.diffuse.lanes(), eight.specular.lanes());
                 let four = set.terms4(pack(positions), pack(normals), &reflectance);
                 let (diffuse, specular) = (four.diffuse.lanes(), four.specular.lanes());
                 for i in 0..4 {
                     let one = set.terms(positions[i], normals[i], &reflectance);
-                    for lane in [i, 7 - i] {
-                        assert_eq!(bits(diffuse8[lane]), bits(one.diffuse), "diffuse, 8 lanes, lane {lane}");
-                        assert_eq!(
-                            bits(specular8[lane]),
-                            bits(one.specular),
-                            "specular, 8 lanes, lane {lane}"
-                        );
-                    }
                     assert_eq!(
                         bits(diffuse[i]),
                         bits(one.diffuse),
@@ -394,7 +310,7 @@ mod tests {
     }
 
     #[test]
-    fn a_light_no_lane_faces_adds_nothing_in_any_lane_width() {
+    fn a_light_no_lane_faces_adds_nothing() {
         let lighting = Lighting {
             ambient: Vec3::ZERO,
             lights: vec![
@@ -413,14 +329,7 @@ mod tests {
             y: Vec4::from_array(std::array::from_fn(|i| a[i].y)),
             z: Vec4::from_array(std::array::from_fn(|i| a[i].z)),
         };
-        let eight = |a: &[Vec3; 8]| Vec3x8 {
-            x: F32x8(a.map(|v| v.x)),
-            y: F32x8(a.map(|v| v.y)),
-            z: F32x8(a.map(|v| v.z)),
-        };
         let bits = |v: Vec3| v.to_array().map(f32::to_bits);
-        let terms8 = set.terms8(eight(&positions), eight(&normals), &reflectance);
-        let (diffuse8, specular8) = (terms8.diffuse.lanes(), terms8.specular.lanes());
         for half in [0, 4] {
             let range = half..half + 4;
             let terms4 = set.terms4(four(&positions[range.clone()]), four(&normals[range]), &reflectance);
@@ -431,8 +340,6 @@ mod tests {
                 assert!(one.diffuse.x > 0.0, "the second light reaches lane {i}");
                 assert_eq!(bits(diffuse4[lane]), bits(one.diffuse), "diffuse, 4 lanes, pixel {i}");
                 assert_eq!(bits(specular4[lane]), bits(one.specular), "specular, 4 lanes, pixel {i}");
-                assert_eq!(bits(diffuse8[i]), bits(one.diffuse), "diffuse, 8 lanes, pixel {i}");
-                assert_eq!(bits(specular8[i]), bits(one.specular), "specular, 8 lanes, pixel {i}");
             }
         }
     }

@@ -52,7 +52,6 @@ pub mod depth_image;
 mod elements;
 mod grid;
 mod lanes;
-mod lanes8;
 pub(crate) mod lights;
 pub mod painter;
 mod pool;

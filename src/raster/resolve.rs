@@ -227,7 +227,6 @@ fn resolve_single(
 ) {
     let row_width = grid.pixel_width as usize;
     let encoder = &*SRGB8;
-    let eight_lanes = simd::eight_lanes();
     let background_pixel = encode_pixel(background);
     let columns = (tile.x1 - tile.x0) as usize;
     let mut last_rgb = glam::Vec3::NAN;
@@ -265,15 +264,6 @@ fn resolve_single(
                 let lane_x = |start: usize, i: usize| first_x + (start + i).min(end - 1) as i64 * step;
                 let mut start = column;
                 while start < end {
-                    if kind == SpanKind::Phong && eight_lanes && end - start > 4 {
-                        // Eight at a time (AVX2) while more than four remain.
-                        let rgb = shader.phong8(id, std::array::from_fn(|i| lane_x(start, i)), y);
-                        for (color, rgb) in color_row[start..end.min(start + 8)].iter_mut().zip(rgb) {
-                            *color = encode_opaque_with(encoder, rgb);
-                        }
-                        start += 8;
-                        continue;
-                    }
                     let x = [0, 1, 2, 3].map(|i| lane_x(start, i));
                     let rgb = if kind == SpanKind::Normals {
                         shader.normals4(id, x, y)

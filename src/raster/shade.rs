@@ -17,7 +17,6 @@ use tiny_skia::PremultipliedColorU8;
 
 use super::Shading;
 use super::lanes::Vec3x4;
-use super::lanes8::{F32x8, LANES, Vec3x8};
 use super::lights::{LightTerms, Reflectance};
 use super::prepare::{PreparedFrame, SurfaceMaterial};
 use super::setup::Corners;
@@ -237,24 +236,6 @@ impl<'a> Shader<'a> {
         ambient.add(diffuse).add(terms.specular).lanes()
     }
 
-    /// [`Shader::phong4`] with eight lanes (one AVX2 register inside
-    /// [`super::simd::vectorized`]), each lane bit-identical to the scalar path.
-    #[inline(always)]
-    pub fn phong8(&self, id: u32, x: [i64; LANES], y: i64) -> [Vec3; LANES] {
-        let c = &self.cache[slot(id)];
-        let [p0, p1, p2] = c.screen_weights_over_w8(x, y);
-        // perspective_weights: p · 1/(p0 + p1 + p2).
-        let inv_sum = F32x8::ONE.div(p0.add(p1).add(p2));
-        let w = [p0.mul(inv_sum), p1.mul(inv_sum), p2.mul(inv_sum)];
-        let normal = Vec3x8::mix(w, c.normals).normalize_or_zero();
-        let position = Vec3x8::mix(w, c.positions);
-        let terms = self.frame.lights.terms8(position, normal, &c.reflectance());
-        // lit: ambient·Ka + Kd·diffuse + specular, Kd the material's (untextured).
-        let ambient = Vec3x8::splat(c.ambient * c.material.ambient);
-        let diffuse = Vec3x8::splat(c.material.diffuse).mul(terms.diffuse);
-        ambient.add(diffuse).add(terms.specular).lanes()
-    }
-
     /// [`Shader::shade`] of normals-mode triangle `id` (loaded by
     /// [`Shader::span_kind`]) at four samples of row `y`, one pixel per lane.
     ///
@@ -392,21 +373,6 @@ impl TriangleCache<'_> {
         let b2 = Vec4::from_array(e2) * self.inv_area;
         let b0 = Vec4::ONE - b1 - b2;
         [b0 * self.inv_w[0], b1 * self.inv_w[1], b2 * self.inv_w[2]]
-    }
-
-    /// [`TriangleCache::screen_weights_over_w`] of eight samples of row `y`, one per lane.
-    #[inline(always)]
-    fn screen_weights_over_w8(&self, x: [i64; LANES], y: i64) -> [F32x8; 3] {
-        let [x0, x1, x2] = self.x;
-        let [y0, y1, y2] = self.y;
-        let e1 = x.map(|x| ((x0 - x2) * (y - y2) - (y0 - y2) * (x - x2)) as f32);
-        let e2 = x.map(|x| ((x1 - x0) * (y - y0) - (y1 - y0) * (x - x0)) as f32);
-        let inv_area = F32x8::splat(self.inv_area);
-        let b1 = F32x8(e1).mul(inv_area);
-        let b2 = F32x8(e2).mul(inv_area);
-        let b0 = F32x8::ONE.sub(b1).sub(b2);
-        let [w0, w1, w2] = self.inv_w.map(F32x8::splat);
-        [b0.mul(w0), b1.mul(w1), b2.mul(w2)]
     }
 
     /// Screen-space barycentrics divided by each corner's w: proportional to the

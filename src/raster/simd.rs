@@ -9,12 +9,24 @@
 //! IEEE add and multiply, which round the same in every lane width, and no
 //! multiply-add is ever fused (Rust does not contract floating point).
 //!
-//! The baseline is the default: on the 2-core Xeon the benchmarks run on, the AVX2
-//! copies execute fewer instructions but take 5–12 % longer per frame (Phong sphere
-//! 1920×1080, one thread: 30.2–31.1 ms against 27.1–27.3 ms; bumpy_1m unlit 145–151
-//! against 138–139 ms), so they are opt-in: `GIMBAL_SIMD=avx2` in the environment
-//! runs them where the CPU has AVX2. Both paths give the same bytes (a test renders
-//! every shading mode through both).
+//! Shading uses four lanes (glam's `Vec4`) in both copies; inside the AVX2 copy
+//! they are VEX-encoded, three-operand, which saves the register copies of SSE2.
+//! An eight-lane shading path (`[f32; 8]` lanes written as loops for the compiler
+//! to vectorise) was retired: callgrind of its AVX2 resolve showed 332 of its 341
+//! `vmulps` on 128-bit registers and the lanes kept in stack memory between
+//! operations, plus per-lane calls to an out-of-line closure, so it executed 14 %
+//! more instructions than the four-lane path (Phong sphere 1920×1080, one thread,
+//! three frames: resolve 528.8M against 463.8M). That, not the dispatch (once per
+//! tile for the resolve), is why the AVX2 copy measured slower.
+//!
+//! The baseline stays the default: with four-lane shading the AVX2 copy runs 18 %
+//! fewer instructions on the Phong sphere (render 542.0M against 663.4M, three
+//! frames) and 14 % fewer on the Phong torus, 3–5 % less wall time on the sphere; on a
+//! 1M-triangle mesh unlit it is even in instructions (1176M against 1168M a frame)
+//! and was slower in wall time, because the rasterizer enters the AVX2 copy once per
+//! triangle and tile. `GIMBAL_SIMD=avx2` in the environment opts in where the CPU
+//! has AVX2. Both paths give the same bytes (a test renders every shading mode
+//! through both).
 
 use std::sync::LazyLock;
 
@@ -35,12 +47,4 @@ pub(crate) fn vectorized<Work: pulp::WithSimd>(work: Work) -> Work::Output {
         Some(arch) => arch.dispatch(work),
         None => work.with_simd(pulp::Scalar::new()),
     }
-}
-
-/// Whether [`vectorized`] runs with registers of eight f32 lanes (AVX2). The
-/// eight-pixel shading paths pay off only then; on the baseline, two SSE2
-/// registers per value spill, and the four-pixel paths are faster.
-#[inline]
-pub(crate) fn eight_lanes() -> bool {
-    matches!(&*ARCH, Some(arch) if !matches!(arch, pulp::Arch::Scalar))
 }
