@@ -21,6 +21,11 @@ impl SampleSink for CountSink<'_> {
             *count += inside;
         }
     }
+
+    #[inline]
+    fn cover_sample(&mut self, index: usize, covered: bool, _depth: f32, _id: u32) {
+        self.counts[index] += u32::from(covered);
+    }
 }
 
 /// Per-sample coverage counts of `frame`, row-major from the top, in sample space:

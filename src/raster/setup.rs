@@ -1,5 +1,7 @@
 //! Triangle setup: clipping when needed, fixed-point winding and culling, the
-//! sample bounding box, and the material of each triangle.
+//! sample bounding box, the material of each triangle, and what every tile it
+//! touches would otherwise recompute: its edges' fill-rule bits and the slopes of
+//! its depth plane.
 //!
 //! Orientation: with y down, `area2 = (x1−x0)(y2−y0) − (y1−y0)(x2−x0)` is negative
 //! for triangles that are counter-clockwise in NDC (front faces). Kept triangles
@@ -31,15 +33,20 @@ pub(crate) enum Corners {
 ///
 /// # Guarantees
 /// `area2 > 0`; coordinates lie within the guard band, so every edge-function
-/// product fits i64; `bbox` is a non-empty sample rectangle inside the image.
+/// product fits i64; `bbox` is a non-empty sample rectangle inside the image;
+/// `z0`, `depth` and `top_left` are those of these corners.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct SetupTriangle {
     /// Fixed-point x of the corners.
     pub x: [i32; 3],
     /// Fixed-point y of the corners.
     pub y: [i32; 3],
-    /// NDC depth of the corners.
-    pub z: [f32; 3],
+    /// NDC depth of the first corner.
+    pub z0: f32,
+    /// How depth changes over the screen, set up once here so that a tile only
+    /// moves the plane to its first sample. Apart from `z0` so that no padding
+    /// grows the struct: a dense mesh streams every triangle from memory.
+    pub depth: DepthSlopes,
     /// 1/w of the corners.
     pub inv_w: [f32; 3],
     /// Twice the signed area in fixed-point units squared, > 0.
@@ -56,7 +63,62 @@ pub(crate) struct SetupTriangle {
     pub corners: Corners,
     /// Seen from behind (clockwise in NDC).
     pub back_facing: bool,
+    /// Bit k set: edge k (opposite corner k) is a top or left edge, so a sample
+    /// exactly on it is inside (see `tile`). Set up once: its test is branchy.
+    pub top_left: u8,
 }
+
+/// The slopes of a triangle's depth plane: `z(X, Y) = z0 + per_x (X − x0) + per_y (Y − y0)`
+/// at fixed-point position `(X, Y)`, with `(x0, y0, z0)` its first corner.
+///
+/// The slopes are f64 so that the plane evaluated anywhere in the guard band is
+/// exact to f32; a tile evaluates it at its first sample (`tile::DepthPlane`), with
+/// the very operations it used when it also computed the slopes, so the depths
+/// are the same bits as when every tile set the plane up itself.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct DepthSlopes {
+    /// Change of depth per fixed-point unit to the right.
+    pub per_x: f64,
+    /// Change of depth per fixed-point unit down.
+    pub per_y: f64,
+}
+
+impl DepthSlopes {
+    /// The slopes of the plane through three corners (fixed-point `x`, `y`, NDC `z`) of a triangle
+    /// whose doubled area in fixed-point units is `area2 > 0`.
+    #[inline]
+    pub fn new(x: [i32; 3], y: [i32; 3], z: [f32; 3], area2: i64) -> Self {
+        let [x0, x1, x2] = x.map(f64::from);
+        let [y0, y1, y2] = y.map(f64::from);
+        let [z0, z1, z2] = z.map(f64::from);
+        let inv_area = 1.0 / area2 as f64;
+        // z = z0 + b1 (z1 − z0) + b2 (z2 − z0), b1 = E20 / area, b2 = E01 / area.
+        let per_x = ((z1 - z0) * (y2 - y0) + (z2 - z0) * (y0 - y1)) * inv_area;
+        let per_y = ((z1 - z0) * (x0 - x2) + (z2 - z0) * (x1 - x0)) * inv_area;
+        Self { per_x, per_y }
+    }
+}
+
+/// The top-left bits of a positive triangle's edges: bit k for edge k, which runs
+/// from corner k+1 to corner k+2. With y down, edge `a → b` is a top edge when it is
+/// horizontal with the interior below (`dy = 0, dx > 0`) and a left edge when `dy < 0`.
+#[inline]
+pub(crate) fn top_left_bits(x: [i32; 3], y: [i32; 3]) -> u8 {
+    let mut bits = 0;
+    for k in 0..3 {
+        let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+        let dx = i64::from(x[b]) - i64::from(x[a]);
+        let dy = i64::from(y[b]) - i64::from(y[a]);
+        if dy < 0 || (dy == 0 && dx > 0) {
+            bits |= 1 << k;
+        }
+    }
+    bits
+}
+
+// A dense mesh's frame streams every set-up triangle from memory twice (written
+// here, read by each tile it touches): keep it to 96 bytes.
+const _: () = assert!(std::mem::size_of::<SetupTriangle>() <= 96);
 
 /// What the setup of one mesh needs to see.
 pub(crate) struct SetupInput<'a> {
@@ -205,7 +267,7 @@ fn setup_clipped(
 
 /// Winding, culling and bounding box of one screen triangle; `None` when it is
 /// culled, degenerate (zero area) or covers no sample.
-#[inline]
+#[inline(always)]
 fn setup_triangle(
     corners: [ScreenVertex; 3],
     source: Source,
@@ -235,10 +297,12 @@ fn setup_triangle(
     let ys = [ordered[0].y, ordered[1].y, ordered[2].y];
     let (sx0, sx1) = grid.sample_span(min3(xs), max3(xs), grid.width)?;
     let (sy0, sy1) = grid.sample_span(min3(ys), max3(ys), grid.height)?;
+    let zs = [ordered[0].z, ordered[1].z, ordered[2].z];
     Some(SetupTriangle {
         x: xs,
         y: ys,
-        z: [ordered[0].z, ordered[1].z, ordered[2].z],
+        z0: zs[0],
+        depth: DepthSlopes::new(xs, ys, zs, area2),
         inv_w: [ordered[0].inv_w, ordered[1].inv_w, ordered[2].inv_w],
         area2,
         // Sample indices are < 16384 · 4 = 65536, so they fit u16.
@@ -248,6 +312,7 @@ fn setup_triangle(
         material: source.material,
         corners: corners_map,
         back_facing,
+        top_left: top_left_bits(xs, ys),
     })
 }
 

@@ -8,16 +8,30 @@
 //! subtracting 1 from the other edges' functions turns that into a plain `≥ 0`
 //! test. Coordinates are fixed point with 8 bits, so products need i64; within a
 //! box where an edge's values fit i32 (small triangles) the row is stepped in i32.
+//!
+//! What depends only on the triangle (which edges are top or left, the slopes of
+//! the depth plane) is set up once per triangle in `setup`; a tile evaluates the
+//! edges and the plane at its first sample. Boxes of at most 4×4 samples (most
+//! triangles of a dense mesh) are walked sample by sample without row masks.
 
 use super::grid::SampleGrid;
-use super::setup::SetupTriangle;
+use super::setup::{DepthSlopes, SetupTriangle};
 use super::simd;
+
+#[cfg(test)]
+#[path = "tile_equivalence.rs"]
+mod equivalence;
 
 /// Receives the covered samples of a triangle, one row at a time.
 pub(crate) trait SampleSink {
     /// Samples `base + c` of the tile buffer for `c < covered.len()`: covered where
     /// `covered[c] == 1`, at depth `row_depth + per_column · c`, by triangle `id`.
     fn cover_row(&mut self, base: usize, covered: &[u32], row_depth: f32, per_column: f32, id: u32);
+
+    /// Sample `index` of the tile buffer, at depth `depth` (not yet clamped), by
+    /// triangle `id` when `covered`: the same as [`SampleSink::cover_row`] with a row
+    /// of one sample whose depth works out to `depth`.
+    fn cover_sample(&mut self, index: usize, covered: bool, depth: f32, id: u32);
 }
 
 /// The longest tile row: 64 pixels × 4 samples.
@@ -67,15 +81,29 @@ struct Edge {
 }
 
 impl Edge {
+    /// Edge `a → b` at fixed-point position `(x, y)`, stepping `step` per sample;
+    /// `top_left` from the triangle's setup.
     #[inline]
-    fn new(xa: i32, ya: i32, xb: i32, yb: i32, x: i64, y: i64, step: i64) -> Self {
+    fn new(xa: i32, ya: i32, xb: i32, yb: i32, top_left: bool, (x, y): (i64, i64), step: i64) -> Self {
         let dx = i64::from(xb) - i64::from(xa);
         let dy = i64::from(yb) - i64::from(ya);
-        let top_left = dy < 0 || (dy == 0 && dx > 0);
-        let bias = if top_left { 0 } else { 1 };
+        let bias = i64::from(!top_left);
         // |dx|, |dy| < 2^24 and |x − xa|, |y − ya| < 2^24 (guard band), so this fits i64.
         let origin = dx * (y - i64::from(ya)) - dy * (x - i64::from(xa)) - bias;
         Self { origin, step_x: -dy * step, step_y: dx * step }
+    }
+
+    /// The three edges of `t` (edge k opposite corner k) at fixed-point position `at`.
+    #[inline]
+    fn of_triangle(t: &SetupTriangle, at: (i64, i64), step: i64) -> [Self; 3] {
+        let [x0, x1, x2] = t.x;
+        let [y0, y1, y2] = t.y;
+        let top_left = |k: u8| t.top_left & (1 << k) != 0;
+        [
+            Edge::new(x1, y1, x2, y2, top_left(0), at, step),
+            Edge::new(x2, y2, x0, y0, top_left(1), at, step),
+            Edge::new(x0, y0, x1, y1, top_left(2), at, step),
+        ]
     }
 
     /// Smallest and largest value over a box `w × h` samples from the origin.
@@ -140,15 +168,18 @@ fn rasterize_inlined<S: SampleSink>(
     }
     let (x, y) = (grid.sample_position(sx0), grid.sample_position(sy0));
     let step = i64::from(grid.step);
-    let [x0, x1, x2] = triangle.x;
-    let [y0, y1, y2] = triangle.y;
-    let edges = [
-        Edge::new(x1, y1, x2, y2, x, y, step),
-        Edge::new(x2, y2, x0, y0, x, y, step),
-        Edge::new(x0, y0, x1, y1, x, y, step),
-    ];
+    let mut edges = Edge::of_triangle(triangle, (x, y), step);
+    let first = (sy0 - tile.y0) as usize * tile.stride + (sx0 - tile.x0) as usize;
+    let columns = (sx1 - sx0 + 1) as usize;
+    let rows = (sy1 - sy0 + 1) as usize;
+    if columns <= TINY_SIDE && rows <= TINY_SIDE {
+        // The plane costs a few multiplies now that its slopes are set up once.
+        let plane = DepthPlane::new(triangle, x, y, step);
+        let samples = SampleBox { first, columns, rows, stride: tile.stride };
+        rasterize_tiny(&edges, &plane, &samples, id, sink);
+        return;
+    }
     let (w, h) = (i64::from(sx1 - sx0), i64::from(sy1 - sy0));
-    let mut edges = edges;
     let mut fully_inside = true;
     let mut fits_i32 = true;
     for edge in &mut edges {
@@ -164,12 +195,8 @@ fn rasterize_inlined<S: SampleSink>(
             fits_i32 &= low >= i64::from(i32::MIN / 2) && high <= i64::from(i32::MAX / 2);
         }
     }
-    // The depth plane costs a division: built only once a row has a covered sample
-    // (many of a dense mesh's sub-pixel triangles cover none).
+    // The depth plane: moved to the box only once a row has a covered sample.
     let mut depth: Option<DepthPlane> = None;
-    let first = (sy0 - tile.y0) as usize * tile.stride + (sx0 - tile.x0) as usize;
-    let columns = (sx1 - sx0 + 1) as usize;
-    let rows = (sy1 - sy0 + 1) as usize;
     let mut row_start = [edges[0].origin, edges[1].origin, edges[2].origin];
     for row in 0..rows {
         let base = first + row * tile.stride;
@@ -243,18 +270,63 @@ struct DepthPlane {
 }
 
 impl DepthPlane {
-    /// From the corners' depths; computed in f64 so the plane is exact to f32.
+    /// The triangle's plane ([`DepthSlopes`], set up once) moved to the sample at
+    /// fixed-point `(x, y)`: evaluated in f64, so exact to f32.
+    #[inline]
     fn new(t: &SetupTriangle, x: i64, y: i64, step: i64) -> Self {
-        let [x0, x1, x2] = t.x.map(f64::from);
-        let [y0, y1, y2] = t.y.map(f64::from);
-        let [z0, z1, z2] = t.z.map(f64::from);
-        let inv_area = 1.0 / t.area2 as f64;
-        // z = z0 + b1 (z1 − z0) + b2 (z2 − z0), b1 = E20 / area, b2 = E01 / area.
-        let dzdx = ((z1 - z0) * (y2 - y0) + (z2 - z0) * (y0 - y1)) * inv_area;
-        let dzdy = ((z1 - z0) * (x0 - x2) + (z2 - z0) * (x1 - x0)) * inv_area;
-        let origin = z0 + dzdx * (x as f64 - x0) + dzdy * (y as f64 - y0);
+        let DepthSlopes { per_x, per_y } = t.depth;
+        let (x0, y0) = (f64::from(t.x[0]), f64::from(t.y[0]));
+        let origin = f64::from(t.z0) + per_x * (x as f64 - x0) + per_y * (y as f64 - y0);
         let step = step as f64;
-        Self { origin: origin as f32, per_column: (dzdx * step) as f32, per_row: (dzdy * step) as f32 }
+        Self { origin: origin as f32, per_column: (per_x * step) as f32, per_row: (per_y * step) as f32 }
+    }
+}
+
+/// Boxes at most this many samples wide and high (most triangles of a dense mesh)
+/// are walked sample by sample, without row masks: for so few columns the vector
+/// row loops are all set-up and remainder.
+const TINY_SIDE: usize = 4;
+
+/// Where a box of samples lies in the tile buffer.
+struct SampleBox {
+    /// Buffer index of its first sample.
+    first: usize,
+    columns: usize,
+    rows: usize,
+    stride: usize,
+}
+
+/// A small box, one sample at a time: the same coverage as the row masks (all three
+/// edge values ≥ 0, their OR has a clear sign bit) and the same depth arithmetic as
+/// [`SampleSink::cover_row`], so the same bits. Branch-free per sample: whether a
+/// sample of a sliver is covered is what a branch predictor cannot guess. (Testing
+/// the whole box's coverage first, to skip the depth of boxes that cover nothing,
+/// measured 6 % more instructions on a 1M-triangle frame.)
+#[inline(always)]
+fn rasterize_tiny<S: SampleSink>(
+    edges: &[Edge; 3],
+    plane: &DepthPlane,
+    b: &SampleBox,
+    id: u32,
+    sink: &mut S,
+) {
+    let mut row_start = [edges[0].origin, edges[1].origin, edges[2].origin];
+    for row in 0..b.rows {
+        let row_depth = plane.origin + plane.per_row * row as f32;
+        let [mut e0, mut e1, mut e2] = row_start;
+        let base = b.first + row * b.stride;
+        for column in 0..b.columns {
+            // i64 throughout: exact in the guard band, so no range check is needed.
+            let covered = (e0 | e1 | e2) >= 0;
+            let z = row_depth + plane.per_column * (column as i32) as f32;
+            sink.cover_sample(base + column, covered, z, id);
+            e0 += edges[0].step_x;
+            e1 += edges[1].step_x;
+            e2 += edges[2].step_x;
+        }
+        for (value, edge) in row_start.iter_mut().zip(edges) {
+            *value += edge.step_y;
+        }
     }
 }
 
@@ -290,5 +362,15 @@ impl SampleSink for DepthSink<'_> {
             depths[column] = f32::from_bits((z.to_bits() & !keep) | (depths[column].to_bits() & keep));
             ids[column] = (id & !keep) | (ids[column] & keep);
         }
+    }
+
+    #[inline(always)]
+    fn cover_sample(&mut self, index: usize, covered: bool, depth: f32, id: u32) {
+        // As one column of `cover_row`: clamped, strictly nearer wins, selects as masks.
+        let z = depth.clamp(0.0, 1.0);
+        let old = self.depth[index];
+        let keep = u32::from(covered & (z < old)).wrapping_sub(1); // 0 where it passes
+        self.depth[index] = f32::from_bits((z.to_bits() & !keep) | (old.to_bits() & keep));
+        self.ids[index] = (id & !keep) | (self.ids[index] & keep);
     }
 }

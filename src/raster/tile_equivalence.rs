@@ -1,0 +1,181 @@
+//! The per-triangle setup and the tiny-box walk against the per-tile arithmetic
+//! they replaced, bit for bit.
+//!
+//! Until the edge biases and the depth slopes were set up once per triangle, every
+//! triangle-in-tile computed them itself: the top-left test per edge, and the depth
+//! plane in f64 straight from the corners (`old_depth_plane` below is that code).
+//! Here many seeded random triangles, from sub-pixel slivers to ones spanning
+//! several tiles, at every sample count, go through [`rasterize`] (which takes the
+//! tiny-box path or the row masks by the box size) and through a one-sample-at-a-time
+//! oracle built on the old formulas; coverage, depth bits and ids must agree.
+
+use super::super::grid::SampleGrid;
+use super::super::setup::{Corners, DepthSlopes, SetupTriangle, top_left_bits};
+use super::super::viewport::Viewport;
+use super::super::{Ssaa, TILE_PIXELS};
+use super::{DepthSink, EMPTY, MAX_ROW, TileRect, rasterize};
+
+/// The depth plane as every tile computed it before the setup did: origin, per
+/// column and per row, from the corners, in f64.
+fn old_depth_plane(x: [i32; 3], y: [i32; 3], z: [f32; 3], area2: i64, at: (i64, i64), step: i64) -> [f32; 3] {
+    let [x0, x1, x2] = x.map(f64::from);
+    let [y0, y1, y2] = y.map(f64::from);
+    let [z0, z1, z2] = z.map(f64::from);
+    let inv_area = 1.0 / area2 as f64;
+    let dzdx = ((z1 - z0) * (y2 - y0) + (z2 - z0) * (y0 - y1)) * inv_area;
+    let dzdy = ((z1 - z0) * (x0 - x2) + (z2 - z0) * (x1 - x0)) * inv_area;
+    let origin = z0 + dzdx * (at.0 as f64 - x0) + dzdy * (at.1 as f64 - y0);
+    let step = step as f64;
+    [origin as f32, (dzdx * step) as f32, (dzdy * step) as f32]
+}
+
+/// Whether the sample at fixed-point `(sx, sy)` is inside, with the top-left rule
+/// tested per edge as the tiles did before.
+fn old_inside(x: [i32; 3], y: [i32; 3], sx: i64, sy: i64) -> bool {
+    (0..3).all(|k| {
+        let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+        let dx = i64::from(x[b]) - i64::from(x[a]);
+        let dy = i64::from(y[b]) - i64::from(y[a]);
+        let bias = if dy < 0 || (dy == 0 && dx > 0) { 0 } else { 1 };
+        dx * (sy - i64::from(y[a])) - dy * (sx - i64::from(x[a])) - bias >= 0
+    })
+}
+
+/// A small deterministic generator (xorshift64*), so the cases are the same every run.
+struct Random(u64);
+
+impl Random {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+
+    /// Uniform in `0..n`.
+    fn below(&mut self, n: u64) -> i64 {
+        (self.next() % n) as i64
+    }
+}
+
+/// A random positive triangle with its corners within `extent` fixed-point units of
+/// a random point of a `size × size`-pixel image, or `None` when it has no area or
+/// no sample.
+fn random_triangle(
+    random: &mut Random,
+    grid: &SampleGrid,
+    size: i64,
+    extent: i64,
+) -> Option<(SetupTriangle, [f32; 3])> {
+    let one = 256;
+    let (cx, cy) = (random.below((size * one) as u64), random.below((size * one) as u64));
+    let mut corner = || {
+        let x = cx + random.below(2 * extent as u64 + 1) - extent;
+        let y = cy + random.below(2 * extent as u64 + 1) - extent;
+        (x as i32, y as i32)
+    };
+    let (mut a, mut b, c) = (corner(), corner(), corner());
+    let area2 = |a: (i32, i32), b: (i32, i32), c: (i32, i32)| {
+        (i64::from(b.0 - a.0)) * i64::from(c.1 - a.1) - i64::from(b.1 - a.1) * i64::from(c.0 - a.0)
+    };
+    let mut area = area2(a, b, c);
+    if area == 0 {
+        return None;
+    }
+    if area < 0 {
+        std::mem::swap(&mut a, &mut b);
+        area = -area;
+    }
+    let (x, y) = ([a.0, b.0, c.0], [a.1, b.1, c.1]);
+    // Depths anywhere in 0..1, a few of them a hair outside to exercise the clamp.
+    let mut depth = || (random.below(1 << 24) as f32 / (1 << 24) as f32) * 1.02 - 0.01;
+    let z = [depth(), depth(), depth()];
+    let (sx0, sx1) = grid.sample_span(*x.iter().min()?, *x.iter().max()?, grid.width)?;
+    let (sy0, sy1) = grid.sample_span(*y.iter().min()?, *y.iter().max()?, grid.height)?;
+    let triangle = SetupTriangle {
+        x,
+        y,
+        z0: z[0],
+        depth: DepthSlopes::new(x, y, z, area),
+        inv_w: [1.0; 3],
+        area2: area,
+        bbox: [sx0 as u16, sy0 as u16, sx1 as u16, sy1 as u16],
+        item: 0,
+        triangle: 0,
+        material: 0,
+        corners: Corners::Same,
+        back_facing: false,
+        top_left: top_left_bits(x, y),
+    };
+    Some((triangle, z))
+}
+
+/// Checks one triangle in every tile its box touches; returns how many samples it covered.
+fn check(triangle: &SetupTriangle, z: [f32; 3], grid: &SampleGrid) -> usize {
+    let samples = (grid.tile * grid.tile) as usize;
+    let (mut depth, mut ids) = (vec![f32::INFINITY; samples], vec![EMPTY; samples]);
+    let mut mask = [0u32; MAX_ROW];
+    let mut covered = 0;
+    let [bx0, by0, bx1, by1] = triangle.bbox.map(u32::from);
+    for ty in by0 / grid.tile..=by1 / grid.tile {
+        for tx in bx0 / grid.tile..=bx1 / grid.tile {
+            let rect = TileRect::new(grid, tx, ty);
+            depth.fill(f32::INFINITY);
+            ids.fill(EMPTY);
+            let mut sink = DepthSink { depth: &mut depth, ids: &mut ids };
+            rasterize(triangle, &rect, grid, 7, &mut mask, &mut sink);
+            // The box as the tiles clip it; the old plane is anchored at its first sample.
+            let (sx0, sy0) = (bx0.max(rect.x0), by0.max(rect.y0));
+            let (sx1, sy1) = (bx1.min(rect.x1 - 1), by1.min(rect.y1 - 1));
+            let at = (grid.sample_position(sx0), grid.sample_position(sy0));
+            let [origin, per_column, per_row] =
+                old_depth_plane(triangle.x, triangle.y, z, triangle.area2, at, i64::from(grid.step));
+            let mut inside = 0;
+            for sy in sy0..=sy1 {
+                for sx in sx0..=sx1 {
+                    let index = (sy - rect.y0) as usize * rect.stride + (sx - rect.x0) as usize;
+                    let (px, py) = (grid.sample_position(sx), grid.sample_position(sy));
+                    let expected = if old_inside(triangle.x, triangle.y, px, py) {
+                        inside += 1;
+                        let row_depth = origin + per_row * (sy - sy0) as f32;
+                        let z = (row_depth + per_column * ((sx - sx0) as i32) as f32).clamp(0.0, 1.0);
+                        (z.to_bits(), 7)
+                    } else {
+                        (f32::INFINITY.to_bits(), EMPTY)
+                    };
+                    let got = (depth[index].to_bits(), ids[index]);
+                    assert_eq!(got, expected, "sample ({sx}, {sy}) of {triangle:?}");
+                }
+            }
+            // Nothing written outside the box.
+            assert_eq!(ids.iter().filter(|&&id| id != EMPTY).count(), inside, "{triangle:?}");
+            covered += inside;
+        }
+    }
+    covered
+}
+
+#[test]
+fn setup_once_and_tiny_boxes_give_the_per_tile_bits() {
+    let mut random = Random(0x9E37_79B9_7F4A_7C15);
+    // Image sides that are not a multiple of the tile, so cut tiles are met too.
+    let size = i64::from(2 * TILE_PIXELS + 21);
+    for ssaa in Ssaa::ALL {
+        let grid = SampleGrid::new(&Viewport::new(size as u32, size as u32).unwrap(), ssaa);
+        // Extents in fixed-point units, with how many triangles: sub-pixel slivers,
+        // the tiny-box sizes, a few pixels (row masks), and triangles crossing tiles.
+        for (extent, count) in
+            [(64, 2_000), (200, 2_000), (400, 2_000), (1_000, 1_000), (3_000, 300), (40_000, 30)]
+        {
+            let (mut triangles, mut covered) = (0, 0);
+            while triangles < count {
+                if let Some((triangle, z)) = random_triangle(&mut random, &grid, size, extent) {
+                    covered += check(&triangle, z, &grid);
+                    triangles += 1;
+                }
+            }
+            // The cases really cover samples (a broken rasterizer covering none would pass).
+            assert!(covered > 0, "{ssaa:?}, extent {extent}: no sample covered");
+        }
+    }
+}
