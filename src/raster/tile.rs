@@ -285,7 +285,7 @@ impl DepthPlane {
 /// Boxes at most this many samples wide and high (most triangles of a dense mesh)
 /// are walked sample by sample, without row masks: for so few columns the vector
 /// row loops are all set-up and remainder. (8 measured the same: 0.3 % fewer
-/// instructions on a 1M-triangle frame, 0.1 % more on a 2k-triangle sphere.)
+/// instructions on a 1M-triangle frame, 0.1 % more on a 4k-triangle sphere.)
 const TINY_SIDE: usize = 4;
 
 /// Where a box of samples lies in the tile buffer.
