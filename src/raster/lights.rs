@@ -81,17 +81,23 @@ pub(crate) struct LightSet {
 impl LightSet {
     /// Prepares `lighting` for a camera.
     pub fn new(lighting: &Lighting, viewer: Viewer) -> Self {
-        let lights = lighting
-            .lights
-            .iter()
-            .map(|light| match *light {
-                Light::Directional { direction, color } => {
-                    PreparedLight::Directional { to_light: -direction.normalize_or_zero(), color }
-                }
-                Light::Point { position, color } => PreparedLight::Point { position, color },
-            })
-            .collect();
-        Self { ambient: lighting.ambient, lights, viewer }
+        let mut set = Self { ambient: Vec3::ZERO, lights: Vec::new(), viewer };
+        set.prepare(lighting, viewer);
+        set
+    }
+
+    /// Prepares `lighting` for a camera in place, reusing the list's buffer (a
+    /// renderer's steady frames allocate nothing for their lights).
+    pub fn prepare(&mut self, lighting: &Lighting, viewer: Viewer) {
+        self.ambient = lighting.ambient;
+        self.viewer = viewer;
+        self.lights.clear();
+        self.lights.extend(lighting.lights.iter().map(|light| match *light {
+            Light::Directional { direction, color } => {
+                PreparedLight::Directional { to_light: -direction.normalize_or_zero(), color }
+            }
+            Light::Point { position, color } => PreparedLight::Point { position, color },
+        }));
     }
 
     /// Diffuse and specular light at `position` with unit `normal`.

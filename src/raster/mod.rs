@@ -57,6 +57,7 @@ pub(crate) mod lights;
 pub mod painter;
 mod pool;
 pub(crate) mod prepare;
+mod renderer;
 mod resolve;
 mod settings;
 mod setup;
@@ -74,6 +75,7 @@ mod viewport;
 
 pub use grid::TILE_PIXELS;
 pub use prepare::{CHUNK_TRIANGLES, MAX_DRAW_CHUNKS, draw_chunks};
+pub use renderer::Renderer;
 pub use settings::{Background, Cull, Settings, Shading, Ssaa};
 pub use viewport::{GUARD_BAND_PX, MAX_SIDE, SUBPIXEL_BITS, SUBPIXEL_ONE, ScreenPoint, Viewport};
 
@@ -191,9 +193,7 @@ impl Rendered {
 /// here, since [`Mesh`] keeps its guarantees by construction. Non-finite matrices
 /// (or vertices they overflow to infinity) never fail: their triangles are culled.
 pub fn render(frame: &Frame) -> Result<Rendered, RenderError> {
-    let mut rendered = Rendered::new(frame.settings.width, frame.settings.height)?;
-    render_into(frame, &mut rendered)?;
-    Ok(rendered)
+    Renderer::new().render(frame)
 }
 
 /// Renders `frame` into `target`, reusing its buffers when the size matches (what a
@@ -214,7 +214,7 @@ pub fn render(frame: &Frame) -> Result<Rendered, RenderError> {
 /// assert_eq!((target.color.width(), target.depth.depth.len()), (8, 64));
 /// ```
 pub fn render_into(frame: &Frame, target: &mut Rendered) -> Result<(), RenderError> {
-    render_pass(frame, target, Pass::Shaded)
+    Renderer::new().render_into(frame, target)
 }
 
 /// Renders only `frame`'s depth: the same [`DepthBuffer`] as [`render`], and a
@@ -240,9 +240,7 @@ pub fn render_into(frame: &Frame, target: &mut Rendered) -> Result<(), RenderErr
 /// # Errors
 /// As [`render`].
 pub fn render_depth(frame: &Frame) -> Result<Rendered, RenderError> {
-    let mut rendered = Rendered::new(frame.settings.width, frame.settings.height)?;
-    render_pass(frame, &mut rendered, Pass::DepthOnly)?;
-    Ok(rendered)
+    Renderer::new().render_depth(frame)
 }
 
 /// What a pass writes.
@@ -254,8 +252,13 @@ enum Pass {
     DepthOnly,
 }
 
-fn render_pass(frame: &Frame, target: &mut Rendered, pass: Pass) -> Result<(), RenderError> {
-    let prepared = prepare::prepare(frame)?;
+fn render_pass(
+    frame: &Frame,
+    target: &mut Rendered,
+    pass: Pass,
+    spare: &mut prepare::Spare,
+) -> Result<(), RenderError> {
+    let prepared = prepare::prepare_reusing(frame, spare)?;
     let (width, height) = (frame.settings.width, frame.settings.height);
     if target.color.width() != width || target.color.height() != height {
         *target = Rendered::new(width, height)?;
@@ -297,6 +300,7 @@ fn render_pass(frame: &Frame, target: &mut Rendered, pass: Pass) -> Result<(), R
                 }
             })
         });
+    spare.keep(prepared);
     let has_elements = |item: &DrawItem| !item.mesh.lines().is_empty() || !item.mesh.points().is_empty();
     if pass == Pass::Shaded && frame.items.iter().any(has_elements) {
         draw_lines_and_points(frame, target)?;

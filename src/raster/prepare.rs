@@ -114,7 +114,8 @@ pub(crate) fn pack_id(chunk: usize, local: u32) -> u32 {
     ((chunk as u32) << LOCAL_BITS) | local
 }
 
-fn prepare_item<'a>(item: &super::DrawItem<'a>) -> PreparedItem<'a> {
+/// `item` ready for the tiles, its materials written into `materials` (emptied first).
+fn prepare_item<'a>(item: &super::DrawItem<'a>, mut materials: Vec<SurfaceMaterial<'a>>) -> PreparedItem<'a> {
     let linear = Mat3::from_mat4(item.model);
     let surface = |m: &'a crate::mesh::Material| SurfaceMaterial {
         diffuse: item.color.unwrap_or(m.diffuse),
@@ -124,7 +125,8 @@ fn prepare_item<'a>(item: &super::DrawItem<'a>) -> PreparedItem<'a> {
         texture: m.diffuse_texture.as_deref(),
     };
     static DEFAULT: std::sync::LazyLock<crate::mesh::Material> = std::sync::LazyLock::new(Default::default);
-    let materials = item.mesh.materials().iter().chain(std::iter::once(&*DEFAULT)).map(surface).collect();
+    materials.clear();
+    materials.extend(item.mesh.materials().iter().chain(std::iter::once(&*DEFAULT)).map(surface));
     PreparedItem {
         mesh: item.mesh,
         model: item.model,
@@ -194,8 +196,54 @@ impl<T> Drop for Pooled<T> {
 static CHUNK_LISTS: Pool<Chunk> = Pool::new();
 static VERTEX_LISTS: Pool<vertex::ClipVertices> = Pool::new();
 
-/// Transforms, sets up and bins a frame.
+/// What a renderer keeps between frames: the last frame's per-item lists and
+/// lights, emptied, so that the next frame refills them without allocating. (The
+/// large buffers, vertices, set-up triangles and bins, come back through the pools.)
+#[derive(Debug, Default)]
+pub(crate) struct Spare {
+    /// The prepared items' list, empty.
+    items: Vec<PreparedItem<'static>>,
+    /// Materials lists, empty, the first item's last (so it pops its own again).
+    materials: Vec<Vec<SurfaceMaterial<'static>>>,
+    /// The lights, to be prepared again in place.
+    lights: Option<LightSet>,
+}
+
+impl Spare {
+    /// Keeps `frame`'s lists for the next frame.
+    pub fn keep(&mut self, frame: PreparedFrame) {
+        let PreparedFrame { mut items, lights, .. } = frame;
+        self.materials.extend(items.drain(..).rev().map(|item| recycle(item.materials)));
+        self.items = recycle(items);
+        self.lights = Some(lights);
+    }
+
+    /// A materials list for the next item, reused when one is kept.
+    fn materials<'a>(&mut self) -> Vec<SurfaceMaterial<'a>> {
+        self.materials.pop().map(recycle).unwrap_or_default()
+    }
+}
+
+/// `buffer`, emptied, as a list of another element type, keeping its allocation.
+/// Here the two types differ only in the lifetime of their borrows, which is how a
+/// list that borrowed one frame's meshes is reused for the next frame's: std
+/// collects a vector's own `into_iter` in place when the element layouts match
+/// (an unchecked fast path, so a unit test and the allocation test watch it).
+fn recycle<T, U>(mut buffer: Vec<T>) -> Vec<U> {
+    buffer.clear();
+    buffer.into_iter().filter_map(|_| None).collect()
+}
+
+/// Transforms, sets up and bins a frame, with fresh per-item lists (a one-off frame).
 pub(crate) fn prepare<'a>(frame: &Frame<'a>) -> Result<PreparedFrame<'a>, RenderError> {
+    prepare_reusing(frame, &mut Spare::default())
+}
+
+/// Transforms, sets up and bins a frame, taking its per-item lists from `spare`.
+pub(crate) fn prepare_reusing<'a>(
+    frame: &Frame<'a>,
+    spare: &mut Spare,
+) -> Result<PreparedFrame<'a>, RenderError> {
     let viewport = Viewport::new(frame.settings.width, frame.settings.height)?;
     let grid = SampleGrid::new(&viewport, frame.settings.ssaa);
     let chunk_count = draw_chunks(frame.items.iter().map(|i| i.mesh.triangle_count()));
@@ -203,7 +251,8 @@ pub(crate) fn prepare<'a>(frame: &Frame<'a>) -> Result<PreparedFrame<'a>, Render
         let items = frame.items.len();
         return Err(RenderError::TooManyTriangles { items, chunks: chunk_count, max: MAX_DRAW_CHUNKS });
     }
-    let items: Vec<PreparedItem> = frame.items.iter().map(prepare_item).collect();
+    let mut items: Vec<PreparedItem> = recycle(std::mem::take(&mut spare.items));
+    items.extend(frame.items.iter().map(|item| prepare_item(item, spare.materials())));
     let view_projection = frame.projection * frame.view;
     let mut vertices = Pooled::take(&VERTEX_LISTS, items.len());
     vertices.extend(
@@ -234,6 +283,36 @@ pub(crate) fn prepare<'a>(frame: &Frame<'a>) -> Result<PreparedFrame<'a>, Render
         Chunk { setup, bins }
     }));
     drop(vertices);
-    let lights = LightSet::new(&frame.lighting, Viewer::of_camera(frame.view, frame.projection));
+    let viewer = Viewer::of_camera(frame.view, frame.projection);
+    let lights = match spare.lights.take() {
+        Some(mut lights) => {
+            lights.prepare(&frame.lighting, viewer);
+            lights
+        }
+        None => LightSet::new(&frame.lighting, viewer),
+    };
     Ok(PreparedFrame { grid, items, chunks, lights })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn recycling_a_list_of_prepared_items_keeps_its_allocation() {
+        let mesh = crate::mesh::primitives::cube();
+        let item = super::super::DrawItem {
+            mesh: &mesh,
+            model: Mat4::IDENTITY,
+            shading: Shading::Flat,
+            color: None,
+        };
+        let mut items = Vec::with_capacity(7);
+        items.push(prepare_item(&item, Vec::with_capacity(3)));
+        let (at, capacity) = (items.as_ptr() as usize, items.capacity());
+        let materials = recycle::<_, SurfaceMaterial<'static>>(items.pop().unwrap().materials);
+        assert_eq!(materials.capacity(), 3);
+        let recycled: Vec<PreparedItem<'static>> = recycle(items);
+        assert_eq!((recycled.as_ptr() as usize, recycled.capacity()), (at, capacity));
+    }
 }

@@ -1,13 +1,16 @@
 //! Allocation per frame in the steady state: a counting global allocator (which
 //! applies to this whole binary, hence its own) counts every allocation made while
-//! the same frame is rendered again and again into the same target, after a warm-up.
+//! the same frame is rendered again and again by one `Renderer` into the same
+//! target, after a warm-up.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use gimbal::light::{Light, Lighting};
 use gimbal::mesh::{Mesh, primitives};
-use gimbal::raster::{Background, Cull, DrawItem, Frame, Rendered, Settings, Shading, Ssaa, render_into};
+use gimbal::raster::{
+    Background, Cull, DrawItem, Frame, Rendered, Renderer, Settings, Shading, Ssaa, render_into,
+};
 use glam::{Mat4, Vec3};
 
 /// The system allocator, counting allocations and reallocations while `COUNTING` is set.
@@ -51,15 +54,16 @@ fn allocations_in(f: impl FnOnce()) -> usize {
     ALLOCATIONS.load(Ordering::SeqCst)
 }
 
-/// Allocations per frame of `frame` rendered again and again into one target on
-/// `threads` threads, after a warm-up, checking that every frame gives the same bytes.
+/// Allocations per frame of `frame` rendered again and again by one renderer into
+/// one target on `threads` threads, after a warm-up, checking that every frame gives
+/// the same bytes as a one-off render.
 fn steady_allocations_per_frame(frame: &Frame, threads: usize) -> usize {
     const FRAMES: usize = 5;
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
-    let mut target = Rendered::new(1, 1).unwrap();
+    let (mut renderer, mut target) = (Renderer::new(), Rendered::new(1, 1).unwrap());
     pool.install(|| {
         for _ in 0..3 {
-            render_into(frame, &mut target).unwrap();
+            renderer.render_into(frame, &mut target).unwrap();
         }
     });
     // Every worker renders a frame of its own once: a worker always runs part of
@@ -68,10 +72,13 @@ fn steady_allocations_per_frame(frame: &Frame, threads: usize) -> usize {
     pool.broadcast(|_| render_into(frame, &mut Rendered::new(1, 1).unwrap()).unwrap());
     let warm = target.color.data().to_vec();
     assert!(warm.chunks(4).any(|p| p[3] == 255), "the frame shows something");
+    let mut one_off = Rendered::new(1, 1).unwrap();
+    pool.install(|| render_into(frame, &mut one_off).unwrap());
+    assert_eq!(one_off.color.data(), &warm[..], "a renderer draws what a one-off render does");
     let count = allocations_in(|| {
         pool.install(|| {
             for _ in 0..FRAMES {
-                render_into(frame, &mut target).unwrap();
+                renderer.render_into(frame, &mut target).unwrap();
             }
         })
     });
@@ -104,28 +111,40 @@ fn phong(mesh: &Mesh) -> DrawItem<'_> {
     DrawItem { mesh, model: Mat4::IDENTITY, shading: Shading::Phong, color: None }
 }
 
-/// In the steady state a frame allocates only its few per-item lists (the prepared
-/// items, the lights, each item's materials: they borrow the frame, so they cannot
-/// be recycled across frames): nothing per triangle, chunk, tile, thread or
-/// rayon split. Every large buffer (vertices, set-up triangles, bins, tile samples)
-/// comes back from the pools.
+/// In the steady state a frame allocates nothing: every large buffer (vertices,
+/// set-up triangles, bins, tile samples) comes back from the pools and the
+/// per-thread scratch, and the small per-item lists (prepared items, materials,
+/// lights) from the renderer. Before the renderer kept them, a frame made
+/// `2 + items` allocations (the items list, the lights list, one materials list per item).
 #[test]
-fn a_steady_frame_allocates_per_item_only_not_per_triangle_tile_or_thread() {
+fn a_steady_frame_allocates_nothing_with_one_or_many_items_on_one_or_two_threads() {
     let small = primitives::uv_sphere(96, 48).unwrap(); // 3 draw chunks
     let large = primitives::uv_sphere(256, 128).unwrap(); // 16 draw chunks
     let cube = primitives::textured_cube();
+    let plain_cube = primitives::cube();
     // The cube crosses the near plane, so clipping runs too.
     let clipped = DrawItem {
         model: Mat4::from_translation(Vec3::new(0.8, 0.0, 3.0)),
         shading: Shading::Gouraud,
         ..phong(&cube)
     };
-    // The items list, the lights list and one materials list per item.
-    let expected = |items: usize| 2 + items;
+    // Many items of different meshes, materials and shadings, side by side.
+    let meshes = [&small, &cube, &plain_cube];
+    let shadings = [Shading::Phong, Shading::Flat, Shading::Gouraud, Shading::Unlit, Shading::Normals];
+    let many: Vec<DrawItem> = (0..12)
+        .map(|i| DrawItem {
+            mesh: meshes[i % meshes.len()],
+            model: Mat4::from_translation(Vec3::new(i as f32 * 0.5 - 2.75, (i % 3) as f32 - 1.0, -1.0))
+                * Mat4::from_scale(Vec3::splat(0.3)),
+            shading: shadings[i % shadings.len()],
+            color: (i % 4 == 0).then_some(Vec3::new(0.9, 0.4, 0.1)),
+        })
+        .collect();
     for threads in [1, 2] {
-        assert_eq!(steady_allocations_per_frame(&frame(vec![phong(&small)]), threads), expected(1));
-        assert_eq!(steady_allocations_per_frame(&frame(vec![phong(&large)]), threads), expected(1));
+        assert_eq!(steady_allocations_per_frame(&frame(vec![phong(&small)]), threads), 0);
+        assert_eq!(steady_allocations_per_frame(&frame(vec![phong(&large)]), threads), 0);
         let two = frame(vec![phong(&large), clipped.clone()]);
-        assert_eq!(steady_allocations_per_frame(&two, threads), expected(2));
+        assert_eq!(steady_allocations_per_frame(&two, threads), 0);
+        assert_eq!(steady_allocations_per_frame(&frame(many.clone()), threads), 0);
     }
 }
