@@ -7,8 +7,9 @@ use std::time::Instant;
 use anyhow::Context;
 
 use gimbal::mesh::Mesh;
-use gimbal::raster::{Rendered, render_into};
+use gimbal::raster::{Rendered, Renderer};
 
+use super::bench_memory as peak_memory;
 use super::view::ViewArgs;
 
 /// Arguments of `gimbal bench`.
@@ -41,18 +42,24 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
     let frame = args.view.frame(&mesh)?;
     let pool = args.view.thread_pool()?;
     let mut times_ms = Vec::with_capacity(args.frames as usize);
-    // One target for every frame, as an animation or a viewer would reuse it:
-    // the timings measure clearing and drawing, not page faults of fresh buffers.
+    // One renderer and one target for every frame, as an animation or a viewer
+    // would reuse them: the timings measure clearing and drawing, not page faults
+    // of fresh buffers.
+    // The memory mark starts before the target exists, so its peak includes the
+    // frame's own buffers.
+    let memory = peak_memory::start_frames();
+    let mut renderer = Renderer::new();
     let mut target = Rendered::new(frame.settings.width, frame.settings.height)?;
     pool.install(|| -> anyhow::Result<()> {
         for _ in 0..args.frames {
             let start = Instant::now();
-            render_into(&frame, &mut target).context("rendering")?;
+            renderer.render_into(&frame, &mut target).context("rendering")?;
             times_ms.push(start.elapsed().as_secs_f64() * 1e3);
             std::hint::black_box(&target);
         }
         Ok(())
     })?;
+    let peak = memory.peak();
     times_ms.sort_by(f64::total_cmp);
     let median_ms = times_ms[times_ms.len() / 2];
     let (min_ms, max_ms) = (times_ms[0], times_ms[times_ms.len() - 1]);
@@ -63,6 +70,9 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
             "median_ms": median_ms, "min_ms": min_ms, "max_ms": max_ms,
             "triangles": triangles, "threads": threads, "frames": args.frames,
             "width": args.view.size.0, "height": args.view.size.1,
+            "peak_resident_kib": peak_memory::json(peak.map(|p| p.kib)),
+            "peak_resident_scope": peak.map_or("unavailable", |p| p.scope.name()),
+            "resident_after_load_kib": peak_memory::json(memory.after_load_kib),
         });
         println!("{report}");
     } else {
@@ -74,6 +84,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
             args.frames
         );
         println!("median {median_ms:.2} ms   min {min_ms:.2} ms   max {max_ms:.2} ms");
+        println!("{}", peak_memory::describe(peak, memory.after_load_kib));
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -1,6 +1,7 @@
 //! Argument parsing and dispatch. Each subcommand lives in its own file.
 
 mod bench;
+mod bench_memory;
 mod check;
 mod diff;
 mod figure;

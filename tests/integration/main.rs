@@ -6,6 +6,7 @@
 mod raster_support;
 mod vector_support;
 
+mod bench_memory;
 mod cli_matrix;
 mod cli_render;
 mod docs_examples;
