@@ -193,12 +193,13 @@ impl Rendered {
 /// here, since [`Mesh`] keeps its guarantees by construction. Non-finite matrices
 /// (or vertices they overflow to infinity) never fail: their triangles are culled.
 pub fn render(frame: &Frame) -> Result<Rendered, RenderError> {
-    Renderer::new().render(frame)
+    renderer::with_this_threads(|renderer| renderer.render(frame))
 }
 
 /// Renders `frame` into `target`, reusing its buffers when the size matches (what a
 /// benchmark or an animation wants: no page faults for fresh 8 MB buffers per frame).
-/// Every pixel of `target` is overwritten.
+/// Every pixel of `target` is overwritten. With this thread's [`Renderer`] keeping
+/// the per-frame lists, a steady frame allocates nothing.
 ///
 /// ```
 /// # use gimbal::raster::{render_into, Frame, Rendered, Settings};
@@ -214,7 +215,7 @@ pub fn render(frame: &Frame) -> Result<Rendered, RenderError> {
 /// assert_eq!((target.color.width(), target.depth.depth.len()), (8, 64));
 /// ```
 pub fn render_into(frame: &Frame, target: &mut Rendered) -> Result<(), RenderError> {
-    Renderer::new().render_into(frame, target)
+    renderer::with_this_threads(|renderer| renderer.render_into(frame, target))
 }
 
 /// Renders only `frame`'s depth: the same [`DepthBuffer`] as [`render`], and a
@@ -240,7 +241,7 @@ pub fn render_into(frame: &Frame, target: &mut Rendered) -> Result<(), RenderErr
 /// # Errors
 /// As [`render`].
 pub fn render_depth(frame: &Frame) -> Result<Rendered, RenderError> {
-    Renderer::new().render_depth(frame)
+    renderer::with_this_threads(|renderer| renderer.render_depth(frame))
 }
 
 /// What a pass writes.

@@ -14,8 +14,9 @@ use super::{Frame, Pass, RenderError, Rendered, render_pass};
 /// Renders frames one after another, reusing its buffers between them.
 ///
 /// [`render`](super::render), [`render_into`](super::render_into) and
-/// [`render_depth`](super::render_depth) each build one for a single frame; keep
-/// one instead when rendering many. The output is the same either way, byte for byte.
+/// [`render_depth`](super::render_depth) use one per thread (so a scene's
+/// animation, rendered frame by frame on one thread, reuses it too); keep your own
+/// to say so explicitly. The output is the same either way, byte for byte.
 ///
 /// ```
 /// use glam::{Mat4, Vec3};
@@ -75,4 +76,19 @@ impl Renderer {
         render_pass(frame, &mut rendered, Pass::DepthOnly, &mut self.spare)?;
         Ok(rendered)
     }
+}
+
+thread_local! {
+    /// The renderer of the one-shot functions on this thread.
+    static THIS_THREADS: std::cell::Cell<Renderer> = std::cell::Cell::new(Renderer::new());
+}
+
+/// Runs `f` with this thread's renderer. It is taken out for the call, not
+/// borrowed: a render started while this one waits (rayon may run another task
+/// on this thread meanwhile) gets a fresh renderer instead of a borrow error.
+pub(crate) fn with_this_threads<R>(f: impl FnOnce(&mut Renderer) -> R) -> R {
+    let mut renderer = THIS_THREADS.take();
+    let result = f(&mut renderer);
+    THIS_THREADS.set(renderer);
+    result
 }

@@ -58,12 +58,29 @@ fn allocations_in(f: impl FnOnce()) -> usize {
 /// one target on `threads` threads, after a warm-up, checking that every frame gives
 /// the same bytes as a one-off render.
 fn steady_allocations_per_frame(frame: &Frame, threads: usize) -> usize {
+    let mut renderer = Renderer::new();
+    steady_allocations_per_frame_of(frame, threads, |frame, target| {
+        renderer.render_into(frame, target).unwrap()
+    })
+}
+
+/// [`steady_allocations_per_frame`] of the one-shot `render_into`, which keeps a
+/// renderer per thread.
+fn steady_one_shot_allocations_per_frame(frame: &Frame, threads: usize) -> usize {
+    steady_allocations_per_frame_of(frame, threads, |frame, target| render_into(frame, target).unwrap())
+}
+
+fn steady_allocations_per_frame_of(
+    frame: &Frame,
+    threads: usize,
+    mut render: impl FnMut(&Frame, &mut Rendered) + Send,
+) -> usize {
     const FRAMES: usize = 5;
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
-    let (mut renderer, mut target) = (Renderer::new(), Rendered::new(1, 1).unwrap());
+    let mut target = Rendered::new(1, 1).unwrap();
     pool.install(|| {
         for _ in 0..3 {
-            renderer.render_into(frame, &mut target).unwrap();
+            render(frame, &mut target);
         }
     });
     // Every worker renders a frame of its own once: a worker always runs part of
@@ -78,7 +95,7 @@ fn steady_allocations_per_frame(frame: &Frame, threads: usize) -> usize {
     let count = allocations_in(|| {
         pool.install(|| {
             for _ in 0..FRAMES {
-                renderer.render_into(frame, &mut target).unwrap();
+                render(frame, &mut target);
             }
         })
     });
@@ -146,5 +163,7 @@ fn a_steady_frame_allocates_nothing_with_one_or_many_items_on_one_or_two_threads
         let two = frame(vec![phong(&large), clipped.clone()]);
         assert_eq!(steady_allocations_per_frame(&two, threads), 0);
         assert_eq!(steady_allocations_per_frame(&frame(many.clone()), threads), 0);
+        // The one-shot function reuses its thread's renderer alike.
+        assert_eq!(steady_one_shot_allocations_per_frame(&frame(many.clone()), threads), 0);
     }
 }
