@@ -279,6 +279,10 @@ fn render_pass(
         .par_chunks_mut(rows_per_task)
         .zip(target.depth.depth.par_chunks_mut(rows_per_task))
         .enumerate()
+        // One tile row per task: rows cost very unequally (a mesh in the middle of
+        // the frame), and rayon otherwise runs a few neighbouring rows as one
+        // unsplittable run, leaving the other threads idle at the end of a frame.
+        .with_max_len(1)
         .for_each(|(tile_row, (color, depth))| {
             // One scratch per worker thread, kept across frames: rayon's splits vary
             // from frame to frame, so per-split buffers would make a steady frame

@@ -273,7 +273,9 @@ pub(crate) fn prepare_reusing<'a>(
     // Chunk `c` of the frame is chunk `c − first` of its item: found by a scan of
     // the few items rather than from a list of jobs, so nothing is allocated per chunk.
     let mut chunks = Pooled::take(&CHUNK_LISTS, chunk_count);
-    chunks.par_extend((0..chunk_count).into_par_iter().map(|c| {
+    // One chunk per task (`with_max_len(1)`): otherwise rayon sets up runs of many
+    // chunks as one unsplittable job, and a thread that finishes early waits for it.
+    chunks.par_extend((0..chunk_count).into_par_iter().with_max_len(1).map(|c| {
         let (index, first) = item_of_chunk(&items, c);
         let triangles = items[index].mesh.triangle_count();
         let start = (c - first) * CHUNK_TRIANGLES;

@@ -80,6 +80,8 @@ pub(crate) fn transform(
         .zip(out.clip.par_chunks_mut(VERTICES_PER_JOB))
         .zip(out.screen.par_chunks_mut(VERTICES_PER_JOB))
         .zip(out.outcode.par_chunks_mut(VERTICES_PER_JOB))
+        // One run of vertices per task, so no thread waits for a long unsplit run.
+        .with_max_len(1)
         .for_each(|(((positions, clips), screens), outcodes)| {
             // Invariant: the four slices have the same length (same chunking of equal lengths).
             for (((position, clip_out), screen_out), outcode_out) in
