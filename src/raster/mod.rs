@@ -56,6 +56,7 @@ pub(crate) mod lights;
 pub mod painter;
 mod pool;
 pub(crate) mod prepare;
+mod renderer;
 mod resolve;
 mod settings;
 mod setup;
@@ -73,6 +74,7 @@ mod viewport;
 
 pub use grid::TILE_PIXELS;
 pub use prepare::{CHUNK_TRIANGLES, MAX_DRAW_CHUNKS, draw_chunks};
+pub use renderer::Renderer;
 pub use settings::{Background, Cull, Settings, Shading, Ssaa};
 pub use viewport::{GUARD_BAND_PX, MAX_SIDE, SUBPIXEL_BITS, SUBPIXEL_ONE, ScreenPoint, Viewport};
 
@@ -190,14 +192,13 @@ impl Rendered {
 /// here, since [`Mesh`] keeps its guarantees by construction. Non-finite matrices
 /// (or vertices they overflow to infinity) never fail: their triangles are culled.
 pub fn render(frame: &Frame) -> Result<Rendered, RenderError> {
-    let mut rendered = Rendered::new(frame.settings.width, frame.settings.height)?;
-    render_into(frame, &mut rendered)?;
-    Ok(rendered)
+    renderer::with_this_threads(|renderer| renderer.render(frame))
 }
 
 /// Renders `frame` into `target`, reusing its buffers when the size matches (what a
 /// benchmark or an animation wants: no page faults for fresh 8 MB buffers per frame).
-/// Every pixel of `target` is overwritten.
+/// Every pixel of `target` is overwritten. With this thread's [`Renderer`] keeping
+/// the per-frame lists, a steady frame allocates nothing.
 ///
 /// ```
 /// # use gimbal::raster::{render_into, Frame, Rendered, Settings};
@@ -213,7 +214,7 @@ pub fn render(frame: &Frame) -> Result<Rendered, RenderError> {
 /// assert_eq!((target.color.width(), target.depth.depth.len()), (8, 64));
 /// ```
 pub fn render_into(frame: &Frame, target: &mut Rendered) -> Result<(), RenderError> {
-    render_pass(frame, target, Pass::Shaded)
+    renderer::with_this_threads(|renderer| renderer.render_into(frame, target))
 }
 
 /// Renders only `frame`'s depth: the same [`DepthBuffer`] as [`render`], and a
@@ -239,9 +240,7 @@ pub fn render_into(frame: &Frame, target: &mut Rendered) -> Result<(), RenderErr
 /// # Errors
 /// As [`render`].
 pub fn render_depth(frame: &Frame) -> Result<Rendered, RenderError> {
-    let mut rendered = Rendered::new(frame.settings.width, frame.settings.height)?;
-    render_pass(frame, &mut rendered, Pass::DepthOnly)?;
-    Ok(rendered)
+    renderer::with_this_threads(|renderer| renderer.render_depth(frame))
 }
 
 /// What a pass writes.
@@ -253,8 +252,13 @@ enum Pass {
     DepthOnly,
 }
 
-fn render_pass(frame: &Frame, target: &mut Rendered, pass: Pass) -> Result<(), RenderError> {
-    let prepared = prepare::prepare(frame)?;
+fn render_pass(
+    frame: &Frame,
+    target: &mut Rendered,
+    pass: Pass,
+    spare: &mut prepare::Spare,
+) -> Result<(), RenderError> {
+    let prepared = prepare::prepare_reusing(frame, spare)?;
     let (width, height) = (frame.settings.width, frame.settings.height);
     if target.color.width() != width || target.color.height() != height {
         *target = Rendered::new(width, height)?;
@@ -274,6 +278,10 @@ fn render_pass(frame: &Frame, target: &mut Rendered, pass: Pass) -> Result<(), R
         .par_chunks_mut(rows_per_task)
         .zip(target.depth.depth.par_chunks_mut(rows_per_task))
         .enumerate()
+        // One tile row per task: rows cost very unequally (a mesh in the middle of
+        // the frame), and rayon otherwise runs a few neighbouring rows as one
+        // unsplittable run, leaving the other threads idle at the end of a frame.
+        .with_max_len(1)
         .for_each(|(tile_row, (color, depth))| {
             // One scratch per worker thread, kept across frames: rayon's splits vary
             // from frame to frame, so per-split buffers would make a steady frame
@@ -296,6 +304,7 @@ fn render_pass(frame: &Frame, target: &mut Rendered, pass: Pass) -> Result<(), R
                 }
             })
         });
+    spare.keep(prepared);
     let has_elements = |item: &DrawItem| !item.mesh.lines().is_empty() || !item.mesh.points().is_empty();
     if pass == Pass::Shaded && frame.items.iter().any(has_elements) {
         draw_lines_and_points(frame, target)?;
