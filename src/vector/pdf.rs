@@ -118,58 +118,15 @@ fn push_alpha(content: &mut Content, alpha: u8) -> bool {
 fn draw_shape(content: &mut Content, shape: &Shape, resources: &mut Resources) {
     match shape {
         Shape::Surfaces { regions, outline } => draw_surfaces(content, regions, outline),
-        Shape::Fill { paint, contours } => {
-            let pushed = push_alpha(content, paint.alpha);
-            set_fill(content, *paint);
-            for contour in contours {
-                add_path(content, contour, true);
-            }
-            content.fill_nonzero();
-            if pushed {
-                content.restore_state();
-            }
-        }
+        Shape::Fill { paint, contours } => draw_fill(content, *paint, contours),
         Shape::Stroke { paint, width, dash, cap, polylines } => {
-            let pushed = push_alpha(content, paint.alpha);
-            set_stroke(content, *paint);
-            content.set_line_width(*width as f32);
-            content.set_line_join(LineJoinStyle::RoundJoin);
-            content.set_line_cap(match cap {
-                Cap::Round => LineCapStyle::RoundCap,
-                Cap::Butt => LineCapStyle::ButtCap,
-            });
-            match dash {
-                None => content.set_dash_pattern([], 0.0),
-                Some([on, off]) => content.set_dash_pattern([*on as f32, *off as f32], 0.0),
-            };
-            for line in polylines {
-                add_path(content, line, false);
-            }
-            content.stroke();
-            if pushed {
-                content.restore_state();
-            }
+            draw_stroke(content, *paint, *width, *dash, *cap, polylines);
         }
-        Shape::Layer { alpha, shapes } => {
-            let mut inner = Content::new();
-            for shape in shapes {
-                draw_shape(&mut inner, shape, resources);
-            }
-            let name = format!("L{}", resources.layers.len());
-            resources.layers.push(inner.finish().to_vec());
-            let pushed = push_alpha(content, *alpha);
-            content.x_object(Name(name.as_bytes()));
-            if pushed {
-                content.restore_state();
-            }
-        }
+        Shape::Layer { alpha, shapes } => draw_layer(content, *alpha, shapes, resources),
         Shape::Text { source, paint, halo, glyphs, rules, .. }
             if !glyphs.is_empty() && resources.fonts.shows_all(glyphs) =>
         {
-            content
-                .begin_marked_content_with_properties(Name(b"Span"))
-                .properties()
-                .actual_text(TextStr(source));
+            begin_span(content, source);
             let text = FontText { glyphs, rules, fonts: resources.fonts };
             if let Some((rim, width)) = halo {
                 draw_grouped(content, resources, rim.alpha, |c| text.draw(c, rim.rgb, Some(*width)));
@@ -178,33 +135,92 @@ fn draw_shape(content: &mut Content, shape: &Shape, resources: &mut Resources) {
             content.end_marked_content();
         }
         Shape::Text { source, paint, halo, outlines, .. } => {
-            content
-                .begin_marked_content_with_properties(Name(b"Span"))
-                .properties()
-                .actual_text(TextStr(source));
+            begin_span(content, source);
             if let Some((rim, width)) = halo {
-                let pushed = push_alpha(content, rim.alpha);
-                set_fill(content, *rim);
-                set_stroke(content, *rim);
-                content.set_line_width((2.0 * width) as f32);
-                content.set_line_join(LineJoinStyle::RoundJoin);
-                content.set_dash_pattern([], 0.0);
+                with_alpha(content, rim.alpha, |content| {
+                    set_fill(content, *rim);
+                    set_stroke(content, *rim);
+                    content.set_line_width((2.0 * width) as f32);
+                    content.set_line_join(LineJoinStyle::RoundJoin);
+                    content.set_dash_pattern([], 0.0);
+                    add_contours(content, outlines);
+                    content.fill_nonzero_and_stroke();
+                });
+            }
+            with_alpha(content, paint.alpha, |content| {
+                set_fill(content, *paint);
                 add_contours(content, outlines);
-                content.fill_nonzero_and_stroke();
-                if pushed {
-                    content.restore_state();
-                }
-            }
-            let pushed = push_alpha(content, paint.alpha);
-            set_fill(content, *paint);
-            add_contours(content, outlines);
-            content.fill_nonzero();
-            if pushed {
-                content.restore_state();
-            }
+                content.fill_nonzero();
+            });
             content.end_marked_content();
         }
     }
+}
+
+/// Runs `draw` with the fill and stroke opacity `alpha`, in its own graphics state when not opaque.
+fn with_alpha(content: &mut Content, alpha: u8, draw: impl FnOnce(&mut Content)) {
+    let pushed = push_alpha(content, alpha);
+    draw(content);
+    if pushed {
+        content.restore_state();
+    }
+}
+
+/// Opens the marked-content span whose `/ActualText` is a text's source, for copy and search.
+fn begin_span(content: &mut Content, source: &str) {
+    content.begin_marked_content_with_properties(Name(b"Span")).properties().actual_text(TextStr(source));
+}
+
+/// Closed polygons filled by the nonzero rule in `paint`.
+fn draw_fill(content: &mut Content, paint: Paint, contours: &[Vec<DVec2>]) {
+    with_alpha(content, paint.alpha, |content| {
+        set_fill(content, paint);
+        for contour in contours {
+            add_path(content, contour, true);
+        }
+        content.fill_nonzero();
+    });
+}
+
+/// Open polylines stroked `width` wide with round joins, `dash` and `cap`.
+fn draw_stroke(
+    content: &mut Content,
+    paint: Paint,
+    width: f64,
+    dash: Option<[f64; 2]>,
+    cap: Cap,
+    polylines: &[Vec<DVec2>],
+) {
+    with_alpha(content, paint.alpha, |content| {
+        set_stroke(content, paint);
+        content.set_line_width(width as f32);
+        content.set_line_join(LineJoinStyle::RoundJoin);
+        content.set_line_cap(match cap {
+            Cap::Round => LineCapStyle::RoundCap,
+            Cap::Butt => LineCapStyle::ButtCap,
+        });
+        match dash {
+            None => content.set_dash_pattern([], 0.0),
+            Some([on, off]) => content.set_dash_pattern([on as f32, off as f32], 0.0),
+        };
+        for line in polylines {
+            add_path(content, line, false);
+        }
+        content.stroke();
+    });
+}
+
+/// `shapes` drawn into a form XObject, placed once at opacity `alpha`, so overlaps inside are not darkened twice.
+fn draw_layer(content: &mut Content, alpha: u8, shapes: &[Shape], resources: &mut Resources) {
+    let mut inner = Content::new();
+    for shape in shapes {
+        draw_shape(&mut inner, shape, resources);
+    }
+    let name = format!("L{}", resources.layers.len());
+    resources.layers.push(inner.finish().to_vec());
+    with_alpha(content, alpha, |content| {
+        content.x_object(Name(name.as_bytes()));
+    });
 }
 
 /// Draws what `draw` writes: directly when `alpha` is opaque, else opaque
