@@ -14,6 +14,7 @@ use gimbal::raster::{Background, Cull, DrawItem, Frame, Settings, Shading, Ssaa,
 use gimbal::scene::Scene;
 use gimbal::vector::{Drawing, Figure, Paint, Shape, VectorError, draw, draw_scene};
 use glam::{Mat4, Vec3};
+use rayon::prelude::*;
 use tiny_skia::Pixmap;
 
 /// The figure with every shape black and opaque on a white page: what the
@@ -186,32 +187,28 @@ impl Case {
     }
 
     /// Asserts the SVG (and, where poppler is installed, the PDF) agree with
-    /// the z-buffer. `pdf_silhouette`: also assert the PDF's silhouette IoU
-    /// (see [`PDF_SAMPLES`] for why the small golden scenes only report it).
+    /// the z-buffer. `pdf_silhouette`: also assert the PDF's silhouette IoU,
+    /// measured at [`PDF_SAMPLES`]; otherwise (the small golden scenes, see
+    /// there) the PDF's colors are asserted at 1× and its IoU printed.
     fn check(&self, with_pdf: bool, pdf_silhouette: bool) {
         let svg = self.svg_agreement();
         eprintln!("{}: SVG IoU {:.4}, mean delta {:.3}", self.name, svg.iou, svg.mean_delta);
         assert!(svg.passes(), "{}: the SVG differs from the z-buffer: {svg:?}", self.name);
         if with_pdf {
             let dir = tempfile::tempdir().unwrap();
-            let pdf = self.pdf_agreement(dir.path(), PDF_SAMPLES);
-            assert!(
-                pdf.mean_delta <= 2.0,
-                "{}: the PDF's colors differ from the z-buffer: {pdf:?}",
-                self.name
-            );
-            assert!(
-                !pdf_silhouette || pdf.passes(),
-                "{}: the PDF differs from the z-buffer: {pdf:?}",
-                self.name
-            );
             let coarse = self.pdf_agreement(dir.path(), 1);
             assert!(
                 coarse.mean_delta <= 2.0,
                 "{}: pdftoppm's own pixels differ in color: {coarse:?}",
                 self.name
             );
-            eprintln!("{}: PDF at 1× IoU {:.4}, at {PDF_SAMPLES}× {:.4}", self.name, coarse.iou, pdf.iou);
+            if pdf_silhouette {
+                let pdf = self.pdf_agreement(dir.path(), PDF_SAMPLES);
+                assert!(pdf.passes(), "{}: the PDF differs from the z-buffer: {pdf:?}", self.name);
+                eprintln!("{}: PDF at 1× IoU {:.4}, at {PDF_SAMPLES}× {:.4}", self.name, coarse.iou, pdf.iou);
+            } else {
+                eprintln!("{}: PDF at 1× IoU {:.4}", self.name, coarse.iou);
+            }
         }
     }
 }
@@ -226,8 +223,9 @@ impl Case {
 /// figure and painter scenes, asserted), but Splash's scanline coverage of
 /// nearly horizontal edges leaves the smallest golden scenes at 0.990–0.998
 /// (9 of 75 under 0.995: `hierarchy` 0.990, `op_ortho` 0.990, `ortho`,
-/// `general_o_corner`, `scale_uniform` 0.992–0.993, ...), so for those the
-/// PDF's IoU is printed and its colors asserted. Poppler is the limit, not
+/// `general_o_corner`, `scale_uniform` 0.992–0.993, ...; measured with
+/// `check(pdf, true)`), so for those the PDF's colors are asserted at 1× and
+/// its 1× IoU printed, without the 8× renders that assert nothing more. Poppler is the limit, not
 /// the figure: it is the same [`Figure`] whose SVG passes at 0.999 and more,
 /// and drawing the surfaces inside one clipping path (which took the SVG's
 /// conflation out) left the 8× numbers where they were (±0.0005; at 1× they
@@ -271,14 +269,21 @@ fn golden_scenes_match_the_zbuffer_in_svg_and_pdf() {
         .collect();
     names.sort();
     assert!(names.len() > 50, "the golden scenes are there: {names:?}");
-    let mut refused = Vec::new();
-    for name in names {
-        let scene = Scene::load(dir.join(format!("{name}.toml"))).unwrap();
-        match draw_scene(&scene, 0, &Options::default()) {
-            Err(gimbal::vector::VectorError::Unsupported { .. }) => refused.push(name),
-            _ => Case::scene(&name, &scene).check(pdf, false),
-        }
-    }
+    // The scenes are independent: checked in parallel, the longest test of the
+    // suite no longer runs alone on one core at its end.
+    let refused: Vec<String> = names
+        .into_par_iter()
+        .filter(|name| {
+            let scene = Scene::load(dir.join(format!("{name}.toml"))).unwrap();
+            match draw_scene(&scene, 0, &Options::default()) {
+                Err(gimbal::vector::VectorError::Unsupported { .. }) => true,
+                _ => {
+                    Case::scene(name, &scene).check(pdf, false);
+                    false
+                }
+            }
+        })
+        .collect();
     // Text and every figure primitive are drawn; any refusal is a regression.
     assert!(refused.is_empty(), "refused: {refused:?}");
 }
@@ -707,7 +712,7 @@ fn vector_presets() -> Vec<(String, Scene)> {
 /// Every preset's labels, dots, arcs, planes, ghosts and dashes, rasterized by
 /// resvg and pdftoppm, against gimbal's own 16-sample z-buffer PNG: the SVG at
 /// half the slide size (640 × 360; silhouette and colors asserted), the PDF at
-/// a quarter (its colors asserted, its silhouette printed: see [`PDF_SAMPLES`]),
+/// a quarter (its colors asserted at 1×, its silhouette printed: see [`PDF_SAMPLES`]),
 /// to keep the suite quick. The text shrinks with the image. The thin rings of
 /// `gimbal_lock` and wings of `yaw_pitch_roll` pass through the silhouette's
 /// clip (`thin_silhouettes_are_antialiased_once_as_one_path`), the translucent
@@ -730,7 +735,7 @@ fn figure_presets_match_the_zbuffer_in_svg_and_pdf() {
             quarter.set_settings(Settings { width: 320, height: 180, ..*quarter.settings() });
             let case = Case::scene(&name, &quarter);
             let dir = tempfile::tempdir().unwrap();
-            let agreement = case.pdf_agreement(dir.path(), PDF_SAMPLES);
+            let agreement = case.pdf_agreement(dir.path(), 1);
             eprintln!(
                 "{name}: PDF at 320 × 180 IoU {:.4}, mean delta {:.3}",
                 agreement.iou, agreement.mean_delta
