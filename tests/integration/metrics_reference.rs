@@ -369,14 +369,21 @@ fn counts_and_flip_means_equal_the_reference_implementations() {
     let manifest_path = dir.path().join("manifest.json");
     std::fs::write(&manifest_path, serde_json::to_vec(&manifest).unwrap()).unwrap();
 
-    let pixelmatch = run_json(
-        Command::new("node")
-            .arg(script_dir.join("pixelmatch.mjs"))
-            .arg(&references.node_modules)
-            .arg(&manifest_path),
-    );
-    let reference_flip =
-        run_json(Command::new(&references.python).arg(script_dir.join("flip_mean.py")).arg(&manifest_path));
+    // The two references run at the same time: each is one process over every pair.
+    let (pixelmatch, reference_flip) = std::thread::scope(|scope| {
+        let pixelmatch = scope.spawn(|| {
+            run_json(
+                Command::new("node")
+                    .arg(script_dir.join("pixelmatch.mjs"))
+                    .arg(&references.node_modules)
+                    .arg(&manifest_path),
+            )
+        });
+        let flip = run_json(
+            Command::new(&references.python).arg(script_dir.join("flip_mean.py")).arg(&manifest_path),
+        );
+        (pixelmatch.join().expect("the pixelmatch run"), flip)
+    });
     eprintln!(
         "references: pixelmatch {} and {}, flip-evaluator {}",
         pixelmatch["versions"]["pm7"], pixelmatch["versions"]["pm8"], reference_flip["version"]
