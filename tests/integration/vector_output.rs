@@ -225,12 +225,16 @@ impl Case {
 /// (9 of 75 under 0.995: `hierarchy` 0.990, `op_ortho` 0.990, `ortho`,
 /// `general_o_corner`, `scale_uniform` 0.992–0.993, ...; measured with
 /// `check(pdf, true)`), so for those the PDF's colors are asserted at 1× and
-/// its 1× IoU printed, without the 8× renders that assert nothing more. Poppler is the limit, not
-/// the figure: it is the same [`Figure`] whose SVG passes at 0.999 and more,
-/// and drawing the surfaces inside one clipping path (which took the SVG's
-/// conflation out) left the 8× numbers where they were (±0.0005; at 1× they
-/// fell by about 0.005: Splash applies a clipping path's coverage otherwise
-/// than a fill's, which [`pdf_coverage`]'s correction does not model).
+/// its 1× IoU printed, without the 8× renders that assert nothing more.
+/// Poppler is not the cause: mupdf 1.21 (`mutool draw -A 8`, at 1× and 4×)
+/// measures the same IoUs on these scenes (`hierarchy` 0.993, `op_ortho`
+/// 0.990, `general_o_corner` and `scale_uniform` 0.993, `ortho` 0.992), with
+/// silhouette areas within 0.5 % and centroids within 0.07 px of the
+/// z-buffer's, while the SVG of the same [`Figure`] passes at 0.999. So the
+/// difference is in how the PDF (or its black-on-white coverage twin) covers
+/// edge pixels, the same in two rasterizers; not found yet. Drawing the
+/// surfaces inside one clipping path (which took the SVG's conflation out)
+/// left the 8× numbers where they were (±0.0005).
 const PDF_SAMPLES: u32 = 8;
 
 fn load(path: impl AsRef<Path>) -> Scene {
