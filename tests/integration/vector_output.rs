@@ -226,15 +226,16 @@ impl Case {
 /// `general_o_corner`, `scale_uniform` 0.992–0.993, ...; measured with
 /// `check(pdf, true)`), so for those the PDF's colors are asserted at 1× and
 /// its 1× IoU printed, without the 8× renders that assert nothing more.
-/// Poppler is not the cause: mupdf 1.21 (`mutool draw -A 8`, at 1× and 4×)
-/// measures the same IoUs on these scenes (`hierarchy` 0.993, `op_ortho`
-/// 0.990, `general_o_corner` and `scale_uniform` 0.993, `ortho` 0.992), with
-/// silhouette areas within 0.5 % and centroids within 0.07 px of the
-/// z-buffer's, while the SVG of the same [`Figure`] passes at 0.999. So the
-/// difference is in how the PDF (or its black-on-white coverage twin) covers
-/// edge pixels, the same in two rasterizers; not found yet. Drawing the
-/// surfaces inside one clipping path (which took the SVG's conflation out)
-/// left the 8× numbers where they were (±0.0005).
+/// Why, measured on the nine: the reference's own 4 × 4 sample grid, which
+/// resvg (tiny-skia's 4 × 4 supersampling) shares and an exact PDF rasterizer
+/// does not. Against a 256-sample reference (the silhouette at 4× the size
+/// with 16 samples, averaged down), mupdf 1.21 (`mutool draw -A 8` at 4×)
+/// gives the PDF 0.998–0.9996 (`hierarchy` 0.9989, `op_ortho` 0.9982), while
+/// the SVG through resvg and the 16-sample z-buffer itself give 0.991–0.998;
+/// pdftoppm at 8× gives 0.9927 (`hierarchy`) to 0.9986, its coverage bias
+/// only partly undone by [`pdf_coverage`]. Drawing the surfaces inside one
+/// clipping path (which took the SVG's conflation out) left the 8× numbers
+/// where they were (±0.0005).
 const PDF_SAMPLES: u32 = 8;
 
 fn load(path: impl AsRef<Path>) -> Scene {
