@@ -16,7 +16,7 @@ fn stderr(output: &Output) -> String {
 }
 
 fn decode(path: &Path) -> image::RgbaImage {
-    image::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display())).to_rgba8()
+    gimbal::golden::load_png(path).unwrap_or_else(|e| panic!("{e}"))
 }
 
 fn out(dir: &tempfile::TempDir, name: &str) -> PathBuf {
@@ -135,7 +135,7 @@ fn wireframe_painter_and_depth_outputs_are_written() {
     // A line drawing: most of the image stays transparent, but lines exist.
     let opaque = line_drawing.pixels().filter(|p| p[3] > 0).count();
     assert!(opaque > 50 && opaque < 64 * 64 / 2, "{opaque} stroked pixels");
-    let depth_image = image::open(&depth).unwrap();
+    let depth_image = image::load_from_memory(&std::fs::read(&depth).unwrap()).unwrap();
     assert_eq!(depth_image.color(), image::ColorType::L16);
 
     let paint =

@@ -407,7 +407,7 @@ fn render_flags_scale_theme_and_transparent_apply_to_a_scene() {
         let args = [&["render", scene.to_str().unwrap(), "-o", path.to_str().unwrap()], extra].concat();
         let output = gimbal(&args);
         assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-        image::open(&path).unwrap().to_rgba8()
+        gimbal::golden::load_png(&path).unwrap()
     };
     let dark = run("dark.png", &["--theme", "dark", "--scale", "2"]);
     assert_eq!(dark.dimensions(), (400, 400));
@@ -519,7 +519,7 @@ fn render_mesh_with_axes_and_grid_frames_both() {
         .concat();
         let output = gimbal(&args);
         assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-        let image = image::open(&out).unwrap().to_rgba8();
+        let image = gimbal::golden::load_png(&out).unwrap();
         let (w, h) = image.dimensions();
         let border =
             (0..w).flat_map(|x| [(x, 0), (x, h - 1)]).chain((0..h).flat_map(|y| [(0, y), (w - 1, y)]));

@@ -198,18 +198,28 @@ fn a_pixmap_compares_like_its_png() {
     assert_eq!(load_png(&path).unwrap(), straight_rgba_from_pixmap(&pixmap));
 }
 
+/// A PNG of `pixels` in `color` (16-bit channels in native byte order), through
+/// the PNG encoder alone: `ImageBuffer::save` would compile every format's encoder into this test binary.
+fn png_bytes(pixels: &[u8], width: u32, height: u32, color: image::ExtendedColorType) -> Vec<u8> {
+    use image::ImageEncoder;
+    let mut bytes = Vec::new();
+    image::codecs::png::PngEncoder::new(&mut bytes).write_image(pixels, width, height, color).unwrap();
+    bytes
+}
+
 #[test]
 fn other_png_formats_are_compared_as_rgba8() {
     let dir = tempfile::tempdir().unwrap();
     // 8-bit grey without alpha becomes opaque grey.
     let grey = image::GrayImage::from_pixel(3, 2, image::Luma([77]));
     let grey_path = dir.path().join("grey.png");
-    grey.save(&grey_path).unwrap();
+    std::fs::write(&grey_path, png_bytes(grey.as_raw(), 3, 2, image::ExtendedColorType::L8)).unwrap();
     assert_eq!(load_png(&grey_path).unwrap(), RgbaImage::from_pixel(3, 2, Rgba([77, 77, 77, 255])));
     // 16-bit channels: 257 · v is exactly v in 8 bits.
     let deep = image::ImageBuffer::<Rgba<u16>, _>::from_pixel(3, 2, Rgba([257 * 10, 257 * 200, 0, 65535]));
     let deep_path = dir.path().join("deep.png");
-    image::DynamicImage::ImageRgba16(deep).save(&deep_path).unwrap();
+    let deep_bytes: Vec<u8> = deep.as_raw().iter().flat_map(|v| v.to_ne_bytes()).collect();
+    std::fs::write(&deep_path, png_bytes(&deep_bytes, 3, 2, image::ExtendedColorType::Rgba16)).unwrap();
     assert_eq!(load_png(&deep_path).unwrap(), RgbaImage::from_pixel(3, 2, Rgba([10, 200, 0, 255])));
 }
 

@@ -36,7 +36,7 @@ fn every_mesh_asset_loads_as_its_primitive() {
 fn checker_png_is_the_generated_checkerboard() {
     let loaded = Texture::load(&asset("textures/checker.png")).unwrap();
     assert_eq!(loaded, primitives::checker_texture());
-    let decoded = image::open(asset("textures/checker.png")).unwrap().to_rgba8();
+    let decoded = gimbal::golden::load_png(&asset("textures/checker.png")).unwrap();
     assert_eq!(decoded.as_raw(), &primitives::checker_rgba8());
 }
 

@@ -228,7 +228,7 @@ fn mtl_values_and_map_kd_load_relative_to_the_mtl() {
     // A 2×1 texture: sRGB (255, 0, 0) opaque and (0, 0, 255) at alpha 128.
     let image = image::RgbaImage::from_raw(2, 1, vec![255, 0, 0, 255, 0, 0, 255, 128]).unwrap();
     std::fs::create_dir_all(dir.path().join("lib/tex")).unwrap();
-    image.save(dir.path().join("lib/tex/two.png")).unwrap();
+    gimbal::golden::write_png(&dir.path().join("lib/tex/two.png"), &image).unwrap();
     write(
         dir.path(),
         "lib/paint.mtl",

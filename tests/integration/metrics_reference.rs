@@ -324,7 +324,7 @@ fn pairs() -> Vec<Pair> {
 // ---------------------------------------------------------------- running the references
 
 fn write_png(path: &Path, image: &RgbaImage) {
-    image.save(path).unwrap_or_else(|e| panic!("writing {}: {e}", path.display()));
+    gimbal::golden::write_png(path, image).unwrap_or_else(|e| panic!("{e}"));
 }
 
 /// gimbal's count under `metric`, as pixelmatch returns it.

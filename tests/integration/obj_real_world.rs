@@ -156,8 +156,8 @@ fn windows_texture_paths_are_found_beside_the_mtl() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::create_dir(dir.path().join("maps")).unwrap();
     let png = image::RgbaImage::from_raw(2, 1, vec![255, 0, 0, 255, 0, 0, 255, 255]).unwrap();
-    png.save(dir.path().join("SpiderTex.png")).unwrap();
-    png.save(dir.path().join("maps/Leg.png")).unwrap();
+    gimbal::golden::write_png(&dir.path().join("SpiderTex.png"), &png).unwrap();
+    gimbal::golden::write_png(&dir.path().join("maps/Leg.png"), &png).unwrap();
     let mtl = "newmtl a\nmap_Kd .\\SpiderTex.png\nnewmtl b\nmap_Kd maps\\Leg.png\nnewmtl c\nmap_Kd .\\spidertex.PNG\n";
     let (texels, warnings) = texels_of(dir.path(), mtl);
     assert_eq!(texels, [Some(RED_BLUE); 3]);

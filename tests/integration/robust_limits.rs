@@ -203,7 +203,7 @@ fn an_output_png_of_a_long_animation_renders_only_its_frame() {
         Duration::from_secs(30),
     );
     assert!(output.status.success(), "{}", stderr(&output));
-    let image = image::open(dir.path().join("x.png")).unwrap().to_rgba8();
+    let image = gimbal::golden::load_png(&dir.path().join("x.png")).unwrap();
     assert_eq!(image.dimensions(), (320, 240));
 }
 
@@ -213,7 +213,7 @@ fn a_sheet_past_the_size_limit_is_scaled_to_fit() {
     std::fs::write(dir.path().join("a.toml"), animated_scene(4, (9000, 100))).unwrap();
     let output = gimbal_in(dir.path(), &["render", "a.toml", "--sheet", "sheet.png", "--ssaa", "1"]);
     assert!(output.status.success(), "{}", stderr(&output));
-    let sheet = image::open(dir.path().join("sheet.png")).unwrap().to_rgba8();
+    let sheet = gimbal::golden::load_png(&dir.path().join("sheet.png")).unwrap();
     // 4 frames in 2 columns would be 2·9000 + 3·4 = 18012 wide, past 16384: each
     // cell shrinks to (16384 − 3·4) / 2 = 8186 wide and 100·8186/9000 = 90 high.
     let (cell_w, cell_h) = (8186, 90);

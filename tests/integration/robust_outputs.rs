@@ -168,7 +168,11 @@ fn a_scene_output_over_its_mesh_texture_or_library_is_refused() {
     )
     .unwrap();
     std::fs::write(path.join("tex.mtl"), "newmtl m\nKd 1 1 1\nmap_Kd tex.png\n").unwrap();
-    image::RgbaImage::from_pixel(2, 2, image::Rgba([200, 10, 10, 255])).save(path.join("tex.png")).unwrap();
+    gimbal::golden::write_png(
+        &path.join("tex.png"),
+        &image::RgbaImage::from_pixel(2, 2, image::Rgba([200, 10, 10, 255])),
+    )
+    .unwrap();
     let scene = std::fs::read_to_string(path.join("anim.toml")).unwrap().replace("cube.obj", "tex.obj");
     std::fs::write(path.join("tex.toml"), scene).unwrap();
     for (flag, target, what) in [
@@ -204,8 +208,8 @@ fn a_scene_output_over_its_mesh_texture_or_library_is_refused() {
 fn diff_out_over_an_image_under_comparison_is_refused() {
     let dir = tempfile::tempdir().unwrap();
     let (a, b) = (dir.path().join("a.png"), dir.path().join("b.png"));
-    image::RgbaImage::from_pixel(3, 3, image::Rgba([0, 0, 0, 255])).save(&a).unwrap();
-    image::RgbaImage::from_pixel(3, 3, image::Rgba([9, 0, 0, 255])).save(&b).unwrap();
+    gimbal::golden::write_png(&a, &image::RgbaImage::from_pixel(3, 3, image::Rgba([0, 0, 0, 255]))).unwrap();
+    gimbal::golden::write_png(&b, &image::RgbaImage::from_pixel(3, 3, image::Rgba([9, 0, 0, 255]))).unwrap();
     let before = std::fs::read(&b).unwrap();
     let output = gimbal_in(dir.path(), &["diff", "a.png", "b.png", "--out", "b.png"]);
     assert_eq!(output.status.code(), Some(2));
@@ -225,9 +229,8 @@ fn golden_check_refuses_a_report_folder_that_is_a_compared_folder() {
     let dir = tempfile::tempdir().unwrap();
     for sub in ["actual", "golden"] {
         std::fs::create_dir(dir.path().join(sub)).unwrap();
-        image::RgbaImage::from_pixel(2, 2, image::Rgba([1, 2, 3, 255]))
-            .save(dir.path().join(sub).join("x.png"))
-            .unwrap();
+        let image = image::RgbaImage::from_pixel(2, 2, image::Rgba([1, 2, 3, 255]));
+        gimbal::golden::write_png(&dir.path().join(sub).join("x.png"), &image).unwrap();
     }
     for report in ["actual", "golden", "."] {
         let output = gimbal_in(dir.path(), &["golden", "check", "actual", "golden", "--report", report]);

@@ -376,7 +376,7 @@ fn render_axes_draws_red_green_and_blue_arrows_over_a_mesh() {
                 .concat();
         let output = gimbal(&args);
         assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-        image::open(&out).unwrap().to_rgba8()
+        gimbal::golden::load_png(&out).unwrap()
     };
     let plain = render("plain.png", &["--color", "#808080"]);
     let with_axes = render("axes.png", &["--color", "#808080", "--axes"]);

@@ -41,7 +41,7 @@ fn render_all(scene: &Scene) -> Vec<Pixmap> {
 }
 
 fn read_png_rgba(path: &std::path::Path) -> Vec<u8> {
-    image::open(path).unwrap().to_rgba8().into_raw()
+    gimbal::golden::load_png(path).unwrap().into_raw()
 }
 
 #[test]
