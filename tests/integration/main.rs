@@ -30,6 +30,7 @@ mod ops;
 mod ops_planar;
 mod overlay;
 mod painter;
+mod pdf_coverage;
 mod pdf_font;
 mod raster_bounds;
 mod raster_clip;

@@ -5,7 +5,8 @@ use std::path::Path;
 use std::time::Instant;
 
 use crate::vector_support::{
-    Agreement, SPLASH_AA_SAMPLES, agreement, dump, have_pdftoppm, pdf_coverage, rasterize_pdf, rasterize_svg,
+    Agreement, Window, agreement, agreement_with_iou, coverage_image, coverage_iou, dump, have_pdftoppm,
+    pdf_coverage, rasterize_pdf, rasterize_svg, silhouette_diff, zbuffer_coverage,
 };
 use gimbal::light::Lighting;
 use gimbal::mesh::{Mesh, MeshData};
@@ -17,102 +18,18 @@ use glam::{Mat4, Vec3};
 use rayon::prelude::*;
 use tiny_skia::Pixmap;
 
-/// The figure with every shape black and opaque on a white page: what the
-/// PDF renderer covers, as an image whose darkness is coverage.
-fn coverage_figure(figure: &Figure) -> Figure {
-    let shapes = coverage_shapes(&figure.shapes);
-    Figure { background: Some(Paint { rgb: [255; 3], alpha: 255 }), shapes, ..figure.clone() }
-}
-
-/// [`coverage_figure`]'s shapes.
-fn coverage_shapes(shapes: &[Shape]) -> Vec<Shape> {
-    let black = Paint { rgb: [0; 3], alpha: 255 };
-    shapes
-        .iter()
-        .map(|shape| match shape.clone() {
-            Shape::Fill { contours, .. } => Shape::Fill { paint: black, contours },
-            Shape::Surfaces { regions, outline } => Shape::Surfaces {
-                regions: regions
-                    .into_iter()
-                    .map(|r| gimbal::vector::SurfaceRegion { paint: black, ..r })
-                    .collect(),
-                outline,
-            },
-            Shape::Stroke { width, dash, cap, polylines, .. } => {
-                Shape::Stroke { paint: black, width, dash, cap, polylines }
-            }
-            Shape::Layer { shapes, .. } => Shape::Layer { alpha: 255, shapes: coverage_shapes(&shapes) },
-            Shape::Text { source, outlines, glyphs, rules, .. } => {
-                Shape::Text { source, paint: black, halo: None, outlines, glyphs, rules }
-            }
-        })
-        .collect()
-}
-
-/// The figure moved by `by` pixels (every point of every shape).
-fn shifted(figure: &Figure, by: glam::DVec2) -> Figure {
-    Figure { shapes: shifted_shapes(&figure.shapes, by), ..figure.clone() }
-}
-
-fn shifted_shapes(shapes: &[Shape], by: glam::DVec2) -> Vec<Shape> {
-    use gimbal::vector::{Contour, Segment};
-    let lines = |lines: Vec<Vec<glam::DVec2>>| -> Vec<Vec<glam::DVec2>> {
-        lines.into_iter().map(|l| l.into_iter().map(|p| p + by).collect()).collect()
-    };
-    let segment = |s: Segment| match s {
-        Segment::Line(p) => Segment::Line(p + by),
-        Segment::Quad(c, p) => Segment::Quad(c + by, p + by),
-        Segment::Cubic(c1, c2, p) => Segment::Cubic(c1 + by, c2 + by, p + by),
-    };
-    shapes
-        .iter()
-        .map(|shape| match shape.clone() {
-            Shape::Fill { paint, contours } => Shape::Fill { paint, contours: lines(contours) },
-            Shape::Surfaces { regions, outline } => Shape::Surfaces {
-                regions: regions
-                    .into_iter()
-                    .map(|r| gimbal::vector::SurfaceRegion {
-                        contours: lines(r.contours),
-                        seams: lines(r.seams),
-                        ..r
-                    })
-                    .collect(),
-                outline: lines(outline),
-            },
-            Shape::Stroke { polylines, paint, width, dash, cap } => {
-                Shape::Stroke { paint, width, dash, cap, polylines: lines(polylines) }
-            }
-            Shape::Layer { alpha, shapes } => Shape::Layer { alpha, shapes: shifted_shapes(&shapes, by) },
-            Shape::Text { source, paint, halo, outlines, glyphs, rules } => Shape::Text {
-                source,
-                paint,
-                halo,
-                glyphs: glyphs
-                    .into_iter()
-                    .map(|g| gimbal::vector::FontGlyph { origin: g.origin + by, ..g })
-                    .collect(),
-                rules: lines(rules),
-                outlines: outlines
-                    .into_iter()
-                    .map(|c| Contour {
-                        start: c.start + by,
-                        segments: c.segments.into_iter().map(segment).collect(),
-                    })
-                    .collect(),
-            },
-        })
-        .collect()
-}
-
 /// A frame's z-buffer image and vector figure, each drawn whole over the
 /// background (for colors) and as surfaces only over nothing (for the
 /// silhouette: where the meshes are, not the overlay lines).
-struct Case {
+struct Case<'a> {
     name: String,
     reference: Pixmap,
     reference_silhouette: Pixmap,
     figure: Figure,
     figure_silhouette: Figure,
+    /// The surfaces-only frame at 16 samples over a transparent page, for
+    /// the PDF's fine silhouettes (see [`Case::pdf_agreement`]).
+    clear: Frame<'a>,
 }
 
 /// The frame with 16× supersampling, and its surfaces-only twin over a transparent page.
@@ -123,31 +40,47 @@ fn fine_and_clear<'a>(frame: &Frame<'a>) -> (Frame<'a>, Frame<'a>) {
     (fine, clear)
 }
 
-impl Case {
+/// The outline of a surfaces-only figure: where its one [`Shape::Surfaces`]
+/// clips its regions to, so where the figure paints (empty without surfaces).
+fn silhouette_outline(figure: &Figure) -> Vec<Vec<glam::DVec2>> {
+    assert!(figure.shapes.len() <= 1, "a surfaces-only figure is one Surfaces shape: {:?}", figure.shapes);
+    figure
+        .shapes
+        .iter()
+        .flat_map(|shape| match shape {
+            Shape::Surfaces { outline, .. } => outline.clone(),
+            other => panic!("a surfaces-only figure holds {other:?}"),
+        })
+        .collect()
+}
+
+impl<'a> Case<'a> {
     /// Frame 0 of a scene, overlays and wireframes included.
-    fn scene(name: &str, scene: &Scene) -> Self {
+    fn scene(name: &str, scene: &'a Scene) -> Self {
         let mut fine = scene.clone();
         fine.set_settings(Settings { ssaa: Ssaa::X16, ..*scene.settings() });
         let options = Options::default();
-        let (_, clear) = fine_and_clear(&fine.frame(0).unwrap());
+        let (_, clear) = fine_and_clear(&scene.frame(0).unwrap());
         Self {
             name: name.to_string(),
             reference: fine.render_with(0, &options).unwrap().color,
             reference_silhouette: render(&clear).unwrap().color,
             figure: draw_scene(&fine, 0, &options).unwrap(),
-            figure_silhouette: draw(&Drawing::surfaces(clear)).unwrap(),
+            figure_silhouette: draw(&Drawing::surfaces(clear.clone())).unwrap(),
+            clear,
         }
     }
 
     /// A frame built in code, surfaces only.
-    fn frame(name: &str, frame: Frame) -> Self {
+    fn frame(name: &str, frame: Frame<'a>) -> Self {
         let (fine, clear) = fine_and_clear(&frame);
         Self {
             name: name.to_string(),
             reference: render(&fine).unwrap().color,
             reference_silhouette: render(&clear).unwrap().color,
             figure: draw(&Drawing::surfaces(fine)).unwrap(),
-            figure_silhouette: draw(&Drawing::surfaces(clear)).unwrap(),
+            figure_silhouette: draw(&Drawing::surfaces(clear.clone())).unwrap(),
+            clear,
         }
     }
 
@@ -156,87 +89,75 @@ impl Case {
         let silhouette = rasterize_svg(&gimbal::vector::svg::to_svg(&self.figure_silhouette), 1.0);
         dump(
             &format!("{}_svg", self.name),
-            &[
-                &self.reference,
-                &image,
-                &crate::vector_support::silhouette_diff(&self.reference_silhouette, &silhouette),
-            ],
+            &[&self.reference, &image, &silhouette_diff(&self.reference_silhouette, &silhouette)],
         );
         agreement(&self.reference, &image, &self.reference_silhouette, &silhouette)
     }
 
-    /// See [`PDF_SAMPLES`].
-    fn pdf_agreement(&self, dir: &Path, samples: u32) -> Agreement {
+    /// The PDF against the z-buffer. Its colors
+    /// are pdftoppm's own pixels at the PNG's size; its silhouette IoU is taken
+    /// from finer renders of both sides, because at the PNG's size each side's
+    /// 4 × 4 sample grid is off true coverage by more than the bar allows: a
+    /// quarter pixel of sample spacing moves an edge pixel by up to 1/8, and on a
+    /// 192-pixel golden scene that is 0.991 IoU between the 16-sample z-buffer and
+    /// the exact coverage (`op_ortho`; 9 of 73 under 0.995), 0.84 on the 2-pixel
+    /// origin marker that is all the silhouette of `rotation_2d` at 320 × 180.
+    /// Both sides are rendered over the silhouette's window (its bounding box
+    /// plus a pixel) at k times the resolution, k = 512 / the window's longer
+    /// side, 2 to 64 ([`Window::fine_factor`]), and averaged down to the PNG's
+    /// pixels: the reference is gimbal's own 16-sample z-buffer of the
+    /// surfaces-only frame, cut to the window by its projection
+    /// ([`zbuffer_coverage`]); the PDF is its outline, what the silhouette
+    /// clips to, filled once and its complement filled once, each rendered by
+    /// pdftoppm, whose touched-sub-cell bias cancels in (region + 1 −
+    /// complement) / 2 ([`pdf_coverage`], proven on shapes of known area in
+    /// `pdf_coverage::`). Filling the outline once rather than drawing the
+    /// figure's bands and regions inside it measures the geometry, not Splash's
+    /// clipping of each fill apart (two opaque fills under one clip darken an
+    /// edge pixel twice: +0.5 % coverage at k = 1). Measured (min / median IoU):
+    /// golden scenes 0.9968 / 0.9995 (`op_ortho` lowest, k 2–10), presets at
+    /// their own 1280 × 720 0.9966 / 0.9983 (`general_form`, k 2–64), figure and
+    /// painter scenes 0.99xx. The presets are measured at their own size, not a
+    /// quarter of it: the writers round coordinates to 1/100 px, which on the
+    /// 2-pixel marks at 320 × 180 alone costs 0.01 IoU (`rotation_2d` 0.9895
+    /// at k = 64, where both sides agree with exact coverage to 10⁻⁴), 0.003 at 1280 × 720.
+    fn pdf_agreement(&self, dir: &Path) -> Agreement {
         let (w, h) = (self.figure.width, self.figure.height);
-        let image = rasterize_pdf(&gimbal::vector::pdf::to_pdf(&self.figure), w, h, samples, false, dir);
-        let coverage = coverage_figure(&self.figure_silhouette);
-        let sample = 1.0 / f64::from(SPLASH_AA_SAMPLES * samples);
-        let shifted = shifted(&coverage, glam::DVec2::splat(-sample));
-        let (coverage, shifted) =
-            (gimbal::vector::pdf::to_pdf(&coverage), gimbal::vector::pdf::to_pdf(&shifted));
-        let coverage = pdf_coverage(&coverage, &shifted, w, h, samples, dir);
-        dump(
-            &format!("{}_pdf{samples}", self.name),
-            &[
-                &self.reference,
-                &image,
-                &crate::vector_support::silhouette_diff(&self.reference_silhouette, &coverage),
-            ],
+        let outline = silhouette_outline(&self.figure_silhouette);
+        let (image, iou) = rayon::join(
+            || rasterize_pdf(&gimbal::vector::pdf::to_pdf(&self.figure), w, h, 1, false, dir),
+            || {
+                let Some(window) = Window::around(&outline, &self.reference_silhouette) else { return 1.0 };
+                let factor = window.fine_factor();
+                let (reference, pdf) = rayon::join(
+                    || zbuffer_coverage(&self.clear, window, factor),
+                    || pdf_coverage(&outline, w, h, window, factor, dir),
+                );
+                let as_image = |coverage: &[f64]| coverage_image(coverage, window, &self.reference);
+                dump(
+                    &format!("{}_pdf", self.name),
+                    &[&self.reference, &silhouette_diff(&as_image(&reference), &as_image(&pdf))],
+                );
+                coverage_iou(&reference, &pdf)
+            },
         );
-        agreement(&self.reference, &image, &self.reference_silhouette, &coverage)
+        dump(&format!("{}_pdf_colors", self.name), &[&self.reference, &image]);
+        agreement_with_iou(&self.reference, &image, iou)
     }
 
-    /// Asserts the SVG (and, where poppler is installed, the PDF) agree with
-    /// the z-buffer. `pdf_silhouette`: also assert the PDF's silhouette IoU,
-    /// measured at [`PDF_SAMPLES`]; otherwise (the small golden scenes, see
-    /// there) the PDF's colors are asserted at 1× and its IoU printed.
-    fn check(&self, with_pdf: bool, pdf_silhouette: bool) {
+    /// Asserts the SVG and, where poppler is installed, the PDF agree with the z-buffer.
+    fn check(&self, with_pdf: bool) {
         let svg = self.svg_agreement();
         eprintln!("{}: SVG IoU {:.4}, mean delta {:.3}", self.name, svg.iou, svg.mean_delta);
         assert!(svg.passes(), "{}: the SVG differs from the z-buffer: {svg:?}", self.name);
         if with_pdf {
             let dir = tempfile::tempdir().unwrap();
-            let coarse = self.pdf_agreement(dir.path(), 1);
-            assert!(
-                coarse.mean_delta <= 2.0,
-                "{}: pdftoppm's own pixels differ in color: {coarse:?}",
-                self.name
-            );
-            if pdf_silhouette {
-                let pdf = self.pdf_agreement(dir.path(), PDF_SAMPLES);
-                assert!(pdf.passes(), "{}: the PDF differs from the z-buffer: {pdf:?}", self.name);
-                eprintln!("{}: PDF at 1× IoU {:.4}, at {PDF_SAMPLES}× {:.4}", self.name, coarse.iou, pdf.iou);
-            } else {
-                eprintln!("{}: PDF at 1× IoU {:.4}", self.name, coarse.iou);
-            }
+            let pdf = self.pdf_agreement(dir.path());
+            eprintln!("{}: PDF IoU {:.4}, mean delta {:.3}", self.name, pdf.iou, pdf.mean_delta);
+            assert!(pdf.passes(), "{}: the PDF differs from the z-buffer: {pdf:?}", self.name);
         }
     }
 }
-
-/// pdftoppm renders the PDF at this many times the PNG's size per side, averaged
-/// down. Poppler's Splash rasterizer anti-aliases with 4×4 samples per pixel,
-/// a coverage gamma of 1.5 and rounding that covers right and bottom edges
-/// generously (a rectangle's edge at x = 30.75 fills pixel 30 whole), so at
-/// 1× a small figure's silhouette wanders by a quarter pixel along every
-/// edge: 0.98–0.99 IoU on the 192-pixel golden scenes (colors agree at 1×,
-/// asserted). Averaging 8× renders takes most of that out (0.996–0.999 on the
-/// figure and painter scenes, asserted), but Splash's scanline coverage of
-/// nearly horizontal edges leaves the smallest golden scenes at 0.990–0.998
-/// (9 of 75 under 0.995: `hierarchy` 0.990, `op_ortho` 0.990, `ortho`,
-/// `general_o_corner`, `scale_uniform` 0.992–0.993, ...; measured with
-/// `check(pdf, true)`), so for those the PDF's colors are asserted at 1× and
-/// its 1× IoU printed, without the 8× renders that assert nothing more.
-/// Why, measured on the nine: the reference's own 4 × 4 sample grid, which
-/// resvg (tiny-skia's 4 × 4 supersampling) shares and an exact PDF rasterizer
-/// does not. Against a 256-sample reference (the silhouette at 4× the size
-/// with 16 samples, averaged down), mupdf 1.21 (`mutool draw -A 8` at 4×)
-/// gives the PDF 0.998–0.9996 (`hierarchy` 0.9989, `op_ortho` 0.9982), while
-/// the SVG through resvg and the 16-sample z-buffer itself give 0.991–0.998;
-/// pdftoppm at 8× gives 0.9927 (`hierarchy`) to 0.9986, its coverage bias
-/// only partly undone by [`pdf_coverage`]. Drawing the surfaces inside one
-/// clipping path (which took the SVG's conflation out) left the 8× numbers
-/// where they were (±0.0005).
-const PDF_SAMPLES: u32 = 8;
 
 fn load(path: impl AsRef<Path>) -> Scene {
     Scene::load(Path::new(env!("CARGO_MANIFEST_DIR")).join(path)).unwrap()
@@ -250,11 +171,10 @@ const UNLABELLED_FIGURES: [&str; 3] = ["change_of_basis", "gimbal_lock_axes", "s
 #[test]
 fn figure_scenes_match_the_zbuffer_in_svg_and_pdf() {
     let pdf = have_pdftoppm();
-    for name in UNLABELLED_FIGURES {
+    UNLABELLED_FIGURES.into_par_iter().for_each(|name| {
         let scene = load(format!("tests/data/vector/{name}.toml"));
-        let case = Case::scene(name, &scene);
-        case.check(pdf, true);
-    }
+        Case::scene(name, &scene).check(pdf);
+    });
 }
 
 /// Golden scenes whose look a vector figure cannot reproduce: per-pixel
@@ -283,7 +203,7 @@ fn golden_scenes_match_the_zbuffer_in_svg_and_pdf() {
             match draw_scene(&scene, 0, &Options::default()) {
                 Err(gimbal::vector::VectorError::Unsupported { .. }) => true,
                 _ => {
-                    Case::scene(name, &scene).check(pdf, false);
+                    Case::scene(name, &scene).check(pdf);
                     false
                 }
             }
@@ -403,7 +323,8 @@ outline = "none"
 /// PNG's own blend over whatever is under them, so any viewer shows the PNG's colors.
 #[test]
 fn translucent_layers_are_opaque_pieces_of_the_pngs_linear_blend() {
-    let case = Case::scene("planes", &Scene::parse("planes.toml", PLANES).unwrap());
+    let scene = Scene::parse("planes.toml", PLANES).unwrap();
+    let case = Case::scene("planes", &scene);
     let svg = gimbal::vector::svg::to_svg(&case.figure);
     assert!(!svg.contains("opacity"), "every piece is opaque over the white page: {svg}");
     let image = rasterize_svg(&svg, 1.0);
@@ -487,14 +408,14 @@ fn the_painters_failures_are_right_in_vector() {
     let pdf = have_pdftoppm();
     let bars = Scene::parse("bars.toml", BARS).unwrap();
     let bars_case = Case::scene("bars", &bars);
-    bars_case.check(pdf, true);
+    bars_case.check(pdf);
     // The comparison can fail: the painter's sorted bars do not pass it.
     let painter = painter_agreement(&bars_case, &bars.frame(0).unwrap());
     assert!(!painter.passes(), "the painter's algorithm should get the bars wrong: {painter:?}");
 
     let meshes = cycle();
     let cycle_case = Case::frame("cycle", cycle_frame(&meshes));
-    cycle_case.check(pdf, true);
+    cycle_case.check(pdf);
     // At each corner of the big triangle the strip that starts there is on top:
     // red over blue at the top (160, 60), green over red at the lower left
     // (90.7, 180), blue over green at the lower right (229.3, 180).
@@ -513,7 +434,7 @@ fn the_painters_failures_are_right_in_vector() {
     let wrong = corners.iter().filter(|(pixel, channel)| strongest(&painted, *pixel) != *channel).count();
     assert!(wrong >= 1, "no order of whole triangles is right, so the painter gets a corner wrong");
 
-    Case::scene("torus", &Scene::parse("torus.toml", TORUS).unwrap()).check(pdf, true);
+    Case::scene("torus", &Scene::parse("torus.toml", TORUS).unwrap()).check(pdf);
 }
 
 #[test]
@@ -715,10 +636,12 @@ fn vector_presets() -> Vec<(String, Scene)> {
 }
 
 /// Every preset's labels, dots, arcs, planes, ghosts and dashes, rasterized by
-/// resvg and pdftoppm, against gimbal's own 16-sample z-buffer PNG: the SVG at
-/// half the slide size (640 × 360; silhouette and colors asserted), the PDF at
-/// a quarter (its colors asserted at 1×, its silhouette printed: see [`PDF_SAMPLES`]),
-/// to keep the suite quick. The text shrinks with the image. The thin rings of
+/// resvg and pdftoppm, against gimbal's own 16-sample z-buffer PNG, silhouette
+/// and colors asserted: the SVG at half the slide size (640 × 360, to keep the
+/// suite quick; the text shrinks with the image), the PDF at the slide size
+/// itself (1280 × 720), where the writers' 1/100-pixel coordinates move the
+/// 2-pixel marks of the 2D figures by little enough (see [`Case::pdf_agreement`]).
+/// The thin rings of
 /// `gimbal_lock` and wings of `yaw_pitch_roll` pass through the silhouette's
 /// clip (`thin_silhouettes_are_antialiased_once_as_one_path`), the translucent
 /// planes of `reflection` through the layers' linear-light pieces
@@ -726,30 +649,33 @@ fn vector_presets() -> Vec<(String, Scene)> {
 #[test]
 fn figure_presets_match_the_zbuffer_in_svg_and_pdf() {
     let pdf = have_pdftoppm();
-    let mut short = Vec::new();
-    for (name, scene) in vector_presets() {
-        let mut half = scene.clone();
-        half.set_settings(Settings { width: 640, height: 360, ..*scene.settings() });
-        let svg = Case::scene(&name, &half).svg_agreement();
-        eprintln!("{name}: SVG at 640 × 360 IoU {:.4}, mean delta {:.3}", svg.iou, svg.mean_delta);
-        if !svg.passes() {
-            short.push(name.clone());
-        }
-        if pdf {
-            let mut quarter = scene;
-            quarter.set_settings(Settings { width: 320, height: 180, ..*quarter.settings() });
-            let case = Case::scene(&name, &quarter);
-            let dir = tempfile::tempdir().unwrap();
-            let agreement = case.pdf_agreement(dir.path(), 1);
-            eprintln!(
-                "{name}: PDF at 320 × 180 IoU {:.4}, mean delta {:.3}",
-                agreement.iou, agreement.mean_delta
-            );
-            if agreement.mean_delta > 2.0 {
-                short.push(format!("{name} (PDF colors)"));
+    // The presets are independent: checked in parallel.
+    let short: Vec<String> = vector_presets()
+        .into_par_iter()
+        .flat_map_iter(|(name, scene)| {
+            let mut short = Vec::new();
+            let mut half = scene.clone();
+            half.set_settings(Settings { width: 640, height: 360, ..*scene.settings() });
+            let svg = Case::scene(&name, &half).svg_agreement();
+            eprintln!("{name}: SVG at 640 × 360 IoU {:.4}, mean delta {:.3}", svg.iou, svg.mean_delta);
+            if !svg.passes() {
+                short.push(format!("{name} (SVG {svg:?})"));
             }
-        }
-    }
+            if pdf {
+                let dir = tempfile::tempdir().unwrap();
+                let agreement = Case::scene(&name, &scene).pdf_agreement(dir.path());
+                let (w, h) = (scene.settings().width, scene.settings().height);
+                eprintln!(
+                    "{name}: PDF at {w} × {h} IoU {:.4}, mean delta {:.3}",
+                    agreement.iou, agreement.mean_delta
+                );
+                if !agreement.passes() {
+                    short.push(format!("{name} (PDF {agreement:?})"));
+                }
+            }
+            short
+        })
+        .collect();
     assert!(short.is_empty(), "presets that miss the bar: {short:?}");
 }
 
@@ -781,50 +707,6 @@ fn every_preset_is_quick_valid_and_deterministic() {
             rasterize_pdf(&pdf_bytes, 64, 36, 1, false, dir.path());
         }
     }
-}
-
-/// Why the PDF silhouettes need [`pdf_coverage`]'s correction: poppler's Splash
-/// covers one of its 4 × 4 anti-aliasing samples too many past a right or a
-/// bottom edge. An L whose edges sit on pixel boundaries comes out with the
-/// column past its right edge and the row below its bottom a quarter covered,
-/// its left and top edges exact.
-#[test]
-fn pdftoppm_covers_one_sample_past_right_and_bottom_edges() {
-    if !have_pdftoppm() {
-        return;
-    }
-    use glam::DVec2;
-    let corners = [(10.0, 10.0), (20.0, 10.0), (20.0, 15.0), (15.0, 15.0), (15.0, 20.0), (10.0, 20.0)];
-    let l_shape: Vec<DVec2> = corners.iter().map(|&(x, y)| DVec2::new(x, y)).collect();
-    let black = Paint { rgb: [0; 3], alpha: 255 };
-    let figure = Figure {
-        width: 30,
-        height: 30,
-        background: Some(Paint { rgb: [255; 3], alpha: 255 }),
-        shapes: vec![Shape::Fill { paint: black, contours: vec![l_shape] }],
-    };
-    let dir = tempfile::tempdir().unwrap();
-    let pdf = gimbal::vector::pdf::to_pdf(&figure);
-    // pdftoppm's own pixels, coverage gamma undone (255: covered).
-    let image = rasterize_pdf(&pdf, 30, 30, 1, true, dir.path());
-    let coverage = |x: u32, y: u32| 255 - image.pixel(x, y).unwrap().red();
-    assert_eq!([coverage(9, 12), coverage(10, 12), coverage(19, 12)], [0, 255, 255], "left edge exact");
-    assert_eq!([coverage(12, 9), coverage(12, 10), coverage(12, 19)], [0, 255, 255], "top edge exact");
-    assert_eq!(coverage(20, 12), 64, "a quarter of the column past the right edge");
-    assert_eq!(coverage(12, 20), 64, "a quarter of the row below the bottom edge");
-    let shifted = shifted(&figure, DVec2::splat(-0.25));
-    let corrected = pdf_coverage(&pdf, &gimbal::vector::pdf::to_pdf(&shifted), 30, 30, 1, dir.path());
-    let alpha = |x: u32, y: u32| corrected.pixel(x, y).unwrap().alpha();
-    assert_eq!(
-        [alpha(9, 12), alpha(10, 12), alpha(19, 12), alpha(20, 12)],
-        [0, 255, 255, 0],
-        "corrected across"
-    );
-    assert_eq!(
-        [alpha(12, 9), alpha(12, 10), alpha(12, 19), alpha(12, 20)],
-        [0, 255, 255, 0],
-        "corrected down"
-    );
 }
 
 #[test]
@@ -879,16 +761,16 @@ fn as_one_path(figure: &Figure) -> Figure {
 /// filled as one path, and with the z-buffer.
 #[test]
 fn thin_silhouettes_are_antialiased_once_as_one_path() {
-    let mut cases = Vec::new();
+    let mut scenes = Vec::new();
     for name in ["op_ortho", "hierarchy"] {
-        cases.push(Case::scene(name, &load(format!("assets/scenes/golden/{name}.toml"))));
+        scenes.push((name, load(format!("assets/scenes/golden/{name}.toml"))));
     }
     for name in ["gimbal_lock", "yaw_pitch_roll"] {
         let mut scene = load(format!("assets/scenes/figures/{name}.toml"));
         scene.set_settings(Settings { width: 640, height: 360, ..*scene.settings() });
-        cases.push(Case::scene(name, &scene));
+        scenes.push((name, scene));
     }
-    for case in cases {
+    for case in scenes.iter().map(|(name, scene)| Case::scene(name, scene)) {
         let iou = |figure: &Figure| {
             let image = rasterize_svg(&gimbal::vector::svg::to_svg(figure), 1.0);
             let (mut both, mut either) = (0u64, 0u64);

@@ -7,7 +7,9 @@ use std::path::Path;
 use std::process::Command;
 use std::sync::{Mutex, OnceLock};
 
-use gimbal::vector::{Figure, pdf::to_pdf, svg::to_svg};
+use gimbal::raster::{Background, Frame, Settings, Ssaa, render};
+use gimbal::vector::{Figure, Paint, Shape, pdf::to_pdf, svg::to_svg};
+use glam::DVec2;
 use tiny_skia::Pixmap;
 
 /// usvg's log messages at warning level or worse, recorded by [`WarningLog`].
@@ -76,10 +78,56 @@ pub fn have_pdftoppm() -> bool {
     found
 }
 
+/// pdftoppm's Splash rasterizer anti-aliases with this many samples per pixel side.
+pub const SPLASH_AA_SAMPLES: u32 = 4;
+
 /// Poppler's Splash rasterizer raises a partly covered pixel's anti-aliasing
-/// coverage to this power (`splashAAGamma`): a black edge covering ¾ of a
-/// white pixel comes out 255 − 0.75^1.5·255 = 89, not 64.
+/// coverage to this power (`splashAAGamma`): a black fill covering 12 of a
+/// white pixel's 16 sub-cells comes out 255 − 0.75^1.5·255 = 89, not 64.
 const SPLASH_AA_GAMMA: f64 = 1.5;
+
+/// The gray pdftoppm writes for a black fill covering `count` of a white
+/// pixel's 16 sub-cells.
+fn splash_gray(count: u32) -> u8 {
+    let fraction = f64::from(count) / f64::from(SPLASH_AA_SAMPLES * SPLASH_AA_SAMPLES);
+    255 - (libm::pow(fraction, SPLASH_AA_GAMMA) * 255.0).round() as u8
+}
+
+/// How many of its 16 sub-cells a pdftoppm pixel of one black fill on white
+/// covers. Every such pixel is one of Splash's 17 levels; any other gray
+/// means the page was not what this reading assumes, and panics.
+pub fn splash_count(gray: u8) -> u32 {
+    static COUNTS: OnceLock<[Option<u8>; 256]> = OnceLock::new();
+    let counts = COUNTS.get_or_init(|| {
+        let mut counts = [None; 256];
+        for count in 0..=SPLASH_AA_SAMPLES * SPLASH_AA_SAMPLES {
+            counts[usize::from(splash_gray(count))] = Some(count as u8);
+        }
+        counts
+    });
+    let count = counts[usize::from(gray)];
+    u32::from(count.unwrap_or_else(|| panic!("gray {gray} is none of Splash's 17 anti-aliasing levels")))
+}
+
+/// Runs pdftoppm on `pdf` with `args` and returns the image it writes to
+/// stdout (PPM or PGM, `channels` per pixel), checked to be `width × height`.
+fn pdftoppm(pdf: &[u8], args: &[String], width: u32, height: u32, channels: usize, dir: &Path) -> Vec<u8> {
+    let input = tempfile::Builder::new().suffix(".pdf").tempfile_in(dir).unwrap();
+    std::fs::write(input.path(), pdf).unwrap();
+    let out = Command::new("pdftoppm")
+        .arg("-singlefile")
+        .args(args)
+        .arg(input.path())
+        .output()
+        .expect("pdftoppm runs");
+    assert!(out.status.success(), "pdftoppm failed: {}", String::from_utf8_lossy(&out.stderr));
+    let magic = if channels == 1 { "P5" } else { "P6" };
+    let header = format!("{magic}\n{width} {height}\n255\n");
+    assert!(out.stdout.starts_with(header.as_bytes()), "pdftoppm's image is not {width} × {height}");
+    let body = out.stdout[header.len()..].to_vec();
+    assert_eq!(body.len(), width as usize * height as usize * channels, "pdftoppm's image size");
+    body
+}
 
 /// A pdftoppm pixel of black drawn on white with Splash's coverage gamma undone.
 fn linear_coverage(value: u8) -> u8 {
@@ -99,19 +147,9 @@ pub fn rasterize_pdf(
     coverage: bool,
     dir: &Path,
 ) -> Pixmap {
-    let input = dir.join("figure.pdf");
-    std::fs::write(&input, pdf).unwrap();
-    let prefix = dir.join("page");
     let (fine_w, fine_h) = (width * samples, height * samples);
-    let status = Command::new("pdftoppm")
-        .args(["-png", "-singlefile", "-scale-to-x", &fine_w.to_string(), "-scale-to-y", &fine_h.to_string()])
-        .arg(&input)
-        .arg(&prefix)
-        .status()
-        .expect("pdftoppm runs");
-    assert!(status.success(), "pdftoppm failed on the PDF");
-    let image = image::open(prefix.with_extension("png")).expect("pdftoppm wrote a PNG").to_rgba8();
-    assert_eq!((image.width(), image.height()), (fine_w, fine_h), "pdftoppm's page size");
+    let args = ["-scale-to-x".to_string(), fine_w.to_string(), "-scale-to-y".to_string(), fine_h.to_string()];
+    let rgb = pdftoppm(pdf, &args, fine_w, fine_h, 3, dir);
     let mut pixmap = Pixmap::new(width, height).unwrap();
     let n = u32::pow(samples, 2);
     for y in 0..height {
@@ -119,9 +157,9 @@ pub fn rasterize_pdf(
             let mut sum = [0u32; 3];
             for sy in 0..samples {
                 for sx in 0..samples {
-                    let rgba = image.get_pixel(x * samples + sx, y * samples + sy).0;
+                    let i = (((y * samples + sy) * fine_w + x * samples + sx) * 3) as usize;
                     for c in 0..3 {
-                        sum[c] += u32::from(if coverage { linear_coverage(rgba[c]) } else { rgba[c] });
+                        sum[c] += u32::from(if coverage { linear_coverage(rgb[i + c]) } else { rgb[i + c] });
                     }
                 }
             }
@@ -133,57 +171,244 @@ pub fn rasterize_pdf(
     pixmap
 }
 
-/// pdftoppm's Splash rasterizer anti-aliases with this many samples per pixel side.
-pub const SPLASH_AA_SAMPLES: u32 = 4;
-
-/// Renders `pdf` with pdftoppm at `width × height` pixels: its RGB bytes, row by row.
-fn pdftoppm_rgb(pdf: &[u8], width: u32, height: u32, dir: &Path) -> Vec<[u8; 3]> {
-    let input = dir.join("figure.pdf");
-    std::fs::write(&input, pdf).unwrap();
-    let prefix = dir.join("page");
-    let status = Command::new("pdftoppm")
-        .args(["-png", "-singlefile", "-scale-to-x", &width.to_string(), "-scale-to-y", &height.to_string()])
-        .arg(&input)
-        .arg(&prefix)
-        .status()
-        .expect("pdftoppm runs");
-    assert!(status.success(), "pdftoppm failed on the PDF");
-    let image = image::open(prefix.with_extension("png")).expect("pdftoppm wrote a PNG").to_rgba8();
-    assert_eq!((image.width(), image.height()), (width, height), "pdftoppm's page size");
-    image.pixels().map(|p| [p.0[0], p.0[1], p.0[2]]).collect()
+/// A rectangle of an image's pixels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Window {
+    /// Left column.
+    pub x: u32,
+    /// Top row.
+    pub y: u32,
+    /// Columns.
+    pub width: u32,
+    /// Rows.
+    pub height: u32,
 }
 
-/// The coverage (as alpha) of a black-on-white PDF at `samples` times
-/// `width × height`, averaged down, with Splash's edge bias undone.
-///
-/// Splash covers one anti-aliasing sample too many past every right and bottom
-/// edge (its spans include their last sample: see
-/// `vector_output::pdftoppm_covers_one_sample_past_right_and_bottom_edges`),
-/// so it draws the shape grown by a quarter of its pixel to the right and
-/// down. `shifted` is the same page moved up and left by that quarter pixel,
-/// whose left and top edges are grown instead; per fine pixel the smaller
-/// coverage of the two is the shape's own, at every edge.
-pub fn pdf_coverage(pdf: &[u8], shifted: &[u8], width: u32, height: u32, samples: u32, dir: &Path) -> Pixmap {
-    let (fine_w, fine_h) = (width * samples, height * samples);
-    let (a, b) = (pdftoppm_rgb(pdf, fine_w, fine_h, dir), pdftoppm_rgb(shifted, fine_w, fine_h, dir));
-    let mut pixmap = Pixmap::new(width, height).unwrap();
-    let n = u32::pow(samples, 2);
-    for y in 0..height {
-        for x in 0..width {
-            let mut sum = 0u32;
-            for sy in 0..samples {
-                for sx in 0..samples {
-                    let i = ((y * samples + sy) * fine_w + x * samples + sx) as usize;
-                    // Darkness is coverage: the lighter of the two is the smaller coverage.
-                    sum += u32::from(255 - linear_coverage(a[i][0].max(b[i][0])));
-                }
-            }
-            let alpha = ((sum + n / 2) / n) as u8;
-            pixmap.pixels_mut()[(y * width + x) as usize] =
-                tiny_skia::ColorU8::from_rgba(0, 0, 0, alpha).premultiply();
-        }
+/// The fine renders of a silhouette are at most this many pixels along the
+/// longer side of its window (see [`Window::fine_factor`]).
+pub const FINE_SIDE: u32 = 512;
+
+impl Window {
+    /// The whole `width × height` image.
+    pub fn whole(width: u32, height: u32) -> Self {
+        Self { x: 0, y: 0, width, height }
     }
-    pixmap
+
+    /// The pixels that `outline` (pixel coordinates) and the nonzero alpha of
+    /// `reference` touch, grown by a pixel on every side and kept inside the
+    /// image; `None` when both are empty.
+    pub fn around(outline: &[Vec<DVec2>], reference: &Pixmap) -> Option<Self> {
+        let (w, h) = (reference.width(), reference.height());
+        let (mut x0, mut y0, mut x1, mut y1) = (i64::MAX, i64::MAX, i64::MIN, i64::MIN);
+        let mut add = |x: i64, y: i64, right: i64, bottom: i64| {
+            (x0, y0, x1, y1) = (x0.min(x), y0.min(y), x1.max(right), y1.max(bottom));
+        };
+        for p in outline.iter().flatten() {
+            add(p.x.floor() as i64, p.y.floor() as i64, p.x.ceil() as i64, p.y.ceil() as i64);
+        }
+        for (i, pixel) in reference.pixels().iter().enumerate() {
+            if pixel.alpha() > 0 {
+                let (x, y) = ((i as u32 % w) as i64, (i as u32 / w) as i64);
+                add(x, y, x + 1, y + 1);
+            }
+        }
+        if x0 > x1 {
+            return None;
+        }
+        let (x0, y0) = ((x0 - 1).max(0) as u32, (y0 - 1).max(0) as u32);
+        let (x1, y1) = ((x1 + 1).min(i64::from(w)) as u32, (y1 + 1).min(i64::from(h)) as u32);
+        Some(Self { x: x0, y: y0, width: x1 - x0, height: y1 - y0 })
+    }
+
+    /// How many times the image's resolution the window's silhouette is
+    /// rendered at: [`FINE_SIDE`] over its longer side, 2 to 64. A shape's
+    /// sampling error is its perimeter times the sample spacing, its IoU's
+    /// share of it that over its area, so a spacing in proportion to the
+    /// shape's size gives a 2-pixel mark the same relative accuracy as a
+    /// 500-pixel figure.
+    pub fn fine_factor(&self) -> u32 {
+        (FINE_SIDE / self.width.max(self.height)).clamp(2, 64)
+    }
+
+    /// Pixel `i` of the window (row by row) as `(x, y)` in the image.
+    fn pixel(&self, i: usize) -> (u32, u32) {
+        (self.x + i as u32 % self.width, self.y + i as u32 / self.width)
+    }
+
+    /// `fine` (the window at `factor` times the resolution, row by row) averaged down to the window's pixels.
+    fn box_down(&self, fine: impl Fn(usize) -> f64, factor: u32) -> Vec<f64> {
+        let fine_width = (self.width * factor) as usize;
+        let n = f64::from(factor * factor);
+        (0..(self.width * self.height) as usize)
+            .map(|i| {
+                let (x, y) =
+                    ((i as u32 % self.width * factor) as usize, (i as u32 / self.width * factor) as usize);
+                let mut sum = 0.0;
+                for fy in y..y + factor as usize {
+                    for fx in x..x + factor as usize {
+                        sum += fine(fy * fine_width + fx);
+                    }
+                }
+                sum / n
+            })
+            .collect()
+    }
+}
+
+/// The coverage (0..1) of `frame`'s surfaces in each pixel of `window`, row
+/// by row: the frame (its 16-sample z-buffer, over a transparent page)
+/// rendered at `factor` times the resolution over the window, whose alpha
+/// is averaged down. The window is cut out by the projection, so the fine
+/// image is only as large as the window.
+pub fn zbuffer_coverage(frame: &Frame, window: Window, factor: u32) -> Vec<f64> {
+    let (w, h) = (frame.settings.width as f32, frame.settings.height as f32);
+    // The window's NDC centre and half-size (y up in NDC, down in pixels).
+    let (sx, sy) = (window.width as f32 / w, window.height as f32 / h);
+    let cx = -1.0 + (2.0 * window.x as f32 + window.width as f32) / w;
+    let cy = 1.0 - (2.0 * window.y as f32 + window.height as f32) / h;
+    let to_window = glam::Mat4::from_cols(
+        glam::Vec4::new(1.0 / sx, 0.0, 0.0, 0.0),
+        glam::Vec4::new(0.0, 1.0 / sy, 0.0, 0.0),
+        glam::Vec4::Z,
+        glam::Vec4::new(-cx / sx, -cy / sy, 0.0, 1.0),
+    );
+    let fine = Frame {
+        projection: to_window * frame.projection,
+        settings: Settings {
+            width: window.width * factor,
+            height: window.height * factor,
+            ssaa: Ssaa::X16,
+            background: Background::Transparent,
+            ..frame.settings
+        },
+        ..frame.clone()
+    };
+    let image = render(&fine).unwrap().color;
+    let pixels = image.pixels();
+    window.box_down(|i| f64::from(pixels[i].alpha()) / 255.0, factor)
+}
+
+/// pdftoppm's coverage (0..1) of the region `outline` (closed contours,
+/// non-zero rule, on a `width × height` page) in each pixel of `window`,
+/// row by row, at `factor` times the resolution averaged down.
+///
+/// Splash covers every sub-cell an edge touches (its spans run from the floor
+/// of the edge's leftmost x in a sub-row to the floor of its rightmost, both
+/// included), so a filled region comes out grown by up to a sub-cell along
+/// every edge, and its complement (the page with the region cut out) grown
+/// just as much, which is the region shrunk. A sub-cell the edge crosses is
+/// covered in both renders, one wholly inside the region only in the first,
+/// one wholly outside only in the second, so (region + 1 − complement) / 2
+/// counts the crossed ones as half: within half a sub-cell of the edge's
+/// true position along every edge, whichever way it faces (see
+/// `pdf_coverage::the_correction_gives_exact_areas_within_half_a_sub_cell`).
+/// Each page is one fill, so every pixel is one of Splash's 17 levels and
+/// read back exactly ([`splash_count`]).
+pub fn pdf_coverage(
+    outline: &[Vec<DVec2>],
+    width: u32,
+    height: u32,
+    window: Window,
+    factor: u32,
+    dir: &Path,
+) -> Vec<f64> {
+    let black = Paint { rgb: [0; 3], alpha: 255 };
+    let page = |contours: Vec<Vec<DVec2>>| Figure {
+        width,
+        height,
+        background: Some(Paint { rgb: [255; 3], alpha: 255 }),
+        shapes: vec![Shape::Fill { paint: black, contours }],
+    };
+    let outline = without_stroke_adjustment(outline);
+    let region = to_pdf(&page(outline.clone()));
+    let complement = to_pdf(&page(complement_contours(&outline, width, height)));
+    let (fine_w, fine_h) = (window.width * factor, window.height * factor);
+    let args: Vec<String> = [
+        "-gray",
+        "-r",
+        &(72 * factor).to_string(),
+        "-x",
+        &(window.x * factor).to_string(),
+        "-y",
+        &(window.y * factor).to_string(),
+        "-W",
+        &fine_w.to_string(),
+        "-H",
+        &fine_h.to_string(),
+    ]
+    .map(String::from)
+    .to_vec();
+    let (inside, outside) = rayon::join(
+        || pdftoppm(&region, &args, fine_w, fine_h, 1, dir),
+        || pdftoppm(&complement, &args, fine_w, fine_h, 1, dir),
+    );
+    let cells = f64::from(SPLASH_AA_SAMPLES * SPLASH_AA_SAMPLES);
+    let fine: Vec<f64> = inside
+        .iter()
+        .zip(&outside)
+        .enumerate()
+        .map(|(i, (&a, &b))| {
+            let (a, b) = (splash_count(a), splash_count(b));
+            // Every sub-cell is touched by the region or by its complement.
+            let (x, y) = (i as u32 % fine_w, i as u32 / fine_w);
+            assert!(a + b >= 16, "fine pixel ({x}, {y}) of {fine_w} × {fine_h}: {a} + {b} sub-cells of 16");
+            (f64::from(a) + cells - f64::from(b)) / (2.0 * cells)
+        })
+        .collect();
+    window.box_down(|i| fine[i], factor)
+}
+
+/// `outline` with the midpoint of each contour's first side added: the same
+/// region, but no longer a lone four-cornered path, which Splash would snap to
+/// whole pixels (`Splash::fillWithPattern` gives such a fill stroke-adjustment
+/// hints, as Acrobat does; see `pdf_coverage::pdftoppm_covers_every_sub_cell_an_edge_touches`).
+pub fn without_stroke_adjustment(outline: &[Vec<DVec2>]) -> Vec<Vec<DVec2>> {
+    outline
+        .iter()
+        .map(|contour| match contour.as_slice() {
+            [first, second, ..] => {
+                let mut out = vec![*first, (*first + *second) / 2.0];
+                out.extend_from_slice(&contour[1..]);
+                out
+            }
+            _ => contour.clone(),
+        })
+        .collect()
+}
+
+/// The page (grown by 2 pixels) with `outline` cut out: a rectangle wound
+/// against the outline's own turn, then the outline, under the non-zero rule.
+fn complement_contours(outline: &[Vec<DVec2>], width: u32, height: u32) -> Vec<Vec<DVec2>> {
+    let signed_area = |c: &[DVec2]| -> f64 {
+        c.iter().zip(c.iter().cycle().skip(1)).map(|(p, q)| p.perp_dot(*q)).sum::<f64>() / 2.0
+    };
+    let turn: f64 = outline.iter().map(|c| signed_area(c)).sum();
+    let (w, h) = (f64::from(width) + 2.0, f64::from(height) + 2.0);
+    let mut page = vec![DVec2::new(-2.0, -2.0), DVec2::new(w, -2.0), DVec2::new(w, h), DVec2::new(-2.0, h)];
+    if (signed_area(&page) > 0.0) == (turn > 0.0) {
+        page.reverse();
+    }
+    std::iter::once(page).chain(outline.iter().cloned()).collect()
+}
+
+/// Intersection over union of two coverages: Σ min / Σ max (1 when both are empty).
+pub fn coverage_iou(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    let (both, either) =
+        a.iter().zip(b).fold((0.0, 0.0), |(both, either), (p, q)| (both + p.min(*q), either + p.max(*q)));
+    if either == 0.0 { 1.0 } else { both / either }
+}
+
+/// A coverage over `window` as the alpha of an image the size of `like` (black).
+pub fn coverage_image(coverage: &[f64], window: Window, like: &Pixmap) -> Pixmap {
+    let mut image = Pixmap::new(like.width(), like.height()).unwrap();
+    for (i, c) in coverage.iter().enumerate() {
+        let (x, y) = window.pixel(i);
+        let alpha = (c.clamp(0.0, 1.0) * 255.0).round() as u8;
+        image.pixels_mut()[(y * like.width() + x) as usize] =
+            tiny_skia::ColorU8::from_rgba(0, 0, 0, alpha).premultiply();
+    }
+    image
 }
 
 /// How a rasterized figure agrees with the z-buffer's image.
@@ -214,29 +439,21 @@ const EDGE_JUMP: u8 = 16;
 /// Pixels that differ from one of their eight neighbours by more than
 /// [`EDGE_JUMP`] in some channel: the pixels on either side of every edge.
 fn edges(image: &Pixmap) -> Vec<bool> {
-    let (w, h) = (image.width() as i64, image.height() as i64);
-    let pixels = image.pixels();
-    let at = |x: i64, y: i64| pixels[(y * w + x) as usize];
-    let mut out = vec![false; pixels.len()];
+    let (w, h) = (image.width() as usize, image.height() as usize);
+    let rgb: Vec<[u8; 3]> = image.pixels().iter().map(|p| [p.red(), p.green(), p.blue()]).collect();
+    let jump = |a: [u8; 3], b: [u8; 3]| (0..3).any(|c| a[c].abs_diff(b[c]) > EDGE_JUMP);
+    let mut out = vec![false; w * h];
     for y in 0..h {
         for x in 0..w {
-            let p = at(x, y);
-            'around: for dy in -1..=1 {
-                for dx in -1..=1 {
-                    let (nx, ny) = (x + dx, y + dy);
-                    if nx < 0 || ny < 0 || nx >= w || ny >= h {
-                        continue;
-                    }
-                    let q = at(nx, ny);
-                    let jump = [
-                        p.red().abs_diff(q.red()),
-                        p.green().abs_diff(q.green()),
-                        p.blue().abs_diff(q.blue()),
-                    ];
-                    if jump.iter().any(|&d| d > EDGE_JUMP) {
-                        out[(y * w + x) as usize] = true;
-                        break 'around;
-                    }
+            let i = y * w + x;
+            // Each pair of neighbours once: the right one and the three below.
+            let right = (x + 1 < w).then_some(i + 1);
+            let below = (y + 1 < h)
+                .then(|| [(x > 0).then(|| i + w - 1), Some(i + w), (x + 1 < w).then(|| i + w + 1)]);
+            for j in std::iter::once(right).chain(below.into_iter().flatten()).flatten() {
+                if jump(rgb[i], rgb[j]) {
+                    out[i] = true;
+                    out[j] = true;
                 }
             }
         }
@@ -253,13 +470,15 @@ pub fn agreement(
     reference_clear: &Pixmap,
     candidate_clear: &Pixmap,
 ) -> Agreement {
+    let alpha =
+        |image: &Pixmap| -> Vec<f64> { image.pixels().iter().map(|p| f64::from(p.alpha())).collect() };
+    agreement_with_iou(reference, candidate, coverage_iou(&alpha(reference_clear), &alpha(candidate_clear)))
+}
+
+/// The colors of `candidate` against `reference` (mean channel difference
+/// outside the edge band), with a silhouette IoU measured elsewhere.
+pub fn agreement_with_iou(reference: &Pixmap, candidate: &Pixmap, iou: f64) -> Agreement {
     assert_eq!((reference.width(), reference.height()), (candidate.width(), candidate.height()));
-    let (mut both, mut either) = (0u64, 0u64);
-    for (r, c) in reference_clear.pixels().iter().zip(candidate_clear.pixels()) {
-        both += u64::from(r.alpha().min(c.alpha()));
-        either += u64::from(r.alpha().max(c.alpha()));
-    }
-    let iou = if either == 0 { 1.0 } else { both as f64 / either as f64 };
     let band: Vec<bool> = edges(reference).into_iter().zip(edges(candidate)).map(|(a, b)| a || b).collect();
     let (mut sum, mut compared) = (0u64, 0usize);
     for ((r, c), in_band) in reference.pixels().iter().zip(candidate.pixels()).zip(band) {
