@@ -57,14 +57,17 @@ fn exact_coverage(polygon: &[DVec2]) -> Vec<f64> {
 }
 
 /// The test shapes: an axis-aligned square, a 30°–60°–90° triangle and a
-/// sliver 24 px long and under a pixel wide, at no particular sub-pixel position.
-fn shapes() -> [(&'static str, Vec<DVec2>); 3] {
+/// sliver 24 px long and under a pixel wide, at no particular sub-pixel
+/// position, and a rectangle whose edges lie on sub-cell boundaries (half
+/// and quarter pixels), where Splash's touched sub-cells are one-sided.
+fn shapes() -> [(&'static str, Vec<DVec2>); 4] {
     let tan30 = libm::tan(std::f64::consts::PI / 6.0);
     let points = |p: &[(f64, f64)]| p.iter().map(|&(x, y)| DVec2::new(x, y)).collect::<Vec<_>>();
     [
         ("square", points(&[(10.3, 12.6), (17.6, 12.6), (17.6, 19.9), (10.3, 19.9)])),
         ("triangle", points(&[(6.2, 24.7), (26.2, 24.7), (6.2, 24.7 - 20.0 * tan30)])),
         ("sliver", points(&[(4.13, 6.27), (28.41, 10.52), (4.37, 7.11)])),
+        ("square on the grid", points(&[(5.5, 4.0), (20.5, 4.0), (20.5, 9.25), (5.5, 9.25)])),
     ]
 }
 
@@ -196,7 +199,8 @@ fn pdftoppm_covers_every_sub_cell_an_edge_touches() {
 /// 16-sample z-buffer, each averaged down to pixels, are within half a
 /// sub-cell of the exact coverage along the whole outline: Σ |estimate −
 /// exact| ≤ perimeter / (8k) px². pdftoppm's region alone is not: it is the
-/// shape grown by half a sub-cell or more along every edge.
+/// shape grown, by half a sub-cell along every edge on average (its area
+/// exceeds the exact one by more than half that bound).
 #[test]
 fn the_correction_gives_exact_areas_within_half_a_sub_cell() {
     if !have_pdftoppm() {
@@ -232,7 +236,7 @@ fn the_correction_gives_exact_areas_within_half_a_sub_cell() {
                 zbuffer_error <= bound,
                 "{name} at {factor}x: the z-buffer is off by {zbuffer_error} > {bound}"
             );
-            assert!(grown > bound, "{name} at {factor}x: the region alone grows by only {grown}");
+            assert!(grown > bound / 2.0, "{name} at {factor}x: the region alone grows by only {grown}");
         }
     }
 }

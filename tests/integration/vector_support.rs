@@ -302,8 +302,13 @@ pub fn zbuffer_coverage(frame: &Frame, window: Window, factor: u32) -> Vec<f64> 
 /// counts the crossed ones as half: within half a sub-cell of the edge's
 /// true position along every edge, whichever way it faces (see
 /// `pdf_coverage::the_correction_gives_exact_areas_within_half_a_sub_cell`).
-/// Each page is one fill, so every pixel is one of Splash's 17 levels and
-/// read back exactly ([`splash_count`]).
+/// An edge exactly on a sub-cell boundary is the exception: the sub-cell
+/// right of or below it counts as touched too, which moves the edge half a
+/// sub-cell right or down, within the same bound (`pdf_coverage::`'s square
+/// on the grid; turning the pages half round and averaging would move it
+/// back, but changed no scene's IoU in the fourth decimal). Each page is one
+/// fill, so every pixel is one of Splash's 17 levels and read back exactly
+/// ([`splash_count`]).
 pub fn pdf_coverage(
     outline: &[Vec<DVec2>],
     width: u32,
