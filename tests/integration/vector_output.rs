@@ -94,33 +94,36 @@ impl<'a> Case<'a> {
         agreement(&self.reference, &image, &self.reference_silhouette, &silhouette)
     }
 
-    /// The PDF against the z-buffer. Its colors
-    /// are pdftoppm's own pixels at the PNG's size; its silhouette IoU is taken
-    /// from finer renders of both sides, because at the PNG's size each side's
-    /// 4 × 4 sample grid is off true coverage by more than the bar allows: a
-    /// quarter pixel of sample spacing moves an edge pixel by up to 1/8, and on a
-    /// 192-pixel golden scene that is 0.991 IoU between the 16-sample z-buffer and
-    /// the exact coverage (`op_ortho`; 9 of 73 under 0.995), 0.84 on the 2-pixel
-    /// origin marker that is all the silhouette of `rotation_2d` at 320 × 180.
-    /// Both sides are rendered over the silhouette's window (its bounding box
-    /// plus a pixel) at k times the resolution, k = 512 / the window's longer
-    /// side, 2 to 64 ([`Window::fine_factor`]), and averaged down to the PNG's
-    /// pixels: the reference is gimbal's own 16-sample z-buffer of the
-    /// surfaces-only frame, cut to the window by its projection
-    /// ([`zbuffer_coverage`]); the PDF is its outline, what the silhouette
-    /// clips to, filled once and its complement filled once, each rendered by
-    /// pdftoppm, whose touched-sub-cell bias cancels in (region + 1 −
-    /// complement) / 2 ([`pdf_coverage`], proven on shapes of known area in
-    /// `pdf_coverage::`). Filling the outline once rather than drawing the
-    /// figure's bands and regions inside it measures the geometry, not Splash's
-    /// clipping of each fill apart (two opaque fills under one clip darken an
-    /// edge pixel twice: +0.5 % coverage at k = 1). Measured (min / median IoU):
-    /// golden scenes 0.9968 / 0.9995 (`op_ortho` lowest, k 2–10), presets at
-    /// their own 1280 × 720 0.9966 / 0.9983 (`general_form`, k 2–64), figure and
-    /// painter scenes 0.99xx. The presets are measured at their own size, not a
-    /// quarter of it: the writers round coordinates to 1/100 px, which on the
-    /// 2-pixel marks at 320 × 180 alone costs 0.01 IoU (`rotation_2d` 0.9895
-    /// at k = 64, where both sides agree with exact coverage to 10⁻⁴), 0.003 at 1280 × 720.
+    /// The PDF against the z-buffer. Its colors are pdftoppm's own pixels at
+    /// the PNG's size. Its silhouette IoU comes from finer renders of both
+    /// sides, because at the PNG's size each side's 4 × 4 sample grid is off
+    /// true coverage by more than the bar allows: a quarter pixel of sample
+    /// spacing puts an edge pixel off by up to 1/8, which on the 192-pixel
+    /// golden scenes is 0.991 IoU between the 16-sample z-buffer and itself
+    /// rendered finer (`op_ortho`; 9 of 73 under 0.995), and 0.84 on the
+    /// 2-pixel origin marker that is all the silhouette of `rotation_2d` at
+    /// 320 × 180. Both sides are rendered over the silhouette's window (its
+    /// bounding box and a pixel) at k times the resolution, k = 512 over the
+    /// window's longer side, 2 to 64 ([`Window::fine_factor`]), and averaged
+    /// down to the PNG's pixels: the reference is gimbal's own 16-sample
+    /// z-buffer of the surfaces-only frame, cut to the window by its
+    /// projection ([`zbuffer_coverage`]); the PDF is its outline (what the
+    /// surfaces are clipped to) filled once, and its complement filled once,
+    /// each rendered by pdftoppm, whose touched-sub-cell growth cancels in
+    /// (region + 1 − complement) / 2 ([`pdf_coverage`], within half a sub-cell
+    /// of exact areas in `pdf_coverage::`). Filling the outline once, not
+    /// drawing the bands and regions inside it, measures the geometry rather
+    /// than Splash's clipping of each fill apart (two opaque fills under one
+    /// clip darken an edge pixel twice: +0.5 % coverage at k = 1).
+    ///
+    /// Measured, min / median IoU: golden scenes 0.9968 / 0.9995 (`op_ortho`
+    /// lowest; k 2–10), presets at their own 1280 × 720 0.9966 / 0.9984
+    /// (`general_form`; k 2–51), figure scenes 0.9981–0.9988, the painter's
+    /// failures 0.9985–0.9994. The presets are measured at the slide size,
+    /// not a quarter of it, because the writers round coordinates to 1/100
+    /// px: on the 2-pixel marks at 320 × 180 that alone costs 0.01 IoU
+    /// (`rotation_2d` 0.9895 at k = 64, where the z-buffer agrees with the
+    /// exact area to 10⁻⁴), at 1280 × 720 0.003.
     fn pdf_agreement(&self, dir: &Path) -> Agreement {
         let (w, h) = (self.figure.width, self.figure.height);
         let outline = silhouette_outline(&self.figure_silhouette);
