@@ -215,7 +215,8 @@ fn the_correction_gives_exact_areas_within_half_a_sub_cell() {
         let mesh = fan(&polygon);
         for factor in [1, 2, 4] {
             let bound = perimeter(&polygon) / (8.0 * f64::from(factor));
-            let corrected = pdf_coverage(&[polygon.clone()], PAGE, PAGE, whole, factor, dir.path());
+            let corrected =
+                pdf_coverage(std::slice::from_ref(&polygon), PAGE, PAGE, whole, factor, dir.path());
             let zbuffer = zbuffer_coverage(&pixel_frame(&mesh), whole, factor);
             let region = region_only(&polygon, factor, dir.path());
             let (pdf_error, zbuffer_error) =
