@@ -184,8 +184,9 @@ pub struct Window {
     pub height: u32,
 }
 
-/// The fine renders of a silhouette are at most this many pixels along the
-/// longer side of its window (see [`Window::fine_factor`]).
+/// The fine renders of a silhouette aim at this many pixels along the longer
+/// side of its window (see [`Window::fine_factor`]; a window over 256 pixels
+/// gets twice its size, one under 8 pixels 64 times).
 pub const FINE_SIDE: u32 = 512;
 
 impl Window {
