@@ -17,15 +17,12 @@ pub(crate) struct Bins {
 }
 
 impl Bins {
-    /// Bins the opaque faces of `faces` over a `width × height` image (faces are inside it).
+    /// Bins the faces of `faces` over a `width × height` image (faces are inside it).
     pub(crate) fn new(faces: &[Face], width: u32, height: u32) -> Self {
         let columns = (f64::from(width) / CELL).ceil().max(1.0) as usize;
         let rows = (f64::from(height) / CELL).ceil().max(1.0) as usize;
         let mut bins = Self { columns, rows, cells: vec![Vec::new(); columns * rows] };
         for (index, face) in faces.iter().enumerate() {
-            if face.translucent {
-                continue;
-            }
             let (lo, hi) = face.polygon.bounds();
             let (c0, r0, c1, r1) = bins.cell_range(lo, hi);
             for row in r0..=r1 {

@@ -70,10 +70,6 @@ pub(crate) struct Face {
     pub group: u32,
     /// Submission order (items in order, triangles in index order): ties go to the earlier, as the z-buffer's `<` test.
     pub order: u32,
-    /// Lets faces behind show through (material opacity below 1).
-    pub translucent: bool,
-    /// Mean depth of the corners, for ordering translucent fills back to front.
-    pub mean_depth: f64,
 }
 
 /// The paint of a merge group.
@@ -83,8 +79,6 @@ pub(crate) struct GroupPaint {
     pub item: usize,
     /// sRGB color.
     pub rgb: [u8; 3],
-    /// Opacity, 0..=255.
-    pub alpha: u8,
 }
 
 /// The faces of a frame and the paints of their groups.
@@ -152,8 +146,7 @@ fn merge_coplanar_groups(faces: &mut Faces) {
     for (face, key) in faces.faces.iter().zip(&faces.planes) {
         let first = *first_on_plane.entry(*key).or_insert(face.group);
         let (a, b) = (faces.groups[first as usize], faces.groups[face.group as usize]);
-        let close = a.alpha == b.alpha
-            && a.rgb.iter().zip(b.rgb).all(|(x, y)| x.abs_diff(y) <= SAME_PLANE_COLOR_STEP);
+        let close = a.rgb.iter().zip(b.rgb).all(|(x, y)| x.abs_diff(y) <= SAME_PLANE_COLOR_STEP);
         if close {
             let (ra, rb) = (root(&mut parent, first), root(&mut parent, face.group));
             // The earlier group stays the root, so the merged paint is the first face's.
@@ -200,7 +193,7 @@ fn collect_item(
         if frame.settings.cull.discards(front) {
             continue;
         }
-        let Some((polygon, depth, mean_depth)) = place(clip, viewport, guard, rect) else { continue };
+        let Some((polygon, depth)) = place(clip, viewport, guard, rect) else { continue };
         if out.faces.len() >= MAX_FACES {
             return Err(VectorError::TooManyFaces { max: MAX_FACES });
         }
@@ -208,8 +201,8 @@ fn collect_item(
         let material = material.unwrap_or(&default_material);
         let world = object.map(|p| item.model.project_point3(p));
         let color: Vec3 = face_color(item, material, diffuse, world, front, mirrored, lights);
-        let alpha = (material.opacity.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
-        let paint = GroupPaint { item: index, rgb: color.to_array().map(linear_to_srgb8), alpha };
+        // Opaque whatever the material's `d`, as the z-buffer draws it (docs/obj-support.md).
+        let paint = GroupPaint { item: index, rgb: color.to_array().map(linear_to_srgb8) };
         let next = out.groups.len() as u32;
         let group = *group_index.entry(paint).or_insert(next);
         if group == next {
@@ -218,19 +211,19 @@ fn collect_item(
         // A degenerate world triangle (it projected to some area, so this is rare) gets a plane of its own.
         let plane = plane_key(index, world).unwrap_or((index, [i64::MAX, i64::from(*order), 0, 0]));
         out.planes.push(plane);
-        out.faces.push(Face { polygon, depth, group, order: *order, translucent: alpha < 255, mean_depth });
+        out.faces.push(Face { polygon, depth, group, order: *order });
     }
     Ok(())
 }
 
 /// The triangle's visible outline on the image (clipped in clip space, then to the
-/// image rectangle), its depth plane and mean depth; `None` when nothing is left.
+/// image rectangle) and its depth plane; `None` when nothing is left.
 fn place(
     clip: [Vec4; 3],
     viewport: &Viewport,
     guard: (f32, f32),
     rect: DVec2,
-) -> Option<(ConvexPolygon, DepthPlane, f64)> {
+) -> Option<(ConvexPolygon, DepthPlane)> {
     let codes = clip.map(|c| outcode(c, guard));
     if codes.iter().any(|c| c.is_non_finite()) {
         return None;
@@ -258,10 +251,9 @@ fn place(
         return None;
     }
     let depth = best_plane(&screen)?;
-    let mean_depth = screen.iter().map(|p| p.z).sum::<f64>() / screen.len() as f64;
     let outline = ConvexPolygon::from_points(screen.iter().map(|p| p.truncate()))?;
     let outline = clip_to_rect(&outline, rect)?;
-    Some((outline, depth, mean_depth))
+    Some((outline, depth))
 }
 
 /// The depth plane through the first corner and the pair of others spanning the

@@ -28,9 +28,9 @@
 //!
 //! Gouraud and Phong shading become one flat fill per polygon, the lit color
 //! at the face's centroid (what `--raster painter` shows); textures are not
-//! used. Faces whose material opacity `d` is below 1 are translucent: they
-//! hide neither faces nor lines, and are filled with that opacity after the
-//! opaque ones, farthest group first. Frames with more than [`MAX_FACES`] faces
+//! used; a material's opacity `d` is not either (the z-buffer draws every face
+//! opaque; a scene's translucent layers are blended, see `backdrop.rs`).
+//! Frames with more than [`MAX_FACES`] faces
 //! after culling are refused with [`VectorError::TooManyFaces`].
 //!
 //! ```
@@ -164,10 +164,10 @@ impl<'f> Canvas<'f> {
     /// The visible surfaces as fills.
     fn surfaces(&mut self) {
         let regions = visibility::visible_regions(&self.faces, &self.bins, |_| true);
-        let opaque = regions.iter().filter(|r| self.faces.groups[r.group as usize].alpha == 255);
-        let opaque = opaque.map(|r| (paint_of(&self.faces, r), &r.shapes));
+        let opaque = regions.iter().map(|r| (paint_of(&self.faces, r), &r.shapes));
         self.backdrop = Some(Backdrop::new(self.size(), background_paint(self.frame), opaque));
-        self.shapes.extend(ordered_fills(&self.faces, regions));
+        let pieces = regions.into_iter().map(|r| (paint_of(&self.faces, &r), r.shapes)).collect();
+        self.shapes.extend(surfaces_shape(pieces));
     }
 
     /// A translucent surface over what is drawn: its own visible part (it
@@ -256,8 +256,7 @@ fn to_pixels(shapes: &[Vec<Vec<IntPoint<i32>>>]) -> Vec<Vec<DVec2>> {
 
 /// The paint of a region's group.
 fn paint_of(faces: &faces::Faces, region: &Region) -> Paint {
-    let paint = faces.groups[region.group as usize];
-    Paint { rgb: paint.rgb, alpha: paint.alpha }
+    Paint { rgb: faces.groups[region.group as usize].rgb, alpha: 255 }
 }
 
 /// Opaque regions that do not overlap as one [`Shape::Surfaces`], each with
@@ -277,30 +276,6 @@ fn surfaces_shape(regions: Vec<Piece>) -> Option<Shape> {
         })
         .collect();
     Some(Shape::Surfaces { regions, outline: to_pixels(&outline) })
-}
-
-/// The regions as shapes: the opaque groups in submission order as one
-/// [`Shape::Surfaces`], then translucent ones farthest first (by the mean depth
-/// of their faces) as fills.
-fn ordered_fills(faces: &faces::Faces, regions: Vec<Region>) -> Vec<Shape> {
-    let mut depth = vec![(0.0, 0u32); faces.groups.len()];
-    for face in &faces.faces {
-        let entry = &mut depth[face.group as usize];
-        *entry = (entry.0 + face.mean_depth, entry.1 + 1);
-    }
-    let mean = |group: u32| {
-        let (sum, count) = depth[group as usize];
-        sum / f64::from(count.max(1))
-    };
-    let (opaque, mut translucent): (Vec<Region>, Vec<Region>) =
-        regions.into_iter().partition(|r| faces.groups[r.group as usize].alpha == 255);
-    translucent.sort_by(|a, b| mean(b.group).total_cmp(&mean(a.group)));
-    let opaque = opaque.into_iter().map(|r| (paint_of(faces, &r), r.shapes)).collect();
-    let mut shapes: Vec<Shape> = surfaces_shape(opaque).into_iter().collect();
-    shapes.extend(
-        translucent.iter().map(|r| Shape::Fill { paint: paint_of(faces, r), contours: to_pixels(&r.shapes) }),
-    );
-    shapes
 }
 
 /// Refuses a scene the vector writer cannot draw: `[output] raster` panels

@@ -790,3 +790,38 @@ fn thin_silhouettes_are_antialiased_once_as_one_path() {
         assert!((regions - one).abs() <= 5e-4, "{}: as regions {regions}, as one path {one}", case.name);
     }
 }
+
+/// A unit cube in an OBJ whose material is a translucent glass (`d 0.5`).
+fn glass_cube(dir: &Path) -> Mesh {
+    std::fs::write(dir.join("glass.mtl"), "newmtl glass\nKd 0.2 0.4 0.9\nd 0.5\n").unwrap();
+    let mut obj = String::from("mtllib glass.mtl\nusemtl glass\n");
+    for z in [-0.5, 0.5] {
+        for (x, y) in [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)] {
+            obj += &format!("v {x} {y} {z}\n");
+        }
+    }
+    // Counter-clockwise seen from outside.
+    obj += "f 1 4 3 2\nf 5 6 7 8\nf 1 5 8 4\nf 2 3 7 6\nf 1 2 6 5\nf 4 8 7 3\n";
+    std::fs::write(dir.join("glass.obj"), obj).unwrap();
+    Mesh::load_obj(&dir.join("glass.obj")).unwrap()
+}
+
+/// The z-buffer draws a material's `d` opaque (docs/obj-support.md), and so
+/// does the vector figure: a glass cube half in front of an opaque one agrees
+/// with the PNG in SVG and PDF, and neither file holds an opacity.
+#[test]
+fn obj_material_opacity_is_drawn_opaque_as_in_the_png() {
+    let dir = tempfile::tempdir().unwrap();
+    let glass = glass_cube(dir.path());
+    assert_eq!(glass.materials().iter().map(|m| m.opacity).collect::<Vec<_>>(), [0.5], "d was read");
+    let opaque = gimbal::mesh::primitives::cube();
+    let mut frame = cube_frame(&opaque);
+    let model = Mat4::from_translation(Vec3::new(0.5, 0.4, 0.6));
+    frame.items.push(DrawItem { mesh: &glass, model, shading: Shading::Flat, color: None });
+    let case = Case::frame("glass_over_opaque", frame);
+    case.check(have_pdftoppm());
+    let svg = gimbal::vector::svg::to_svg(&case.figure);
+    assert!(!svg.contains("opacity"), "no opacity in the SVG");
+    let pdf = String::from_utf8_lossy(&gimbal::vector::pdf::to_pdf(&case.figure)).into_owned();
+    assert!(!pdf.contains("/ca "), "no fill opacity in the PDF");
+}
