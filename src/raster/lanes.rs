@@ -77,10 +77,11 @@ impl Vec3x4 {
         }
     }
 
-    /// `Σ corners[k] · weights[k]` in the order of `shade`'s `mix`.
+    /// `Σ corners[k] · weights[k]` in the order of `shade`'s `mix`, each lane with
+    /// its own corners (splat them for one triangle).
     #[inline]
-    pub fn mix(weights: [Vec4; 3], corners: [Vec3; 3]) -> Self {
-        let [a, b, c] = corners.map(Self::splat);
+    pub fn mix(weights: [Vec4; 3], corners: [Self; 3]) -> Self {
+        let [a, b, c] = corners;
         a.scale(weights[0]).add(b.scale(weights[1])).add(c.scale(weights[2]))
     }
 

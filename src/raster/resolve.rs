@@ -17,6 +17,10 @@ use super::srgb_encode::{SRGB8, Srgb8Encoder};
 use super::tile::{EMPTY, TileRect};
 use crate::color::LinearRgba;
 
+#[cfg(test)]
+#[path = "resolve_equivalence.rs"]
+mod equivalence;
+
 /// The background as premultiplied linear RGBA.
 #[inline]
 pub(crate) fn premultiplied(background: LinearRgba) -> Vec4 {
@@ -255,27 +259,12 @@ fn resolve_single(
                 (run_id, run_pixel) = (id, pixel);
                 color_row[column] = pixel;
             } else if let kind @ (SpanKind::Normals | SpanKind::Phong) = shader.span_kind(id) {
-                // A span of one triangle: four pixels at a time.
-                let mut end = column + 1;
-                while end < columns && ids_row[end] == id {
-                    end += 1;
-                }
-                // Lanes past the span repeat its last pixel and are dropped.
-                let lane_x = |start: usize, i: usize| first_x + (start + i).min(end - 1) as i64 * step;
-                let mut start = column;
-                while start < end {
-                    let x = [0, 1, 2, 3].map(|i| lane_x(start, i));
-                    let rgb = if kind == SpanKind::Normals {
-                        shader.normals4(id, x, y)
-                    } else {
-                        shader.phong4(id, x, y)
-                    };
-                    for (color, rgb) in color_row[start..end.min(start + 4)].iter_mut().zip(rgb) {
-                        *color = encode_opaque_with(encoder, rgb);
-                    }
-                    start += 4;
-                }
-                column = end;
+                let row = (first_x, step, y);
+                column = if kind == SpanKind::Phong {
+                    shade_phong_run(shader, encoder, ids_row, color_row, column, row)
+                } else {
+                    shade_normals_span(shader, encoder, ids_row, color_row, column, row)
+                };
                 continue;
             } else {
                 let x = first_x + column as i64 * step;
@@ -290,4 +279,78 @@ fn resolve_single(
             column += 1;
         }
     }
+}
+
+/// Shades and encodes the run of Phong pixels of one material that starts at
+/// `column` (loaded by [`Shader::span_kind`]), over any number of triangles, four
+/// pixels at a time whichever triangle each lies on (see [`Shader::phong_group`]);
+/// returns the column after the run. `row` is the first sample's fixed-point x, the
+/// step between samples and the row's fixed-point y.
+#[inline(always)]
+fn shade_phong_run(
+    shader: &mut Shader,
+    encoder: &Srgb8Encoder,
+    ids_row: &[u32],
+    color_row: &mut [PremultipliedColorU8],
+    column: usize,
+    (first_x, step, y): (i64, i64, i64),
+) -> usize {
+    let key = shader.material_key(ids_row[column]);
+    let mut end = column + 1;
+    while end < ids_row.len() {
+        let next = ids_row[end];
+        let joins = next == ids_row[end - 1]
+            || (next != EMPTY
+                && shader.span_kind(next) == SpanKind::Phong
+                && shader.material_key(next) == key);
+        if !joins {
+            break;
+        }
+        end += 1;
+    }
+    let last = end - 1;
+    let mut start = column;
+    while start < end {
+        // Lanes past the run repeat its last pixel and are dropped.
+        let columns = [0, 1, 2, 3].map(|i| (start + i).min(last));
+        let ids = columns.map(|column| ids_row[column]);
+        let x = columns.map(|column| first_x + column as i64 * step);
+        let rgb = shader.phong_group(ids, x, y);
+        for (color, rgb) in color_row[start..end.min(start + 4)].iter_mut().zip(rgb) {
+            *color = encode_opaque_with(encoder, rgb);
+        }
+        start += 4;
+    }
+    end
+}
+
+/// Shades and encodes the span of normals-mode triangle `ids_row[column]` (loaded by
+/// [`Shader::span_kind`]) that starts at `column`, four pixels at a time; returns
+/// the column after it. `row` as for [`shade_phong_run`].
+#[inline(always)]
+fn shade_normals_span(
+    shader: &mut Shader,
+    encoder: &Srgb8Encoder,
+    ids_row: &[u32],
+    color_row: &mut [PremultipliedColorU8],
+    column: usize,
+    (first_x, step, y): (i64, i64, i64),
+) -> usize {
+    let id = ids_row[column];
+    let mut end = column + 1;
+    while end < ids_row.len() && ids_row[end] == id {
+        end += 1;
+    }
+    // Lanes past the span repeat its last pixel and are dropped.
+    let lane_x = |start: usize, i: usize| first_x + (start + i).min(end - 1) as i64 * step;
+    let mut start = column;
+    while start < end {
+        let x = [0, 1, 2, 3].map(|i| lane_x(start, i));
+        let rgb = shader.normals4(id, x, y);
+        for (color, rgb) in color_row[start..end.min(start + 4)].iter_mut().zip(rgb) {
+            *color = encode_opaque_with(encoder, rgb);
+        }
+        start += 4;
+    }
+    end
 }

@@ -12,7 +12,7 @@
 //! is chosen once per triangle, in `load`: triangles of one color keep their
 //! constant-color and four-wide Phong paths. Normals mode shows `(n + 1) / 2` of the unit world normal as a linear color.
 
-use glam::{Vec2, Vec3, Vec4};
+use glam::{Mat4, Vec2, Vec3, Vec4};
 use tiny_skia::PremultipliedColorU8;
 
 use super::Shading;
@@ -46,6 +46,33 @@ struct TriangleCache<'a> {
     /// Flat: the face's terms; Gouraud: unused (see `corner_terms`).
     face_terms: LightTerms,
     corner_terms: [LightTerms; 3],
+    /// Phong: what [`Shader::phong_group`] reads per lane, four floats a row so that
+    /// four triangles' records transpose into one vector per value (see [`LaneRecord`]).
+    record: LaneRecord,
+    /// The draw item and material index: triangles with the same key have the same
+    /// material, so they can share a four-pixel group.
+    material_key: u64,
+}
+
+/// A triangle's per-lane Phong values in rows of four: `[1/area, 1/w₀, 1/w₁, 1/w₂]`,
+/// then the corner normals and the corner positions, x, y, z after one another.
+/// Row `k` of four triangles transposed is value `4k + j` of the four, one per lane.
+#[derive(Debug, Clone, Copy, Default)]
+struct LaneRecord([Vec4; 6]);
+
+impl LaneRecord {
+    fn new(inv_area: f32, inv_w: [f32; 3], normals: [Vec3; 3], positions: [Vec3; 3]) -> Self {
+        let [n0, n1, n2] = normals;
+        let [p0, p1, p2] = positions;
+        Self([
+            Vec4::new(inv_area, inv_w[0], inv_w[1], inv_w[2]),
+            Vec4::new(n0.x, n0.y, n0.z, n1.x),
+            Vec4::new(n1.y, n1.z, n2.x, n2.y),
+            Vec4::new(n2.z, p0.x, p0.y, p0.z),
+            Vec4::new(p1.x, p1.y, p1.z, p2.x),
+            Vec4::new(p2.y, p2.z, 0.0, 0.0),
+        ])
+    }
 }
 
 /// The diffuse color of a triangle's samples.
@@ -74,7 +101,7 @@ pub(crate) enum SpanKind {
 pub(crate) struct Shader<'a> {
     frame: &'a PreparedFrame<'a>,
     /// `cached[s]`: the id whose data `cache[s]` holds, `EMPTY` for none; triangle
-    /// `id` lives in slot `id % CACHE_SLOTS`. A row of a tile crosses several
+    /// `id` lives in slot `slot(id)`. A row of a tile crosses several
     /// triangles and comes back to them on the next row: one slot reloaded each time.
     cached: [u32; CACHE_SLOTS],
     cache: [TriangleCache<'a>; CACHE_SLOTS],
@@ -88,10 +115,13 @@ const CONSTANT_SLOTS: usize = 512;
 /// Triangles whose per-triangle data is kept at once (a power of two).
 const CACHE_SLOTS: usize = 128;
 
-/// The cache slot of triangle `id`.
+/// The cache slot of triangle `id`: Fibonacci hashing, so that neighbouring ids and
+/// ids a power of two apart (the next ring of a UV sphere or a torus, 128 or 256
+/// triangles on) take different slots. `id % CACHE_SLOTS` put the two rings a row
+/// crosses into one slot, and on the torus reloaded a triangle every 60 pixels.
 #[inline]
 fn slot(id: u32) -> usize {
-    id as usize % CACHE_SLOTS
+    (id.wrapping_mul(0x9E37_79B9) >> (32 - CACHE_SLOTS.trailing_zeros())) as usize
 }
 
 /// Barycentric-weighted sum of three corner values.
@@ -130,6 +160,8 @@ impl<'a> Shader<'a> {
             uvs: [Vec2::ZERO; 3],
             face_terms: LightTerms::default(),
             corner_terms: [LightTerms::default(); 3],
+            record: LaneRecord::default(),
+            material_key: u64::MAX,
         };
         let constant_pixels = [(super::tile::EMPTY, PremultipliedColorU8::TRANSPARENT); CONSTANT_SLOTS];
         Self {
@@ -223,12 +255,82 @@ impl<'a> Shader<'a> {
     #[inline(always)]
     pub fn phong4(&self, id: u32, x: [i64; 4], y: i64) -> [Vec3; 4] {
         let c = &self.cache[slot(id)];
-        let [p0, p1, p2] = c.screen_weights_over_w4(x, y);
+        let p = c.screen_weights_over_w4(x, y);
+        let normals = c.normals.map(Vec3x4::splat);
+        let positions = c.positions.map(Vec3x4::splat);
+        self.phong_at(c, p, normals, positions)
+    }
+
+    /// The material key of triangle `id`, loaded by [`Shader::span_kind`] just before:
+    /// Phong triangles of one key may share a [`Shader::phong_group`].
+    #[inline]
+    pub fn material_key(&self, id: u32) -> u64 {
+        self.cache[slot(id)].material_key
+    }
+
+    /// [`Shader::phong4`] of four samples of row `y` that may lie on different
+    /// triangles, `ids[i]` at `x[i]`: untextured Phong triangles of one
+    /// [`Shader::material_key`], each loaded by [`Shader::span_kind`]. Lane `i` is
+    /// bit for bit `shade(ids[i], x[i], y)`: every lane runs the operations of
+    /// [`Shader::phong4`] on its own triangle's values, transposed into the lanes.
+    /// On a dense mesh a row crosses a triangle every few pixels; one group per
+    /// triangle span left most lanes idle.
+    #[inline(always)]
+    pub fn phong_group(&mut self, ids: [u32; 4], x: [i64; 4], y: i64) -> [Vec3; 4] {
+        let uniform = ids.iter().all(|&id| id == ids[0]);
+        let cached = ids.iter().all(|&id| self.cached[slot(id)] == id);
+        if uniform && cached {
+            return self.phong4(ids[0], x, y);
+        }
+        if !cached {
+            // Two of the ids share a cache slot (or a later triangle of the row took
+            // one's slot): one lane at a time, each loaded afresh.
+            return std::array::from_fn(|i| {
+                self.span_kind(ids[i]);
+                self.phong4(ids[i], [x[i]; 4], y)[0]
+            });
+        }
+        let lanes = ids.map(|id| &self.cache[slot(id)]);
+        let e1: [f32; 4] = std::array::from_fn(|i| lanes[i].edge_over_corners(1, x[i], y));
+        let e2: [f32; 4] = std::array::from_fn(|i| lanes[i].edge_over_corners(2, x[i], y));
+        let row = |k: usize| Mat4::from_cols_array_2d(&lanes.map(|c| c.record.0[k].to_array())).transpose();
+        let [r0, r1, r2, r3, r4, r5] = [0, 1, 2, 3, 4, 5].map(row);
+        // r0: 1/area and 1/w per lane; r1..r5: normals, then positions (see LaneRecord).
+        let (inv_area, inv_w) = (r0.x_axis, [r0.y_axis, r0.z_axis, r0.w_axis]);
+        let b1 = Vec4::from_array(e1) * inv_area;
+        let b2 = Vec4::from_array(e2) * inv_area;
+        let b0 = Vec4::ONE - b1 - b2;
+        let p = [b0 * inv_w[0], b1 * inv_w[1], b2 * inv_w[2]];
+        let v3 = |x, y, z| Vec3x4 { x, y, z };
+        let normals = [
+            v3(r1.x_axis, r1.y_axis, r1.z_axis),
+            v3(r1.w_axis, r2.x_axis, r2.y_axis),
+            v3(r2.z_axis, r2.w_axis, r3.x_axis),
+        ];
+        let positions = [
+            v3(r3.y_axis, r3.z_axis, r3.w_axis),
+            v3(r4.x_axis, r4.y_axis, r4.z_axis),
+            v3(r4.w_axis, r5.x_axis, r5.y_axis),
+        ];
+        self.phong_at(lanes[0], p, normals, positions)
+    }
+
+    /// Phong from the screen weights over w of four samples and their corners'
+    /// normals and positions; the material and ambient are `c`'s, the same in every lane.
+    #[inline(always)]
+    fn phong_at(
+        &self,
+        c: &TriangleCache,
+        p: [Vec4; 3],
+        normals: [Vec3x4; 3],
+        positions: [Vec3x4; 3],
+    ) -> [Vec3; 4] {
+        let [p0, p1, p2] = p;
         // perspective_weights: p · 1/(p0 + p1 + p2).
         let inv_sum = Vec4::ONE / (p0 + p1 + p2);
         let w = [p0 * inv_sum, p1 * inv_sum, p2 * inv_sum];
-        let normal = Vec3x4::mix(w, c.normals).normalize_or_zero();
-        let position = Vec3x4::mix(w, c.positions);
+        let normal = Vec3x4::mix(w, normals).normalize_or_zero();
+        let position = Vec3x4::mix(w, positions);
         let terms = self.frame.lights.terms4(position, normal, &c.reflectance());
         // lit: ambient·Ka + Kd·diffuse + specular, Kd the material's (untextured).
         let ambient = Vec3x4::splat(c.ambient * c.material.ambient);
@@ -330,6 +432,10 @@ impl<'a> Shader<'a> {
             let normals = source.map(|i| (item.normal_matrix * mesh.normals()[i]).normalize_or_zero());
             c.normals = corner(normals).map(|n| n.normalize_or_zero() * side);
         }
+        c.material_key = u64::from(t.item) << 32 | u64::from(t.material);
+        if item.shading == Shading::Phong {
+            c.record = LaneRecord::new(c.inv_area, c.inv_w, c.normals, c.positions);
+        }
         let reflectance = c.reflectance();
         match item.shading {
             Shading::Unlit if constant_color => c.constant = Some(material.diffuse),
@@ -365,14 +471,25 @@ impl TriangleCache<'_> {
     /// [`TriangleCache::screen_weights_over_w`] of four samples of row `y`, one per lane.
     #[inline]
     fn screen_weights_over_w4(&self, x: [i64; 4], y: i64) -> [Vec4; 3] {
-        let [x0, x1, x2] = self.x;
-        let [y0, y1, y2] = self.y;
-        let e1 = x.map(|x| ((x0 - x2) * (y - y2) - (y0 - y2) * (x - x2)) as f32);
-        let e2 = x.map(|x| ((x1 - x0) * (y - y0) - (y1 - y0) * (x - x0)) as f32);
+        let e1 = x.map(|x| self.edge_over_corners(1, x, y));
+        let e2 = x.map(|x| self.edge_over_corners(2, x, y));
         let b1 = Vec4::from_array(e1) * self.inv_area;
         let b2 = Vec4::from_array(e2) * self.inv_area;
         let b0 = Vec4::ONE - b1 - b2;
         [b0 * self.inv_w[0], b1 * self.inv_w[1], b2 * self.inv_w[2]]
+    }
+
+    /// The (unbiased) edge function opposite corner `k` (1 or 2) at `(x, y)`, as f32:
+    /// the numerator of screen barycentric `k`, exactly as `screen_weights_over_w` has it.
+    #[inline(always)]
+    fn edge_over_corners(&self, k: usize, x: i64, y: i64) -> f32 {
+        let [x0, x1, x2] = self.x;
+        let [y0, y1, y2] = self.y;
+        if k == 1 {
+            ((x0 - x2) * (y - y2) - (y0 - y2) * (x - x2)) as f32
+        } else {
+            ((x1 - x0) * (y - y0) - (y1 - y0) * (x - x0)) as f32
+        }
     }
 
     /// Screen-space barycentrics divided by each corner's w: proportional to the

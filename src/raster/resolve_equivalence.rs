@@ -1,0 +1,201 @@
+//! The resolve's four-pixel paths against the one-sample shader, bit for bit.
+//!
+//! [`resolve_tile`] shades Phong pixels four at a time, in groups that may straddle
+//! several triangles (each lane with its own triangle's values), and normals-mode
+//! spans four at a time; [`Shader::shade`] is the one-sample path they must equal.
+//! Seeded random dense meshes (rows cross a triangle every few pixels), with several
+//! materials, both kinds of camera and of light, go through the real setup and
+//! visibility pass; every resolved pixel must be the encoded `shade` of its sample.
+
+use glam::{Mat4, Vec3};
+use tiny_skia::PremultipliedColorU8;
+
+use super::super::prepare::{self, PreparedFrame};
+use super::super::shade::Shader;
+use super::super::tile::{EMPTY, TileRect};
+use super::super::{Background, Cull, DrawItem, Frame, Settings, Shading, Ssaa, TILE_PIXELS, TileScratch};
+use super::{TileOutput, encode_opaque, encode_pixel, premultiplied, resolve_tile};
+use crate::light::{Light, Lighting};
+use crate::mesh::{Material, Mesh, MeshData, Part};
+
+/// A small deterministic generator (xorshift64*), so the cases are the same every run.
+struct Random(u64);
+
+impl Random {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+
+    /// Uniform in `[low, high)`.
+    fn float(&mut self, low: f32, high: f32) -> f32 {
+        low + (high - low) * (self.next() >> 40) as f32 / (1u64 << 24) as f32
+    }
+}
+
+/// A jittered `columns × rows` grid of triangles over `[-1, 1]²` with a bumpy z and
+/// random unit normals (a few facing away), in three parts of three materials.
+fn dense_mesh(random: &mut Random, columns: u32, rows: u32) -> Mesh {
+    let mut positions = Vec::new();
+    let mut normals = Vec::new();
+    for j in 0..=rows {
+        for i in 0..=columns {
+            let (u, v) = (i as f32 / columns as f32, j as f32 / rows as f32);
+            let jitter = 0.35 / columns as f32;
+            let x = 2.0 * u - 1.0 + random.float(-jitter, jitter);
+            let y = 2.0 * v - 1.0 + random.float(-jitter, jitter);
+            positions.push(Vec3::new(
+                x,
+                y,
+                0.3 * (3.0 * x).sin() * (2.0 * y).cos() + random.float(-0.05, 0.05),
+            ));
+            let normal = Vec3::new(random.float(-1.0, 1.0), random.float(-1.0, 1.0), random.float(0.1, 1.0));
+            // Some face away, so some triangles' interpolated normals nearly cancel.
+            let side = if random.next() % 8 == 0 { -1.0 } else { 1.0 };
+            normals.push(normal.normalize() * side);
+        }
+    }
+    let mut indices = Vec::new();
+    let corner = |i: u32, j: u32| j * (columns + 1) + i;
+    for j in 0..rows {
+        for i in 0..columns {
+            let (a, b, c, d) = (corner(i, j), corner(i + 1, j), corner(i + 1, j + 1), corner(i, j + 1));
+            // Both diagonals and both windings, so two-sided lighting is exercised.
+            match random.next() % 3 {
+                0 => indices.extend([a, b, c, a, c, d]),
+                1 => indices.extend([a, b, d, b, c, d]),
+                _ => indices.extend([a, c, b, a, d, c]),
+            }
+        }
+    }
+    let triangles = columns * rows * 2;
+    let third = triangles / 3;
+    let material = |shininess: f32, specular: f32| Material {
+        specular: Vec3::splat(specular),
+        shininess,
+        ..Material::default()
+    };
+    let parts = [(0, third, 0), (third, third, 1), (2 * third, triangles - 2 * third, 2)]
+        .map(|(first_triangle, triangle_count, material)| Part {
+            name: String::new(),
+            first_triangle,
+            triangle_count,
+            material: Some(material),
+        })
+        .to_vec();
+    Mesh::new(MeshData {
+        positions,
+        normals,
+        indices,
+        parts,
+        materials: vec![material(32.0, 0.25), material(7.5, 0.8), material(1.0, 0.5)],
+        ..MeshData::default()
+    })
+    .unwrap()
+}
+
+/// Every pixel of `frame` through [`resolve_tile`], compared with the encoded
+/// [`Shader::shade`] of its sample; returns how many four-pixel groups of covered
+/// pixels held more than one triangle (the straddling groups the test is about).
+fn check_frame(frame: &Frame) -> usize {
+    let prepared: PreparedFrame = prepare::prepare(frame).unwrap();
+    let grid = prepared.grid;
+    assert_eq!(grid.per_axis, 1, "the one-sample resolve is the one with four-pixel paths");
+    let background = match frame.settings.background {
+        Background::Transparent => glam::Vec4::ZERO,
+        Background::Color(color) => premultiplied(color),
+    };
+    let width = grid.pixel_width as usize;
+    let mut scratch =
+        TileScratch { depth: Vec::new(), ids: Vec::new(), mask: [0; super::super::tile::MAX_ROW] };
+    scratch.fit(&grid);
+    let mut shader = Shader::new(&prepared);
+    let mut oracle = Shader::new(&prepared);
+    let mut straddling = 0;
+    for ty in 0..grid.tiles_y {
+        let rows = (grid.pixel_height - ty * TILE_PIXELS).min(TILE_PIXELS) as usize;
+        let mut color = vec![PremultipliedColorU8::TRANSPARENT; rows * width];
+        let mut depth = vec![0.0; rows * width];
+        for tx in 0..grid.tiles_x {
+            let rect = TileRect::new(&grid, tx, ty);
+            if scratch.rasterize(&prepared, &rect) == 0 {
+                continue;
+            }
+            let mut out = TileOutput { color: &mut color, depth: &mut depth };
+            resolve_tile(&grid, &rect, &scratch.depth, &scratch.ids, background, &mut shader, &mut out);
+            for sy in rect.y0..rect.y1 {
+                let row =
+                    &scratch.ids[(sy - rect.y0) as usize * rect.stride..][..(rect.x1 - rect.x0) as usize];
+                straddling += row
+                    .chunks_exact(4)
+                    .filter(|group| !group.contains(&EMPTY) && group.iter().any(|&id| id != group[0]))
+                    .count();
+                for (column, &id) in row.iter().enumerate() {
+                    let sx = rect.x0 + column as u32;
+                    let expected = if id == EMPTY {
+                        encode_pixel(background)
+                    } else {
+                        let (x, y) = (grid.sample_position(sx), grid.sample_position(sy));
+                        encode_opaque(oracle.shade(id, x, y))
+                    };
+                    let pixel = color[(sy - rect.y0) as usize * width + sx as usize];
+                    assert_eq!(pixel, expected, "pixel ({sx}, {sy}), triangle {id:#x}");
+                }
+            }
+        }
+    }
+    straddling
+}
+
+#[test]
+fn four_pixel_groups_match_the_one_sample_shader_bit_for_bit() {
+    let mut random = Random(0x5EED_CAFE_F00D_1234);
+    let lighting = Lighting {
+        lights: vec![
+            Light::Directional { direction: Vec3::new(-0.5, -1.0, -0.7), color: Vec3::splat(0.85) },
+            Light::Directional { direction: Vec3::new(0.8, -0.2, 0.4), color: Vec3::splat(0.18) },
+            Light::Point { position: Vec3::new(0.3, 0.8, 1.5), color: Vec3::new(0.4, 0.3, 0.2) },
+        ],
+        ..Lighting::default()
+    };
+    let perspective = glam::camera::rh::proj::directx::perspective(0.9, 4.0 / 3.0, 0.1, 10.0);
+    let orthographic = glam::camera::rh::proj::directx::orthographic(-1.4, 1.4, -1.05, 1.05, 0.1, 10.0);
+    let view = glam::camera::rh::view::look_at_mat4(Vec3::new(0.2, -0.4, 2.4), Vec3::ZERO, Vec3::Y);
+    let mut straddling = 0;
+    for (columns, rows) in [(48, 36), (13, 9)] {
+        let mesh = dense_mesh(&mut random, columns, rows);
+        let other = dense_mesh(&mut random, columns / 2 + 1, rows / 2 + 1);
+        for projection in [perspective, orthographic] {
+            for (first, second) in [(Shading::Phong, Shading::Phong), (Shading::Phong, Shading::Normals)] {
+                let items = vec![
+                    DrawItem { mesh: &mesh, model: Mat4::IDENTITY, shading: first, color: None },
+                    DrawItem {
+                        mesh: &other,
+                        model: Mat4::from_translation(Vec3::new(0.4, 0.2, 0.3))
+                            * Mat4::from_scale(Vec3::splat(0.5)),
+                        shading: second,
+                        color: Some(Vec3::new(0.2, 0.5, 0.9)),
+                    },
+                ];
+                let frame = Frame {
+                    items,
+                    view,
+                    projection,
+                    lighting: lighting.clone(),
+                    settings: Settings {
+                        width: 200,
+                        height: 150,
+                        ssaa: Ssaa::X1,
+                        background: Background::Transparent,
+                        cull: Cull::None,
+                    },
+                };
+                straddling += check_frame(&frame);
+            }
+        }
+    }
+    // The path under test ran: many groups of four covered pixels straddled triangles.
+    assert!(straddling > 2000, "only {straddling} straddling groups");
+}
