@@ -85,6 +85,16 @@ impl Vec3x4 {
         a.scale(weights[0]).add(b.scale(weights[1])).add(c.scale(weights[2]))
     }
 
+    /// Pixel `i` in lane `i`.
+    #[inline]
+    pub fn from_lanes(v: [Vec3; 4]) -> Self {
+        Self {
+            x: Vec4::new(v[0].x, v[1].x, v[2].x, v[3].x),
+            y: Vec4::new(v[0].y, v[1].y, v[2].y, v[3].y),
+            z: Vec4::new(v[0].z, v[1].z, v[2].z, v[3].z),
+        }
+    }
+
     /// Lane `i` as a `Vec3`.
     #[inline]
     pub fn lanes(self) -> [Vec3; 4] {

@@ -11,6 +11,7 @@ use glam::Vec4;
 use tiny_skia::PremultipliedColorU8;
 
 use super::grid::SampleGrid;
+use super::lanes::Vec3x4;
 use super::shade::{Shader, SpanKind};
 use super::simd;
 use super::srgb_encode::{SRGB8, Srgb8Encoder};
@@ -71,6 +72,19 @@ fn encode_opaque_with(encoder: &Srgb8Encoder, rgb: glam::Vec3) -> PremultipliedC
     // Channels ≤ 255 = alpha, so this is always Some.
     PremultipliedColorU8::from_rgba(encoder.encode(rgb.x), encoder.encode(rgb.y), encoder.encode(rgb.z), 255)
         .unwrap_or(PremultipliedColorU8::TRANSPARENT)
+}
+
+/// [`encode_opaque`] of four pixels, one per lane: the channels encoded four at a
+/// time ([`Srgb8Encoder::encode4`]) and packed into RGBA words as they are stored.
+#[inline(always)]
+fn encode_opaque4(encoder: &Srgb8Encoder, rgb: Vec3x4) -> [PremultipliedColorU8; 4] {
+    let (r, g, b) = (encoder.encode4(rgb.x), encoder.encode4(rgb.y), encoder.encode4(rgb.z));
+    // Bytes r, g, b, 255 in memory order: channels ≤ alpha, a valid premultiplied pixel.
+    let pixel = |i: usize| {
+        let word: u32 = r[i] | g[i] << 8 | b[i] << 16 | 0xFF00_0000;
+        bytemuck::cast::<[u8; 4], PremultipliedColorU8>(word.to_le_bytes())
+    };
+    [pixel(0), pixel(1), pixel(2), pixel(3)]
 }
 
 /// Where one tile's pixels go: the tile row's slices of the color and depth images.
@@ -315,10 +329,8 @@ fn shade_phong_run(
         let columns = [0, 1, 2, 3].map(|i| (start + i).min(last));
         let ids = columns.map(|column| ids_row[column]);
         let x = columns.map(|column| first_x + column as i64 * step);
-        let rgb = shader.phong_group(ids, x, y);
-        for (color, rgb) in color_row[start..end.min(start + 4)].iter_mut().zip(rgb) {
-            *color = encode_opaque_with(encoder, rgb);
-        }
+        let pixels = encode_opaque4(encoder, shader.phong_group(ids, x, y));
+        color_row[start..end.min(start + 4)].copy_from_slice(&pixels[..end.min(start + 4) - start]);
         start += 4;
     }
     end

@@ -253,7 +253,7 @@ impl<'a> Shader<'a> {
     /// at four samples of row `y`, one pixel per lane, each bit-identical to the
     /// scalar path: the same operations in the same order (see [`Vec3x4`]).
     #[inline(always)]
-    pub fn phong4(&self, id: u32, x: [i64; 4], y: i64) -> [Vec3; 4] {
+    pub fn phong4(&self, id: u32, x: [i64; 4], y: i64) -> Vec3x4 {
         let c = &self.cache[slot(id)];
         let p = c.screen_weights_over_w4(x, y);
         let normals = c.normals.map(Vec3x4::splat);
@@ -276,7 +276,7 @@ impl<'a> Shader<'a> {
     /// On a dense mesh a row crosses a triangle every few pixels; one group per
     /// triangle span left most lanes idle.
     #[inline(always)]
-    pub fn phong_group(&mut self, ids: [u32; 4], x: [i64; 4], y: i64) -> [Vec3; 4] {
+    pub fn phong_group(&mut self, ids: [u32; 4], x: [i64; 4], y: i64) -> Vec3x4 {
         let uniform = ids.iter().all(|&id| id == ids[0]);
         let cached = ids.iter().all(|&id| self.cached[slot(id)] == id);
         if uniform && cached {
@@ -285,10 +285,11 @@ impl<'a> Shader<'a> {
         if !cached {
             // Two of the ids share a cache slot (or a later triangle of the row took
             // one's slot): one lane at a time, each loaded afresh.
-            return std::array::from_fn(|i| {
+            let lanes: [Vec3; 4] = std::array::from_fn(|i| {
                 self.span_kind(ids[i]);
-                self.phong4(ids[i], [x[i]; 4], y)[0]
+                self.phong4(ids[i], [x[i]; 4], y).lanes()[0]
             });
+            return Vec3x4::from_lanes(lanes);
         }
         let lanes = ids.map(|id| &self.cache[slot(id)]);
         let e1: [f32; 4] = std::array::from_fn(|i| lanes[i].edge_over_corners(1, x[i], y));
@@ -324,7 +325,7 @@ impl<'a> Shader<'a> {
         p: [Vec4; 3],
         normals: [Vec3x4; 3],
         positions: [Vec3x4; 3],
-    ) -> [Vec3; 4] {
+    ) -> Vec3x4 {
         let [p0, p1, p2] = p;
         // perspective_weights: p · 1/(p0 + p1 + p2).
         let inv_sum = Vec4::ONE / (p0 + p1 + p2);
@@ -335,7 +336,7 @@ impl<'a> Shader<'a> {
         // lit: ambient·Ka + Kd·diffuse + specular, Kd the material's (untextured).
         let ambient = Vec3x4::splat(c.ambient * c.material.ambient);
         let diffuse = Vec3x4::splat(c.material.diffuse).mul(terms.diffuse);
-        ambient.add(diffuse).add(terms.specular).lanes()
+        ambient.add(diffuse).add(terms.specular)
     }
 
     /// [`Shader::shade`] of normals-mode triangle `id` (loaded by

@@ -16,6 +16,8 @@
 
 use std::sync::LazyLock;
 
+use glam::Vec4;
+
 use crate::color::linear_to_srgb8;
 
 /// Mantissa bits kept in the bucket index.
@@ -111,6 +113,24 @@ impl Srgb8Encoder {
         let bucket = self.buckets[bucket_of(clamped)];
         bucket.base + u8::from(clamped >= bucket.threshold)
     }
+
+    /// [`Srgb8Encoder::encode`] of each lane, as `u32`s: the clamps and the bucket
+    /// index four at a time. `maxps(x, 0)` is `x > 0 ? x : 0` (NaN gives the second
+    /// operand, 0) and `minps(x, 1)` is `x < 1 ? x : 1`, the very selects of
+    /// `encode`, so every lane gets the bucket and the compare `encode` does.
+    #[inline(always)]
+    pub fn encode4(&self, linear: Vec4) -> [u32; 4] {
+        let clamped = linear.max(Vec4::ZERO).min(Vec4::ONE);
+        // bucket_of's lift, then its key, lane by lane.
+        let lifted = clamped.max(Vec4::splat(FIRST_VALUE)).to_array();
+        let keys = lifted.map(|l| ((l.to_bits() >> SHIFT) - FIRST_KEY) as usize & (TABLE - 1));
+        let clamped = clamped.to_array();
+        let code = |i: usize| {
+            let bucket = self.buckets[keys[i]];
+            u32::from(bucket.base) + u32::from(clamped[i] >= bucket.threshold)
+        };
+        [code(0), code(1), code(2), code(3)]
+    }
 }
 
 #[cfg(test)]
@@ -176,6 +196,36 @@ mod tests {
                 for bits in t - 2..=t + 2 {
                     check(encoder, f32::from_bits(bits));
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn four_lanes_encode_as_one() {
+        let encoder = &*SRGB8;
+        let specials = [f32::NAN, -f32::NAN, -1.0, -0.0, 0.0, 1.0, 2.0, f32::MIN_POSITIVE, f32::INFINITY];
+        let mut values: Vec<f32> =
+            specials.into_iter().chain([f32::NEG_INFINITY, f32::from_bits(1)]).collect();
+        values.extend([FIRST_VALUE, f32::from_bits(FIRST_VALUE.to_bits() - 1), 1.0 + f32::EPSILON]);
+        // Every bucket's stored threshold and its neighbours, then pseudo-random bit patterns.
+        for bucket in &encoder.buckets[..BUCKETS] {
+            if bucket.threshold.is_finite() {
+                let t = bucket.threshold.to_bits();
+                values.extend((t - 2..=t + 2).map(f32::from_bits));
+            }
+        }
+        let mut state = 0x2545_F491u32;
+        for _ in 0..100_000 {
+            state ^= state << 13;
+            state ^= state >> 17;
+            state ^= state << 5;
+            values.push(f32::from_bits(state));
+        }
+        for chunk in values.chunks(4) {
+            let lanes: [f32; 4] = std::array::from_fn(|i| chunk[i % chunk.len()]);
+            let four = encoder.encode4(Vec4::from_array(lanes));
+            for i in 0..4 {
+                assert_eq!(four[i], u32::from(encoder.encode(lanes[i])), "lane {i}: {:e}", lanes[i]);
             }
         }
     }
