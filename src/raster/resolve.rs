@@ -330,7 +330,12 @@ fn shade_phong_run(
         let ids = columns.map(|column| ids_row[column]);
         let x = columns.map(|column| first_x + column as i64 * step);
         let pixels = encode_opaque4(encoder, shader.phong_group(ids, x, y));
-        color_row[start..end.min(start + 4)].copy_from_slice(&pixels[..end.min(start + 4) - start]);
+        if end - start >= 4 {
+            // A constant length: one 16-byte store, not a call to memcpy.
+            color_row[start..start + 4].copy_from_slice(&pixels);
+        } else {
+            color_row[start..end].copy_from_slice(&pixels[..end - start]);
+        }
         start += 4;
     }
     end

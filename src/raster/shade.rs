@@ -291,11 +291,16 @@ impl<'a> Shader<'a> {
             });
             return Vec3x4::from_lanes(lanes);
         }
-        let lanes = ids.map(|id| &self.cache[slot(id)]);
+        let lane = |i: usize| &self.cache[slot(ids[i])];
+        let lanes = [lane(0), lane(1), lane(2), lane(3)];
         let e1: [f32; 4] = std::array::from_fn(|i| lanes[i].edge_over_corners(1, x[i], y));
         let e2: [f32; 4] = std::array::from_fn(|i| lanes[i].edge_over_corners(2, x[i], y));
-        let row = |k: usize| Mat4::from_cols_array_2d(&lanes.map(|c| c.record.0[k].to_array())).transpose();
-        let [r0, r1, r2, r3, r4, r5] = [0, 1, 2, 3, 4, 5].map(row);
+        // Written out, not mapped: an array map of these was an out-of-line call.
+        let row = |k: usize| {
+            let [a, b, c, d] = lanes;
+            Mat4::from_cols(a.record.0[k], b.record.0[k], c.record.0[k], d.record.0[k]).transpose()
+        };
+        let (r0, r1, r2, r3, r4, r5) = (row(0), row(1), row(2), row(3), row(4), row(5));
         // r0: 1/area and 1/w per lane; r1..r5: normals, then positions (see LaneRecord).
         let (inv_area, inv_w) = (r0.x_axis, [r0.y_axis, r0.z_axis, r0.w_axis]);
         let b1 = Vec4::from_array(e1) * inv_area;
