@@ -64,7 +64,14 @@ impl Vec3x4 {
     pub fn normalize_or_zero(self) -> Self {
         let rcp = Vec4::ONE / self.dot(self).sqrt();
         let unit = rcp.is_finite_mask() & rcp.cmpgt(Vec4::ZERO);
-        Self::select(unit, self.scale(rcp), Self::ZERO)
+        Self::select_unless_all(unit, self.scale(rcp), Self::ZERO)
+    }
+
+    /// [`Vec3x4::select`], skipped when every lane takes `a` (the usual case of a
+    /// normalise or a lit test): the same lanes, without the nine and/andnot/or.
+    #[inline]
+    pub fn select_unless_all(mask: BVec4A, a: Self, b: Self) -> Self {
+        if mask.all() { a } else { Self::select(mask, a, b) }
     }
 
     /// Lane by lane: `a` where `mask`, else `b`.

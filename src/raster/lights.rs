@@ -165,8 +165,8 @@ impl LightSet {
             let lobe = power4(n_dot_h, reflectance.shininess);
             // `color * Ks * p` is `(color * Ks) * p`.
             let specular = terms.specular.add(Vec3x4::splat(color * reflectance.specular).scale(lobe));
-            terms.diffuse = Vec3x4::select(lit, diffuse, terms.diffuse);
-            terms.specular = Vec3x4::select(lit, specular, terms.specular);
+            terms.diffuse = Vec3x4::select_unless_all(lit, diffuse, terms.diffuse);
+            terms.specular = Vec3x4::select_unless_all(lit, specular, terms.specular);
         }
         terms
     }
