@@ -265,10 +265,12 @@ fn resolve_single(
         let mut column = 0;
         while column < columns {
             let id = ids_row[column];
-            if id == EMPTY {
-                color_row[column] = background_pixel;
-            } else if id == run_id {
-                color_row[column] = run_pixel;
+            if id == EMPTY || id == run_id {
+                // Background, or the last constant-colored triangle again: its whole
+                // run of equal ids in one fill.
+                let pixel = if id == EMPTY { background_pixel } else { run_pixel };
+                column = fill_run(ids_row, color_row, column, pixel);
+                continue;
             } else if let Some(pixel) = shader.memo(id) {
                 (run_id, run_pixel) = (id, pixel);
                 color_row[column] = pixel;
@@ -293,6 +295,27 @@ fn resolve_single(
             column += 1;
         }
     }
+}
+
+/// Stores `pixel` over the run of ids equal to `ids[start]` as it scans it, and
+/// returns the run's end: no setup per run, for the short runs of a dense mesh.
+#[inline(always)]
+fn fill_run(
+    ids: &[u32],
+    colors: &mut [PremultipliedColorU8],
+    start: usize,
+    pixel: PremultipliedColorU8,
+) -> usize {
+    let id = ids[start];
+    let mut end = start;
+    for (&other, color) in ids[start..].iter().zip(&mut colors[start..]) {
+        if other != id {
+            break;
+        }
+        *color = pixel;
+        end += 1;
+    }
+    end
 }
 
 /// Shades and encodes the run of Phong pixels of one material that starts at
