@@ -53,7 +53,7 @@ fn dense_mesh(random: &mut Random, columns: u32, rows: u32) -> Mesh {
             ));
             let normal = Vec3::new(random.float(-1.0, 1.0), random.float(-1.0, 1.0), random.float(0.1, 1.0));
             // Some face away, so some triangles' interpolated normals nearly cancel.
-            let side = if random.next() % 8 == 0 { -1.0 } else { 1.0 };
+            let side = if random.next().is_multiple_of(8) { -1.0 } else { 1.0 };
             normals.push(normal.normalize() * side);
         }
     }
