@@ -86,14 +86,15 @@ enum DiffuseSource {
     Vertex,
 }
 
-/// How [`resolve`](super::resolve) shades a span of one triangle's samples.
+/// How [`resolve`](super::resolve) shades a triangle's samples.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum SpanKind {
     /// One sample at a time through [`Shader::shade`] (constant, flat, Gouraud, textured).
     Scalar,
-    /// Four at a time through [`Shader::normals4`].
+    /// Four at a time through [`Shader::normals4`], a span of one triangle.
     Normals,
-    /// Four at a time through [`Shader::phong4`].
+    /// Four at a time through [`Shader::phong_group`], a run of one material over
+    /// any number of triangles.
     Phong,
 }
 
