@@ -64,7 +64,14 @@ impl Vec3x4 {
     pub fn normalize_or_zero(self) -> Self {
         let rcp = Vec4::ONE / self.dot(self).sqrt();
         let unit = rcp.is_finite_mask() & rcp.cmpgt(Vec4::ZERO);
-        Self::select(unit, self.scale(rcp), Self::ZERO)
+        Self::select_unless_all(unit, self.scale(rcp), Self::ZERO)
+    }
+
+    /// [`Vec3x4::select`], skipped when every lane takes `a` (the usual case of a
+    /// normalise or a lit test): the same lanes, without the nine and/andnot/or.
+    #[inline]
+    pub fn select_unless_all(mask: BVec4A, a: Self, b: Self) -> Self {
+        if mask.all() { a } else { Self::select(mask, a, b) }
     }
 
     /// Lane by lane: `a` where `mask`, else `b`.
@@ -77,11 +84,22 @@ impl Vec3x4 {
         }
     }
 
-    /// `Σ corners[k] · weights[k]` in the order of `shade`'s `mix`.
+    /// `Σ corners[k] · weights[k]` in the order of `shade`'s `mix`, each lane with
+    /// its own corners (splat them for one triangle).
     #[inline]
-    pub fn mix(weights: [Vec4; 3], corners: [Vec3; 3]) -> Self {
-        let [a, b, c] = corners.map(Self::splat);
+    pub fn mix(weights: [Vec4; 3], corners: [Self; 3]) -> Self {
+        let [a, b, c] = corners;
         a.scale(weights[0]).add(b.scale(weights[1])).add(c.scale(weights[2]))
+    }
+
+    /// Pixel `i` in lane `i`.
+    #[inline]
+    pub fn from_lanes(v: [Vec3; 4]) -> Self {
+        Self {
+            x: Vec4::new(v[0].x, v[1].x, v[2].x, v[3].x),
+            y: Vec4::new(v[0].y, v[1].y, v[2].y, v[3].y),
+            z: Vec4::new(v[0].z, v[1].z, v[2].z, v[3].z),
+        }
     }
 
     /// Lane `i` as a `Vec3`.

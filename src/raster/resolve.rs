@@ -11,11 +11,16 @@ use glam::Vec4;
 use tiny_skia::PremultipliedColorU8;
 
 use super::grid::SampleGrid;
+use super::lanes::Vec3x4;
 use super::shade::{Shader, SpanKind};
 use super::simd;
 use super::srgb_encode::{SRGB8, Srgb8Encoder};
 use super::tile::{EMPTY, TileRect};
 use crate::color::LinearRgba;
+
+#[cfg(test)]
+#[path = "resolve_equivalence.rs"]
+mod equivalence;
 
 /// The background as premultiplied linear RGBA.
 #[inline]
@@ -67,6 +72,19 @@ fn encode_opaque_with(encoder: &Srgb8Encoder, rgb: glam::Vec3) -> PremultipliedC
     // Channels ≤ 255 = alpha, so this is always Some.
     PremultipliedColorU8::from_rgba(encoder.encode(rgb.x), encoder.encode(rgb.y), encoder.encode(rgb.z), 255)
         .unwrap_or(PremultipliedColorU8::TRANSPARENT)
+}
+
+/// [`encode_opaque`] of four pixels, one per lane: the channels encoded four at a
+/// time ([`Srgb8Encoder::encode4`]) and packed into RGBA words as they are stored.
+#[inline(always)]
+fn encode_opaque4(encoder: &Srgb8Encoder, rgb: Vec3x4) -> [PremultipliedColorU8; 4] {
+    let (r, g, b) = (encoder.encode4(rgb.x), encoder.encode4(rgb.y), encoder.encode4(rgb.z));
+    // Bytes r, g, b, 255 in memory order: channels ≤ alpha, a valid premultiplied pixel.
+    let pixel = |i: usize| {
+        let word: u32 = r[i] | g[i] << 8 | b[i] << 16 | 0xFF00_0000;
+        bytemuck::cast::<[u8; 4], PremultipliedColorU8>(word.to_le_bytes())
+    };
+    [pixel(0), pixel(1), pixel(2), pixel(3)]
 }
 
 /// Where one tile's pixels go: the tile row's slices of the color and depth images.
@@ -247,35 +265,22 @@ fn resolve_single(
         let mut column = 0;
         while column < columns {
             let id = ids_row[column];
-            if id == EMPTY {
-                color_row[column] = background_pixel;
-            } else if id == run_id {
-                color_row[column] = run_pixel;
+            if id == EMPTY || id == run_id {
+                // Background, or the last constant-colored triangle again: its whole
+                // run of equal ids in one fill.
+                let pixel = if id == EMPTY { background_pixel } else { run_pixel };
+                column = fill_run(ids_row, color_row, column, pixel);
+                continue;
             } else if let Some(pixel) = shader.memo(id) {
                 (run_id, run_pixel) = (id, pixel);
                 color_row[column] = pixel;
             } else if let kind @ (SpanKind::Normals | SpanKind::Phong) = shader.span_kind(id) {
-                // A span of one triangle: four pixels at a time.
-                let mut end = column + 1;
-                while end < columns && ids_row[end] == id {
-                    end += 1;
-                }
-                // Lanes past the span repeat its last pixel and are dropped.
-                let lane_x = |start: usize, i: usize| first_x + (start + i).min(end - 1) as i64 * step;
-                let mut start = column;
-                while start < end {
-                    let x = [0, 1, 2, 3].map(|i| lane_x(start, i));
-                    let rgb = if kind == SpanKind::Normals {
-                        shader.normals4(id, x, y)
-                    } else {
-                        shader.phong4(id, x, y)
-                    };
-                    for (color, rgb) in color_row[start..end.min(start + 4)].iter_mut().zip(rgb) {
-                        *color = encode_opaque_with(encoder, rgb);
-                    }
-                    start += 4;
-                }
-                column = end;
+                let row = (first_x, step, y);
+                column = if kind == SpanKind::Phong {
+                    shade_phong_run(shader, encoder, ids_row, color_row, column, row)
+                } else {
+                    shade_normals_span(shader, encoder, ids_row, color_row, column, row)
+                };
                 continue;
             } else {
                 let x = first_x + column as i64 * step;
@@ -290,4 +295,102 @@ fn resolve_single(
             column += 1;
         }
     }
+}
+
+/// Stores `pixel` over the run of ids equal to `ids[start]` as it scans it, and
+/// returns the run's end: no setup per run, for the short runs of a dense mesh.
+#[inline(always)]
+fn fill_run(
+    ids: &[u32],
+    colors: &mut [PremultipliedColorU8],
+    start: usize,
+    pixel: PremultipliedColorU8,
+) -> usize {
+    let id = ids[start];
+    let mut end = start;
+    for (&other, color) in ids[start..].iter().zip(&mut colors[start..]) {
+        if other != id {
+            break;
+        }
+        *color = pixel;
+        end += 1;
+    }
+    end
+}
+
+/// Shades and encodes the run of Phong pixels of one material that starts at
+/// `column` (loaded by [`Shader::span_kind`]), over any number of triangles, four
+/// pixels at a time whichever triangle each lies on (see [`Shader::phong_group`]);
+/// returns the column after the run. `row` is the first sample's fixed-point x, the
+/// step between samples and the row's fixed-point y.
+#[inline(always)]
+fn shade_phong_run(
+    shader: &mut Shader,
+    encoder: &Srgb8Encoder,
+    ids_row: &[u32],
+    color_row: &mut [PremultipliedColorU8],
+    column: usize,
+    (first_x, step, y): (i64, i64, i64),
+) -> usize {
+    let key = shader.material_key(ids_row[column]);
+    let mut end = column + 1;
+    while end < ids_row.len() {
+        let next = ids_row[end];
+        let joins = next == ids_row[end - 1]
+            || (next != EMPTY
+                && shader.span_kind(next) == SpanKind::Phong
+                && shader.material_key(next) == key);
+        if !joins {
+            break;
+        }
+        end += 1;
+    }
+    let last = end - 1;
+    let mut start = column;
+    while start < end {
+        // Lanes past the run repeat its last pixel and are dropped.
+        let columns = [0, 1, 2, 3].map(|i| (start + i).min(last));
+        let ids = columns.map(|column| ids_row[column]);
+        let x = columns.map(|column| first_x + column as i64 * step);
+        let pixels = encode_opaque4(encoder, shader.phong_group(ids, x, y));
+        if end - start >= 4 {
+            // A constant length: one 16-byte store, not a call to memcpy.
+            color_row[start..start + 4].copy_from_slice(&pixels);
+        } else {
+            color_row[start..end].copy_from_slice(&pixels[..end - start]);
+        }
+        start += 4;
+    }
+    end
+}
+
+/// Shades and encodes the span of normals-mode triangle `ids_row[column]` (loaded by
+/// [`Shader::span_kind`]) that starts at `column`, four pixels at a time; returns
+/// the column after it. `row` as for [`shade_phong_run`].
+#[inline(always)]
+fn shade_normals_span(
+    shader: &mut Shader,
+    encoder: &Srgb8Encoder,
+    ids_row: &[u32],
+    color_row: &mut [PremultipliedColorU8],
+    column: usize,
+    (first_x, step, y): (i64, i64, i64),
+) -> usize {
+    let id = ids_row[column];
+    let mut end = column + 1;
+    while end < ids_row.len() && ids_row[end] == id {
+        end += 1;
+    }
+    // Lanes past the span repeat its last pixel and are dropped.
+    let lane_x = |start: usize, i: usize| first_x + (start + i).min(end - 1) as i64 * step;
+    let mut start = column;
+    while start < end {
+        let x = [0, 1, 2, 3].map(|i| lane_x(start, i));
+        let rgb = shader.normals4(id, x, y);
+        for (color, rgb) in color_row[start..end.min(start + 4)].iter_mut().zip(rgb) {
+            *color = encode_opaque_with(encoder, rgb);
+        }
+        start += 4;
+    }
+    end
 }
