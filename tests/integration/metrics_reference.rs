@@ -15,6 +15,7 @@ use std::process::Command;
 use gimbal::golden::{FlipMap, FlipRule, Limit, Metric, Tolerance, compare, straight_rgba_from_pixmap};
 use gimbal::scene::Scene;
 use image::{Rgba, RgbaImage};
+use rayon::prelude::*;
 
 /// The thresholds the issue asks for.
 const THRESHOLDS: [f64; 4] = [0.0, 0.05, 0.1, 0.2];
@@ -348,24 +349,27 @@ fn counts_and_flip_means_equal_the_reference_implementations() {
     let dir = tempfile::tempdir().unwrap();
     let script_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests").join("metrics_reference");
 
-    let mut manifest = Vec::new();
-    let mut flips = BTreeMap::new();
-    for pair in &pairs {
-        let expected = dir.path().join(format!("{}.expected.png", pair.name));
-        let actual = dir.path().join(format!("{}.actual.png", pair.name));
-        write_png(&expected, &pair.expected);
-        write_png(&actual, &pair.actual);
-        let map = FlipMap::evaluate(&pair.expected, &pair.actual, FlipRule::default().pixels_per_degree)
-            .expect("same sizes");
-        let raw = dir.path().join(format!("{}.flip.f32", pair.name));
-        let bytes: Vec<u8> = map.errors.iter().flat_map(|e| e.to_le_bytes()).collect();
-        std::fs::write(&raw, bytes).unwrap();
-        manifest.push(serde_json::json!({
-            "name": pair.name, "expected": expected, "actual": actual,
-            "gimbal_map": raw, "thresholds": THRESHOLDS,
-        }));
-        flips.insert(pair.name.clone(), map.figures.mean);
-    }
+    // The pairs are independent: written and FLIP-mapped in parallel, listed in order.
+    let (manifest, flips): (Vec<serde_json::Value>, Vec<f64>) = pairs
+        .par_iter()
+        .map(|pair| {
+            let expected = dir.path().join(format!("{}.expected.png", pair.name));
+            let actual = dir.path().join(format!("{}.actual.png", pair.name));
+            write_png(&expected, &pair.expected);
+            write_png(&actual, &pair.actual);
+            let map = FlipMap::evaluate(&pair.expected, &pair.actual, FlipRule::default().pixels_per_degree)
+                .expect("same sizes");
+            let raw = dir.path().join(format!("{}.flip.f32", pair.name));
+            let bytes: Vec<u8> = map.errors.iter().flat_map(|e| e.to_le_bytes()).collect();
+            std::fs::write(&raw, bytes).unwrap();
+            let entry = serde_json::json!({
+                "name": pair.name, "expected": expected, "actual": actual,
+                "gimbal_map": raw, "thresholds": THRESHOLDS,
+            });
+            (entry, map.figures.mean)
+        })
+        .unzip();
+    let flips: BTreeMap<&str, f64> = pairs.iter().map(|p| p.name.as_str()).zip(flips).collect();
     let manifest_path = dir.path().join("manifest.json");
     std::fs::write(&manifest_path, serde_json::to_vec(&manifest).unwrap()).unwrap();
 
@@ -391,44 +395,56 @@ fn counts_and_flip_means_equal_the_reference_implementations() {
     assert!(pixelmatch["versions"]["pm7"].as_str().is_some_and(|v| v.starts_with("7.")));
     assert!(pixelmatch["versions"]["pm8"].as_str().is_some_and(|v| v.starts_with("8.")));
 
-    let mut mismatches = Vec::new();
-    let mut compared = 0;
-    let mut nonzero = 0;
-    for pair in &pairs {
-        let counts = &pixelmatch["pairs"][&pair.name];
-        for (key, metric_of) in [
-            ("pm7", (|t| Metric::Yiq { threshold: t }) as fn(f64) -> Metric),
-            ("pm8", |t| Metric::Oklab { threshold: t }),
-        ] {
-            for row in counts[key].as_array().expect("counts per setting") {
-                let threshold = row[0].as_f64().unwrap();
-                let include_aa = row[1].as_bool().unwrap();
-                let theirs = row[2].as_u64().unwrap();
-                let ours = gimbal_count(pair, metric_of(threshold), include_aa);
-                compared += 1;
-                nonzero += usize::from(theirs > 0);
-                if ours != theirs {
-                    mismatches.push(format!(
-                        "{} {key} threshold {threshold} includeAA {include_aa}: gimbal {ours}, pixelmatch {theirs}",
-                        pair.name
-                    ));
+    // Per pair: its mismatches, settings compared, settings with differences, log line.
+    let checked: Vec<(Vec<String>, usize, usize, String)> = pairs
+        .par_iter()
+        .map(|pair| {
+            let mut mismatches = Vec::new();
+            let (mut compared, mut nonzero) = (0, 0);
+            let counts = &pixelmatch["pairs"][&pair.name];
+            for (key, metric_of) in [
+                ("pm7", (|t| Metric::Yiq { threshold: t }) as fn(f64) -> Metric),
+                ("pm8", |t| Metric::Oklab { threshold: t }),
+            ] {
+                for row in counts[key].as_array().expect("counts per setting") {
+                    let threshold = row[0].as_f64().unwrap();
+                    let include_aa = row[1].as_bool().unwrap();
+                    let theirs = row[2].as_u64().unwrap();
+                    let ours = gimbal_count(pair, metric_of(threshold), include_aa);
+                    compared += 1;
+                    nonzero += usize::from(theirs > 0);
+                    if ours != theirs {
+                        mismatches.push(format!(
+                            "{} {key} threshold {threshold} includeAA {include_aa}: gimbal {ours}, pixelmatch {theirs}",
+                            pair.name
+                        ));
+                    }
                 }
             }
-        }
-        let flip = &reference_flip["pairs"][&pair.name];
-        let (theirs, ours) = (flip["mean"].as_f64().unwrap(), flips[&pair.name]);
-        let worst_pixel = flip["max_pixel_difference"].as_f64().unwrap();
-        eprintln!(
-            "{:<28} FLIP mean gimbal {ours:.8} reference {theirs:.8}, worst pixel {worst_pixel:.2e}",
-            pair.name
-        );
-        if (ours - theirs).abs() > 1e-4 {
-            mismatches.push(format!("{} FLIP mean: gimbal {ours}, flip-evaluator {theirs}", pair.name));
-        }
-        // Not asked for, but the whole map agrees too: f32 rounding only.
-        if worst_pixel > 1e-3 {
-            mismatches.push(format!("{} FLIP map: a pixel differs by {worst_pixel}", pair.name));
-        }
+            let flip = &reference_flip["pairs"][&pair.name];
+            let (theirs, ours) = (flip["mean"].as_f64().unwrap(), flips[pair.name.as_str()]);
+            let worst_pixel = flip["max_pixel_difference"].as_f64().unwrap();
+            let line = format!(
+                "{:<28} FLIP mean gimbal {ours:.8} reference {theirs:.8}, worst pixel {worst_pixel:.2e}",
+                pair.name
+            );
+            if (ours - theirs).abs() > 1e-4 {
+                mismatches.push(format!("{} FLIP mean: gimbal {ours}, flip-evaluator {theirs}", pair.name));
+            }
+            // Not asked for, but the whole map agrees too: f32 rounding only.
+            if worst_pixel > 1e-3 {
+                mismatches.push(format!("{} FLIP map: a pixel differs by {worst_pixel}", pair.name));
+            }
+            (mismatches, compared, nonzero, line)
+        })
+        .collect();
+    let mut mismatches = Vec::new();
+    let (mut compared, mut nonzero) = (0, 0);
+    for (pair_mismatches, pair_compared, pair_nonzero, line) in checked {
+        eprintln!("{line}");
+        mismatches.extend(pair_mismatches);
+        compared += pair_compared;
+        nonzero += pair_nonzero;
     }
     eprintln!("{compared} pixelmatch counts compared on {} pairs", pairs.len());
     assert!(
