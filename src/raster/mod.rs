@@ -68,6 +68,7 @@ mod srgb_encode;
 pub mod stats;
 pub mod texture_sample;
 mod tile;
+mod tile_row;
 pub mod translucent;
 mod vertex;
 mod viewport;
@@ -282,26 +283,17 @@ fn render_pass(
         // the frame), and rayon otherwise runs a few neighbouring rows as one
         // unsplittable run, leaving the other threads idle at the end of a frame.
         .with_max_len(1)
-        .for_each(|(tile_row, (color, depth))| {
+        .for_each(|(row_index, (color, depth))| {
             // One scratch per worker thread, kept across frames: rayon's splits vary
             // from frame to frame, so per-split buffers would make a steady frame
             // allocate whenever the splitting reached a new high-water mark. A tile
             // row runs no rayon work, so the borrow is never re-entered.
-            SCRATCH.with_borrow_mut(|scratch| {
+            tile_row::SCRATCH.with_borrow_mut(|scratch| {
                 scratch.fit(&grid);
                 let shader = &mut shade::Shader::new(&prepared);
                 let mut out = resolve::TileOutput { color, depth };
-                for tile_column in 0..grid.tiles_x {
-                    let rect = tile::TileRect::new(&grid, tile_column, tile_row as u32);
-                    if scratch.rasterize(&prepared, &rect) == 0 {
-                        resolve::fill_tile(&grid, &rect, background, &mut out);
-                    } else if pass == Pass::DepthOnly {
-                        resolve::resolve_depth_only(&grid, &rect, &scratch.depth, background, &mut out);
-                    } else {
-                        let (depth, ids) = (&scratch.depth, &scratch.ids);
-                        resolve::resolve_tile(&grid, &rect, depth, ids, background, shader, &mut out);
-                    }
-                }
+                let row = row_index as u32;
+                tile_row::render_tile_row(&prepared, row, pass, background, scratch, shader, &mut out);
             })
         });
     spare.keep(prepared);
@@ -329,48 +321,4 @@ pub fn draw_lines_and_points(frame: &Frame, target: &mut Rendered) -> Result<(),
     }
     elements::draw(&frame.items, frame.projection * frame.view, &viewport, target);
     Ok(())
-}
-
-/// One task's sample buffers for a tile, reused for every tile it renders.
-struct TileScratch {
-    depth: Vec<f32>,
-    ids: Vec<u32>,
-    mask: [u32; tile::MAX_ROW],
-}
-
-thread_local! {
-    /// This thread's tile sample buffers, grown to the largest tile seen.
-    static SCRATCH: std::cell::RefCell<TileScratch> = const {
-        std::cell::RefCell::new(TileScratch { depth: Vec::new(), ids: Vec::new(), mask: [0; tile::MAX_ROW] })
-    };
-}
-
-impl TileScratch {
-    /// Sizes the buffers for `grid`'s tiles (allocating only to grow).
-    fn fit(&mut self, grid: &grid::SampleGrid) {
-        let samples = (grid.tile * grid.tile) as usize;
-        self.depth.resize(samples, f32::INFINITY);
-        self.ids.resize(samples, tile::EMPTY);
-    }
-
-    /// Clears the buffers and runs the visibility pass of every binned triangle;
-    /// returns how many there were (0: the buffers were not touched).
-    fn rasterize(&mut self, frame: &prepare::PreparedFrame, rect: &tile::TileRect) -> usize {
-        let index = (rect.y0 / frame.grid.tile * frame.grid.tiles_x + rect.x0 / frame.grid.tile) as usize;
-        let binned: usize = frame.chunks.iter().map(|chunk| chunk.bins.tile(index).len()).sum();
-        if binned == 0 {
-            return 0;
-        }
-        self.depth.fill(f32::INFINITY);
-        self.ids.fill(tile::EMPTY);
-        let mut sink = tile::DepthSink { depth: &mut self.depth, ids: &mut self.ids };
-        for (chunk_index, chunk) in frame.chunks.iter().enumerate() {
-            for &local in chunk.bins.tile(index) {
-                let triangle = &chunk.setup.triangles[local as usize];
-                let id = prepare::pack_id(chunk_index, local);
-                tile::rasterize(triangle, rect, &frame.grid, id, &mut self.mask, &mut sink);
-            }
-        }
-        binned
-    }
 }

@@ -12,7 +12,6 @@ use tiny_skia::PremultipliedColorU8;
 
 use super::grid::SampleGrid;
 use super::shade::{Shader, SpanKind};
-use super::simd;
 use super::srgb_encode::{SRGB8, Srgb8Encoder};
 use super::tile::{EMPTY, TileRect};
 use crate::color::LinearRgba;
@@ -123,44 +122,11 @@ pub(crate) fn resolve_depth_only(
     }
 }
 
-/// Shades and resolves the samples of `tile` into `out`, with the CPU's widest
-/// vectors (see [`simd`]).
-pub(crate) fn resolve_tile(
-    grid: &SampleGrid,
-    tile: &TileRect,
-    depth: &[f32],
-    ids: &[u32],
-    background: Vec4,
-    shader: &mut Shader,
-    out: &mut TileOutput,
-) {
-    simd::vectorized(ResolveTile { grid, tile, depth, ids, background, shader, out });
-}
-
-/// The arguments of [`resolve_tile`], as the work handed to [`simd::vectorized`].
-struct ResolveTile<'a, 'b, 'c> {
-    grid: &'a SampleGrid,
-    tile: &'a TileRect,
-    depth: &'a [f32],
-    ids: &'a [u32],
-    background: Vec4,
-    shader: &'a mut Shader<'b>,
-    out: &'a mut TileOutput<'c>,
-}
-
-impl pulp::WithSimd for ResolveTile<'_, '_, '_> {
-    type Output = ();
-
-    #[inline(always)]
-    fn with_simd<V: pulp::Simd>(self, _instruction_set: V) {
-        let ResolveTile { grid, tile, depth, ids, background, shader, out } = self;
-        resolve_tile_inlined(grid, tile, depth, ids, background, shader, out);
-    }
-}
-
-/// [`resolve_tile`] itself, inlined into the instruction-set-specific copies.
+/// Shades and resolves the samples of `tile` into `out`. Always inlined: called
+/// inside the tile row's [`super::simd::vectorized`] context (see `tile_row`), it compiles
+/// into each instruction set's copy.
 #[inline(always)]
-fn resolve_tile_inlined(
+pub(crate) fn resolve_tile(
     grid: &SampleGrid,
     tile: &TileRect,
     depth: &[f32],

@@ -19,28 +19,52 @@
 //! three frames: resolve 528.8M against 463.8M). That, not the dispatch (once per
 //! tile for the resolve), is why the AVX2 copy measured slower.
 //!
-//! The baseline stays the default: with four-lane shading the AVX2 copy runs 18 %
-//! fewer instructions on the Phong sphere (render 542.0M against 663.4M, three
-//! frames) and 14 % fewer on the Phong torus, 3–5 % less wall time on the sphere; on a
-//! 1M-triangle mesh unlit it is even in instructions (1176M against 1168M a frame)
-//! and was slower in wall time, because the rasterizer enters the AVX2 copy once per
-//! triangle and tile. `GIMBAL_SIMD=avx2` in the environment opts in where the CPU
-//! has AVX2. Both paths give the same bytes (a test renders every shading mode
-//! through both).
+//! The instruction set is entered once per tile (`tile_row`): one call runs every
+//! binned triangle's coverage and depth test and then the resolve, all inlined,
+//! with no dispatch per triangle. Entering it per triangle and tile, as before,
+//! turned out to cost few instructions (callgrind, one thread, 1920×1080, unlit
+//! `bumpy_1m`, one frame: 952M with the entry per triangle, 966M with one per tile;
+//! 979M with one per tile row, whose bigger function spills the small-box loop's
+//! registers); the per-tile entry is what landed, within ±3 % of the old counts
+//! everywhere (sphere unlit, three frames: 241.5M → 249.0M baseline, 219.9M →
+//! 216.5M AVX2; bumpy_1m unlit 1067.8M → 1055.9M baseline). Small boxes (most
+//! triangles of a dense mesh) stay scalar in both copies: a four-lane row of
+//! `[i32; 4]` edge and depth lanes for the compiler to vectorise was tried, and it
+//! was scalarised and spilled instead (bumpy_1m unlit 1275M AVX2, 1282M baseline).
+//!
+//! The baseline stays the default, after measuring both copies as they are now:
+//! the AVX2 copy runs 7–15 % fewer instructions everywhere (three frames: Phong
+//! sphere 549M against 646M, Phong torus 780M against 874M, unlit torus 307M
+//! against 332M; one frame of bumpy_1m: unlit 966M against 1056M, Phong 1332M
+//! against 1467M), but it does not take less time everywhere. CPU seconds of whole
+//! one-thread `bench` runs, three rounds back to back (the wall clock of the shared
+//! machine swung ±50 % under a load of 5–8): Phong sphere ×60 frames 1.41–1.47 s
+//! against 1.47–1.55 s, bumpy_1m unlit ×12 2.19–2.35 against 2.22–2.32, Phong
+//! bumpy_1m ×12 2.71–2.86 against 2.71–2.77, and unlit torus ×80 0.82–0.93 against
+//! 0.73–0.77: fewer instructions, more time. `GIMBAL_SIMD=avx2` in the environment
+//! opts in where the CPU has AVX2; `GIMBAL_SIMD=baseline` (or `scalar`) forces the
+//! baseline whatever the default; any other value, or none, is the default. Both
+//! paths give the same bytes (a test renders every shading mode through both,
+//! naming each path explicitly).
 
 use std::sync::LazyLock;
 
-/// The instruction set chosen for this process, once.
+/// The instruction set chosen for this process, once: `None` for the baseline.
 static ARCH: LazyLock<Option<pulp::Arch>> = LazyLock::new(|| {
-    let wide = std::env::var_os("GIMBAL_SIMD").is_some_and(|value| value == "avx2");
-    wide.then(pulp::Arch::new)
+    let asked = std::env::var_os("GIMBAL_SIMD");
+    match asked.as_ref().and_then(|value| value.to_str()) {
+        Some("avx2") => Some(pulp::Arch::new()),
+        // "baseline", "scalar" and anything else: the default, which is the baseline.
+        _ => None,
+    }
 });
 
 /// Runs `work` with the baseline instruction set, or with the widest the CPU
-/// offers under `GIMBAL_SIMD=avx2`. `work` is a [`pulp::WithSimd`] rather than a closure:
-/// its `with_simd` is `#[inline(always)]` and generic, so each instruction set gets
-/// its own copy of the loops (a closure, called from every arm, is compiled once,
-/// for the baseline).
+/// offers under `GIMBAL_SIMD=avx2`. Called once per tile: what `work` runs is
+/// compiled for AVX2 only where it is inlined into it (`#[inline(always)]`). `work`
+/// is a [`pulp::WithSimd`] rather than a closure: its `with_simd` is
+/// `#[inline(always)]` and generic, so each instruction set gets its own copy of the
+/// loops (a closure, called from every arm, is compiled once, for the baseline).
 #[inline(always)]
 pub(crate) fn vectorized<Work: pulp::WithSimd>(work: Work) -> Work::Output {
     match &*ARCH {

@@ -16,7 +16,6 @@
 
 use super::grid::SampleGrid;
 use super::setup::{DepthSlopes, SetupTriangle};
-use super::simd;
 
 #[cfg(test)]
 #[path = "tile_equivalence.rs"]
@@ -115,42 +114,12 @@ impl Edge {
     }
 }
 
-/// Rasterizes `triangle` within `tile`, calling `sink` for every covered sample,
-/// with the CPU's widest vectors (see [`simd`]).
-#[inline]
-pub(crate) fn rasterize<S: SampleSink>(
-    triangle: &SetupTriangle,
-    tile: &TileRect,
-    grid: &SampleGrid,
-    id: u32,
-    mask: &mut [u32; MAX_ROW],
-    sink: &mut S,
-) {
-    simd::vectorized(Rasterize { triangle, tile, grid, id, mask, sink });
-}
-
-/// The arguments of [`rasterize`], as the work handed to [`simd::vectorized`].
-struct Rasterize<'a, S> {
-    triangle: &'a SetupTriangle,
-    tile: &'a TileRect,
-    grid: &'a SampleGrid,
-    id: u32,
-    mask: &'a mut [u32; MAX_ROW],
-    sink: &'a mut S,
-}
-
-impl<S: SampleSink> pulp::WithSimd for Rasterize<'_, S> {
-    type Output = ();
-
-    #[inline(always)]
-    fn with_simd<V: pulp::Simd>(self, _instruction_set: V) {
-        rasterize_inlined(self.triangle, self.tile, self.grid, self.id, self.mask, self.sink);
-    }
-}
-
-/// [`rasterize`] itself, inlined into the instruction-set-specific copies.
+/// Rasterizes `triangle` within `tile`, calling `sink` for every covered sample.
+/// Always inlined, so it compiles into each instruction set's copy of its caller:
+/// the renderer calls it inside one [`super::simd::vectorized`] context per tile row
+/// (see `tile_row`), with no dispatch per triangle; elsewhere it runs on the baseline.
 #[inline(always)]
-fn rasterize_inlined<S: SampleSink>(
+pub(crate) fn rasterize<S: SampleSink>(
     triangle: &SetupTriangle,
     tile: &TileRect,
     grid: &SampleGrid,

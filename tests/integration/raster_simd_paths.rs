@@ -1,6 +1,8 @@
 //! The vectorised per-sample loops (AVX2 where the CPU has it, asked for with
-//! `GIMBAL_SIMD=avx2`) and the default baseline path give the same bytes: every shading mode,
-//! every sample count, one and two threads, through the real binary.
+//! `GIMBAL_SIMD=avx2`) and the baseline path (`GIMBAL_SIMD=baseline`) give the same
+//! bytes: every shading mode, every sample count, one and two threads, through the
+//! real binary. Each path is named explicitly, so the test holds whichever is the
+//! default.
 
 use std::path::Path;
 use std::process::Command;
@@ -10,17 +12,13 @@ fn asset(relative: &str) -> String {
 }
 
 /// Renders `args` into `dir/name` (colour and depth), on the baseline path (`scalar`)
-/// or with `GIMBAL_SIMD=avx2`, and returns the two files' bytes.
+/// or the AVX2 one, and returns the two files' bytes.
 fn render(dir: &Path, name: &str, args: &[&str], scalar: bool) -> (Vec<u8>, Vec<u8>) {
     let color = dir.join(format!("{name}.png"));
     let depth = dir.join(format!("{name}.depth.png"));
     let mut command = Command::new(env!("CARGO_BIN_EXE_gimbal"));
     command.arg("render").args(args).arg("-o").arg(&color).arg("--depth-out").arg(&depth);
-    if scalar {
-        command.env_remove("GIMBAL_SIMD");
-    } else {
-        command.env("GIMBAL_SIMD", "avx2");
-    }
+    command.env("GIMBAL_SIMD", if scalar { "baseline" } else { "avx2" });
     let output = command.output().expect("the gimbal binary runs");
     assert!(output.status.success(), "{args:?}: {}", String::from_utf8_lossy(&output.stderr));
     (std::fs::read(&color).unwrap(), std::fs::read(&depth).unwrap())

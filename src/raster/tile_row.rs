@@ -1,0 +1,108 @@
+//! One task's row of tiles: per tile, the visibility pass (coverage and depth of
+//! every binned triangle) and the resolve, inside ONE instruction-set context.
+//!
+//! Entering the AVX2 copy is a call into a `#[target_feature]` function that cannot
+//! inline into its baseline caller, so the instruction set is chosen once per tile
+//! rather than once per triangle and tile; everything a tile runs is inlined into
+//! that one entry. Once per tile row was measured too: the bigger function ran out
+//! of registers in the small-box loop (see [`super::simd`] for the numbers).
+
+use glam::Vec4;
+
+use super::Pass;
+use super::grid::SampleGrid;
+use super::prepare::{self, PreparedFrame};
+use super::resolve::{self, TileOutput};
+use super::shade::Shader;
+use super::simd;
+use super::tile::{self, TileRect};
+
+/// One task's sample buffers for a tile, reused for every tile it renders.
+pub(super) struct TileScratch {
+    depth: Vec<f32>,
+    ids: Vec<u32>,
+    mask: [u32; tile::MAX_ROW],
+}
+
+thread_local! {
+    /// This thread's tile sample buffers, grown to the largest tile seen.
+    pub(super) static SCRATCH: std::cell::RefCell<TileScratch> = const {
+        std::cell::RefCell::new(TileScratch { depth: Vec::new(), ids: Vec::new(), mask: [0; tile::MAX_ROW] })
+    };
+}
+
+impl TileScratch {
+    /// Sizes the buffers for `grid`'s tiles (allocating only to grow).
+    pub(super) fn fit(&mut self, grid: &SampleGrid) {
+        let samples = (grid.tile * grid.tile) as usize;
+        self.depth.resize(samples, f32::INFINITY);
+        self.ids.resize(samples, tile::EMPTY);
+    }
+
+    /// Clears the buffers and runs the visibility pass of every binned triangle;
+    /// returns how many there were (0: the buffers were not touched).
+    #[inline(always)]
+    fn rasterize(&mut self, frame: &PreparedFrame, rect: &TileRect) -> usize {
+        let index = (rect.y0 / frame.grid.tile * frame.grid.tiles_x + rect.x0 / frame.grid.tile) as usize;
+        let binned: usize = frame.chunks.iter().map(|chunk| chunk.bins.tile(index).len()).sum();
+        if binned == 0 {
+            return 0;
+        }
+        self.depth.fill(f32::INFINITY);
+        self.ids.fill(tile::EMPTY);
+        let mut sink = tile::DepthSink { depth: &mut self.depth, ids: &mut self.ids };
+        for (chunk_index, chunk) in frame.chunks.iter().enumerate() {
+            for &local in chunk.bins.tile(index) {
+                let triangle = &chunk.setup.triangles[local as usize];
+                let id = prepare::pack_id(chunk_index, local);
+                tile::rasterize(triangle, rect, &frame.grid, id, &mut self.mask, &mut sink);
+            }
+        }
+        binned
+    }
+}
+
+/// Renders tile row `tile_row` of `frame` into `out` (the row's pixels), each tile
+/// with the CPU's widest vectors (see [`simd`]).
+pub(super) fn render_tile_row(
+    frame: &PreparedFrame,
+    tile_row: u32,
+    pass: Pass,
+    background: Vec4,
+    scratch: &mut TileScratch,
+    shader: &mut Shader,
+    out: &mut TileOutput,
+) {
+    for tile_column in 0..frame.grid.tiles_x {
+        let rect = TileRect::new(&frame.grid, tile_column, tile_row);
+        simd::vectorized(OneTile { frame, rect: &rect, pass, background, scratch, shader, out });
+    }
+}
+
+/// The arguments of one tile's work, as handed to [`simd::vectorized`].
+struct OneTile<'a, 'f, 's, 'o> {
+    frame: &'a PreparedFrame<'f>,
+    rect: &'a TileRect,
+    pass: Pass,
+    background: Vec4,
+    scratch: &'a mut TileScratch,
+    shader: &'a mut Shader<'s>,
+    out: &'a mut TileOutput<'o>,
+}
+
+impl pulp::WithSimd for OneTile<'_, '_, '_, '_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<V: pulp::Simd>(self, _instruction_set: V) {
+        let OneTile { frame, rect, pass, background, scratch, shader, out } = self;
+        let grid = &frame.grid;
+        if scratch.rasterize(frame, rect) == 0 {
+            resolve::fill_tile(grid, rect, background, out);
+        } else if pass == Pass::DepthOnly {
+            resolve::resolve_depth_only(grid, rect, &scratch.depth, background, out);
+        } else {
+            resolve::resolve_tile(grid, rect, &scratch.depth, &scratch.ids, background, shader, out);
+        }
+    }
+}
