@@ -13,7 +13,8 @@ use tiny_skia::PremultipliedColorU8;
 use super::super::prepare::{self, PreparedFrame};
 use super::super::shade::Shader;
 use super::super::tile::{EMPTY, TileRect};
-use super::super::{Background, Cull, DrawItem, Frame, Settings, Shading, Ssaa, TILE_PIXELS, TileScratch};
+use super::super::tile_row::TileScratch;
+use super::super::{Background, Cull, DrawItem, Frame, Settings, Shading, Ssaa, TILE_PIXELS};
 use super::{TileOutput, encode_opaque, encode_pixel, premultiplied, resolve_tile};
 use crate::light::{Light, Lighting};
 use crate::mesh::{Material, Mesh, MeshData, Part};
@@ -108,8 +109,7 @@ fn check_frame(frame: &Frame) -> usize {
         Background::Color(color) => premultiplied(color),
     };
     let width = grid.pixel_width as usize;
-    let mut scratch =
-        TileScratch { depth: Vec::new(), ids: Vec::new(), mask: [0; super::super::tile::MAX_ROW] };
+    let mut scratch = TileScratch::new();
     scratch.fit(&grid);
     let mut shader = Shader::new(&prepared);
     let mut oracle = Shader::new(&prepared);

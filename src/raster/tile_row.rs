@@ -19,19 +19,24 @@ use super::tile::{self, TileRect};
 
 /// One task's sample buffers for a tile, reused for every tile it renders.
 pub(super) struct TileScratch {
-    depth: Vec<f32>,
-    ids: Vec<u32>,
+    pub(super) depth: Vec<f32>,
+    pub(super) ids: Vec<u32>,
     mask: [u32; tile::MAX_ROW],
 }
 
 thread_local! {
     /// This thread's tile sample buffers, grown to the largest tile seen.
     pub(super) static SCRATCH: std::cell::RefCell<TileScratch> = const {
-        std::cell::RefCell::new(TileScratch { depth: Vec::new(), ids: Vec::new(), mask: [0; tile::MAX_ROW] })
+        std::cell::RefCell::new(TileScratch::new())
     };
 }
 
 impl TileScratch {
+    /// Empty buffers: [`fit`](Self::fit) sizes them.
+    pub(super) const fn new() -> Self {
+        Self { depth: Vec::new(), ids: Vec::new(), mask: [0; tile::MAX_ROW] }
+    }
+
     /// Sizes the buffers for `grid`'s tiles (allocating only to grow).
     pub(super) fn fit(&mut self, grid: &SampleGrid) {
         let samples = (grid.tile * grid.tile) as usize;
@@ -42,7 +47,7 @@ impl TileScratch {
     /// Clears the buffers and runs the visibility pass of every binned triangle;
     /// returns how many there were (0: the buffers were not touched).
     #[inline(always)]
-    fn rasterize(&mut self, frame: &PreparedFrame, rect: &TileRect) -> usize {
+    pub(super) fn rasterize(&mut self, frame: &PreparedFrame, rect: &TileRect) -> usize {
         let index = (rect.y0 / frame.grid.tile * frame.grid.tiles_x + rect.x0 / frame.grid.tile) as usize;
         let binned: usize = frame.chunks.iter().map(|chunk| chunk.bins.tile(index).len()).sum();
         if binned == 0 {
