@@ -46,6 +46,16 @@ const COPLANAR_DEPTH: f64 = 1e-6;
 /// Hidden pieces smaller than this (square pixels) are noise from shared edges.
 const MIN_PIECE_AREA: f64 = 1e-6;
 
+/// Visible parts narrower than this on average (grid units: twice the area
+/// over the perimeter) are cracks, not surface. Two faces in front that share
+/// an edge hide a face behind with two pieces whose common edge is cut from
+/// the face's outline in each and snapped to the grid apart, up to a unit and
+/// a half from each other; the crack between them was kept as a visible
+/// sliver of the face behind, widened by its seam band into a dark hairline
+/// (a torus seen through its hole was crossed by them: its SVG was 1.14 MB, of
+/// which 0.7 MB slivers).
+const MIN_WIDTH: i64 = 2;
+
 /// The visible region of one merge group.
 #[derive(Debug, Clone)]
 pub(crate) struct Region {
@@ -108,7 +118,22 @@ fn visible_part(faces: &[Face], bins: &Bins, index: usize, near: &mut Vec<u32>) 
     let mut overlay = Overlay::new(4 * (pieces.len() + 1));
     overlay.add_contour(&outline, ShapeType::Subject);
     overlay.add_source(&pieces, ShapeType::Clip);
-    overlay.overlay(OverlayRule::Difference, FillRule::NonZero).into_iter().flatten().collect()
+    let visible = overlay.overlay(OverlayRule::Difference, FillRule::NonZero);
+    visible.into_iter().filter(|shape| !is_crack(&shape[0])).flatten().collect()
+}
+
+/// Whether an outline is thinner than [`MIN_WIDTH`] on average.
+fn is_crack(outline: &IntContour<i32>) -> bool {
+    let n = outline.len();
+    let (mut doubled_area, mut perimeter) = (0i64, 0.0f64);
+    for i in 0..n {
+        let (a, b) = (outline[i], outline[(i + 1) % n]);
+        let (ax, ay, bx, by) = (i64::from(a.x), i64::from(a.y), i64::from(b.x), i64::from(b.y));
+        doubled_area += ax * by - bx * ay;
+        perimeter += (((bx - ax).pow(2) + (by - ay).pow(2)) as f64).sqrt();
+    }
+    // Mean width 2A / P, compared without a division.
+    (doubled_area.unsigned_abs() as f64) < MIN_WIDTH as f64 * perimeter
 }
 
 /// The union of closed contours (outlines counter-clockwise, holes clockwise).
@@ -147,4 +172,56 @@ pub(crate) fn visible_regions(
         .map(|(group, contours)| Region { group: group as u32, shapes: union(contours.iter()) })
         .filter(|region| !region.shapes.is_empty())
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::DVec2;
+
+    use super::*;
+    use crate::vector::faces::DepthPlane;
+
+    fn face(corners: [DVec2; 3], depth: f64, group: u32, order: u32) -> Face {
+        let depth = DepthPlane::through(corners.map(|p| p.extend(depth))).unwrap();
+        Face { polygon: ConvexPolygon::from_points(corners).unwrap(), depth, group, order }
+    }
+
+    /// A face behind two faces in front that share an edge and together cover
+    /// it shows nothing: the two hidden pieces' common edge, cut from the
+    /// face's outline in each and snapped apart, leaves no visible crack.
+    #[test]
+    fn a_face_covered_by_two_faces_sharing_an_edge_is_hidden_whole() {
+        let mut seed = 0x9E37_79B9_7F4A_7C15u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut cracked = 0;
+        for _ in 0..2000 {
+            // A quad around the triangle, split along a random diagonal-ish chord.
+            let jitter = |next: &mut dyn FnMut() -> f64| DVec2::new(next() * 7.0, next() * 7.0);
+            let quad = [
+                DVec2::new(-20.0, -20.0) - jitter(&mut next),
+                DVec2::new(140.0, -20.0) + DVec2::new(jitter(&mut next).x, -jitter(&mut next).y),
+                DVec2::new(140.0, 140.0) + jitter(&mut next),
+                DVec2::new(-20.0, 140.0) + DVec2::new(-jitter(&mut next).x, jitter(&mut next).y),
+            ];
+            let behind = [
+                DVec2::new(10.0, 10.0) + jitter(&mut next),
+                DVec2::new(110.0, 20.0) + jitter(&mut next),
+                DVec2::new(30.0, 110.0) + jitter(&mut next),
+            ];
+            let faces = vec![
+                face(behind, 0.9, 0, 0),
+                face([quad[0], quad[1], quad[2]], 0.1, 1, 1),
+                face([quad[0], quad[2], quad[3]], 0.1, 2, 2),
+            ];
+            let bins = Bins::new(&faces, 200, 200);
+            let visible = visible_part(&faces, &bins, 0, &mut Vec::new());
+            cracked += usize::from(!visible.is_empty());
+        }
+        assert_eq!(cracked, 0, "of 2000 covered faces, {cracked} showed a crack");
+    }
 }
