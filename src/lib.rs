@@ -41,3 +41,6 @@ pub mod text;
 pub mod texture;
 pub mod transform;
 pub mod vector;
+
+#[cfg(test)]
+mod test_random;

@@ -7,6 +7,7 @@
 //! materials, both kinds of camera and of light, go through the real setup and
 //! visibility pass; every resolved pixel must be the encoded `shade` of its sample.
 
+use crate::test_random::Random;
 use glam::{Mat4, Vec3};
 use tiny_skia::PremultipliedColorU8;
 
@@ -18,23 +19,6 @@ use super::super::{Background, Cull, DrawItem, Frame, Settings, Shading, Ssaa, T
 use super::{TileOutput, encode_opaque, encode_pixel, premultiplied, resolve_tile};
 use crate::light::{Light, Lighting};
 use crate::mesh::{Material, Mesh, MeshData, Part};
-
-/// A small deterministic generator (xorshift64*), so the cases are the same every run.
-struct Random(u64);
-
-impl Random {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
-    }
-
-    /// Uniform in `[low, high)`.
-    fn float(&mut self, low: f32, high: f32) -> f32 {
-        low + (high - low) * (self.next() >> 40) as f32 / (1u64 << 24) as f32
-    }
-}
 
 /// A jittered `columns × rows` grid of triangles over `[-1, 1]²` with a bumpy z and
 /// random unit normals (a few facing away), in three parts of three materials.

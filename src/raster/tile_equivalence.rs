@@ -14,6 +14,7 @@ use super::super::setup::{Corners, DepthSlopes, SetupTriangle, top_left_bits};
 use super::super::viewport::Viewport;
 use super::super::{Ssaa, TILE_PIXELS};
 use super::{DepthSink, EMPTY, MAX_ROW, TileRect, rasterize};
+use crate::test_random::Random;
 
 /// The depth plane as every tile computed it before the setup did: origin, per
 /// column and per row, from the corners, in f64.
@@ -39,23 +40,6 @@ fn old_inside(x: [i32; 3], y: [i32; 3], sx: i64, sy: i64) -> bool {
         let bias = if dy < 0 || (dy == 0 && dx > 0) { 0 } else { 1 };
         dx * (sy - i64::from(y[a])) - dy * (sx - i64::from(x[a])) - bias >= 0
     })
-}
-
-/// A small deterministic generator (xorshift64*), so the cases are the same every run.
-struct Random(u64);
-
-impl Random {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
-    }
-
-    /// Uniform in `0..n`.
-    fn below(&mut self, n: u64) -> i64 {
-        (self.next() % n) as i64
-    }
 }
 
 /// A random positive triangle with its corners within `extent` fixed-point units of

@@ -191,13 +191,8 @@ mod tests {
     /// face's outline in each and snapped apart, leaves no visible crack.
     #[test]
     fn a_face_covered_by_two_faces_sharing_an_edge_is_hidden_whole() {
-        let mut seed = 0x9E37_79B9_7F4A_7C15u64;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut random = crate::test_random::Random(0x9E37_79B9_7F4A_7C15);
+        let mut next = move || random.double(0.0, 1.0);
         let mut cracked = 0;
         for _ in 0..2000 {
             // A quad around the triangle, split along a random diagonal-ish chord.
