@@ -41,6 +41,11 @@ pub(crate) fn bin(triangles: &[SetupTriangle], grid: &SampleGrid) -> Bins {
     start.resize(grid.tile_count() + 1, 0);
     for triangle in triangles {
         let (tx0, ty0, tx1, ty1) = tile_span(triangle, grid);
+        if tx0 == tx1 && ty0 == ty1 {
+            // One tile: nearly every triangle of a dense mesh, so no loops for it.
+            start[ty0 * tiles_x + tx0 + 1] += 1;
+            continue;
+        }
         for ty in ty0..=ty1 {
             for count in &mut start[ty * tiles_x + tx0 + 1..=ty * tiles_x + tx1 + 1] {
                 *count += 1;
@@ -56,6 +61,12 @@ pub(crate) fn bin(triangles: &[SetupTriangle], grid: &SampleGrid) -> Bins {
     list.resize(start[start.len() - 1] as usize, 0);
     for (index, triangle) in triangles.iter().enumerate() {
         let (tx0, ty0, tx1, ty1) = tile_span(triangle, grid);
+        if tx0 == tx1 && ty0 == ty1 {
+            let slot = &mut fill[ty0 * tiles_x + tx0];
+            list[*slot as usize] = index as u32;
+            *slot += 1;
+            continue;
+        }
         for ty in ty0..=ty1 {
             for slot in &mut fill[ty * tiles_x + tx0..=ty * tiles_x + tx1] {
                 list[*slot as usize] = index as u32;

@@ -183,3 +183,39 @@ fn four_pixel_groups_match_the_one_sample_shader_bit_for_bit() {
     // The path under test ran: many groups of four covered pixels straddled triangles.
     assert!(straddling > 2000, "only {straddling} straddling groups");
 }
+
+/// The unlit memo keyed by draw item and material (a triangle's pixel found without
+/// loading it, from another triangle of its key) against the one-sample shader:
+/// dense meshes of three materials, one item with a draw color, one with vertex
+/// colors in a part without a material (not constant, so never memoised), and a
+/// flat item beside them (constant per triangle, not per material).
+#[test]
+fn unlit_pixels_memoised_by_material_match_the_one_sample_shader() {
+    let mut random = Random(0x0DDB_A11C_0FFE_E123);
+    let mesh = dense_mesh(&mut random, 40, 30);
+    let mut colored = dense_mesh(&mut random, 21, 17).into_data();
+    colored.colors =
+        (0..colored.positions.len()).map(|_| Vec3::new(random.float(0.0, 1.0), 0.5, 0.2)).collect();
+    // The middle part loses its material: its triangles take the vertex colors.
+    colored.parts[1].material = None;
+    let colored = Mesh::new(colored).unwrap();
+    let projection = glam::camera::rh::proj::directx::perspective(0.9, 4.0 / 3.0, 0.1, 10.0);
+    let view = glam::camera::rh::view::look_at_mat4(Vec3::new(-0.1, 0.3, 2.2), Vec3::ZERO, Vec3::Y);
+    let beside = Mat4::from_translation(Vec3::new(0.3, -0.2, 0.2)) * Mat4::from_scale(Vec3::splat(0.6));
+    for (second, color) in [(Shading::Unlit, Some(Vec3::new(0.7, 0.1, 0.3))), (Shading::Flat, None)] {
+        let items = vec![
+            DrawItem { mesh: &mesh, model: Mat4::IDENTITY, shading: Shading::Unlit, color: None },
+            DrawItem { mesh: &colored, model: beside, shading: Shading::Unlit, color: None },
+            DrawItem { mesh: &mesh, model: beside * Mat4::from_rotation_z(0.5), shading: second, color },
+        ];
+        let settings = Settings {
+            width: 200,
+            height: 150,
+            ssaa: Ssaa::X1,
+            background: Background::Transparent,
+            cull: Cull::None,
+        };
+        let frame = Frame { items, view, projection, lighting: Lighting::default(), settings };
+        check_frame(&frame);
+    }
+}

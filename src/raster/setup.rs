@@ -66,7 +66,17 @@ pub(crate) struct SetupTriangle {
     /// Bit k set: edge k (opposite corner k) is a top or left edge, so a sample
     /// exactly on it is inside (see `tile`). Set up once: its test is branchy.
     pub top_left: u8,
+    /// For a bounding box of at most [`MASK_SIDE`] samples a side, which of its
+    /// samples are inside ([`coverage_mask`]): bit `MASK_SIDE·r + c` for sample
+    /// `(bbox[0] + c, bbox[1] + r)`. Never 0 then, since a tiny triangle that covers
+    /// no sample is dropped here. 0 for a larger box, whose tiles test the edges.
+    pub coverage: u16,
 }
+
+/// The largest bounding box side, in samples, whose coverage setup computes once
+/// ([`SetupTriangle::coverage`]): four rows of four bits fill a `u16`, and the
+/// tile's small-box walk takes boxes of up to this size.
+pub(crate) const MASK_SIDE: u32 = 4;
 
 /// The slopes of a triangle's depth plane: `z(X, Y) = z0 + per_x (X − x0) + per_y (Y − y0)`
 /// at fixed-point position `(X, Y)`, with `(x0, y0, z0)` its first corner.
@@ -115,6 +125,101 @@ pub(crate) fn top_left_bits(x: [i32; 3], y: [i32; 3]) -> u8 {
     }
     bits
 }
+
+/// Which samples of the box of `columns × rows` samples (each at most [`MASK_SIDE`])
+/// whose first sample is at fixed-point `(x, y)` the positive triangle `(xs, ys)`
+/// covers: bit `MASK_SIDE·r + c` for the sample `c` columns right and `r` rows down,
+/// `step` fixed-point units apart. The box's first sample must lie within the
+/// corners' x and y ranges (as the first sample of a bounding box does).
+///
+/// Exactly the tiles' test (see `tile`): each edge function with the top-left bias
+/// of `top_left` must be `≥ 0`. The edge values are integers, computed exactly;
+/// stepping from the first sample gives the bits a tile gets from its own box origin.
+#[inline(always)]
+pub(crate) fn coverage_mask(
+    xs: [i32; 3],
+    ys: [i32; 3],
+    top_left: u8,
+    (x, y): (i64, i64),
+    step: i64,
+    (columns, rows): (u32, u32),
+) -> u16 {
+    // Edge k runs from corner k+1 to corner k+2: (value at the first sample, step
+    // right, step down), as `tile::Edge::new` has them.
+    let edge = |k: usize| {
+        let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+        let dx = i64::from(xs[b]) - i64::from(xs[a]);
+        let dy = i64::from(ys[b]) - i64::from(ys[a]);
+        let bias = i64::from(top_left & (1 << k) == 0);
+        (dx * (y - i64::from(ys[a])) - dy * (x - i64::from(xs[a])) - bias, -dy * step, dx * step)
+    };
+    let edges = [edge(0), edge(1), edge(2)];
+    let span = |v: [i32; 3]| i64::from(max3(v)) - i64::from(min3(v));
+    let mask = if span(xs) <= EXACT_SPAN && span(ys) <= EXACT_SPAN && step <= 256 {
+        mask_in_f32(edges)
+    } else {
+        mask_in_i64(edges, rows)
+    };
+    // Invariant: columns ≤ MASK_SIDE, so the shift is at most 4. Rows past the box
+    // are cut off too (`mask_in_f32` computes all four).
+    let window = ((1u32 << columns) - 1) * REPEAT_ROWS[rows as usize];
+    (mask & window) as u16
+}
+
+/// The corners' extent (fixed-point units, x and y) up to which the edge values of
+/// a 4×4 box are exact in f32. Every sample of the box lies within `span + 3·step`
+/// of every corner (its first sample lies within the corners' range), and `|dx|`,
+/// `|dy| ≤ span`, so `|E| ≤ 2·2048·(2048 + 3·256) + 1 < 2^24`: every value, and every
+/// partial sum on the way (each is the edge value at some sample of the box), is an
+/// integer f32 represents exactly, and f32 add, multiply by 0..3 and compare on
+/// such integers are the integer ones.
+const EXACT_SPAN: i64 = 2048;
+
+/// The coverage of a 4×4 box from its edges (value at the first sample, step right,
+/// step down), all exact in f32 (see [`EXACT_SPAN`]): four lanes a row (SSE2 through
+/// glam), so a one-pixel triangle costs a few dozen instructions here.
+#[inline(always)]
+fn mask_in_f32(edges: [(i64, i64, i64); 3]) -> u32 {
+    let columns = Vec4::new(0.0, 1.0, 2.0, 3.0);
+    let lanes = |(origin, right, _): (i64, i64, i64)| Vec4::splat(origin as f32) + columns * right as f32;
+    let down = |(_, _, down): (i64, i64, i64)| Vec4::splat(down as f32);
+    let (mut e0, mut e1, mut e2) = (lanes(edges[0]), lanes(edges[1]), lanes(edges[2]));
+    let (d0, d1, d2) = (down(edges[0]), down(edges[1]), down(edges[2]));
+    let mut mask = 0;
+    for r in 0..MASK_SIDE {
+        // A sample is out when any edge is < 0 (a compare, not the sign bit: an exact
+        // zero may come out as −0.0 in f32, and it is inside).
+        let outside = e0.min(e1).min(e2).cmplt(Vec4::ZERO).bitmask();
+        mask |= (!outside & 0xF) << (MASK_SIDE * r);
+        e0 += d0;
+        e1 += d1;
+        e2 += d2;
+    }
+    mask
+}
+
+/// [`mask_in_f32`] in i64, for the rare small boxes of triangles that reach far past
+/// them (cut by the image border): exact for every triangle in the guard band.
+#[inline(never)]
+fn mask_in_i64(edges: [(i64, i64, i64); 3], rows: u32) -> u32 {
+    let [e0, e1, e2] = edges;
+    let mut mask = 0u32;
+    let mut row = [e0.0, e1.0, e2.0];
+    for r in 0..rows {
+        for c in 0..MASK_SIDE {
+            let c64 = i64::from(c);
+            // Negative (sign bit set) if any of the three is.
+            let or = (row[0] + c64 * e0.1) | (row[1] + c64 * e1.1) | (row[2] + c64 * e2.1);
+            mask |= u32::from(or >= 0) << (MASK_SIDE * r + c);
+        }
+        row = [row[0] + e0.2, row[1] + e1.2, row[2] + e2.2];
+    }
+    mask
+}
+
+/// `REPEAT_ROWS[n]`: bit 0 of each of the first `n` four-bit rows of a coverage
+/// mask, so that `bits · REPEAT_ROWS[n]` repeats a row's bits over `n` rows.
+pub(crate) const REPEAT_ROWS: [u32; 5] = [0, 0x1, 0x11, 0x111, 0x1111];
 
 // A dense mesh's frame streams every set-up triangle from memory twice (written
 // here, read by each tile it touches): keep it to 96 bytes.
@@ -205,11 +310,15 @@ pub(crate) fn setup_range(
 
 /// Identity of a source triangle.
 #[derive(Debug, Clone, Copy)]
-struct Source {
-    item: u32,
-    triangle: u32,
-    material: u32,
-    mirrored: bool,
+pub(crate) struct Source {
+    /// Index of the draw item.
+    pub item: u32,
+    /// Index of the triangle in the item's mesh.
+    pub triangle: u32,
+    /// Its material index.
+    pub material: u32,
+    /// The item's model mirrors.
+    pub mirrored: bool,
 }
 
 /// Fixed-point clamp range for clipped vertices (x, y).
@@ -266,9 +375,10 @@ fn setup_clipped(
 }
 
 /// Winding, culling and bounding box of one screen triangle; `None` when it is
-/// culled, degenerate (zero area) or covers no sample.
+/// culled, degenerate (zero area) or covers no sample (for a box of more than
+/// [`MASK_SIDE`] samples a side: when the box holds none).
 #[inline(always)]
-fn setup_triangle(
+pub(crate) fn setup_triangle(
     corners: [ScreenVertex; 3],
     source: Source,
     cull: Cull,
@@ -297,6 +407,20 @@ fn setup_triangle(
     let ys = [ordered[0].y, ordered[1].y, ordered[2].y];
     let (sx0, sx1) = grid.sample_span(min3(xs), max3(xs), grid.width)?;
     let (sy0, sy1) = grid.sample_span(min3(ys), max3(ys), grid.height)?;
+    let top_left = top_left_bits(xs, ys);
+    let (columns, rows) = (sx1 - sx0 + 1, sy1 - sy0 + 1);
+    let coverage = if columns <= MASK_SIDE && rows <= MASK_SIDE {
+        let first = (grid.sample_position(sx0), grid.sample_position(sy0));
+        let mask = coverage_mask(xs, ys, top_left, first, i64::from(grid.step), (columns, rows));
+        if mask == 0 {
+            // No sample inside: most one-pixel triangles of a dense mesh. Dropped
+            // here, they are never stored, binned or rasterized.
+            return None;
+        }
+        mask
+    } else {
+        0
+    };
     let zs = [ordered[0].z, ordered[1].z, ordered[2].z];
     Some(SetupTriangle {
         x: xs,
@@ -312,7 +436,8 @@ fn setup_triangle(
         material: source.material,
         corners: corners_map,
         back_facing,
-        top_left: top_left_bits(xs, ys),
+        top_left,
+        coverage,
     })
 }
 

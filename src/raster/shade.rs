@@ -109,6 +109,29 @@ pub(crate) struct Shader<'a> {
     /// Direct-mapped memo of encoded pixels of constant-colored triangles, by id:
     /// rows of a tile cross the same triangles again and again.
     constant_pixels: [(u32, PremultipliedColorU8); CONSTANT_SLOTS],
+    /// Direct-mapped memo of the pixels of unlit constant-colored triangles by their
+    /// [`material_key`]: what decides such a pixel is the draw item and the material
+    /// alone (see `load`), so a dense unlit mesh loads a triangle's data only for its
+    /// first triangle of each material, not for every one it shows.
+    unlit_pixels: [(u64, PremultipliedColorU8); UNLIT_SLOTS],
+    /// Some item of the frame is unlit: otherwise [`Shader::memo`] never looks there.
+    any_unlit: bool,
+}
+
+/// Entries of the unlit memo by material (a power of two).
+const UNLIT_SLOTS: usize = 16;
+
+/// The key of triangle `t`'s draw item and material: triangles of one key share
+/// their material, and unlit ones of one key their constant color.
+#[inline]
+fn material_key(t: &super::setup::SetupTriangle) -> u64 {
+    u64::from(t.item) << 32 | u64::from(t.material)
+}
+
+/// The slot of a material key in the unlit memo.
+#[inline]
+fn unlit_slot(key: u64) -> usize {
+    ((key >> 32).wrapping_mul(7) ^ key) as usize % UNLIT_SLOTS
 }
 
 /// Entries of the constant-pixel memo (a power of two).
@@ -171,22 +194,43 @@ impl<'a> Shader<'a> {
             cached: [super::tile::EMPTY; CACHE_SLOTS],
             cache: [cache; CACHE_SLOTS],
             constant_pixels,
+            unlit_pixels: [(u64::MAX, PremultipliedColorU8::TRANSPARENT); UNLIT_SLOTS],
+            any_unlit: frame.items.iter().any(|item| item.shading == Shading::Unlit),
         }
     }
 
-    /// The memoised opaque pixel of triangle `id` if it is constant-colored and seen before.
+    /// The memoised opaque pixel of triangle `id` if it is constant-colored and it,
+    /// or (unlit) a triangle of its item and material, was seen before.
     #[inline]
     pub fn memo(&self, id: u32) -> Option<PremultipliedColorU8> {
         let (key, pixel) = self.constant_pixels[id as usize % CONSTANT_SLOTS];
-        (key == id).then_some(pixel)
+        if key == id {
+            return Some(pixel);
+        }
+        if !self.any_unlit {
+            return None;
+        }
+        // A key is only ever stored for an unlit constant-colored triangle, and
+        // every triangle of its key is one too, with the same color (see `remember`).
+        let key = material_key(self.frame.triangle(id).1);
+        let (stored, pixel) = self.unlit_pixels[unlit_slot(key)];
+        (stored == key).then_some(pixel)
     }
 
     /// Remembers the pixel of the last shaded triangle if it is constant-colored.
     #[inline]
     pub fn remember(&mut self, id: u32, pixel: PremultipliedColorU8) {
         // `shade(id, ..)` ran just before, so slot(id) holds `id`.
-        if self.cache[slot(id)].constant.is_some() {
+        let c = &self.cache[slot(id)];
+        if c.constant.is_some() {
             self.constant_pixels[id as usize % CONSTANT_SLOTS] = (id, pixel);
+            // Unlit, the color is the material's diffuse (`load`): the same for every
+            // triangle of the key, which a textured or vertex-colored material never is
+            // (those are not constant). `pixel` encodes that color (or one equal to
+            // it: only ±0 differ, and both encode to 0).
+            if c.shading == Shading::Unlit {
+                self.unlit_pixels[unlit_slot(c.material_key)] = (c.material_key, pixel);
+            }
         }
     }
 
@@ -439,7 +483,7 @@ impl<'a> Shader<'a> {
             let normals = source.map(|i| (item.normal_matrix * mesh.normals()[i]).normalize_or_zero());
             c.normals = corner(normals).map(|n| n.normalize_or_zero() * side);
         }
-        c.material_key = u64::from(t.item) << 32 | u64::from(t.material);
+        c.material_key = material_key(t);
         if item.shading == Shading::Phong {
             c.record = LaneRecord::new(c.inv_area, c.inv_w, c.normals, c.positions);
         }

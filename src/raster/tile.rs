@@ -15,7 +15,7 @@
 //! triangles of a dense mesh) are walked sample by sample without row masks.
 
 use super::grid::SampleGrid;
-use super::setup::{DepthSlopes, SetupTriangle};
+use super::setup::{DepthSlopes, MASK_SIDE, REPEAT_ROWS, SetupTriangle};
 
 #[cfg(test)]
 #[path = "tile_equivalence.rs"]
@@ -137,10 +137,18 @@ pub(crate) fn rasterize<S: SampleSink>(
     }
     let (x, y) = (grid.sample_position(sx0), grid.sample_position(sy0));
     let step = i64::from(grid.step);
-    let mut edges = Edge::of_triangle(triangle, (x, y), step);
     let first = (sy0 - tile.y0) as usize * tile.stride + (sx0 - tile.x0) as usize;
     let columns = (sx1 - sx0 + 1) as usize;
     let rows = (sy1 - sy0 + 1) as usize;
+    if triangle.coverage != 0 {
+        // Setup found the covered samples of this small box: only they are visited.
+        let plane = DepthPlane::new(triangle, x, y, step);
+        let samples = SampleBox { first, columns, rows, stride: tile.stride };
+        let offset = (sx0 - bx0, sy0 - by0);
+        rasterize_covered(triangle.coverage, offset, &plane, &samples, id, sink);
+        return;
+    }
+    let mut edges = Edge::of_triangle(triangle, (x, y), step);
     if columns <= TINY_SIDE && rows <= TINY_SIDE {
         // The plane costs a few multiplies now that its slopes are set up once.
         let plane = DepthPlane::new(triangle, x, y, step);
@@ -297,6 +305,38 @@ fn rasterize_tiny<S: SampleSink>(
         for (value, edge) in row_start.iter_mut().zip(edges) {
             *value += edge.step_y;
         }
+    }
+}
+
+/// The samples of a small box whose coverage setup computed
+/// ([`SetupTriangle::coverage`]), only the covered ones: the same depth arithmetic
+/// as [`rasterize_tiny`] (so the same bits), and an uncovered sample there changes
+/// nothing, so skipping it changes nothing either. `offset` is the box's first sample
+/// relative to the triangle's bounding box, which the mask's bits are relative to (a
+/// tile cuts the box of a triangle that crosses its border).
+#[inline(always)]
+fn rasterize_covered<S: SampleSink>(
+    coverage: u16,
+    (dx, dy): (u32, u32),
+    plane: &DepthPlane,
+    b: &SampleBox,
+    id: u32,
+    sink: &mut S,
+) {
+    let side = MASK_SIDE;
+    // The mask's bits of the box: `columns` bits from `dx` in each of `rows` rows from
+    // `dy` (every block is four bits wide, so the product carries into no other block).
+    let row_bits = ((1u32 << b.columns) - 1) << dx;
+    let window = row_bits * (REPEAT_ROWS[b.rows] << (side * dy));
+    let mut bits = u32::from(coverage) & window;
+    while bits != 0 {
+        let bit = bits.trailing_zeros();
+        bits &= bits - 1;
+        // Invariant: the bit is in the window, so these are the box's row and column.
+        let (row, column) = ((bit / side - dy) as usize, (bit % side - dx) as usize);
+        let row_depth = plane.origin + plane.per_row * row as f32;
+        let z = row_depth + plane.per_column * (column as i32) as f32;
+        sink.cover_sample(b.first + row * b.stride + column, true, z, id);
     }
 }
 

@@ -10,9 +10,10 @@
 //! oracle built on the old formulas; coverage, depth bits and ids must agree.
 
 use super::super::grid::SampleGrid;
-use super::super::setup::{Corners, DepthSlopes, SetupTriangle, top_left_bits};
+use super::super::setup::{DepthSlopes, SetupTriangle, Source, setup_triangle, top_left_bits};
+use super::super::vertex::ScreenVertex;
 use super::super::viewport::Viewport;
-use super::super::{Ssaa, TILE_PIXELS};
+use super::super::{Cull, Ssaa, TILE_PIXELS};
 use super::{DepthSink, EMPTY, MAX_ROW, TileRect, rasterize};
 use crate::test_random::Random;
 
@@ -42,56 +43,58 @@ fn old_inside(x: [i32; 3], y: [i32; 3], sx: i64, sy: i64) -> bool {
     })
 }
 
-/// A random positive triangle with its corners within `extent` fixed-point units of
-/// a random point of a `size × size`-pixel image, or `None` when it has no area or
-/// no sample.
-fn random_triangle(
-    random: &mut Random,
-    grid: &SampleGrid,
-    size: i64,
-    extent: i64,
-) -> Option<(SetupTriangle, [f32; 3])> {
+/// What [`random_triangle`] drew.
+enum Drawn {
+    /// Set up (positive), with the depths of its corners in its order.
+    Kept(SetupTriangle, [f32; 3]),
+    /// Dropped by the setup although its box holds samples: the positive corners
+    /// and that box, which must then hold no covered sample.
+    Dropped([i32; 3], [i32; 3], [u32; 4]),
+}
+
+/// A random triangle with its corners within `extent` fixed-point units of a random
+/// point of a `size × size`-pixel image, through the real setup; `None` when it has
+/// no area or its box no sample.
+fn random_triangle(random: &mut Random, grid: &SampleGrid, size: i64, extent: i64) -> Option<Drawn> {
     let one = 256;
-    let (cx, cy) = (random.below((size * one) as u64), random.below((size * one) as u64));
+    let (mut cx, mut cy) = (random.below((size * one) as u64), random.below((size * one) as u64));
+    if random.below(4) == 0 {
+        // Now and then just past a border, so that large triangles show only a small
+        // box of samples: those the setup masks in i64.
+        let past = |c: i64| if c < size * one / 2 { -extent / 2 } else { size * one + extent / 2 };
+        (cx, cy) = if random.below(2) == 0 { (past(cx), cy) } else { (cx, past(cy)) };
+    }
+    // Depths anywhere in 0..1, a few of them a hair outside to exercise the clamp.
     let mut corner = || {
         let x = cx + random.below(2 * extent as u64 + 1) - extent;
         let y = cy + random.below(2 * extent as u64 + 1) - extent;
-        (x as i32, y as i32)
+        let z = (random.below(1 << 24) as f32 / (1 << 24) as f32) * 1.02 - 0.01;
+        ScreenVertex { x: x as i32, y: y as i32, z, inv_w: 1.0 }
     };
-    let (mut a, mut b, c) = (corner(), corner(), corner());
-    let area2 = |a: (i32, i32), b: (i32, i32), c: (i32, i32)| {
-        (i64::from(b.0 - a.0)) * i64::from(c.1 - a.1) - i64::from(b.1 - a.1) * i64::from(c.0 - a.0)
-    };
-    let mut area = area2(a, b, c);
-    if area == 0 {
+    let (a, mut b, mut c) = (corner(), corner(), corner());
+    let area2 = (i64::from(b.x - a.x)) * i64::from(c.y - a.y) - i64::from(b.y - a.y) * i64::from(c.x - a.x);
+    if area2 == 0 {
         return None;
     }
-    if area < 0 {
-        std::mem::swap(&mut a, &mut b);
-        area = -area;
+    let source = Source { item: 0, triangle: 0, material: 0, mirrored: false };
+    let set_up = setup_triangle([a, b, c], source, Cull::None, grid);
+    if area2 < 0 {
+        std::mem::swap(&mut b, &mut c);
     }
-    let (x, y) = ([a.0, b.0, c.0], [a.1, b.1, c.1]);
-    // Depths anywhere in 0..1, a few of them a hair outside to exercise the clamp.
-    let mut depth = || (random.below(1 << 24) as f32 / (1 << 24) as f32) * 1.02 - 0.01;
-    let z = [depth(), depth(), depth()];
+    let (x, y) = ([a.x, b.x, c.x], [a.y, b.y, c.y]);
     let (sx0, sx1) = grid.sample_span(*x.iter().min()?, *x.iter().max()?, grid.width)?;
     let (sy0, sy1) = grid.sample_span(*y.iter().min()?, *y.iter().max()?, grid.height)?;
-    let triangle = SetupTriangle {
-        x,
-        y,
-        z0: z[0],
-        depth: DepthSlopes::new(x, y, z, area),
-        inv_w: [1.0; 3],
-        area2: area,
-        bbox: [sx0 as u16, sy0 as u16, sx1 as u16, sy1 as u16],
-        item: 0,
-        triangle: 0,
-        material: 0,
-        corners: Corners::Same,
-        back_facing: false,
-        top_left: top_left_bits(x, y),
+    let Some(triangle) = set_up else {
+        return Some(Drawn::Dropped(x, y, [sx0, sy0, sx1, sy1]));
     };
-    Some((triangle, z))
+    let z = [a.z, b.z, c.z];
+    // The setup's own fields, against the formulas they replaced.
+    let area2 = area2.abs();
+    assert_eq!((triangle.x, triangle.y, triangle.area2), (x, y, area2));
+    assert_eq!(triangle.bbox, [sx0 as u16, sy0 as u16, sx1 as u16, sy1 as u16]);
+    assert_eq!((triangle.z0, triangle.depth), (z[0], DepthSlopes::new(x, y, z, area2)));
+    assert_eq!(triangle.top_left, top_left_bits(x, y));
+    Some(Drawn::Kept(triangle, z))
 }
 
 /// Checks one triangle in every tile its box touches; returns how many samples it covered.
@@ -106,8 +109,19 @@ fn check(triangle: &SetupTriangle, z: [f32; 3], grid: &SampleGrid) -> usize {
             let rect = TileRect::new(grid, tx, ty);
             depth.fill(f32::INFINITY);
             ids.fill(EMPTY);
+            // The edge walk, without the setup's coverage mask: what every triangle took
+            // before setup computed it. The masked walk must leave the very same bits.
+            let unmasked = SetupTriangle { coverage: 0, ..*triangle };
+            let mut sink = DepthSink { depth: &mut depth, ids: &mut ids };
+            rasterize(&unmasked, &rect, grid, 7, &mut mask, &mut sink);
+            let (walked_depth, walked_ids) = (depth.clone(), ids.clone());
+            depth.fill(f32::INFINITY);
+            ids.fill(EMPTY);
             let mut sink = DepthSink { depth: &mut depth, ids: &mut ids };
             rasterize(triangle, &rect, grid, 7, &mut mask, &mut sink);
+            assert!(walked_ids == ids, "{triangle:?}");
+            let bits = |d: &[f32]| d.iter().map(|z| z.to_bits()).collect::<Vec<_>>();
+            assert!(bits(&walked_depth) == bits(&depth), "{triangle:?}");
             // The box as the tiles clip it; the old plane is anchored at its first sample.
             let (sx0, sy0) = (bx0.max(rect.x0), by0.max(rect.y0));
             let (sx1, sy1) = (bx1.min(rect.x1 - 1), by1.min(rect.y1 - 1));
@@ -144,22 +158,47 @@ fn setup_once_and_tiny_boxes_give_the_per_tile_bits() {
     let mut random = Random(0x9E37_79B9_7F4A_7C15);
     // Image sides that are not a multiple of the tile, so cut tiles are met too.
     let size = i64::from(2 * TILE_PIXELS + 21);
+    let mut all_wide = 0;
     for ssaa in Ssaa::ALL {
         let grid = SampleGrid::new(&Viewport::new(size as u32, size as u32).unwrap(), ssaa);
         // Extents in fixed-point units, with how many triangles: sub-pixel slivers,
         // the tiny-box sizes, a few pixels (row masks), and triangles crossing tiles.
         for (extent, count) in
-            [(64, 2_000), (200, 2_000), (400, 2_000), (1_000, 1_000), (3_000, 300), (40_000, 30)]
+            [(64, 2_000), (200, 2_000), (400, 2_000), (1_000, 1_000), (3_000, 3_000), (40_000, 3_000)]
         {
-            let (mut triangles, mut covered) = (0, 0);
+            let (mut triangles, mut covered, mut masked, mut dropped, mut wide) = (0, 0, 0, 0, 0);
             while triangles < count {
-                if let Some((triangle, z)) = random_triangle(&mut random, &grid, size, extent) {
-                    covered += check(&triangle, z, &grid);
-                    triangles += 1;
+                match random_triangle(&mut random, &grid, size, extent) {
+                    Some(Drawn::Kept(triangle, z)) => {
+                        covered += check(&triangle, z, &grid);
+                        masked += usize::from(triangle.coverage != 0);
+                        let span = |v: [i32; 3]| v.iter().max().unwrap() - v.iter().min().unwrap();
+                        let far = span(triangle.x) > 2048 || span(triangle.y) > 2048;
+                        wide += usize::from(triangle.coverage != 0 && far);
+                    }
+                    Some(Drawn::Dropped(x, y, [sx0, sy0, sx1, sy1])) => {
+                        for (sx, sy) in (sy0..=sy1).flat_map(|sy| (sx0..=sx1).map(move |sx| (sx, sy))) {
+                            let at = (grid.sample_position(sx), grid.sample_position(sy));
+                            assert!(!old_inside(x, y, at.0, at.1), "dropped {x:?} {y:?} covers ({sx}, {sy})");
+                        }
+                        dropped += 1;
+                    }
+                    None => continue,
                 }
+                triangles += 1;
             }
             // The cases really cover samples (a broken rasterizer covering none would pass).
             assert!(covered > 0, "{ssaa:?}, extent {extent}: no sample covered");
+            if extent <= 200 {
+                // Small triangles really take the masked walk, and some are dropped.
+                assert!(
+                    masked > count / 4 && dropped > 0,
+                    "{ssaa:?}, extent {extent}: {masked} masked, {dropped} dropped"
+                );
+            }
+            all_wide += wide;
         }
     }
+    // Masks of corners far apart (the i64 path) were checked too.
+    assert!(all_wide > 10, "only {all_wide} wide triangles masked");
 }
