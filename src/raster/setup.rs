@@ -8,7 +8,7 @@
 //! are reordered so that `area2 > 0`; then a sample is inside when all three edge
 //! functions are `≥ 0` after the top-left bias (see `tile`).
 
-use glam::{Vec3, Vec4};
+use glam::{IVec4, Vec3, Vec4};
 
 use super::Cull;
 use super::clip::{self, Outcode};
@@ -144,21 +144,11 @@ pub(crate) fn coverage_mask(
     step: i64,
     (columns, rows): (u32, u32),
 ) -> u16 {
-    // Edge k runs from corner k+1 to corner k+2: (value at the first sample, step
-    // right, step down), as `tile::Edge::new` has them.
-    let edge = |k: usize| {
-        let (a, b) = ((k + 1) % 3, (k + 2) % 3);
-        let dx = i64::from(xs[b]) - i64::from(xs[a]);
-        let dy = i64::from(ys[b]) - i64::from(ys[a]);
-        let bias = i64::from(top_left & (1 << k) == 0);
-        (dx * (y - i64::from(ys[a])) - dy * (x - i64::from(xs[a])) - bias, -dy * step, dx * step)
-    };
-    let edges = [edge(0), edge(1), edge(2)];
     let span = |v: [i32; 3]| i64::from(max3(v)) - i64::from(min3(v));
     let mask = if span(xs) <= EXACT_SPAN && span(ys) <= EXACT_SPAN && step <= 256 {
-        mask_in_f32(edges)
+        mask_in_f32(xs, ys, top_left, (x, y), step)
     } else {
-        mask_in_i64(edges, rows)
+        mask_in_i64(xs, ys, top_left, (x, y), step, rows)
     };
     // Invariant: columns ≤ MASK_SIDE, so the shift is at most 4. Rows past the box
     // are cut off too (`mask_in_f32` computes all four).
@@ -169,22 +159,53 @@ pub(crate) fn coverage_mask(
 /// The corners' extent (fixed-point units, x and y) up to which the edge values of
 /// a 4×4 box are exact in f32. Every sample of the box lies within `span + 3·step`
 /// of every corner (its first sample lies within the corners' range), and `|dx|`,
-/// `|dy| ≤ span`, so `|E| ≤ 2·2048·(2048 + 3·256) + 1 < 2^24`: every value, and every
-/// partial sum on the way (each is the edge value at some sample of the box), is an
-/// integer f32 represents exactly, and f32 add, multiply by 0..3 and compare on
-/// such integers are the integer ones.
+/// `|dy| ≤ span`, so `|E| ≤ 2·2048·(2048 + 3·256) + 1 < 2^24`, and each of the two
+/// products in it is below 2^23: every value, and every partial sum on the way
+/// (each is the edge value at some sample of the box), is an integer f32
+/// represents exactly, and f32 add, subtract, multiply and compare on such integers
+/// are the integer ones.
 const EXACT_SPAN: i64 = 2048;
 
-/// The coverage of a 4×4 box from its edges (value at the first sample, step right,
-/// step down), all exact in f32 (see [`EXACT_SPAN`]): four lanes a row (SSE2 through
-/// glam), so a one-pixel triangle costs a few dozen instructions here.
+/// `TOP_LEFT_BIAS[bits]`: the fill-rule bias of edges 0, 1, 2 in lanes 0, 1, 2 for
+/// [`SetupTriangle::top_left`] bits `bits`: 1 for an edge that is neither top nor left.
+const TOP_LEFT_BIAS: [Vec4; 8] = {
+    const fn bias(bits: u32, k: u32) -> f32 {
+        if bits & (1 << k) == 0 { 1.0 } else { 0.0 }
+    }
+    let mut table = [Vec4::ZERO; 8];
+    let mut bits = 0;
+    while bits < 8 {
+        table[bits as usize] = Vec4::new(bias(bits, 0), bias(bits, 1), bias(bits, 2), 0.0);
+        bits += 1;
+    }
+    table
+};
+
+/// [`coverage_mask`] of a 4×4 box (before its window) for corners whose extent keeps
+/// every value exact in f32 (see [`EXACT_SPAN`]): the three edges set up in three
+/// lanes at once, then each row's four samples in four lanes (SSE2 through glam),
+/// so a one-pixel triangle costs a few dozen instructions here.
 #[inline(always)]
-fn mask_in_f32(edges: [(i64, i64, i64); 3]) -> u32 {
+fn mask_in_f32(xs: [i32; 3], ys: [i32; 3], top_left: u8, (x, y): (i64, i64), step: i64) -> u32 {
+    // Corners relative to the first sample, which fit i32 (and f32, exactly) here.
+    let (x, y) = (x as i32, y as i32);
+    let [x0, x1, x2] = xs.map(|v| v - x);
+    let [y0, y1, y2] = ys.map(|v| v - y);
+    // Lane k: edge k, from corner a = k+1 to corner b = k+2.
+    let xa = IVec4::new(x1, x2, x0, 0).as_vec4();
+    let xb = IVec4::new(x2, x0, x1, 0).as_vec4();
+    let ya = IVec4::new(y1, y2, y0, 0).as_vec4();
+    let yb = IVec4::new(y2, y0, y1, 0).as_vec4();
+    let (dx, dy) = (xb - xa, yb - ya);
+    // `dx (y − ya) − dy (x − xa) − bias` at the first sample, which is the origin here.
+    let origin = dy * xa - dx * ya - TOP_LEFT_BIAS[usize::from(top_left & 7)];
+    let step = step as f32;
+    let (right, down) = (dy * -step, dx * step);
     let columns = Vec4::new(0.0, 1.0, 2.0, 3.0);
-    let lanes = |(origin, right, _): (i64, i64, i64)| Vec4::splat(origin as f32) + columns * right as f32;
-    let down = |(_, _, down): (i64, i64, i64)| Vec4::splat(down as f32);
-    let (mut e0, mut e1, mut e2) = (lanes(edges[0]), lanes(edges[1]), lanes(edges[2]));
-    let (d0, d1, d2) = (down(edges[0]), down(edges[1]), down(edges[2]));
+    let mut e0 = Vec4::splat(origin.x) + columns * right.x;
+    let mut e1 = Vec4::splat(origin.y) + columns * right.y;
+    let mut e2 = Vec4::splat(origin.z) + columns * right.z;
+    let (d0, d1, d2) = (Vec4::splat(down.x), Vec4::splat(down.y), Vec4::splat(down.z));
     let mut mask = 0;
     for r in 0..MASK_SIDE {
         // A sample is out when any edge is < 0 (a compare, not the sign bit: an exact
@@ -198,11 +219,20 @@ fn mask_in_f32(edges: [(i64, i64, i64); 3]) -> u32 {
     mask
 }
 
-/// [`mask_in_f32`] in i64, for the rare small boxes of triangles that reach far past
-/// them (cut by the image border): exact for every triangle in the guard band.
+/// [`coverage_mask`] in i64, for the rare small boxes of triangles that reach far
+/// past them (cut by the image border): exact for every triangle in the guard band.
 #[inline(never)]
-fn mask_in_i64(edges: [(i64, i64, i64); 3], rows: u32) -> u32 {
-    let [e0, e1, e2] = edges;
+fn mask_in_i64(xs: [i32; 3], ys: [i32; 3], top_left: u8, (x, y): (i64, i64), step: i64, rows: u32) -> u32 {
+    // Edge k runs from corner k+1 to corner k+2: (value at the first sample, step
+    // right, step down), as `tile::Edge::new` has them.
+    let edge = |k: usize| {
+        let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+        let dx = i64::from(xs[b]) - i64::from(xs[a]);
+        let dy = i64::from(ys[b]) - i64::from(ys[a]);
+        let bias = i64::from(top_left & (1 << k) == 0);
+        (dx * (y - i64::from(ys[a])) - dy * (x - i64::from(xs[a])) - bias, -dy * step, dx * step)
+    };
+    let [e0, e1, e2] = [edge(0), edge(1), edge(2)];
     let mut mask = 0u32;
     let mut row = [e0.0, e1.0, e2.0];
     for r in 0..rows {
