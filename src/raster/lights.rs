@@ -9,7 +9,7 @@
 
 use glam::{Mat4, Vec3, Vec4};
 
-use super::lanes::Vec3x4;
+use super::lanes::{Lanes, Vec3s};
 use crate::light::{Light, Lighting};
 
 /// Where the viewer is, for the half vector.
@@ -121,52 +121,60 @@ impl LightSet {
     }
 }
 
-/// [`LightTerms`] of four pixels, one per lane.
+/// [`LightTerms`] of several pixels, one per lane.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct LightTerms4 {
+pub(crate) struct LightTermsN<L> {
     /// Σ light · max(n·l, 0).
-    pub diffuse: Vec3x4,
+    pub diffuse: Vec3s<L>,
     /// Σ light · Ks · max(n·h, 0)^Ns.
-    pub specular: Vec3x4,
+    pub specular: Vec3s<L>,
 }
 
 impl LightSet {
-    /// [`LightSet::terms`] of four pixels, lane by lane bit-identical: the same
-    /// operations in the same order, a light's contribution added only in the
-    /// lanes where `n·l > 0` (computed in all, kept by a select).
+    /// [`LightSet::terms`] of a lane vector's pixels, lane by lane bit-identical:
+    /// the same operations in the same order, a light's contribution added only in
+    /// the lanes where `n·l > 0` (computed in all, kept by a select).
     #[inline(always)]
-    pub fn terms4(&self, position: Vec3x4, normal: Vec3x4, reflectance: &Reflectance) -> LightTerms4 {
+    pub fn terms_lanes<L: Lanes>(
+        &self,
+        position: Vec3s<L>,
+        normal: Vec3s<L>,
+        reflectance: &Reflectance,
+    ) -> LightTermsN<L> {
+        let set = position.x.set();
+        let splat = |v: Vec3| Vec3s::<L>::splat_in(set, v);
         let to_viewer = match self.viewer {
-            Viewer::Point(eye) => Vec3x4::splat(eye).sub(position).normalize_or_zero(),
-            Viewer::Direction(direction) => Vec3x4::splat(direction),
+            Viewer::Point(eye) => splat(eye).sub(position).normalize_or_zero(),
+            Viewer::Direction(direction) => splat(direction),
         };
-        let mut terms = LightTerms4 { diffuse: Vec3x4::ZERO, specular: Vec3x4::ZERO };
+        let zero = splat(Vec3::ZERO);
+        let mut terms = LightTermsN { diffuse: zero, specular: zero };
         for light in &self.lights {
             let (to_light, color) = match *light {
-                PreparedLight::Directional { to_light, color } => (Vec3x4::splat(to_light), color),
+                PreparedLight::Directional { to_light, color } => (splat(to_light), color),
                 PreparedLight::Point { position: at, color } => {
-                    (Vec3x4::splat(at).sub(position).normalize_or_zero(), color)
+                    (splat(at).sub(position).normalize_or_zero(), color)
                 }
             };
             let n_dot_l = normal.dot(to_light);
-            let lit = n_dot_l.cmpgt(Vec4::ZERO);
-            if !lit.any() {
+            let lit = n_dot_l.gt(L::splat(set, 0.0));
+            if !L::any(lit) {
                 // No lane faces this light: the selects below would keep every lane's
                 // terms as they are, so skipping the half vector and the lobe changes
                 // no bit (on the Phong sphere the fill light misses most groups).
                 continue;
             }
-            let diffuse = terms.diffuse.add(Vec3x4::splat(color).scale(n_dot_l));
+            let diffuse = terms.diffuse.add(splat(color).scale(n_dot_l));
             let half = to_light.add(to_viewer).normalize_or_zero();
             // `f32::max(x, 0)` and `maxps(x, 0)` agree, NaN included (both give 0);
             // they may differ only in the sign of a zero, which `power` keeps and
             // the +0-started sums below erase.
-            let n_dot_h = normal.dot(half).max(Vec4::ZERO);
-            let lobe = power4(n_dot_h, reflectance.shininess);
+            let n_dot_h = normal.dot(half).max(L::splat(set, 0.0));
+            let lobe = power_lanes(n_dot_h, reflectance.shininess);
             // `color * Ks * p` is `(color * Ks) * p`.
-            let specular = terms.specular.add(Vec3x4::splat(color * reflectance.specular).scale(lobe));
-            terms.diffuse = Vec3x4::select_unless_all(lit, diffuse, terms.diffuse);
-            terms.specular = Vec3x4::select_unless_all(lit, specular, terms.specular);
+            let specular = terms.specular.add(splat(color * reflectance.specular).scale(lobe));
+            terms.diffuse = Vec3s::select_unless_all(lit, diffuse, terms.diffuse);
+            terms.specular = Vec3s::select_unless_all(lit, specular, terms.specular);
         }
         terms
     }
@@ -184,21 +192,21 @@ fn integer_exponent(exponent: f32) -> Option<u32> {
 }
 
 /// [`power`] of each lane.
-#[inline]
-fn power4(base: Vec4, exponent: f32) -> Vec4 {
+#[inline(always)]
+fn power_lanes<L: Lanes>(base: L, exponent: f32) -> L {
     if let Some(mut n) = integer_exponent(exponent) {
-        let mut result = Vec4::ONE;
+        let mut result = L::splat(base.set(), 1.0);
         let mut square = base;
         while n > 0 {
             if n & 1 == 1 {
-                result *= square;
+                result = result * square;
             }
-            square *= square;
+            square = square * square;
             n >>= 1;
         }
         result
     } else {
-        Vec4::from_array(base.to_array().map(|b| libm::powf(b, exponent)))
+        base.map(|b| libm::powf(b, exponent))
     }
 }
 
@@ -225,6 +233,7 @@ pub(crate) fn power(base: f32, exponent: f32) -> f32 {
 
 #[cfg(test)]
 mod tests {
+    use super::super::lanes::Vec3x4;
     use super::*;
 
     #[test]
@@ -265,7 +274,7 @@ mod tests {
             let set = LightSet::new(&lighting, viewer);
             for shininess in [0.0, 1.0, 32.0, 7.5] {
                 let reflectance = Reflectance { specular: Vec3::new(0.5, 0.25, 1.0), shininess };
-                let four = set.terms4(pack(positions), pack(normals), &reflectance);
+                let four = set.terms_lanes(pack(positions), pack(normals), &reflectance);
                 let (diffuse, specular) = (four.diffuse.lanes(), four.specular.lanes());
                 for i in 0..4 {
                     let one = set.terms(positions[i], normals[i], &reflectance);
@@ -280,6 +289,65 @@ mod tests {
                         "specular, lane {i}, {viewer:?}, Ns {shininess}"
                     );
                 }
+            }
+        }
+    }
+
+    /// [`four_lane_terms_are_the_scalar_terms_bit_for_bit`] with eight lanes (AVX2).
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn eight_lane_terms_are_the_scalar_terms_bit_for_bit() {
+        use super::super::lanes::F8;
+        let Some(simd) = pulp::x86::V3::try_new() else { return };
+        let lighting = Lighting {
+            ambient: Vec3::splat(0.1),
+            lights: vec![
+                Light::Directional { direction: Vec3::new(-0.5, -1.0, -0.7), color: Vec3::splat(0.85) },
+                Light::Directional { direction: Vec3::new(0.8, -0.2, 0.4), color: Vec3::splat(0.18) },
+                Light::Point { position: Vec3::new(1.0, 2.0, 3.0), color: Vec3::new(0.3, 0.6, 0.9) },
+                // At a surface point: its direction normalises to zero.
+                Light::Point { position: Vec3::new(0.25, -0.5, 0.0), color: Vec3::ONE },
+            ],
+        };
+        let mut random = crate::test_random::Random(0xA5A5_5A5A_0F0F_F0F0);
+        let bits = |v: Vec3| v.to_array().map(f32::to_bits);
+        for round in 0..400 {
+            let mut vector = |scale: f32| {
+                Vec3::new(
+                    random.float(-scale, scale),
+                    random.float(-scale, scale),
+                    random.float(-scale, scale),
+                )
+            };
+            let mut positions: [Vec3; 8] = std::array::from_fn(|_| vector(3.0));
+            let mut normals: [Vec3; 8] = std::array::from_fn(|_| vector(1.0).normalize_or_zero());
+            if round % 4 == 0 {
+                (positions[0], positions[3], normals[5]) =
+                    (Vec3::new(0.25, -0.5, 0.0), Vec3::ZERO, Vec3::ZERO);
+            }
+            let pack = |a: [Vec3; 8]| Vec3s {
+                x: F8::from_array(simd, a.map(|v| v.x)),
+                y: F8::from_array(simd, a.map(|v| v.y)),
+                z: F8::from_array(simd, a.map(|v| v.z)),
+            };
+            let lanes = |v: Vec3s<F8>| {
+                let (x, y, z) = (v.x.to_array(), v.y.to_array(), v.z.to_array());
+                std::array::from_fn::<Vec3, 8, _>(|i| Vec3::new(x[i], y[i], z[i]))
+            };
+            let viewer = if round % 2 == 0 {
+                Viewer::Point(Vec3::new(0.0, 1.0, 3.0))
+            } else {
+                Viewer::Direction(Vec3::Y)
+            };
+            let set = LightSet::new(&lighting, viewer);
+            let shininess = [0.0, 1.0, 32.0, 7.5][round % 4];
+            let reflectance = Reflectance { specular: Vec3::new(0.5, 0.25, 1.0), shininess };
+            let eight = set.terms_lanes(pack(positions), pack(normals), &reflectance);
+            let (diffuse, specular) = (lanes(eight.diffuse), lanes(eight.specular));
+            for i in 0..8 {
+                let one = set.terms(positions[i], normals[i], &reflectance);
+                assert_eq!(bits(diffuse[i]), bits(one.diffuse), "diffuse, lane {i}, round {round}");
+                assert_eq!(bits(specular[i]), bits(one.specular), "specular, lane {i}, round {round}");
             }
         }
     }
@@ -338,7 +406,8 @@ mod tests {
         let bits = |v: Vec3| v.to_array().map(f32::to_bits);
         for half in [0, 4] {
             let range = half..half + 4;
-            let terms4 = set.terms4(four(&positions[range.clone()]), four(&normals[range]), &reflectance);
+            let terms4 =
+                set.terms_lanes(four(&positions[range.clone()]), four(&normals[range]), &reflectance);
             let (diffuse4, specular4) = (terms4.diffuse.lanes(), terms4.specular.lanes());
             for lane in 0..4 {
                 let i = half + lane;

@@ -13,6 +13,7 @@ use tiny_skia::PremultipliedColorU8;
 use super::grid::SampleGrid;
 use super::lanes::Vec3x4;
 use super::shade::{Shader, SpanKind};
+use super::simd::Avx2;
 use super::srgb_encode::{SRGB8, Srgb8Encoder};
 use super::tile::{EMPTY, TileRect};
 use crate::color::LinearRgba;
@@ -153,9 +154,33 @@ pub(crate) fn resolve_tile(
     shader: &mut Shader,
     out: &mut TileOutput,
 ) {
+    resolve_tile_on(grid, tile, depth, ids, background, shader, out, super::simd::wide_shading());
+}
+
+/// [`resolve_tile`] with the Phong runs' lanes given: eight (AVX2) with `Some`,
+/// four without (the tests run both).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn resolve_tile_on(
+    grid: &SampleGrid,
+    tile: &TileRect,
+    depth: &[f32],
+    ids: &[u32],
+    background: Vec4,
+    shader: &mut Shader,
+    out: &mut TileOutput,
+    wide: Option<Avx2>,
+) {
     let n = grid.per_axis;
     if n == 1 {
-        resolve_single(grid, tile, depth, ids, background, shader, out);
+        match wide {
+            #[cfg(target_arch = "x86_64")]
+            Some(simd) => {
+                // The AVX2 copy of the whole one-sample resolve, entered once per tile.
+                simd.vectorize(Wide { simd, grid, tile, depth, ids, background, shader, out });
+            }
+            _ => resolve_single(grid, tile, depth, ids, background, shader, out, NoWide),
+        }
         return;
     }
     let weight = 1.0 / (n * n) as f32;
@@ -197,9 +222,64 @@ pub(crate) fn resolve_tile(
     }
 }
 
+/// The arguments of [`resolve_single`], for [`pulp::x86::V3::vectorize`]: its
+/// `call` is the AVX2 copy, with the eight-lane Phong runs.
+#[cfg(target_arch = "x86_64")]
+struct Wide<'a, 's, 'o> {
+    simd: Avx2,
+    grid: &'a SampleGrid,
+    tile: &'a TileRect,
+    depth: &'a [f32],
+    ids: &'a [u32],
+    background: Vec4,
+    shader: &'a mut Shader<'s>,
+    out: &'a mut TileOutput<'o>,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl pulp::NullaryFnOnce for Wide<'_, '_, '_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn call(self) {
+        let Wide { simd, grid, tile, depth, ids, background, shader, out } = self;
+        resolve_single(grid, tile, depth, ids, background, shader, out, simd);
+    }
+}
+
+/// How [`resolve_single`] shades Phong runs: four lanes (`NoWide`) or eight
+/// (`pulp::x86::V3`, inside its AVX2 copy).
+trait PhongLanes: Copy {
+    /// The AVX2 token, if this is the eight-lane copy.
+    #[cfg(target_arch = "x86_64")]
+    fn wide(self) -> Option<pulp::x86::V3>;
+}
+
+/// The baseline's four-lane Phong runs.
+#[derive(Clone, Copy)]
+struct NoWide;
+
+impl PhongLanes for NoWide {
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn wide(self) -> Option<pulp::x86::V3> {
+        None
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+impl PhongLanes for pulp::x86::V3 {
+    #[inline(always)]
+    fn wide(self) -> Option<pulp::x86::V3> {
+        Some(self)
+    }
+}
+
 /// The one-sample case: no averaging, and constant-colored triangles (unlit, flat)
-/// reuse their memoised pixel without calling the shader.
+/// reuse their memoised pixel without calling the shader. `lanes` says whether
+/// Phong runs take four lanes or eight.
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 fn resolve_single(
     grid: &SampleGrid,
     tile: &TileRect,
@@ -208,6 +288,7 @@ fn resolve_single(
     background: Vec4,
     shader: &mut Shader,
     out: &mut TileOutput,
+    lanes: impl PhongLanes,
 ) {
     let row_width = grid.pixel_width as usize;
     let encoder = &*SRGB8;
@@ -243,6 +324,11 @@ fn resolve_single(
             } else if let kind @ (SpanKind::Normals | SpanKind::Phong) = shader.span_kind(id) {
                 let row = (first_x, step, y);
                 column = if kind == SpanKind::Phong {
+                    #[cfg(target_arch = "x86_64")]
+                    if let Some(simd) = lanes.wide() {
+                        column = shade_phong_run8(simd, shader, encoder, ids_row, color_row, column, row);
+                        continue;
+                    }
                     shade_phong_run(shader, encoder, ids_row, color_row, column, row)
                 } else {
                     shade_normals_span(shader, encoder, ids_row, color_row, column, row)
@@ -298,19 +384,7 @@ fn shade_phong_run(
     column: usize,
     (first_x, step, y): (i64, i64, i64),
 ) -> usize {
-    let key = shader.material_key(ids_row[column]);
-    let mut end = column + 1;
-    while end < ids_row.len() {
-        let next = ids_row[end];
-        let joins = next == ids_row[end - 1]
-            || (next != EMPTY
-                && shader.span_kind(next) == SpanKind::Phong
-                && shader.material_key(next) == key);
-        if !joins {
-            break;
-        }
-        end += 1;
-    }
+    let end = phong_run_end(shader, ids_row, column);
     let last = end - 1;
     let mut start = column;
     while start < end {
@@ -326,6 +400,77 @@ fn shade_phong_run(
             color_row[start..end].copy_from_slice(&pixels[..end - start]);
         }
         start += 4;
+    }
+    end
+}
+
+/// [`shade_phong_run`] eight pixels at a time (AVX2, [`Shader::phong_group8`]).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn shade_phong_run8(
+    simd: pulp::x86::V3,
+    shader: &mut Shader,
+    encoder: &Srgb8Encoder,
+    ids_row: &[u32],
+    color_row: &mut [PremultipliedColorU8],
+    column: usize,
+    (first_x, step, y): (i64, i64, i64),
+) -> usize {
+    let end = phong_run_end(shader, ids_row, column);
+    let last = end - 1;
+    let (avx, avx2) = (simd.avx, simd.avx2);
+    // Invariant: sample positions lie inside the image (< 2¹⁴·2⁸ fixed-point units
+    // plus a step), so they and their steps fit i32.
+    let lane_steps = avx2._mm256_mullo_epi32(
+        avx._mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7),
+        avx._mm256_set1_epi32(step as i32),
+    );
+    let mut start = column;
+    while start < end {
+        // Lanes past the run repeat its last triangle and are dropped; their x
+        // goes on past the run (any x gives some value, thrown away).
+        let ids: [u32; 8] = std::array::from_fn(|i| ids_row[(start + i).min(last)]);
+        let x =
+            avx2._mm256_add_epi32(avx._mm256_set1_epi32((first_x + start as i64 * step) as i32), lane_steps);
+        let rgb = shader.phong_group8(simd, ids, x, y as i32);
+        let (r, g, b) = (encoder.encode8(rgb.x), encoder.encode8(rgb.y), encoder.encode8(rgb.z));
+        // Bytes r, g, b, 255 in memory order: channels ≤ alpha, a valid premultiplied pixel.
+        let words = avx2._mm256_or_si256(
+            avx2._mm256_or_si256(r, avx2._mm256_slli_epi32::<8>(g)),
+            avx2._mm256_or_si256(
+                avx2._mm256_slli_epi32::<16>(b),
+                avx._mm256_set1_epi32(0xFF00_0000_u32 as i32),
+            ),
+        );
+        let pixels: [PremultipliedColorU8; 8] = bytemuck::cast(words);
+        if end - start >= 8 {
+            // A constant length: one 32-byte store, not a call to memcpy.
+            color_row[start..start + 8].copy_from_slice(&pixels);
+        } else {
+            color_row[start..end].copy_from_slice(&pixels[..end - start]);
+        }
+        start += 8;
+    }
+    end
+}
+
+/// The end of the run of Phong pixels of one material that starts at `column`:
+/// the next id that is empty, not Phong or of another material key (loading each
+/// new id, see [`Shader::span_kind`]).
+#[inline(always)]
+fn phong_run_end(shader: &mut Shader, ids_row: &[u32], column: usize) -> usize {
+    let key = shader.material_key(ids_row[column]);
+    let mut end = column + 1;
+    while end < ids_row.len() {
+        let next = ids_row[end];
+        let joins = next == ids_row[end - 1]
+            || (next != EMPTY
+                && shader.span_kind(next) == SpanKind::Phong
+                && shader.material_key(next) == key);
+        if !joins {
+            break;
+        }
+        end += 1;
     }
     end
 }

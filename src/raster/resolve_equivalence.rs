@@ -1,8 +1,9 @@
 //! The resolve's four-pixel paths against the one-sample shader, bit for bit.
 //!
-//! [`resolve_tile`] shades Phong pixels four at a time, in groups that may straddle
-//! several triangles (each lane with its own triangle's values), and normals-mode
-//! spans four at a time; [`Shader::shade`] is the one-sample path they must equal.
+//! [`resolve_tile`] shades Phong pixels four at a time (eight with AVX2), in groups
+//! that may straddle several triangles (each lane with its own triangle's values),
+//! and normals-mode spans four at a time; [`Shader::shade`] is the one-sample path
+//! they must equal. Both lane widths are checked, whichever is the default.
 //! Seeded random dense meshes (rows cross a triangle every few pixels), with several
 //! materials, both kinds of camera and of light, go through the real setup and
 //! visibility pass; every resolved pixel must be the encoded `shade` of its sample.
@@ -13,10 +14,11 @@ use tiny_skia::PremultipliedColorU8;
 
 use super::super::prepare::{self, PreparedFrame};
 use super::super::shade::Shader;
+use super::super::simd::Avx2;
 use super::super::tile::{EMPTY, TileRect};
 use super::super::tile_row::TileScratch;
 use super::super::{Background, Cull, DrawItem, Frame, Settings, Shading, Ssaa, TILE_PIXELS};
-use super::{TileOutput, encode_opaque, encode_pixel, premultiplied, resolve_tile};
+use super::{TileOutput, encode_opaque, encode_pixel, premultiplied, resolve_tile_on};
 use crate::light::{Light, Lighting};
 use crate::mesh::{Material, Mesh, MeshData, Part};
 
@@ -81,10 +83,11 @@ fn dense_mesh(random: &mut Random, columns: u32, rows: u32) -> Mesh {
     .unwrap()
 }
 
-/// Every pixel of `frame` through [`resolve_tile`], compared with the encoded
-/// [`Shader::shade`] of its sample; returns how many four-pixel groups of covered
-/// pixels held more than one triangle (the straddling groups the test is about).
-fn check_frame(frame: &Frame) -> usize {
+/// Every pixel of `frame` through [`resolve_tile_on`] with `wide` lanes, compared
+/// with the encoded [`Shader::shade`] of its sample; returns how many four-pixel
+/// groups of covered pixels held more than one triangle (the straddling groups the
+/// test is about).
+fn check_frame(frame: &Frame, wide: Option<Avx2>) -> usize {
     let prepared: PreparedFrame = prepare::prepare(frame).unwrap();
     let grid = prepared.grid;
     assert_eq!(grid.per_axis, 1, "the one-sample resolve is the one with four-pixel paths");
@@ -108,7 +111,8 @@ fn check_frame(frame: &Frame) -> usize {
                 continue;
             }
             let mut out = TileOutput { color: &mut color, depth: &mut depth };
-            resolve_tile(&grid, &rect, &scratch.depth, &scratch.ids, background, &mut shader, &mut out);
+            let (depth, ids) = (&scratch.depth, &scratch.ids);
+            resolve_tile_on(&grid, &rect, depth, ids, background, &mut shader, &mut out, wide);
             for sy in rect.y0..rect.y1 {
                 let row =
                     &scratch.ids[(sy - rect.y0) as usize * rect.stride..][..(rect.x1 - rect.x0) as usize];
@@ -176,7 +180,12 @@ fn four_pixel_groups_match_the_one_sample_shader_bit_for_bit() {
                         cull: Cull::None,
                     },
                 };
-                straddling += check_frame(&frame);
+                straddling += check_frame(&frame, None);
+                // The eight-lane path, where the CPU has AVX2.
+                #[cfg(target_arch = "x86_64")]
+                if let Some(simd) = pulp::x86::V3::try_new() {
+                    straddling += check_frame(&frame, Some(simd));
+                }
             }
         }
     }

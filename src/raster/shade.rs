@@ -16,7 +16,9 @@ use glam::{Mat4, Vec2, Vec3, Vec4};
 use tiny_skia::PremultipliedColorU8;
 
 use super::Shading;
-use super::lanes::Vec3x4;
+#[cfg(target_arch = "x86_64")]
+use super::lanes::{F8, edge_difference8, transpose8};
+use super::lanes::{Lanes, Vec3s, Vec3x4};
 use super::lights::{LightTerms, Reflectance};
 use super::prepare::{PreparedFrame, SurfaceMaterial};
 use super::setup::Corners;
@@ -49,6 +51,8 @@ struct TriangleCache<'a> {
     /// Phong: what [`Shader::phong_group`] reads per lane, four floats a row so that
     /// four triangles' records transpose into one vector per value (see [`LaneRecord`]).
     record: LaneRecord,
+    /// Phong: what [`Shader::phong_group8`] reads per lane (see [`LaneRecord8`]).
+    record8: LaneRecord8,
     /// The draw item and material index: triangles with the same key have the same
     /// material, so they can share a four-pixel group.
     material_key: u64,
@@ -71,6 +75,35 @@ impl LaneRecord {
             Vec4::new(n2.z, p0.x, p0.y, p0.z),
             Vec4::new(p1.x, p1.y, p1.z, p2.x),
             Vec4::new(p2.y, p2.z, 0.0, 0.0),
+        ])
+    }
+}
+
+/// A triangle's per-lane Phong values for eight lanes, in four rows of eight so
+/// that eight triangles' records transpose (8×8) into one vector per value:
+/// `1/area, 1/w₀, 1/w₁, 1/w₂`, the corner normals and positions (x, y, z after one
+/// another), two unused, then the fixed-point edge data as `i32` bit patterns:
+/// `x₀, y₀, x₂, y₂, x₀ − x₂, y₀ − y₂, x₁ − x₀, y₁ − y₀` (see [`LaneRecord8::EDGES`]).
+#[derive(Debug, Clone, Copy, Default)]
+struct LaneRecord8([[f32; 8]; 4]);
+
+impl LaneRecord8 {
+    /// Index of the first of the eight edge values (row 3).
+    const EDGES: usize = 24;
+
+    fn new(c: &TriangleCache) -> Self {
+        let [n0, n1, n2] = c.normals;
+        let [p0, p1, p2] = c.positions;
+        let [x0, x1, x2] = c.x;
+        let [y0, y1, y2] = c.y;
+        // Invariant: the guard band keeps fixed-point coordinates and their
+        // differences within ±2²⁴, so they fit i32 exactly.
+        let bits = |v: i64| f32::from_bits(v as i32 as u32);
+        Self([
+            [c.inv_area, c.inv_w[0], c.inv_w[1], c.inv_w[2], n0.x, n0.y, n0.z, n1.x],
+            [n1.y, n1.z, n2.x, n2.y, n2.z, p0.x, p0.y, p0.z],
+            [p1.x, p1.y, p1.z, p2.x, p2.y, p2.z, 0.0, 0.0],
+            [x0, y0, x2, y2, x0 - x2, y0 - y2, x1 - x0, y1 - y0].map(bits),
         ])
     }
 }
@@ -162,6 +195,7 @@ impl<'a> Shader<'a> {
             face_terms: LightTerms::default(),
             corner_terms: [LightTerms::default(); 3],
             record: LaneRecord::default(),
+            record8: LaneRecord8::default(),
             material_key: u64::MAX,
         };
         let constant_pixels = [(super::tile::EMPTY, PremultipliedColorU8::TRANSPARENT); CONSTANT_SLOTS];
@@ -322,27 +356,103 @@ impl<'a> Shader<'a> {
         self.phong_at(lanes[0], p, normals, positions)
     }
 
-    /// Phong from the screen weights over w of four samples and their corners'
-    /// normals and positions; the material and ambient are `c`'s, the same in every lane.
+    /// Phong from the screen weights over w of a lane vector's samples and their
+    /// corners' normals and positions; the material and ambient are `c`'s, the
+    /// same in every lane.
     #[inline(always)]
-    fn phong_at(
+    fn phong_at<L: Lanes>(
         &self,
         c: &TriangleCache,
-        p: [Vec4; 3],
-        normals: [Vec3x4; 3],
-        positions: [Vec3x4; 3],
-    ) -> Vec3x4 {
+        p: [L; 3],
+        normals: [Vec3s<L>; 3],
+        positions: [Vec3s<L>; 3],
+    ) -> Vec3s<L> {
         let [p0, p1, p2] = p;
+        let set = p0.set();
         // perspective_weights: p · 1/(p0 + p1 + p2).
-        let inv_sum = Vec4::ONE / (p0 + p1 + p2);
+        let inv_sum = L::splat(set, 1.0) / (p0 + p1 + p2);
         let w = [p0 * inv_sum, p1 * inv_sum, p2 * inv_sum];
-        let normal = Vec3x4::mix(w, normals).normalize_or_zero();
-        let position = Vec3x4::mix(w, positions);
-        let terms = self.frame.lights.terms4(position, normal, &c.reflectance());
+        let normal = Vec3s::mix(w, normals).normalize_or_zero();
+        let position = Vec3s::mix(w, positions);
+        let terms = self.frame.lights.terms_lanes(position, normal, &c.reflectance());
         // lit: ambient·Ka + Kd·diffuse + specular, Kd the material's (untextured).
-        let ambient = Vec3x4::splat(c.ambient * c.material.ambient);
-        let diffuse = Vec3x4::splat(c.material.diffuse).mul(terms.diffuse);
+        let ambient = Vec3s::splat_in(set, c.ambient * c.material.ambient);
+        let diffuse = Vec3s::splat_in(set, c.material.diffuse).mul(terms.diffuse);
         ambient.add(diffuse).add(terms.specular)
+    }
+
+    /// [`Shader::phong_group`] with eight lanes (AVX2): lane `i` is bit for bit
+    /// `shade(ids[i], x[i], y)`, `x` the samples' fixed-point x as i32 lanes and `y`
+    /// the row's. One triangle in every lane (the usual case on a coarse mesh)
+    /// broadcasts its record; several transpose theirs, eight values at a time.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub fn phong_group8(
+        &mut self,
+        simd: pulp::x86::V3,
+        ids: [u32; 8],
+        x: std::arch::x86_64::__m256i,
+        y: i32,
+    ) -> Vec3s<F8> {
+        use std::arch::x86_64::__m256;
+        let uniform = ids.iter().all(|&id| id == ids[0]);
+        let cached = ids.iter().all(|&id| self.cached[slot(id)] == id);
+        if !cached {
+            // Two of the ids share a cache slot (or a later triangle of the row took
+            // one's slot): one lane at a time through the scalar shader itself.
+            let xs: [i32; 8] = bytemuck::cast(x);
+            let lanes: [Vec3; 8] =
+                std::array::from_fn(|i| self.shade(ids[i], i64::from(xs[i]), i64::from(y)));
+            let component = |k: usize| F8::from_array(simd, lanes.map(|v| v[k]));
+            return Vec3s { x: component(0), y: component(1), z: component(2) };
+        }
+        let c = &self.cache[slot(ids[0])];
+        if uniform {
+            let record = &c.record8.0;
+            let row = |k: usize| simd.avx._mm256_set1_ps(record[k / 8][k % 8]);
+            self.phong8_from(simd, c, row, x, y)
+        } else {
+            let records: [&LaneRecord8; 8] = ids.map(|id| &self.cache[slot(id)].record8);
+            let block =
+                |b: usize| transpose8(simd, records.map(|r| bytemuck::cast::<[f32; 8], __m256>(r.0[b])));
+            let blocks = [block(0), block(1), block(2), block(3)];
+            self.phong8_from(simd, c, |k| blocks[k / 8][k % 8], x, y)
+        }
+    }
+
+    /// [`Shader::phong_group8`] from the lanes' record values: `row(k)` is value `k`
+    /// of [`LaneRecord8`] of every lane's triangle, `c` the first lane's (whose
+    /// material all share).
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn phong8_from(
+        &self,
+        simd: pulp::x86::V3,
+        c: &TriangleCache,
+        row: impl Fn(usize) -> std::arch::x86_64::__m256,
+        x: std::arch::x86_64::__m256i,
+        y: i32,
+    ) -> Vec3s<F8> {
+        let (avx, avx2) = (simd.avx, simd.avx2);
+        let f = |k: usize| F8 { simd, v: row(k) };
+        let int = |k: usize| avx._mm256_castps_si256(row(LaneRecord8::EDGES + k));
+        let (x0, y0, x2, y2) = (int(0), int(1), int(2), int(3));
+        let (dx02, dy02, dx10, dy10) = (int(4), int(5), int(6), int(7));
+        let y = avx._mm256_set1_epi32(y);
+        // The edge functions of screen_weights_over_w, exactly, in i64 lanes.
+        let e1 =
+            edge_difference8(simd, dx02, avx2._mm256_sub_epi32(y, y2), dy02, avx2._mm256_sub_epi32(x, x2));
+        let e2 =
+            edge_difference8(simd, dx10, avx2._mm256_sub_epi32(y, y0), dy10, avx2._mm256_sub_epi32(x, x0));
+        let inv_area = f(0);
+        let b1 = e1 * inv_area;
+        let b2 = e2 * inv_area;
+        let b0 = F8::splat(simd, 1.0) - b1 - b2;
+        let p = [b0 * f(1), b1 * f(2), b2 * f(3)];
+        let v3 = |k: usize| Vec3s { x: f(k), y: f(k + 1), z: f(k + 2) };
+        let normals = [v3(4), v3(7), v3(10)];
+        let positions = [v3(13), v3(16), v3(19)];
+        self.phong_at(c, p, normals, positions)
     }
 
     /// [`Shader::shade`] of normals-mode triangle `id` (loaded by
@@ -442,6 +552,7 @@ impl<'a> Shader<'a> {
         c.material_key = u64::from(t.item) << 32 | u64::from(t.material);
         if item.shading == Shading::Phong {
             c.record = LaneRecord::new(c.inv_area, c.inv_w, c.normals, c.positions);
+            c.record8 = LaneRecord8::new(c);
         }
         let reflectance = c.reflectance();
         match item.shading {

@@ -59,6 +59,36 @@ static ARCH: LazyLock<Option<pulp::Arch>> = LazyLock::new(|| {
     }
 });
 
+/// The AVX2 token (`pulp`'s x86-64-v3 level; zero-sized): having one proves the CPU has it.
+#[cfg(target_arch = "x86_64")]
+pub(crate) type Avx2 = pulp::x86::V3;
+
+/// No AVX2 off x86-64: no value.
+#[cfg(not(target_arch = "x86_64"))]
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Avx2 {}
+
+/// The instruction set of the one-sample resolve's Phong runs, chosen once: AVX2's
+/// eight lanes where the CPU has AVX2 (the default), `None` for the baseline's
+/// four (`GIMBAL_SIMD=baseline` or `scalar`, or no AVX2).
+static WIDE_SHADING: LazyLock<Option<Avx2>> = LazyLock::new(|| {
+    let asked = std::env::var_os("GIMBAL_SIMD");
+    match asked.as_ref().and_then(|value| value.to_str()) {
+        Some("baseline" | "scalar") => None,
+        #[cfg(target_arch = "x86_64")]
+        _ => pulp::x86::V3::try_new(),
+        #[cfg(not(target_arch = "x86_64"))]
+        _ => None,
+    }
+});
+
+/// The AVX2 token when the one-sample resolve shades eight lanes at a time (see
+/// [`WIDE_SHADING`]).
+#[inline(always)]
+pub(crate) fn wide_shading() -> Option<Avx2> {
+    *WIDE_SHADING
+}
+
 /// Runs `work` with the baseline instruction set, or with the widest the CPU
 /// offers under `GIMBAL_SIMD=avx2`. Called once per tile: what `work` runs is
 /// compiled for AVX2 only where it is inlined into it (`#[inline(always)]`). `work`

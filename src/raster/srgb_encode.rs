@@ -18,6 +18,9 @@ use std::sync::LazyLock;
 
 use glam::Vec4;
 
+#[cfg(target_arch = "x86_64")]
+use super::lanes::{F8, Lanes};
+
 use crate::color::linear_to_srgb8;
 
 /// Mantissa bits kept in the bucket index.
@@ -131,6 +134,34 @@ impl Srgb8Encoder {
         };
         [code(0), code(1), code(2), code(3)]
     }
+
+    /// [`Srgb8Encoder::encode`] of eight lanes (AVX2), as i32 lanes: the clamps,
+    /// the bucket index and the threshold compare eight at a time, only the table
+    /// reads one lane at a time (AVX2's gathers are not safe Rust). The clamps are
+    /// `vmaxps(x, 0)` and `vminps(x, 1)`, the very selects of `encode` (see
+    /// [`Srgb8Encoder::encode4`]); the compare is `encode`'s ordered `>=`.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub fn encode8(&self, linear: F8) -> std::arch::x86_64::__m256i {
+        let simd = linear.simd;
+        let (avx, avx2) = (simd.avx, simd.avx2);
+        let clamped = linear.max(F8::splat(simd, 0.0)).min(F8::splat(simd, 1.0));
+        // bucket_of's lift, then its key, lane by lane.
+        let lifted = clamped.max(F8::splat(simd, FIRST_VALUE)).to_bits();
+        let keys = avx2._mm256_and_si256(
+            avx2._mm256_sub_epi32(
+                avx2._mm256_srli_epi32::<{ SHIFT as i32 }>(lifted),
+                avx._mm256_set1_epi32(FIRST_KEY as i32),
+            ),
+            avx._mm256_set1_epi32((TABLE - 1) as i32),
+        );
+        let keys: [u32; 8] = bytemuck::cast(keys);
+        let buckets = keys.map(|key| self.buckets[key as usize & (TABLE - 1)]);
+        let thresholds = F8::from_array(simd, buckets.map(|bucket| bucket.threshold));
+        let bases: std::arch::x86_64::__m256i = bytemuck::cast(buckets.map(|bucket| i32::from(bucket.base)));
+        // base + (clamped >= threshold): the mask is −1 where it holds.
+        avx2._mm256_sub_epi32(bases, clamped.ge(thresholds).to_ints())
+    }
 }
 
 #[cfg(test)]
@@ -226,6 +257,37 @@ mod tests {
             let four = encoder.encode4(Vec4::from_array(lanes));
             for i in 0..4 {
                 assert_eq!(four[i], u32::from(encoder.encode(lanes[i])), "lane {i}: {:e}", lanes[i]);
+            }
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn eight_lanes_encode_as_one() {
+        use super::super::lanes::F8;
+        let Some(simd) = pulp::x86::V3::try_new() else { return };
+        let encoder = &*SRGB8;
+        let mut values = vec![f32::NAN, -f32::NAN, -1.0, -0.0, 0.0, 1.0, 2.0, f32::MIN_POSITIVE];
+        values.extend([f32::INFINITY, f32::NEG_INFINITY, f32::from_bits(1), FIRST_VALUE, 1.0 + f32::EPSILON]);
+        values.push(f32::from_bits(FIRST_VALUE.to_bits() - 1));
+        for bucket in &encoder.buckets[..BUCKETS] {
+            if bucket.threshold.is_finite() {
+                let t = bucket.threshold.to_bits();
+                values.extend((t - 2..=t + 2).map(f32::from_bits));
+            }
+        }
+        let mut state = 0x2545_F491u32;
+        for _ in 0..100_000 {
+            state ^= state << 13;
+            state ^= state >> 17;
+            state ^= state << 5;
+            values.push(f32::from_bits(state));
+        }
+        for chunk in values.chunks(8) {
+            let lanes: [f32; 8] = std::array::from_fn(|i| chunk[i % chunk.len()]);
+            let eight: [u32; 8] = bytemuck::cast(encoder.encode8(F8::from_array(simd, lanes)));
+            for i in 0..8 {
+                assert_eq!(eight[i], u32::from(encoder.encode(lanes[i])), "lane {i}: {:e}", lanes[i]);
             }
         }
     }
