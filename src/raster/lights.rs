@@ -149,6 +149,8 @@ impl LightSet {
         };
         let zero = splat(Vec3::ZERO);
         let mut terms = LightTermsN { diffuse: zero, specular: zero };
+        // Once per call, not once per light.
+        let whole = integer_exponent(reflectance.shininess);
         for light in &self.lights {
             let (to_light, color) = match *light {
                 PreparedLight::Directional { to_light, color } => (splat(to_light), color),
@@ -170,7 +172,7 @@ impl LightSet {
             // they may differ only in the sign of a zero, which `power` keeps and
             // the +0-started sums below erase.
             let n_dot_h = normal.dot(half).max(L::splat(set, 0.0));
-            let lobe = power_lanes(n_dot_h, reflectance.shininess);
+            let lobe = power_lanes(n_dot_h, whole, reflectance.shininess);
             // `color * Ks * p` is `(color * Ks) * p`.
             let specular = terms.specular.add(splat(color * reflectance.specular).scale(lobe));
             terms.diffuse = Vec3s::select_unless_all(lit, diffuse, terms.diffuse);
@@ -191,10 +193,10 @@ fn integer_exponent(exponent: f32) -> Option<u32> {
     ((0.0..=65536.0).contains(&exponent) && whole as f32 == exponent).then_some(whole)
 }
 
-/// [`power`] of each lane.
+/// [`power`] of each lane; `whole` is `integer_exponent(exponent)`.
 #[inline(always)]
-fn power_lanes<L: Lanes>(base: L, exponent: f32) -> L {
-    if let Some(mut n) = integer_exponent(exponent) {
+fn power_lanes<L: Lanes>(base: L, whole: Option<u32>, exponent: f32) -> L {
+    if let Some(mut n) = whole {
         let mut result = L::splat(base.set(), 1.0);
         let mut square = base;
         while n > 0 {

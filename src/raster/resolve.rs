@@ -384,7 +384,7 @@ fn shade_phong_run(
     column: usize,
     (first_x, step, y): (i64, i64, i64),
 ) -> usize {
-    let end = phong_run_end(shader, ids_row, column);
+    let end = phong_run_end(shader, ids_row, column, |_, end| end);
     let last = end - 1;
     let mut start = column;
     while start < end {
@@ -416,9 +416,24 @@ fn shade_phong_run8(
     column: usize,
     (first_x, step, y): (i64, i64, i64),
 ) -> usize {
-    let end = phong_run_end(shader, ids_row, column);
-    let last = end - 1;
     let (avx, avx2) = (simd.avx, simd.avx2);
+    // Whole blocks of eight ids equal to the one before them (inside a triangle's
+    // span) join the run eight at a time.
+    let skip = |ids_row: &[u32], mut end: usize| {
+        while let Some(block) = ids_row.get(end..end + 8) {
+            let block: [u32; 8] = block.try_into().expect("eight ids");
+            let block: std::arch::x86_64::__m256i = bytemuck::cast(block);
+            let previous = avx._mm256_set1_epi32(ids_row[end - 1] as i32);
+            let same = avx._mm256_castsi256_ps(avx2._mm256_cmpeq_epi32(block, previous));
+            if avx._mm256_movemask_ps(same) != 0xFF {
+                break;
+            }
+            end += 8;
+        }
+        end
+    };
+    let end = phong_run_end(shader, ids_row, column, skip);
+    let last = end - 1;
     // Invariant: sample positions lie inside the image (< 2¹⁴·2⁸ fixed-point units
     // plus a step), so they and their steps fit i32.
     let lane_steps = avx2._mm256_mullo_epi32(
@@ -429,7 +444,12 @@ fn shade_phong_run8(
     while start < end {
         // Lanes past the run repeat its last triangle and are dropped; their x
         // goes on past the run (any x gives some value, thrown away).
-        let ids: [u32; 8] = std::array::from_fn(|i| ids_row[(start + i).min(last)]);
+        let ids: [u32; 8] = if start + 8 <= end {
+            // A whole group: one load, no clamps.
+            ids_row[start..start + 8].try_into().expect("eight ids")
+        } else {
+            std::array::from_fn(|i| ids_row[(start + i).min(last)])
+        };
         let x =
             avx2._mm256_add_epi32(avx._mm256_set1_epi32((first_x + start as i64 * step) as i32), lane_steps);
         let rgb = shader.phong_group8(simd, ids, x, y as i32);
@@ -456,13 +476,20 @@ fn shade_phong_run8(
 
 /// The end of the run of Phong pixels of one material that starts at `column`:
 /// the next id that is empty, not Phong or of another material key (loading each
-/// new id, see [`Shader::span_kind`]).
+/// new id, see [`Shader::span_kind`]). `skip(ids_row, end)` may move `end` on
+/// over ids that certainly join (equal to the one before), many at a time.
 #[inline(always)]
-fn phong_run_end(shader: &mut Shader, ids_row: &[u32], column: usize) -> usize {
+fn phong_run_end(
+    shader: &mut Shader,
+    ids_row: &[u32],
+    column: usize,
+    skip: impl Fn(&[u32], usize) -> usize,
+) -> usize {
     let key = shader.material_key(ids_row[column]);
     let mut end = column + 1;
-    while end < ids_row.len() {
-        let next = ids_row[end];
+    loop {
+        end = skip(ids_row, end);
+        let Some(&next) = ids_row.get(end) else { break };
         let joins = next == ids_row[end - 1]
             || (next != EMPTY
                 && shader.span_kind(next) == SpanKind::Phong

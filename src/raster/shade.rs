@@ -395,8 +395,17 @@ impl<'a> Shader<'a> {
         y: i32,
     ) -> Vec3s<F8> {
         use std::arch::x86_64::__m256;
-        let uniform = ids.iter().all(|&id| id == ids[0]);
-        let cached = ids.iter().all(|&id| self.cached[slot(id)] == id);
+        let (avx, avx2) = (simd.avx, simd.avx2);
+        let lanes: std::arch::x86_64::__m256i = bytemuck::cast(ids);
+        let first = avx._mm256_set1_epi32(ids[0] as i32);
+        let same = avx._mm256_castsi256_ps(avx2._mm256_cmpeq_epi32(lanes, first));
+        let uniform = avx._mm256_movemask_ps(same) == 0xFF;
+        // One triangle: one slot to check (the usual case).
+        let cached = if uniform {
+            self.cached[slot(ids[0])] == ids[0]
+        } else {
+            ids.iter().all(|&id| self.cached[slot(id)] == id)
+        };
         if !cached {
             // Two of the ids share a cache slot (or a later triangle of the row took
             // one's slot): one lane at a time through the scalar shader itself.
