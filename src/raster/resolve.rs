@@ -487,13 +487,15 @@ fn phong_run_end(
 ) -> usize {
     let key = shader.material_key(ids_row[column]);
     let mut end = column + 1;
-    loop {
-        end = skip(ids_row, end);
-        let Some(&next) = ids_row.get(end) else { break };
-        let joins = next == ids_row[end - 1]
-            || (next != EMPTY
-                && shader.span_kind(next) == SpanKind::Phong
-                && shader.material_key(next) == key);
+    while let Some(&next) = ids_row.get(end) {
+        if next == ids_row[end - 1] {
+            // Inside a triangle's span, which may go on for many blocks: try
+            // them (on a dense mesh, whose spans are a pixel or two, seldom).
+            end = skip(ids_row, end + 1);
+            continue;
+        }
+        let joins =
+            next != EMPTY && shader.span_kind(next) == SpanKind::Phong && shader.material_key(next) == key;
         if !joins {
             break;
         }

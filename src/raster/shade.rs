@@ -408,12 +408,25 @@ impl<'a> Shader<'a> {
         };
         if !cached {
             // Two of the ids share a cache slot (or a later triangle of the row took
-            // one's slot): one lane at a time through the scalar shader itself.
-            let xs: [i32; 8] = bytemuck::cast(x);
-            let lanes: [Vec3; 8] =
-                std::array::from_fn(|i| self.shade(ids[i], i64::from(xs[i]), i64::from(y)));
-            let component = |k: usize| F8::from_array(simd, lanes.map(|v| v[k]));
-            return Vec3s { x: component(0), y: component(1), z: component(2) };
+            // one's slot; on a dense mesh one group in five): each lane's triangle
+            // loaded in turn, its record copied before the next load may take the
+            // slot. Everything `load` writes depends on the id alone, and the
+            // material (all lanes share it) is that of the last lane loaded.
+            let mut records = [LaneRecord8::default(); 8];
+            let mut last = 0;
+            for (record, &id) in records.iter_mut().zip(&ids) {
+                last = slot(id);
+                if self.cached[last] != id {
+                    self.load(id, last);
+                    self.cached[last] = id;
+                }
+                *record = self.cache[last].record8;
+            }
+            let block =
+                |b: usize| transpose8(simd, records.map(|r| bytemuck::cast::<[f32; 8], __m256>(r.0[b])));
+            let blocks = [block(0), block(1), block(2), block(3)];
+            let c = &self.cache[last];
+            return self.phong8_from(simd, c, |k| blocks[k / 8][k % 8], x, y);
         }
         let c = &self.cache[slot(ids[0])];
         if uniform {

@@ -9,15 +9,25 @@
 //! IEEE add and multiply, which round the same in every lane width, and no
 //! multiply-add is ever fused (Rust does not contract floating point).
 //!
-//! Shading uses four lanes (glam's `Vec4`) in both copies; inside the AVX2 copy
-//! they are VEX-encoded, three-operand, which saves the register copies of SSE2.
-//! An eight-lane shading path (`[f32; 8]` lanes written as loops for the compiler
-//! to vectorise) was retired: callgrind of its AVX2 resolve showed 332 of its 341
+//! Shading Phong runs of the one-sample resolve uses eight lanes where the CPU has
+//! AVX2, by default: [`resolve_tile`](super::resolve::resolve_tile) enters pulp's
+//! AVX2 copy of the resolve once per tile ([`wide_shading`]), whatever copy the
+//! visibility pass runs in, and its Phong runs shade eight pixels at a time with
+//! `pulp`'s safe 256-bit intrinsics ([`super::lanes::F8`]; the shading code is
+//! generic over the lane type, so the baseline's four glam `Vec4` lanes run the
+//! same operations). `GIMBAL_SIMD=baseline` (or `scalar`), or a CPU without AVX2,
+//! keeps the four-lane resolve. Sphere Phong 1920×1080, one thread, three frames
+//! (callgrind, whole run): 603.9M instructions with four lanes, 424.5M with eight.
+//! An earlier eight-lane path, `[f32; 8]` arrays written as loops for the compiler
+//! to vectorise, was retired: callgrind of its AVX2 resolve showed 332 of its 341
 //! `vmulps` on 128-bit registers and the lanes kept in stack memory between
 //! operations, plus per-lane calls to an out-of-line closure, so it executed 14 %
-//! more instructions than the four-lane path (Phong sphere 1920×1080, one thread,
-//! three frames: resolve 528.8M against 463.8M). That, not the dispatch (once per
-//! tile for the resolve), is why the AVX2 copy measured slower.
+//! more instructions than the four-lane path (resolve 528.8M against 463.8M).
+//! Tried and dropped: two eight-lane groups interleaved operation by operation
+//! (sixteen pixels, to overlap the two groups' division and square-root
+//! latencies) spilled so much that a one-thread Phong sphere took 3.0–3.6 CPU s
+//! against 2.1–2.5 s for one group at a time (60 frames, three alternating rounds
+//! on a loaded machine).
 //!
 //! The instruction set is entered once per tile (`tile_row`): one call runs every
 //! binned triangle's coverage and depth test and then the resolve, all inlined,
@@ -32,7 +42,8 @@
 //! `[i32; 4]` edge and depth lanes for the compiler to vectorise was tried, and it
 //! was scalarised and spilled instead (bumpy_1m unlit 1275M AVX2, 1282M baseline).
 //!
-//! The baseline stays the default, after measuring both copies as they are now:
+//! The visibility pass's baseline copy stays the default, after measuring both
+//! copies of the whole tile as they were then (before the eight-lane resolve):
 //! the AVX2 copy runs 7–15 % fewer instructions everywhere (three frames: Phong
 //! sphere 549M against 646M, Phong torus 780M against 874M, unlit torus 307M
 //! against 332M; one frame of bumpy_1m: unlit 966M against 1056M, Phong 1332M
