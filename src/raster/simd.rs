@@ -16,8 +16,10 @@
 //! `pulp`'s safe 256-bit intrinsics ([`super::lanes::F8`]; the shading code is
 //! generic over the lane type, so the baseline's four glam `Vec4` lanes run the
 //! same operations). `GIMBAL_SIMD=baseline` (or `scalar`), or a CPU without AVX2,
-//! keeps the four-lane resolve. Sphere Phong 1920×1080, one thread, three frames
-//! (callgrind, whole run): 603.9M instructions with four lanes, 424.5M with eight.
+//! keeps the four-lane resolve. Phong 1920×1080, one thread (callgrind, four
+//! lanes against eight): sphere three frames 603.9M against 426.3M and torus
+//! 830.0M against 644.6M (whole runs), bumpy_1m one frame 1077.6M against 922.9M
+//! (the tile rows).
 //! An earlier eight-lane path, `[f32; 8]` arrays written as loops for the compiler
 //! to vectorise, was retired: callgrind of its AVX2 resolve showed 332 of its 341
 //! `vmulps` on 128-bit registers and the lanes kept in stack memory between
