@@ -16,9 +16,17 @@ struct CountSink<'a> {
 
 impl SampleSink for CountSink<'_> {
     #[inline]
-    fn cover_row(&mut self, base: usize, covered: &[u32], _row_depth: f32, _per_column: f32, _id: u32) {
-        for (count, &inside) in self.counts[base..base + covered.len()].iter_mut().zip(covered) {
-            *count += inside;
+    fn cover_span(
+        &mut self,
+        base: usize,
+        start: usize,
+        end: usize,
+        _row_depth: f32,
+        _per_column: f32,
+        _id: u32,
+    ) {
+        for count in &mut self.counts[base + start..base + end] {
+            *count += 1;
         }
     }
 
@@ -56,7 +64,6 @@ pub fn coverage_counts(frame: &Frame) -> Result<Vec<u32>, RenderError> {
     let grid = prepared.grid;
     let mut counts = vec![0u32; grid.width as usize * grid.height as usize];
     let mut local = vec![0u32; (grid.tile * grid.tile) as usize];
-    let mut mask = [0u32; tile::MAX_ROW];
     for ty in 0..grid.tiles_y {
         for tx in 0..grid.tiles_x {
             let rect = TileRect::new(&grid, tx, ty);
@@ -66,14 +73,7 @@ pub fn coverage_counts(frame: &Frame) -> Result<Vec<u32>, RenderError> {
             for (chunk_index, chunk) in prepared.chunks.iter().enumerate() {
                 for &i in chunk.bins.tile(index) {
                     let triangle = &chunk.setup.triangles[i as usize];
-                    tile::rasterize(
-                        triangle,
-                        &rect,
-                        &grid,
-                        prepare::pack_id(chunk_index, i),
-                        &mut mask,
-                        &mut sink,
-                    );
+                    tile::rasterize(triangle, &rect, &grid, prepare::pack_id(chunk_index, i), &mut sink);
                 }
             }
             for sy in rect.y0..rect.y1 {

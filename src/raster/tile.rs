@@ -6,13 +6,14 @@
 //! exactly on an edge (`E = 0`) belongs to the triangle only if the edge is a top
 //! edge (horizontal, interior below: `dy = 0, dx > 0`) or a left edge (`dy < 0`);
 //! subtracting 1 from the other edges' functions turns that into a plain `≥ 0`
-//! test. Coordinates are fixed point with 8 bits, so products need i64; within a
-//! box where an edge's values fit i32 (small triangles) the row is stepped in i32.
+//! test. Coordinates are fixed point with 8 bits, so products need i64.
 //!
 //! What depends only on the triangle (which edges are top or left, the slopes of
 //! the depth plane) is set up once per triangle in `setup`; a tile evaluates the
 //! edges and the plane at its first sample. Boxes of at most 4×4 samples (most
-//! triangles of a dense mesh) are walked sample by sample without row masks.
+//! triangles of a dense mesh) are walked sample by sample; bigger ones row by row,
+//! each row's covered span found from the edges in integer arithmetic (so no
+//! per-sample edge test and no uncovered sample reaches the depth test).
 
 use super::grid::SampleGrid;
 use super::setup::{DepthSlopes, SetupTriangle};
@@ -23,20 +24,29 @@ mod equivalence;
 
 /// Receives the covered samples of a triangle, one row at a time.
 pub(crate) trait SampleSink {
-    /// Samples `base + c` of the tile buffer for `c < covered.len()`: covered where
-    /// `covered[c] == 1`, at depth `row_depth + per_column · c`, by triangle `id`.
-    fn cover_row(&mut self, base: usize, covered: &[u32], row_depth: f32, per_column: f32, id: u32);
+    /// Samples `base + c` of the tile buffer for `start ≤ c < end`, all covered, at
+    /// depth `row_depth + per_column · c` (in f32, `c` converted exactly), by
+    /// triangle `id`: the same as [`SampleSink::cover_sample`] of each.
+    #[inline(always)]
+    fn cover_span(
+        &mut self,
+        base: usize,
+        start: usize,
+        end: usize,
+        row_depth: f32,
+        per_column: f32,
+        id: u32,
+    ) {
+        for column in start..end {
+            // column < 2^10: through i32 the same exact f32.
+            self.cover_sample(base + column, true, row_depth + per_column * (column as i32) as f32, id);
+        }
+    }
 
     /// Sample `index` of the tile buffer, at depth `depth` (not yet clamped), by
-    /// triangle `id` when `covered`: the same as [`SampleSink::cover_row`] with a row
-    /// of one sample whose depth works out to `depth`.
+    /// triangle `id` when `covered`.
     fn cover_sample(&mut self, index: usize, covered: bool, depth: f32, id: u32);
 }
-
-/// The longest tile row: 64 pixels × 4 samples.
-pub(crate) const MAX_ROW: usize = 256;
-/// A row of "all covered".
-static ALL_COVERED: [u32; MAX_ROW] = [1; MAX_ROW];
 
 /// A tile's sample rectangle, `x0..x1 × y0..y1` (exclusive ends), and its buffer stride.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -118,13 +128,17 @@ impl Edge {
 /// Always inlined, so it compiles into each instruction set's copy of its caller:
 /// the renderer calls it inside one [`super::simd::vectorized`] context per tile row
 /// (see `tile_row`), with no dispatch per triangle; elsewhere it runs on the baseline.
+///
+/// Boxes bigger than the tiny ones are walked as spans: each row's covered columns
+/// are the interval every edge allows, stepped exactly from row to row
+/// ([`ColumnBound`]), so only covered samples reach the depth test, with no mask
+/// written and read back. The coverage is the same as testing `E ≥ 0` per sample.
 #[inline(always)]
 pub(crate) fn rasterize<S: SampleSink>(
     triangle: &SetupTriangle,
     tile: &TileRect,
     grid: &SampleGrid,
     id: u32,
-    mask: &mut [u32; MAX_ROW],
     sink: &mut S,
 ) {
     let [bx0, by0, bx1, by1] = triangle.bbox.map(u32::from);
@@ -149,8 +163,9 @@ pub(crate) fn rasterize<S: SampleSink>(
         return;
     }
     let (w, h) = (i64::from(sx1 - sx0), i64::from(sy1 - sy0));
-    let mut fully_inside = true;
-    let mut fits_i32 = true;
+    // Box rows `row_first..=row_last` can hold covered samples; horizontal edges
+    // (no change along a row) narrow them, the others bound each row's columns.
+    let (mut row_first, mut row_last) = (0, h);
     for edge in &mut edges {
         let (low, high) = edge.range(w, h);
         if high < 0 {
@@ -159,75 +174,100 @@ pub(crate) fn rasterize<S: SampleSink>(
         if low >= 0 {
             // Inside this edge everywhere in the box: test it no more.
             *edge = Edge { origin: 0, step_x: 0, step_y: 0 };
-        } else {
-            fully_inside = false;
-            fits_i32 &= low >= i64::from(i32::MIN / 2) && high <= i64::from(i32::MAX / 2);
+        } else if edge.step_x == 0 {
+            // Covered rows r: origin + step_y·r ≥ 0, with step_y ≠ 0 (else low = high ≥ 0).
+            let divisor = edge.step_y.abs();
+            let floor = edge.origin.div_euclid(divisor);
+            if edge.step_y > 0 {
+                row_first = row_first.max(-floor);
+            } else {
+                row_last = row_last.min(floor);
+            }
+        }
+    }
+    if row_first > row_last {
+        return;
+    }
+    // At most two edges bound a row from the left and two from the right: the three
+    // edges' `step_x` sum to zero, so they do not all share a sign. Unused slots
+    // never bind (a lower bound of 0, an upper one beyond the box).
+    // Filled by shifting in, so every index is a constant and the bounds stay in
+    // registers rather than in an array on the stack.
+    let mut lower = [ColumnBound::NONE_BELOW; 2];
+    let mut upper = [ColumnBound::NONE_ABOVE; 2];
+    for edge in &edges {
+        let at_first_row = edge.origin + edge.step_y * row_first;
+        if edge.step_x > 0 {
+            lower = [ColumnBound::new(at_first_row, edge.step_x, edge.step_y), lower[0]];
+        } else if edge.step_x < 0 {
+            upper = [ColumnBound::new(at_first_row, edge.step_x, edge.step_y), upper[0]];
         }
     }
     // The depth plane: moved to the box only once a row has a covered sample.
     let mut depth: Option<DepthPlane> = None;
-    let mut row_start = [edges[0].origin, edges[1].origin, edges[2].origin];
-    for row in 0..rows {
-        let base = first + row * tile.stride;
-        // `any_covered`: the OR of the row's mask, gathered while it is computed.
-        let (covered, any_covered): (&[u32], u32) = if fully_inside {
-            (&ALL_COVERED[..columns], 1)
-        } else if fits_i32 {
-            // In range by the check above: every value in the box fits i32.
-            let start = row_start.map(|e| e as i32);
-            let steps = [edges[0].step_x as i32, edges[1].step_x as i32, edges[2].step_x as i32];
-            let any = row_mask_i32(start, steps, &mut mask[..columns]);
-            (&mask[..columns], any)
-        } else {
-            let any = row_mask_i64(
-                row_start,
-                [edges[0].step_x, edges[1].step_x, edges[2].step_x],
-                &mut mask[..columns],
-            );
-            (&mask[..columns], any)
-        };
-        if any_covered != 0 {
+    for row in row_first..=row_last {
+        // Covered columns lo..=hi: −floor for the lower bounds, floor for the upper.
+        let lo = 0.max(-lower[0].floor).max(-lower[1].floor);
+        let hi = w.min(upper[0].floor).min(upper[1].floor);
+        if lo <= hi {
             let plane = *depth.get_or_insert_with(|| DepthPlane::new(triangle, x, y, step));
+            // row < 2^10: exact in f32, the same value as the old per-row conversion.
             let row_depth = plane.origin + plane.per_row * row as f32;
-            sink.cover_row(base, covered, row_depth, plane.per_column, id);
+            let base = first + row as usize * tile.stride;
+            sink.cover_span(base, lo as usize, hi as usize + 1, row_depth, plane.per_column, id);
         }
-        for (value, edge) in row_start.iter_mut().zip(&edges) {
-            *value += edge.step_y;
-        }
+        lower[0].step();
+        lower[1].step();
+        upper[0].step();
+        upper[1].step();
     }
 }
 
-/// Coverage of one row: 1 where all three edge functions are ≥ 0 (their OR has a
-/// clear sign bit); returns the OR of the row (0: nothing covered). Written flat so
-/// it vectorises: small triangles take this path.
-#[inline(always)]
-fn row_mask_i32(start: [i32; 3], steps: [i32; 3], out: &mut [u32]) -> u32 {
-    let [mut e0, mut e1, mut e2] = start;
-    let mut any = 0;
-    for covered in out {
-        *covered = u32::from((e0 | e1 | e2) >= 0);
-        any |= *covered;
-        // The value after the last column is never used and may leave the range.
-        e0 = e0.wrapping_add(steps[0]);
-        e1 = e1.wrapping_add(steps[1]);
-        e2 = e2.wrapping_add(steps[2]);
-    }
-    any
+/// One edge's bound on the covered columns of a box row, stepped exactly from row
+/// to row. With `e + step_x · c` the edge's value at column `c` of the row and
+/// `d = |step_x| > 0`, it keeps `floor = ⌊e / d⌋` and `rest = e − d · floor ∈ [0, d)`:
+/// the edge covers `c ≥ −floor` when `step_x > 0` and `c ≤ floor` when `step_x < 0`.
+/// One row down `e` grows by `step_y = d · quotient + remainder`
+/// (`0 ≤ remainder < d`), so `floor` grows by `quotient`, and by one more when
+/// `rest + remainder` reaches `d` (Bresenham's stepping: integer and exact).
+#[derive(Debug, Clone, Copy)]
+struct ColumnBound {
+    floor: i64,
+    rest: i64,
+    divisor: i64,
+    quotient: i64,
+    remainder: i64,
 }
 
-/// The same as [`row_mask_i32`] for edge values beyond i32 (huge triangles).
-#[inline(always)]
-fn row_mask_i64(start: [i64; 3], steps: [i64; 3], out: &mut [u32]) -> u32 {
-    let [mut e0, mut e1, mut e2] = start;
-    let mut any = 0;
-    for covered in out {
-        *covered = u32::from((e0 | e1 | e2) >= 0);
-        any |= *covered;
-        e0 += steps[0];
-        e1 += steps[1];
-        e2 += steps[2];
+impl ColumnBound {
+    /// A lower bound that never binds (`−floor = 0`, constant).
+    const NONE_BELOW: Self = Self { floor: 0, rest: 0, divisor: 1, quotient: 0, remainder: 0 };
+    /// An upper bound that never binds (beyond any box, constant).
+    const NONE_ABOVE: Self = Self { floor: i64::MAX / 2, ..Self::NONE_BELOW };
+
+    /// The bound of an edge worth `value` at the row's first column, `step_x ≠ 0`.
+    #[inline(always)]
+    fn new(value: i64, step_x: i64, step_y: i64) -> Self {
+        let divisor = step_x.abs();
+        Self {
+            floor: value.div_euclid(divisor),
+            rest: value.rem_euclid(divisor),
+            divisor,
+            quotient: step_y.div_euclid(divisor),
+            remainder: step_y.rem_euclid(divisor),
+        }
     }
-    any
+
+    /// The bound one row down.
+    #[inline(always)]
+    fn step(&mut self) {
+        // rest + remainder < 2d: one correction at most. Branch-free (selects): the
+        // carry of a sloped edge alternates in no pattern a predictor learns.
+        self.rest += self.remainder;
+        let carry = i64::from(self.rest >= self.divisor);
+        self.rest -= carry * self.divisor;
+        self.floor += self.quotient + carry;
+    }
 }
 
 /// Depth as a plane over sample indices, relative to the box origin.
@@ -313,30 +353,40 @@ pub(crate) const EMPTY: u32 = u32::MAX;
 
 impl SampleSink for DepthSink<'_> {
     #[inline(always)]
-    fn cover_row(&mut self, base: usize, covered: &[u32], row_depth: f32, per_column: f32, id: u32) {
-        let n = covered.len();
-        let depths = &mut self.depth[base..base + n];
-        let ids = &mut self.ids[base..base + n];
+    fn cover_span(
+        &mut self,
+        base: usize,
+        start: usize,
+        end: usize,
+        row_depth: f32,
+        per_column: f32,
+        id: u32,
+    ) {
+        let n = end - start;
+        let depths = &mut self.depth[base + start..base + start + n];
+        let ids = &mut self.ids[base + start..base + start + n];
+        // column 0 of the span is box column `start`: the depth's column index.
+        let first_column = start as i32;
         // Selects written as bit masks (all ones where the sample passes): the same
         // values as `if pass { z } else { old }`, and plain SSE2 and/andnot/or, so
         // the loop vectorises with whole-vector stores instead of a store per lane.
-        for column in 0..n {
-            // Clamped to the depth range here, so the resolve can copy depths as they are
-            // (rounding can put a sample at an edge a hair outside 0..=1).
-            // column < MAX_ROW: through i32 the same exact f32, and a conversion SSE
+        for offset in 0..n {
+            // Clamped to the depth range here, so the resolve can copy depths as they
+            // are (rounding can put a sample at an edge a hair outside 0..=1).
+            // column < 2^10: through i32 the same exact f32, and a conversion SSE
             // vectorises (usize → f32 is not a single instruction).
-            let z = (row_depth + per_column * (column as i32) as f32).clamp(0.0, 1.0);
+            let column = first_column + offset as i32;
+            let z = (row_depth + per_column * column as f32).clamp(0.0, 1.0);
             // Strictly nearer wins: on a tie the earlier triangle stays (submission order).
-            let pass = (covered[column] != 0) & (z < depths[column]);
-            let keep = u32::from(pass).wrapping_sub(1); // 0 where it passes
-            depths[column] = f32::from_bits((z.to_bits() & !keep) | (depths[column].to_bits() & keep));
-            ids[column] = (id & !keep) | (ids[column] & keep);
+            let keep = u32::from(z < depths[offset]).wrapping_sub(1); // 0 where it passes
+            depths[offset] = f32::from_bits((z.to_bits() & !keep) | (depths[offset].to_bits() & keep));
+            ids[offset] = (id & !keep) | (ids[offset] & keep);
         }
     }
 
     #[inline(always)]
     fn cover_sample(&mut self, index: usize, covered: bool, depth: f32, id: u32) {
-        // As one column of `cover_row`: clamped, strictly nearer wins, selects as masks.
+        // As one column of `cover_span`: clamped, strictly nearer wins, selects as masks.
         let z = depth.clamp(0.0, 1.0);
         let old = self.depth[index];
         let keep = u32::from(covered & (z < old)).wrapping_sub(1); // 0 where it passes

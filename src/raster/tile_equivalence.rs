@@ -13,7 +13,7 @@ use super::super::grid::SampleGrid;
 use super::super::setup::{Corners, DepthSlopes, SetupTriangle, top_left_bits};
 use super::super::viewport::Viewport;
 use super::super::{Ssaa, TILE_PIXELS};
-use super::{DepthSink, EMPTY, MAX_ROW, TileRect, rasterize};
+use super::{DepthPlane, DepthSink, EMPTY, Edge, SampleSink, TileRect, rasterize};
 use crate::test_random::Random;
 
 /// The depth plane as every tile computed it before the setup did: origin, per
@@ -58,7 +58,35 @@ fn random_triangle(
         let y = cy + random.below(2 * extent as u64 + 1) - extent;
         (x as i32, y as i32)
     };
-    let (mut a, mut b, c) = (corner(), corner(), corner());
+    let (mut a, mut b, mut c) = (corner(), corner(), corner());
+    // One in five with a horizontal edge and one in five with a vertical one: the
+    // edges that bound rows rather than columns, and the ones that never move. One
+    // in five with every corner on a sample: edges through samples (E = 0, the
+    // fill rule) and spans whose ends land exactly on a sample.
+    match random.below(5) {
+        0 => c.1 = b.1,
+        1 => c.0 = b.0,
+        2 => {
+            let (step, half) = (grid.step, grid.half);
+            let snap = |v: i32| v.div_euclid(step) * step + half;
+            for corner in [&mut a, &mut b, &mut c] {
+                *corner = (snap(corner.0), snap(corner.1));
+            }
+        }
+        _ => {}
+    }
+    triangle_from_corners(random, grid, a, b, c)
+}
+
+/// The set-up triangle through fixed-point corners `a, b, c` (in either winding)
+/// with random depths, or `None` when it has no area or no sample.
+fn triangle_from_corners(
+    random: &mut Random,
+    grid: &SampleGrid,
+    mut a: (i32, i32),
+    mut b: (i32, i32),
+    c: (i32, i32),
+) -> Option<(SetupTriangle, [f32; 3])> {
     let area2 = |a: (i32, i32), b: (i32, i32), c: (i32, i32)| {
         (i64::from(b.0 - a.0)) * i64::from(c.1 - a.1) - i64::from(b.1 - a.1) * i64::from(c.0 - a.0)
     };
@@ -98,7 +126,6 @@ fn random_triangle(
 fn check(triangle: &SetupTriangle, z: [f32; 3], grid: &SampleGrid) -> usize {
     let samples = (grid.tile * grid.tile) as usize;
     let (mut depth, mut ids) = (vec![f32::INFINITY; samples], vec![EMPTY; samples]);
-    let mut mask = [0u32; MAX_ROW];
     let mut covered = 0;
     let [bx0, by0, bx1, by1] = triangle.bbox.map(u32::from);
     for ty in by0 / grid.tile..=by1 / grid.tile {
@@ -107,7 +134,7 @@ fn check(triangle: &SetupTriangle, z: [f32; 3], grid: &SampleGrid) -> usize {
             depth.fill(f32::INFINITY);
             ids.fill(EMPTY);
             let mut sink = DepthSink { depth: &mut depth, ids: &mut ids };
-            rasterize(triangle, &rect, grid, 7, &mut mask, &mut sink);
+            rasterize(triangle, &rect, grid, 7, &mut sink);
             // The box as the tiles clip it; the old plane is anchored at its first sample.
             let (sx0, sy0) = (bx0.max(rect.x0), by0.max(rect.y0));
             let (sx1, sy1) = (bx1.min(rect.x1 - 1), by1.min(rect.y1 - 1));
@@ -159,6 +186,103 @@ fn setup_once_and_tiny_boxes_give_the_per_tile_bits() {
                 }
             }
             // The cases really cover samples (a broken rasterizer covering none would pass).
+            assert!(covered > 0, "{ssaa:?}, extent {extent}: no sample covered");
+        }
+    }
+}
+
+/// The row-mask walk that the span walk replaced, kept as its oracle: per box row a
+/// mask of `(e0 | e1 | e2) ≥ 0` from the edges stepped sample by sample, then each
+/// covered sample through [`SampleSink::cover_sample`] at the depth the old
+/// `cover_row` computed (`row_depth + per_column · column`, clamped by the sink).
+fn rasterize_by_row_masks<S: SampleSink>(
+    triangle: &SetupTriangle,
+    tile: &TileRect,
+    grid: &SampleGrid,
+    id: u32,
+    sink: &mut S,
+) {
+    let [bx0, by0, bx1, by1] = triangle.bbox.map(u32::from);
+    let (sx0, sy0) = (bx0.max(tile.x0), by0.max(tile.y0));
+    let (sx1, sy1) = (bx1.min(tile.x1 - 1), by1.min(tile.y1 - 1));
+    if sx0 > sx1 || sy0 > sy1 {
+        return;
+    }
+    let (x, y) = (grid.sample_position(sx0), grid.sample_position(sy0));
+    let step = i64::from(grid.step);
+    let edges = Edge::of_triangle(triangle, (x, y), step);
+    let plane = DepthPlane::new(triangle, x, y, step);
+    let first = (sy0 - tile.y0) as usize * tile.stride + (sx0 - tile.x0) as usize;
+    let mut row_start = [edges[0].origin, edges[1].origin, edges[2].origin];
+    for row in 0..(sy1 - sy0 + 1) as usize {
+        let row_depth = plane.origin + plane.per_row * row as f32;
+        let [mut e0, mut e1, mut e2] = row_start;
+        for column in 0..(sx1 - sx0 + 1) as usize {
+            let covered = (e0 | e1 | e2) >= 0;
+            let z = row_depth + plane.per_column * (column as i32) as f32;
+            sink.cover_sample(first + row * tile.stride + column, covered, z, id);
+            e0 += edges[0].step_x;
+            e1 += edges[1].step_x;
+            e2 += edges[2].step_x;
+        }
+        for (value, edge) in row_start.iter_mut().zip(&edges) {
+            *value += edge.step_y;
+        }
+    }
+}
+
+/// Many random triangles drawn over each other into one tile's buffers, through
+/// [`rasterize`] and through the row masks: every depth and id bit must agree, so
+/// the spans cover exactly the masks' samples and the depth test (strictly nearer
+/// wins, ties kept in submission order, clamping) sees the same values.
+#[test]
+fn span_walk_matches_the_row_masks_over_many_overlapping_triangles() {
+    let mut random = Random(0x2545_F491_4F6C_DD1D);
+    let size = i64::from(2 * TILE_PIXELS + 21);
+    for ssaa in Ssaa::ALL {
+        let grid = SampleGrid::new(&Viewport::new(size as u32, size as u32).unwrap(), ssaa);
+        let samples = (grid.tile * grid.tile) as usize;
+        let mut span = (vec![f32::INFINITY; samples], vec![EMPTY; samples]);
+        let mut masks = (vec![f32::INFINITY; samples], vec![EMPTY; samples]);
+        // Huge extents reach far beyond i32 edge values; small ones are the boxes just
+        // past the tiny ones.
+        for extent in [300, 1_000, 3_000, 40_000, 4_000_000] {
+            let mut covered = 0;
+            for tile_index in 0..9 {
+                let rect = TileRect::new(&grid, tile_index % 3, tile_index / 3);
+                for buffers in [&mut span, &mut masks] {
+                    buffers.0.fill(f32::INFINITY);
+                    buffers.1.fill(EMPTY);
+                }
+                let mut drawn = 0;
+                while drawn < 60 {
+                    let Some((mut triangle, _)) = random_triangle(&mut random, &grid, size, extent) else {
+                        continue;
+                    };
+                    if drawn % 5 == 4 {
+                        // Flat at the depth of an earlier one: ties decided by order.
+                        triangle.depth.per_x = 0.0;
+                        triangle.depth.per_y = 0.0;
+                        triangle.z0 = 0.25;
+                    }
+                    let id = drawn;
+                    rasterize(
+                        &triangle,
+                        &rect,
+                        &grid,
+                        id,
+                        &mut DepthSink { depth: &mut span.0, ids: &mut span.1 },
+                    );
+                    let sink = &mut DepthSink { depth: &mut masks.0, ids: &mut masks.1 };
+                    rasterize_by_row_masks(&triangle, &rect, &grid, id, sink);
+                    drawn += 1;
+                }
+                let bits = |depth: &[f32]| depth.iter().map(|d| d.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&span.0), bits(&masks.0), "{ssaa:?}, extent {extent}, tile {tile_index}");
+                assert_eq!(span.1, masks.1, "{ssaa:?}, extent {extent}, tile {tile_index}");
+                covered += masks.1.iter().filter(|&&id| id != EMPTY).count();
+            }
+            // The cases are not vacuous: triangles were drawn into the tiles.
             assert!(covered > 0, "{ssaa:?}, extent {extent}: no sample covered");
         }
     }

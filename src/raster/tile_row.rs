@@ -21,7 +21,6 @@ use super::tile::{self, TileRect};
 pub(super) struct TileScratch {
     pub(super) depth: Vec<f32>,
     pub(super) ids: Vec<u32>,
-    mask: [u32; tile::MAX_ROW],
 }
 
 thread_local! {
@@ -34,7 +33,7 @@ thread_local! {
 impl TileScratch {
     /// Empty buffers: [`fit`](Self::fit) sizes them.
     pub(super) const fn new() -> Self {
-        Self { depth: Vec::new(), ids: Vec::new(), mask: [0; tile::MAX_ROW] }
+        Self { depth: Vec::new(), ids: Vec::new() }
     }
 
     /// Sizes the buffers for `grid`'s tiles (allocating only to grow).
@@ -60,7 +59,7 @@ impl TileScratch {
             for &local in chunk.bins.tile(index) {
                 let triangle = &chunk.setup.triangles[local as usize];
                 let id = prepare::pack_id(chunk_index, local);
-                tile::rasterize(triangle, rect, &frame.grid, id, &mut self.mask, &mut sink);
+                tile::rasterize(triangle, rect, &frame.grid, id, &mut sink);
             }
         }
         binned
