@@ -225,6 +225,11 @@ fn unlit_pixels_memoised_by_material_match_the_one_sample_shader() {
             cull: Cull::None,
         };
         let frame = Frame { items, view, projection, lighting: Lighting::default(), settings };
-        check_frame(&frame);
+        check_frame(&frame, None);
+        // The eight-lane resolve, where the CPU has AVX2: its memo branch too.
+        #[cfg(target_arch = "x86_64")]
+        if let Some(simd) = pulp::x86::V3::try_new() {
+            check_frame(&frame, Some(simd));
+        }
     }
 }

@@ -283,7 +283,8 @@ fn span_walk_matches_the_row_masks_over_many_overlapping_triangles() {
                 }
                 let mut drawn = 0;
                 while drawn < 60 {
-                    let Some(Drawn::Kept(mut triangle, _)) = random_triangle(&mut random, &grid, size, extent)
+                    let Some(Drawn::Kept(mut triangle, _)) =
+                        random_triangle(&mut random, &grid, size, extent)
                     else {
                         continue;
                     };
