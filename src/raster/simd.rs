@@ -1,6 +1,6 @@
 //! Run-time choice of the instruction set for the per-sample loops.
 //!
-//! The hot loops (edge masks, the depth test) are written as plain lane-by-lane
+//! The hot loops (coverage spans, the depth test) are written as plain lane-by-lane
 //! code that the compiler vectorises. Built for baseline x86-64 they use SSE2,
 //! four lanes; run through [`vectorized`] on a CPU with AVX2 they are compiled a
 //! second time with AVX2 enabled (by `pulp`, which keeps the `unsafe` of the

@@ -11,7 +11,9 @@
 //! What depends only on the triangle (which edges are top or left, the slopes of
 //! the depth plane) is set up once per triangle in `setup`; a tile evaluates the
 //! edges and the plane at its first sample. Boxes of at most 4×4 samples (most
-//! triangles of a dense mesh) are walked sample by sample; bigger ones row by row,
+//! triangles of a dense mesh) come with their coverage mask from `setup`, and only
+//! its covered samples are visited (a bigger box that a tile cuts as small is
+//! walked sample by sample); bigger ones row by row,
 //! each row's covered span found from the edges in integer arithmetic (so no
 //! per-sample edge test and no uncovered sample reaches the depth test).
 
@@ -300,8 +302,8 @@ impl DepthPlane {
 }
 
 /// Boxes at most this many samples wide and high (most triangles of a dense mesh)
-/// are walked sample by sample, without row masks: for so few columns the vector
-/// row loops are all set-up and remainder. (8 measured the same: 0.3 % fewer
+/// are walked sample by sample, not as row spans: for so few columns the span
+/// bounds are all set-up. (8 measured the same: 0.3 % fewer
 /// instructions on a 1M-triangle frame, 0.1 % more on a 4k-triangle sphere.)
 const TINY_SIDE: usize = 4;
 
@@ -314,9 +316,9 @@ struct SampleBox {
     stride: usize,
 }
 
-/// A small box, one sample at a time: the same coverage as the row masks (all three
+/// A small box, one sample at a time: the same coverage as the row spans (all three
 /// edge values ≥ 0, their OR has a clear sign bit) and the same depth arithmetic as
-/// [`SampleSink::cover_row`], so the same bits. Branch-free per sample: whether a
+/// [`SampleSink::cover_span`], so the same bits. Branch-free per sample: whether a
 /// sample of a sliver is covered is what a branch predictor cannot guess. (Testing
 /// the whole box's coverage first, to skip the depth of boxes that cover nothing,
 /// measured 6 % more instructions on a 1M-triangle frame.)
