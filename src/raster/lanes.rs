@@ -264,21 +264,6 @@ mod eight {
         pub fn min(self, other: Self) -> Self {
             Self { simd: self.simd, v: self.simd.avx._mm256_min_ps(self.v, other.v) }
         }
-
-        /// `self >= other` per lane (false where either is NaN).
-        #[inline(always)]
-        pub fn ge(self, other: Self) -> M8 {
-            // _CMP_GE_OQ: ordered, so NaN compares false like the scalar `>=`.
-            M8 { simd: self.simd, v: self.simd.avx._mm256_cmp_ps::<0x1D>(self.v, other.v) }
-        }
-    }
-
-    impl M8 {
-        /// The mask as integer lanes: −1 where set, 0 elsewhere.
-        #[inline(always)]
-        pub fn to_ints(self) -> __m256i {
-            self.simd.avx._mm256_castps_si256(self.v)
-        }
     }
 
     macro_rules! operator {

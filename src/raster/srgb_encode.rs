@@ -49,9 +49,41 @@ struct Bucket {
     base: u8,
 }
 
-/// The bucket table for [`Srgb8Encoder::encode`].
+/// The bucket tables for [`Srgb8Encoder::encode`] and its lane copies.
 pub(crate) struct Srgb8Encoder {
     buckets: Box<[Bucket; TABLE]>,
+    /// The same buckets one `u32` each, for [`Srgb8Encoder::encode8`]: one table
+    /// read per lane instead of two. See [`pack`].
+    packed: Box<[u32; TABLE]>,
+}
+
+/// Bits of an input below its bucket key: its place inside the bucket.
+const LOW_BITS: u32 = (1 << SHIFT) - 1;
+/// The packed threshold offset of a bucket without a threshold: above every
+/// input's [`LOW_BITS`].
+const NO_THRESHOLD: u32 = 1 << SHIFT;
+
+/// Bucket `index` as one word: `(base + 1) << 23 | offset` (`base + 1` takes up to
+/// nine bits, 256 for the last bucket; `offset` up to seventeen), `offset` the threshold's
+/// bits less the bucket key's (`key << SHIFT`), or [`NO_THRESHOLD`]. A lifted input
+/// (see [`bucket_of`]) of the bucket has the key's bits above its [`LOW_BITS`], and
+/// positive floats order like their bits, so `clamped ≥ threshold` is
+/// `low bits ≥ offset`: the code is `base + 1 − (offset > low bits)`. For bucket 0
+/// the lift changes the input (values below 2⁻¹⁴ become 2⁻¹⁴), which is harmless
+/// only while its threshold, if any, lies above 2⁻¹⁴; `build` checks that.
+fn pack(index: usize, bucket: Bucket) -> u32 {
+    let key_bits = (FIRST_KEY + index as u32) << SHIFT;
+    let offset = if bucket.threshold.is_finite() {
+        let offset = bucket.threshold.to_bits().wrapping_sub(key_bits);
+        assert!(
+            offset <= LOW_BITS && (index > 0 || bucket.threshold > FIRST_VALUE),
+            "bucket {index}'s threshold outside its packed range"
+        );
+        offset
+    } else {
+        NO_THRESHOLD
+    };
+    (u32::from(bucket.base) + 1) << 23 | offset
 }
 
 /// The shared encoder, built once (≈ 3k `powf` calls plus bisections in ≈ 250 buckets).
@@ -102,7 +134,11 @@ impl Srgb8Encoder {
             };
             *bucket = Bucket { threshold, base };
         }
-        Self { buckets }
+        let mut packed = Box::new([NO_THRESHOLD; TABLE]);
+        for (index, word) in packed[..BUCKETS].iter_mut().enumerate() {
+            *word = pack(index, buckets[index]);
+        }
+        Self { buckets, packed }
     }
 
     /// The same code as `linear_to_srgb8(linear)`, without `powf` or a branch.
@@ -137,9 +173,9 @@ impl Srgb8Encoder {
 
     /// [`Srgb8Encoder::encode`] of eight lanes (AVX2), as i32 lanes: the clamps,
     /// the bucket index and the threshold compare eight at a time, only the table
-    /// reads one lane at a time (AVX2's gathers are not safe Rust). The clamps are
-    /// `vmaxps(x, 0)` and `vminps(x, 1)`, the very selects of `encode` (see
-    /// [`Srgb8Encoder::encode4`]); the compare is `encode`'s ordered `>=`.
+    /// reads one lane at a time (AVX2's gathers are not safe Rust), one word per
+    /// lane from the packed table (see [`pack`]). The clamps are `vmaxps(x, 0)` and
+    /// `vminps(x, 1)`, the very selects of `encode` (see [`Srgb8Encoder::encode4`]).
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
     pub fn encode8(&self, linear: F8) -> std::arch::x86_64::__m256i {
@@ -156,11 +192,14 @@ impl Srgb8Encoder {
             avx._mm256_set1_epi32((TABLE - 1) as i32),
         );
         let keys: [u32; 8] = bytemuck::cast(keys);
-        let buckets = keys.map(|key| self.buckets[key as usize & (TABLE - 1)]);
-        let thresholds = F8::from_array(simd, buckets.map(|bucket| bucket.threshold));
-        let bases: std::arch::x86_64::__m256i = bytemuck::cast(buckets.map(|bucket| i32::from(bucket.base)));
-        // base + (clamped >= threshold): the mask is −1 where it holds.
-        avx2._mm256_sub_epi32(bases, clamped.ge(thresholds).to_ints())
+        let words: std::arch::x86_64::__m256i =
+            bytemuck::cast(keys.map(|key| self.packed[key as usize & (TABLE - 1)]));
+        let low = avx2._mm256_and_si256(lifted, avx._mm256_set1_epi32(LOW_BITS as i32));
+        let offset = avx2._mm256_and_si256(words, avx._mm256_set1_epi32((2 * NO_THRESHOLD - 1) as i32));
+        // base + 1 − (offset > low): the compare is −1 where the input lies below
+        // the threshold (both operands < 2¹⁷, so the signed compare is exact).
+        let base_plus_one = avx2._mm256_srli_epi32::<23>(words);
+        avx2._mm256_add_epi32(base_plus_one, avx2._mm256_cmpgt_epi32(offset, low))
     }
 }
 
