@@ -59,6 +59,26 @@ pub(crate) struct Reflectance {
     pub shininess: f32,
 }
 
+/// [`Reflectance`] with its exponent's [`integer_exponent`] found once (per
+/// triangle, in the shader's cache) rather than once per lane group.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(crate) struct LaneReflectance {
+    /// `Ks`.
+    pub specular: Vec3,
+    /// `Ns`.
+    pub shininess: f32,
+    /// `integer_exponent(shininess)`.
+    whole: Option<u32>,
+}
+
+impl LaneReflectance {
+    /// `reflectance` with its exponent classified.
+    pub fn new(reflectance: &Reflectance) -> Self {
+        let Reflectance { specular, shininess } = *reflectance;
+        Self { specular, shininess, whole: integer_exponent(shininess) }
+    }
+}
+
 /// Light arriving at a point, before multiplying by `Kd`: `color = ambient·Ka + Kd·diffuse + specular`.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub(crate) struct LightTerms {
@@ -139,7 +159,7 @@ impl LightSet {
         &self,
         position: Vec3s<L>,
         normal: Vec3s<L>,
-        reflectance: &Reflectance,
+        reflectance: &LaneReflectance,
     ) -> LightTermsN<L> {
         let set = position.x.set();
         let splat = |v: Vec3| Vec3s::<L>::splat_in(set, v);
@@ -149,8 +169,7 @@ impl LightSet {
         };
         let zero = splat(Vec3::ZERO);
         let mut terms = LightTermsN { diffuse: zero, specular: zero };
-        // Once per call, not once per light.
-        let whole = integer_exponent(reflectance.shininess);
+        let whole = reflectance.whole;
         for light in &self.lights {
             let (to_light, color) = match *light {
                 PreparedLight::Directional { to_light, color } => (splat(to_light), color),
@@ -194,17 +213,32 @@ fn integer_exponent(exponent: f32) -> Option<u32> {
 }
 
 /// [`power`] of each lane; `whole` is `integer_exponent(exponent)`.
+///
+/// The same products as `power`'s loop in the same order, arranged so that the
+/// exponent's trailing zero bits cost one multiply each and no test: `power`
+/// squares `base` that often before its first `result *= square`, which is
+/// `1 · square`, `square` bit for bit (a product with 1 is exact, and a NaN
+/// operand comes back unchanged: `square` is an arithmetic result, never a
+/// signalling NaN). Then the remaining bits as `power` takes them, without its
+/// last, unused squaring.
 #[inline(always)]
 fn power_lanes<L: Lanes>(base: L, whole: Option<u32>, exponent: f32) -> L {
-    if let Some(mut n) = whole {
-        let mut result = L::splat(base.set(), 1.0);
+    if let Some(n) = whole {
+        if n == 0 {
+            return L::splat(base.set(), 1.0);
+        }
         let mut square = base;
-        while n > 0 {
-            if n & 1 == 1 {
+        for _ in 0..n.trailing_zeros() {
+            square = square * square;
+        }
+        let mut result = square;
+        let mut rest = n >> n.trailing_zeros() >> 1;
+        while rest > 0 {
+            square = square * square;
+            if rest & 1 == 1 {
                 result = result * square;
             }
-            square = square * square;
-            n >>= 1;
+            rest >>= 1;
         }
         result
     } else {
@@ -276,7 +310,8 @@ mod tests {
             let set = LightSet::new(&lighting, viewer);
             for shininess in [0.0, 1.0, 32.0, 7.5] {
                 let reflectance = Reflectance { specular: Vec3::new(0.5, 0.25, 1.0), shininess };
-                let four = set.terms_lanes(pack(positions), pack(normals), &reflectance);
+                let four =
+                    set.terms_lanes(pack(positions), pack(normals), &LaneReflectance::new(&reflectance));
                 let (diffuse, specular) = (four.diffuse.lanes(), four.specular.lanes());
                 for i in 0..4 {
                     let one = set.terms(positions[i], normals[i], &reflectance);
@@ -344,7 +379,7 @@ mod tests {
             let set = LightSet::new(&lighting, viewer);
             let shininess = [0.0, 1.0, 32.0, 7.5][round % 4];
             let reflectance = Reflectance { specular: Vec3::new(0.5, 0.25, 1.0), shininess };
-            let eight = set.terms_lanes(pack(positions), pack(normals), &reflectance);
+            let eight = set.terms_lanes(pack(positions), pack(normals), &LaneReflectance::new(&reflectance));
             let (diffuse, specular) = (lanes(eight.diffuse), lanes(eight.specular));
             for i in 0..8 {
                 let one = set.terms(positions[i], normals[i], &reflectance);
@@ -408,8 +443,11 @@ mod tests {
         let bits = |v: Vec3| v.to_array().map(f32::to_bits);
         for half in [0, 4] {
             let range = half..half + 4;
-            let terms4 =
-                set.terms_lanes(four(&positions[range.clone()]), four(&normals[range]), &reflectance);
+            let terms4 = set.terms_lanes(
+                four(&positions[range.clone()]),
+                four(&normals[range]),
+                &LaneReflectance::new(&reflectance),
+            );
             let (diffuse4, specular4) = (terms4.diffuse.lanes(), terms4.specular.lanes());
             for lane in 0..4 {
                 let i = half + lane;
@@ -417,6 +455,52 @@ mod tests {
                 assert!(one.diffuse.x > 0.0, "the second light reaches lane {i}");
                 assert_eq!(bits(diffuse4[lane]), bits(one.diffuse), "diffuse, 4 lanes, pixel {i}");
                 assert_eq!(bits(specular4[lane]), bits(one.specular), "specular, 4 lanes, pixel {i}");
+            }
+        }
+    }
+
+    /// The lanes' squaring chain (trailing zero bits first) against `power`'s loop,
+    /// bit for bit: every exponent up to 300 and larger ones of every bit length,
+    /// on bases that are random in `[0, 1.2]` or special (0, −0, NaN, subnormal, 1).
+    #[test]
+    fn power_lanes_is_power_bit_for_bit() {
+        let mut random = crate::test_random::Random(0x0C0F_FEE0_5EED_0001);
+        let mut exponents: Vec<u32> = (0..=300).collect();
+        for k in 9..=16 {
+            exponents.extend([(1 << k) - 1, 1 << k, (1 << k) + 1, 3 << (k - 2), (1 << k) - 2]);
+        }
+        exponents.retain(|&n| n <= 65536);
+        exponents.push(65536);
+        let specials = [0.0, -0.0, f32::NAN, f32::from_bits(1), 1.0, 1e-20, 0.999_999_9, f32::MIN_POSITIVE];
+        for n in exponents {
+            let exponent = n as f32;
+            let whole = integer_exponent(exponent);
+            assert_eq!(whole, Some(n));
+            for round in 0..8 {
+                let bases: [f32; 4] = std::array::from_fn(|i| {
+                    if round == 0 {
+                        specials[i]
+                    } else if round == 1 {
+                        specials[i + 4]
+                    } else {
+                        random.float(0.0, 1.2)
+                    }
+                });
+                let lanes = power_lanes(Vec4::from_array(bases), whole, exponent).to_array();
+                for i in 0..4 {
+                    assert_eq!(lanes[i].to_bits(), power(bases[i], exponent).to_bits(), "{}^{n}", bases[i]);
+                }
+                // Eight lanes (AVX2), the same bases twice over.
+                #[cfg(target_arch = "x86_64")]
+                if let Some(simd) = pulp::x86::V3::try_new() {
+                    use super::super::lanes::F8;
+                    let eight = F8::from_array(simd, std::array::from_fn(|i| bases[i % 4]));
+                    let lanes = power_lanes(eight, whole, exponent).to_array();
+                    for i in 0..8 {
+                        let want = power(bases[i % 4], exponent).to_bits();
+                        assert_eq!(lanes[i].to_bits(), want, "{}^{n}, 8 lanes", bases[i % 4]);
+                    }
+                }
             }
         }
     }

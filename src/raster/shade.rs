@@ -19,7 +19,7 @@ use super::Shading;
 #[cfg(target_arch = "x86_64")]
 use super::lanes::{F8, edge_difference8, transpose8};
 use super::lanes::{Lanes, Vec3s, Vec3x4};
-use super::lights::{LightTerms, Reflectance};
+use super::lights::{LaneReflectance, LightTerms, Reflectance};
 use super::prepare::{PreparedFrame, SurfaceMaterial};
 use super::setup::Corners;
 use super::texture_sample::sample_bilinear;
@@ -34,9 +34,13 @@ struct TriangleCache<'a> {
     shading: Shading,
     /// The frame's ambient light.
     ambient: Vec3,
+    /// `ambient·Ka`, the lit modes' first term, once per triangle for the lane paths.
+    ambient_term: Vec3,
     /// The final color when it is the same over the whole triangle.
     constant: Option<Vec3>,
     material: SurfaceMaterial<'a>,
+    /// The material's reflectance for the lane paths, its exponent classified once.
+    lane_reflectance: LaneReflectance,
     /// Where the diffuse color comes from, chosen once per triangle.
     diffuse: DiffuseSource,
     textured: bool,
@@ -207,8 +211,10 @@ impl<'a> Shader<'a> {
             inv_w: [0.0; 3],
             shading: Shading::Unlit,
             ambient: frame.lights.ambient,
+            ambient_term: Vec3::ZERO,
             constant: None,
             material,
+            lane_reflectance: LaneReflectance::default(),
             diffuse: DiffuseSource::Material,
             textured: false,
             positions: [Vec3::ZERO; 3],
@@ -418,9 +424,9 @@ impl<'a> Shader<'a> {
         let w = [p0 * inv_sum, p1 * inv_sum, p2 * inv_sum];
         let normal = Vec3s::mix(w, normals).normalize_or_zero();
         let position = Vec3s::mix(w, positions);
-        let terms = self.frame.lights.terms_lanes(position, normal, &c.reflectance());
+        let terms = self.frame.lights.terms_lanes(position, normal, &c.lane_reflectance);
         // lit: ambient·Ka + Kd·diffuse + specular, Kd the material's (untextured).
-        let ambient = Vec3s::splat_in(set, c.ambient * c.material.ambient);
+        let ambient = Vec3s::splat_in(set, c.ambient_term);
         let diffuse = Vec3s::splat_in(set, c.material.diffuse).mul(terms.diffuse);
         ambient.add(diffuse).add(terms.specular)
     }
@@ -428,7 +434,9 @@ impl<'a> Shader<'a> {
     /// [`Shader::phong_group`] with eight lanes (AVX2): lane `i` is bit for bit
     /// `shade(ids[i], x[i], y)`, `x` the samples' fixed-point x as i32 lanes and `y`
     /// the row's. One triangle in every lane (the usual case on a coarse mesh)
-    /// broadcasts its record; several transpose theirs, eight values at a time.
+    /// broadcasts its record; two (the first lane's and the last lane's, a group
+    /// that crosses one edge) blend their two broadcast records by lane; more
+    /// transpose theirs, eight values at a time.
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
     pub fn phong_group8(
@@ -441,12 +449,17 @@ impl<'a> Shader<'a> {
         use std::arch::x86_64::__m256;
         let (avx, avx2) = (simd.avx, simd.avx2);
         let lanes: std::arch::x86_64::__m256i = bytemuck::cast(ids);
-        let first = avx._mm256_set1_epi32(ids[0] as i32);
-        let same = avx._mm256_castsi256_ps(avx2._mm256_cmpeq_epi32(lanes, first));
-        let uniform = avx._mm256_movemask_ps(same) == 0xFF;
-        // One triangle: one slot to check (the usual case).
-        let cached = if uniform {
-            self.cached[slot(ids[0])] == ids[0]
+        let first = avx2._mm256_cmpeq_epi32(lanes, avx._mm256_set1_epi32(ids[0] as i32));
+        let in_last = avx2._mm256_cmpeq_epi32(lanes, avx._mm256_set1_epi32(ids[7] as i32));
+        let in_last = avx._mm256_castsi256_ps(in_last);
+        let in_first = avx._mm256_movemask_ps(avx._mm256_castsi256_ps(first));
+        let uniform = in_first == 0xFF;
+        // Every lane on the first lane's triangle or the last lane's (one of them
+        // when uniform).
+        let pair = (in_first | avx._mm256_movemask_ps(in_last)) == 0xFF;
+        // One or two triangles: one or two slots to check (the usual cases).
+        let cached = if pair {
+            self.cached[slot(ids[0])] == ids[0] && self.cached[slot(ids[7])] == ids[7]
         } else {
             ids.iter().all(|&id| self.cached[slot(id)] == id)
         };
@@ -476,6 +489,15 @@ impl<'a> Shader<'a> {
         if uniform {
             let record = &c.record8.0;
             let row = |k: usize| simd.avx._mm256_set1_ps(record[k / 8][k % 8]);
+            self.phong8_from(simd, c, row, x, y)
+        } else if pair {
+            // Lane by lane the last lane's value where its id is the last lane's,
+            // the first lane's elsewhere: the very values a transpose would give.
+            let (a, b) = (&c.record8.0, &self.cache[slot(ids[7])].record8.0);
+            let row = |k: usize| {
+                let (a, b) = (avx._mm256_set1_ps(a[k / 8][k % 8]), avx._mm256_set1_ps(b[k / 8][k % 8]));
+                avx._mm256_blendv_ps(a, b, in_last)
+            };
             self.phong8_from(simd, c, row, x, y)
         } else {
             let records: [&LaneRecord8; 8] = ids.map(|id| &self.cache[slot(id)].record8);
@@ -621,6 +643,8 @@ impl<'a> Shader<'a> {
             c.record8 = LaneRecord8::new(c);
         }
         let reflectance = c.reflectance();
+        c.lane_reflectance = LaneReflectance::new(&reflectance);
+        c.ambient_term = c.ambient * material.ambient;
         match item.shading {
             Shading::Unlit if constant_color => c.constant = Some(material.diffuse),
             Shading::Flat => {
