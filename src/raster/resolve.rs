@@ -384,7 +384,7 @@ fn shade_phong_run(
     column: usize,
     (first_x, step, y): (i64, i64, i64),
 ) -> usize {
-    let end = phong_run_end(shader, ids_row, column, |_, end| end);
+    let end = phong_run_end(shader, ids_row, column);
     let last = end - 1;
     let mut start = column;
     while start < end {
@@ -417,22 +417,7 @@ fn shade_phong_run8(
     (first_x, step, y): (i64, i64, i64),
 ) -> usize {
     let (avx, avx2) = (simd.avx, simd.avx2);
-    // Whole blocks of eight ids equal to the one before them (inside a triangle's
-    // span) join the run eight at a time.
-    let skip = |ids_row: &[u32], mut end: usize| {
-        while let Some(block) = ids_row.get(end..end + 8) {
-            let block: [u32; 8] = block.try_into().expect("eight ids");
-            let block: std::arch::x86_64::__m256i = bytemuck::cast(block);
-            let previous = avx._mm256_set1_epi32(ids_row[end - 1] as i32);
-            let same = avx._mm256_castsi256_ps(avx2._mm256_cmpeq_epi32(block, previous));
-            if avx._mm256_movemask_ps(same) != 0xFF {
-                break;
-            }
-            end += 8;
-        }
-        end
-    };
-    let end = phong_run_end(shader, ids_row, column, skip);
+    let end = phong_run_end8(simd, shader, ids_row, column);
     let last = end - 1;
     // Invariant: sample positions lie inside the image (< 2¹⁴·2⁸ fixed-point units
     // plus a step), so they and their steps fit i32.
@@ -474,28 +459,73 @@ fn shade_phong_run8(
     end
 }
 
+/// [`phong_run_end`] for the eight-lane path: the ids that equal the one before
+/// them (inside a triangle's span) are passed over eight at a time, each block
+/// compared with itself shifted by one, and the first that differs found from
+/// the compare's bits; only there is a new id looked at (loaded and its kind and
+/// material key checked).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn phong_run_end8(simd: pulp::x86::V3, shader: &mut Shader, ids_row: &[u32], column: usize) -> usize {
+    let (avx, avx2) = (simd.avx, simd.avx2);
+    let len = ids_row.len();
+    // Bit i set where id `at + i` equals id `at + i − 1` (at ≥ 1, at + 8 ≤ len).
+    let same_as_before = |at: usize| {
+        let block: [u32; 8] = ids_row[at..at + 8].try_into().expect("eight ids");
+        let before: [u32; 8] = ids_row[at - 1..at + 7].try_into().expect("eight ids");
+        let equal = avx2._mm256_cmpeq_epi32(bytemuck::cast(block), bytemuck::cast(before));
+        avx._mm256_movemask_ps(avx._mm256_castsi256_ps(equal)) as u32
+    };
+    // The first index from `end` on (end ≥ 1) whose id differs from the one
+    // before it, or `len`.
+    let next_change = |mut end: usize| {
+        while end + 8 <= len {
+            let same = same_as_before(end);
+            if same != 0xFF {
+                return end + (!same).trailing_zeros() as usize;
+            }
+            end += 8;
+        }
+        if end < len && len > 8 {
+            // The last eight ids, those before `end` masked off.
+            let at = len - 8;
+            let differs = !same_as_before(at) & (0xFF << (end - at)) & 0xFF;
+            return if differs == 0 { len } else { at + differs.trailing_zeros() as usize };
+        }
+        while end < len && ids_row[end] == ids_row[end - 1] {
+            end += 1;
+        }
+        end
+    };
+    let key = shader.material_key(ids_row[column]);
+    let mut end = column + 1;
+    loop {
+        end = next_change(end);
+        match ids_row.get(end) {
+            Some(&next)
+                if next != EMPTY
+                    && shader.span_kind(next) == SpanKind::Phong
+                    && shader.material_key(next) == key =>
+            {
+                end += 1;
+            }
+            _ => return end,
+        }
+    }
+}
+
 /// The end of the run of Phong pixels of one material that starts at `column`:
 /// the next id that is empty, not Phong or of another material key (loading each
-/// new id, see [`Shader::span_kind`]). `skip(ids_row, end)` may move `end` on
-/// over ids that certainly join (equal to the one before), many at a time.
+/// new id, see [`Shader::span_kind`]).
 #[inline(always)]
-fn phong_run_end(
-    shader: &mut Shader,
-    ids_row: &[u32],
-    column: usize,
-    skip: impl Fn(&[u32], usize) -> usize,
-) -> usize {
+fn phong_run_end(shader: &mut Shader, ids_row: &[u32], column: usize) -> usize {
     let key = shader.material_key(ids_row[column]);
     let mut end = column + 1;
     while let Some(&next) = ids_row.get(end) {
-        if next == ids_row[end - 1] {
-            // Inside a triangle's span, which may go on for many blocks: try
-            // them (on a dense mesh, whose spans are a pixel or two, seldom).
-            end = skip(ids_row, end + 1);
-            continue;
-        }
-        let joins =
-            next != EMPTY && shader.span_kind(next) == SpanKind::Phong && shader.material_key(next) == key;
+        let joins = next == ids_row[end - 1]
+            || (next != EMPTY
+                && shader.span_kind(next) == SpanKind::Phong
+                && shader.material_key(next) == key);
         if !joins {
             break;
         }
