@@ -384,6 +384,7 @@ fn shade_phong_run(
     column: usize,
     (first_x, step, y): (i64, i64, i64),
 ) -> usize {
+    let material = shader.phong_material(ids_row[column]);
     let end = phong_run_end(shader, ids_row, column);
     let last = end - 1;
     let mut start = column;
@@ -392,7 +393,7 @@ fn shade_phong_run(
         let columns = [0, 1, 2, 3].map(|i| (start + i).min(last));
         let ids = columns.map(|column| ids_row[column]);
         let x = columns.map(|column| first_x + column as i64 * step);
-        let pixels = encode_opaque4(encoder, shader.phong_group(ids, x, y));
+        let pixels = encode_opaque4(encoder, shader.phong_group(&material, ids, x, y));
         if end - start >= 4 {
             // A constant length: one 16-byte store, not a call to memcpy.
             color_row[start..start + 4].copy_from_slice(&pixels);
@@ -417,6 +418,8 @@ fn shade_phong_run8(
     (first_x, step, y): (i64, i64, i64),
 ) -> usize {
     let (avx, avx2) = (simd.avx, simd.avx2);
+    // Before the scan, which may load another triangle into the first one's slot.
+    let material = shader.phong_material(ids_row[column]);
     let end = phong_run_end8(simd, shader, ids_row, column);
     let last = end - 1;
     // Invariant: sample positions lie inside the image (< 2¹⁴·2⁸ fixed-point units
@@ -437,7 +440,7 @@ fn shade_phong_run8(
         };
         let x =
             avx2._mm256_add_epi32(avx._mm256_set1_epi32((first_x + start as i64 * step) as i32), lane_steps);
-        let rgb = shader.phong_group8(simd, ids, x, y as i32);
+        let rgb = shader.phong_group8(&material, simd, ids, x, y as i32);
         let (r, g, b) = (encoder.encode8(rgb.x), encoder.encode8(rgb.y), encoder.encode8(rgb.z));
         // Bytes r, g, b, 255 in memory order: channels ≤ alpha, a valid premultiplied pixel.
         let words = avx2._mm256_or_si256(
@@ -479,6 +482,12 @@ fn phong_run_end8(simd: pulp::x86::V3, shader: &mut Shader, ids_row: &[u32], col
     // The first index from `end` on (end ≥ 1) whose id differs from the one
     // before it, or `len`.
     let next_change = |mut end: usize| {
+        // A new id at once (every pixel or two on a dense mesh): no block.
+        match ids_row.get(end) {
+            None => return end,
+            Some(&id) if id != ids_row[end - 1] => return end,
+            Some(_) => end += 1,
+        }
         while end + 8 <= len {
             let same = same_as_before(end);
             if same != 0xFF {
@@ -502,13 +511,7 @@ fn phong_run_end8(simd: pulp::x86::V3, shader: &mut Shader, ids_row: &[u32], col
     loop {
         end = next_change(end);
         match ids_row.get(end) {
-            Some(&next)
-                if next != EMPTY
-                    && shader.span_kind(next) == SpanKind::Phong
-                    && shader.material_key(next) == key =>
-            {
-                end += 1;
-            }
+            Some(&next) if next != EMPTY && shader.joins_phong_run(next, key) => end += 1,
             _ => return end,
         }
     }

@@ -34,13 +34,9 @@ struct TriangleCache<'a> {
     shading: Shading,
     /// The frame's ambient light.
     ambient: Vec3,
-    /// `ambient·Ka`, the lit modes' first term, once per triangle for the lane paths.
-    ambient_term: Vec3,
     /// The final color when it is the same over the whole triangle.
     constant: Option<Vec3>,
     material: SurfaceMaterial<'a>,
-    /// The material's reflectance for the lane paths, its exponent classified once.
-    lane_reflectance: LaneReflectance,
     /// Where the diffuse color comes from, chosen once per triangle.
     diffuse: DiffuseSource,
     textured: bool,
@@ -60,6 +56,9 @@ struct TriangleCache<'a> {
     /// The draw item and material index: triangles with the same key have the same
     /// material, so they can share a four-pixel group.
     material_key: u64,
+    /// `Some(material_key)` when [`Shader::span_kind`] says [`SpanKind::Phong`]:
+    /// what a Phong run's end checks of each new id, in one compare.
+    phong_run_key: Option<u64>,
 }
 
 /// A triangle's per-lane Phong values in rows of four: `[1/area, 1/w₀, 1/w₁, 1/w₂]`,
@@ -110,6 +109,19 @@ impl LaneRecord8 {
             [x0, y0, x2, y2, x0 - x2, y0 - y2, x1 - x0, y1 - y0].map(bits),
         ])
     }
+}
+
+/// What the lane paths' Phong needs of a run's material, found once per run (all
+/// the lanes of a run share its material key, so its material): `Ks` and `Ns`
+/// with the exponent classified, `ambient·Ka` and `Kd`. Per triangle it cost more
+/// than it saved on dense meshes, which load a triangle every pixel or two.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct PhongMaterial {
+    reflectance: LaneReflectance,
+    /// `ambient·Ka`, the lit color's first term.
+    ambient_term: Vec3,
+    /// `Kd` (untextured).
+    diffuse: Vec3,
 }
 
 /// The diffuse color of a triangle's samples.
@@ -211,10 +223,8 @@ impl<'a> Shader<'a> {
             inv_w: [0.0; 3],
             shading: Shading::Unlit,
             ambient: frame.lights.ambient,
-            ambient_term: Vec3::ZERO,
             constant: None,
             material,
-            lane_reflectance: LaneReflectance::default(),
             diffuse: DiffuseSource::Material,
             textured: false,
             positions: [Vec3::ZERO; 3],
@@ -226,6 +236,7 @@ impl<'a> Shader<'a> {
             record: LaneRecord::default(),
             record8: LaneRecord8::default(),
             material_key: u64::MAX,
+            phong_run_key: None,
         };
         let constant_pixels = [(super::tile::EMPTY, PremultipliedColorU8::TRANSPARENT); CONSTANT_SLOTS];
         Self {
@@ -338,12 +349,37 @@ impl<'a> Shader<'a> {
     /// at four samples of row `y`, one pixel per lane, each bit-identical to the
     /// scalar path: the same operations in the same order (see [`Vec3x4`]).
     #[inline(always)]
-    pub fn phong4(&self, id: u32, x: [i64; 4], y: i64) -> Vec3x4 {
+    pub fn phong4(&self, m: &PhongMaterial, id: u32, x: [i64; 4], y: i64) -> Vec3x4 {
         let c = &self.cache[slot(id)];
         let p = c.screen_weights_over_w4(x, y);
         let normals = c.normals.map(Vec3x4::splat);
         let positions = c.positions.map(Vec3x4::splat);
-        self.phong_at(c, p, normals, positions)
+        self.phong_at(m, p, normals, positions)
+    }
+
+    /// Whether triangle `id` (not `EMPTY`) joins a Phong run of material key `key`:
+    /// `span_kind(id) == SpanKind::Phong && material_key(id) == key`, in one
+    /// compare of what `load` found (its `phong_run_key`). Loads it.
+    #[inline(always)]
+    pub fn joins_phong_run(&mut self, id: u32, key: u64) -> bool {
+        let s = slot(id);
+        if self.cached[s] != id {
+            self.load(id, s);
+            self.cached[s] = id;
+        }
+        self.cache[s].phong_run_key == Some(key)
+    }
+
+    /// The material of the Phong run that starts with triangle `id` (loaded by
+    /// [`Shader::span_kind`] just before; see [`PhongMaterial`]).
+    #[inline(always)]
+    pub fn phong_material(&self, id: u32) -> PhongMaterial {
+        let c = &self.cache[slot(id)];
+        PhongMaterial {
+            reflectance: LaneReflectance::new(&c.reflectance()),
+            ambient_term: c.ambient * c.material.ambient,
+            diffuse: c.material.diffuse,
+        }
     }
 
     /// The material key of triangle `id`, loaded by [`Shader::span_kind`] just before:
@@ -361,18 +397,18 @@ impl<'a> Shader<'a> {
     /// On a dense mesh a row crosses a triangle every few pixels; one group per
     /// triangle span left most lanes idle.
     #[inline(always)]
-    pub fn phong_group(&mut self, ids: [u32; 4], x: [i64; 4], y: i64) -> Vec3x4 {
+    pub fn phong_group(&mut self, m: &PhongMaterial, ids: [u32; 4], x: [i64; 4], y: i64) -> Vec3x4 {
         let uniform = ids.iter().all(|&id| id == ids[0]);
         let cached = ids.iter().all(|&id| self.cached[slot(id)] == id);
         if uniform && cached {
-            return self.phong4(ids[0], x, y);
+            return self.phong4(m, ids[0], x, y);
         }
         if !cached {
             // Two of the ids share a cache slot (or a later triangle of the row took
             // one's slot): one lane at a time, each loaded afresh.
             let lanes: [Vec3; 4] = std::array::from_fn(|i| {
                 self.span_kind(ids[i]);
-                self.phong4(ids[i], [x[i]; 4], y).lanes()[0]
+                self.phong4(m, ids[i], [x[i]; 4], y).lanes()[0]
             });
             return Vec3x4::from_lanes(lanes);
         }
@@ -403,16 +439,16 @@ impl<'a> Shader<'a> {
             v3(r4.x_axis, r4.y_axis, r4.z_axis),
             v3(r4.w_axis, r5.x_axis, r5.y_axis),
         ];
-        self.phong_at(lanes[0], p, normals, positions)
+        self.phong_at(m, p, normals, positions)
     }
 
     /// Phong from the screen weights over w of a lane vector's samples and their
-    /// corners' normals and positions; the material and ambient are `c`'s, the
-    /// same in every lane.
+    /// corners' normals and positions; the material is the run's, the same in
+    /// every lane.
     #[inline(always)]
     fn phong_at<L: Lanes>(
         &self,
-        c: &TriangleCache,
+        m: &PhongMaterial,
         p: [L; 3],
         normals: [Vec3s<L>; 3],
         positions: [Vec3s<L>; 3],
@@ -424,10 +460,10 @@ impl<'a> Shader<'a> {
         let w = [p0 * inv_sum, p1 * inv_sum, p2 * inv_sum];
         let normal = Vec3s::mix(w, normals).normalize_or_zero();
         let position = Vec3s::mix(w, positions);
-        let terms = self.frame.lights.terms_lanes(position, normal, &c.lane_reflectance);
+        let terms = self.frame.lights.terms_lanes(position, normal, &m.reflectance);
         // lit: ambient·Ka + Kd·diffuse + specular, Kd the material's (untextured).
-        let ambient = Vec3s::splat_in(set, c.ambient_term);
-        let diffuse = Vec3s::splat_in(set, c.material.diffuse).mul(terms.diffuse);
+        let ambient = Vec3s::splat_in(set, m.ambient_term);
+        let diffuse = Vec3s::splat_in(set, m.diffuse).mul(terms.diffuse);
         ambient.add(diffuse).add(terms.specular)
     }
 
@@ -441,6 +477,7 @@ impl<'a> Shader<'a> {
     #[inline(always)]
     pub fn phong_group8(
         &mut self,
+        m: &PhongMaterial,
         simd: pulp::x86::V3,
         ids: [u32; 8],
         x: std::arch::x86_64::__m256i,
@@ -467,29 +504,26 @@ impl<'a> Shader<'a> {
             // Two of the ids share a cache slot (or a later triangle of the row took
             // one's slot; on a dense mesh one group in five): each lane's triangle
             // loaded in turn, its record copied before the next load may take the
-            // slot. Everything `load` writes depends on the id alone, and the
-            // material (all lanes share it) is that of the last lane loaded.
+            // slot. Everything `load` writes depends on the id alone.
             let mut records = [LaneRecord8::default(); 8];
-            let mut last = 0;
             for (record, &id) in records.iter_mut().zip(&ids) {
-                last = slot(id);
-                if self.cached[last] != id {
-                    self.load(id, last);
-                    self.cached[last] = id;
+                let s = slot(id);
+                if self.cached[s] != id {
+                    self.load(id, s);
+                    self.cached[s] = id;
                 }
-                *record = self.cache[last].record8;
+                *record = self.cache[s].record8;
             }
             let block =
                 |b: usize| transpose8(simd, records.map(|r| bytemuck::cast::<[f32; 8], __m256>(r.0[b])));
             let blocks = [block(0), block(1), block(2), block(3)];
-            let c = &self.cache[last];
-            return self.phong8_from(simd, c, |k| blocks[k / 8][k % 8], x, y);
+            return self.phong8_from(m, simd, |k| blocks[k / 8][k % 8], x, y);
         }
         let c = &self.cache[slot(ids[0])];
         if uniform {
             let record = &c.record8.0;
             let row = |k: usize| simd.avx._mm256_set1_ps(record[k / 8][k % 8]);
-            self.phong8_from(simd, c, row, x, y)
+            self.phong8_from(m, simd, row, x, y)
         } else if pair {
             // Lane by lane the last lane's value where its id is the last lane's,
             // the first lane's elsewhere: the very values a transpose would give.
@@ -498,13 +532,13 @@ impl<'a> Shader<'a> {
                 let (a, b) = (avx._mm256_set1_ps(a[k / 8][k % 8]), avx._mm256_set1_ps(b[k / 8][k % 8]));
                 avx._mm256_blendv_ps(a, b, in_last)
             };
-            self.phong8_from(simd, c, row, x, y)
+            self.phong8_from(m, simd, row, x, y)
         } else {
             let records: [&LaneRecord8; 8] = ids.map(|id| &self.cache[slot(id)].record8);
             let block =
                 |b: usize| transpose8(simd, records.map(|r| bytemuck::cast::<[f32; 8], __m256>(r.0[b])));
             let blocks = [block(0), block(1), block(2), block(3)];
-            self.phong8_from(simd, c, |k| blocks[k / 8][k % 8], x, y)
+            self.phong8_from(m, simd, |k| blocks[k / 8][k % 8], x, y)
         }
     }
 
@@ -515,8 +549,8 @@ impl<'a> Shader<'a> {
     #[inline(always)]
     fn phong8_from(
         &self,
+        m: &PhongMaterial,
         simd: pulp::x86::V3,
-        c: &TriangleCache,
         row: impl Fn(usize) -> std::arch::x86_64::__m256,
         x: std::arch::x86_64::__m256i,
         y: i32,
@@ -540,7 +574,7 @@ impl<'a> Shader<'a> {
         let v3 = |k: usize| Vec3s { x: f(k), y: f(k + 1), z: f(k + 2) };
         let normals = [v3(4), v3(7), v3(10)];
         let positions = [v3(13), v3(16), v3(19)];
-        self.phong_at(c, p, normals, positions)
+        self.phong_at(m, p, normals, positions)
     }
 
     /// [`Shader::shade`] of normals-mode triangle `id` (loaded by
@@ -643,8 +677,6 @@ impl<'a> Shader<'a> {
             c.record8 = LaneRecord8::new(c);
         }
         let reflectance = c.reflectance();
-        c.lane_reflectance = LaneReflectance::new(&reflectance);
-        c.ambient_term = c.ambient * material.ambient;
         match item.shading {
             Shading::Unlit if constant_color => c.constant = Some(material.diffuse),
             Shading::Flat => {
@@ -664,6 +696,10 @@ impl<'a> Shader<'a> {
             }
             _ => {}
         }
+        // Exactly span_kind's test for SpanKind::Phong.
+        let phong_lanes =
+            c.constant.is_none() && item.shading == Shading::Phong && c.diffuse == DiffuseSource::Material;
+        c.phong_run_key = phong_lanes.then_some(c.material_key);
     }
 }
 
