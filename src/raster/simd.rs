@@ -19,7 +19,16 @@
 //! keeps the four-lane resolve. Phong 1920×1080, one thread (callgrind, four
 //! lanes against eight): sphere three frames 603.9M against 426.3M and torus
 //! 830.0M against 644.6M (whole runs), bumpy_1m one frame 1077.6M against 922.9M
-//! (the tile rows).
+//! (the tile rows). Later (same session of 2026-12-22), the eight-lane groups got
+//! cheaper, same bits: a group of two triangles blends their two broadcast
+//! records by lane instead of transposing eight; the sRGB encode reads one packed
+//! word per lane; the run's end is found eight ids at a time; the material's
+//! constants (the exponent's class, `ambient·Ka`) once per run; the exponent's
+//! trailing squarings without tests. Callgrind of the AVX2 resolve, one thread,
+//! 18887cc against then: sphere three frames 179.3M → 152.9M, torus three frames
+//! 217.2M → 184.9M, bumpy_1m one frame 307.5M → 303.6M. Hoisting the material's
+//! constants per triangle (in `load`) instead was a loss on bumpy_1m (328.4M):
+//! a dense mesh loads a triangle every pixel or two.
 //! An earlier eight-lane path, `[f32; 8]` arrays written as loops for the compiler
 //! to vectorise, was retired: callgrind of its AVX2 resolve showed 332 of its 341
 //! `vmulps` on 128-bit registers and the lanes kept in stack memory between
