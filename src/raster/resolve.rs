@@ -10,7 +10,7 @@
 use glam::Vec4;
 use tiny_skia::PremultipliedColorU8;
 
-use super::grid::SampleGrid;
+use super::grid::{SampleGrid, TILE_PIXELS};
 use super::lanes::Vec3x4;
 use super::shade::{Shader, SpanKind};
 use super::simd::Avx2;
@@ -95,14 +95,30 @@ pub(crate) struct TileOutput<'a> {
     pub depth: &'a mut [f32],
 }
 
-/// Fills the pixels of `tile` with the background: a tile no triangle touches.
-pub(crate) fn fill_tile(grid: &SampleGrid, tile: &TileRect, background: Vec4, out: &mut TileOutput) {
-    let n = grid.per_axis;
+/// Fills the pixels of tiles `columns` of tile row `tile_row` with the background:
+/// a run of tiles no triangle touches. One fill per pixel row across the whole run
+/// (one for the whole tile row when the run spans the image): long fills, which
+/// measured faster than the same bytes written 64 pixels per tile and row.
+pub(crate) fn fill_tiles(
+    grid: &SampleGrid,
+    tile_row: u32,
+    columns: std::ops::Range<u32>,
+    background: Vec4,
+    out: &mut TileOutput,
+) {
     let pixel = encode_pixel(background);
     let row_width = grid.pixel_width as usize;
-    let (px0, px1) = ((tile.x0 / n) as usize, (tile.x1 / n) as usize);
-    for py in 0..(tile.y1 - tile.y0) / n {
-        let row = py as usize * row_width;
+    let px0 = (columns.start * TILE_PIXELS) as usize;
+    let px1 = ((columns.end * TILE_PIXELS) as usize).min(row_width);
+    let rows = (grid.pixel_height - tile_row * TILE_PIXELS).min(TILE_PIXELS) as usize;
+    if px0 == 0 && px1 == row_width {
+        // The whole tile row: its pixel rows are contiguous.
+        out.color[..rows * row_width].fill(pixel);
+        out.depth[..rows * row_width].fill(f32::INFINITY);
+        return;
+    }
+    for py in 0..rows {
+        let row = py * row_width;
         out.color[row + px0..row + px1].fill(pixel);
         out.depth[row + px0..row + px1].fill(f32::INFINITY);
     }

@@ -43,15 +43,10 @@ impl TileScratch {
         self.ids.resize(samples, tile::EMPTY);
     }
 
-    /// Clears the buffers and runs the visibility pass of every binned triangle;
-    /// returns how many there were (0: the buffers were not touched).
+    /// Clears the buffers and runs the visibility pass of every triangle binned to
+    /// tile `index` (which has some: see [`binned`]).
     #[inline(always)]
-    pub(super) fn rasterize(&mut self, frame: &PreparedFrame, rect: &TileRect) -> usize {
-        let index = (rect.y0 / frame.grid.tile * frame.grid.tiles_x + rect.x0 / frame.grid.tile) as usize;
-        let binned: usize = frame.chunks.iter().map(|chunk| chunk.bins.tile(index).len()).sum();
-        if binned == 0 {
-            return 0;
-        }
+    pub(super) fn rasterize(&mut self, frame: &PreparedFrame, index: usize, rect: &TileRect) {
         self.depth.fill(f32::INFINITY);
         self.ids.fill(tile::EMPTY);
         let mut sink = tile::DepthSink { depth: &mut self.depth, ids: &mut self.ids };
@@ -62,8 +57,13 @@ impl TileScratch {
                 tile::rasterize(triangle, rect, &frame.grid, id, &mut sink);
             }
         }
-        binned
     }
+}
+
+/// Whether any triangle is binned to tile `index` of `frame`.
+#[inline]
+fn binned(frame: &PreparedFrame, index: usize) -> bool {
+    frame.chunks.iter().any(|chunk| !chunk.bins.tile(index).is_empty())
 }
 
 /// Renders tile row `tile_row` of `frame` into `out` (the row's pixels), each tile
@@ -77,15 +77,34 @@ pub(super) fn render_tile_row(
     shader: &mut Shader,
     out: &mut TileOutput,
 ) {
-    for tile_column in 0..frame.grid.tiles_x {
-        let rect = TileRect::new(&frame.grid, tile_column, tile_row);
-        simd::vectorized(OneTile { frame, rect: &rect, pass, background, scratch, shader, out });
+    let grid = &frame.grid;
+    let first_index = (tile_row * grid.tiles_x) as usize;
+    // Tiles `empty_from..tile_column` are empty and not yet filled: a run of them
+    // is filled as one long row per pixel row (or one fill of the whole tile row),
+    // not 64 pixels per tile and row, which measured slower for the same bytes.
+    let mut empty_from = 0;
+    for tile_column in 0..grid.tiles_x {
+        if !binned(frame, first_index + tile_column as usize) {
+            continue;
+        }
+        if empty_from < tile_column {
+            resolve::fill_tiles(grid, tile_row, empty_from..tile_column, background, out);
+        }
+        empty_from = tile_column + 1;
+        let rect = TileRect::new(grid, tile_column, tile_row);
+        let index = first_index + tile_column as usize;
+        simd::vectorized(OneTile { frame, index, rect: &rect, pass, background, scratch, shader, out });
+    }
+    if empty_from < grid.tiles_x {
+        resolve::fill_tiles(grid, tile_row, empty_from..grid.tiles_x, background, out);
     }
 }
 
 /// The arguments of one tile's work, as handed to [`simd::vectorized`].
 struct OneTile<'a, 'f, 's, 'o> {
     frame: &'a PreparedFrame<'f>,
+    /// The tile's index in the grid; some triangle is binned to it.
+    index: usize,
     rect: &'a TileRect,
     pass: Pass,
     background: Vec4,
@@ -99,11 +118,10 @@ impl pulp::WithSimd for OneTile<'_, '_, '_, '_> {
 
     #[inline(always)]
     fn with_simd<V: pulp::Simd>(self, _instruction_set: V) {
-        let OneTile { frame, rect, pass, background, scratch, shader, out } = self;
+        let OneTile { frame, index, rect, pass, background, scratch, shader, out } = self;
         let grid = &frame.grid;
-        if scratch.rasterize(frame, rect) == 0 {
-            resolve::fill_tile(grid, rect, background, out);
-        } else if pass == Pass::DepthOnly {
+        scratch.rasterize(frame, index, rect);
+        if pass == Pass::DepthOnly {
             resolve::resolve_depth_only(grid, rect, &scratch.depth, background, out);
         } else {
             resolve::resolve_tile(grid, rect, &scratch.depth, &scratch.ids, background, shader, out);
