@@ -198,38 +198,78 @@ pub(crate) fn rasterize<S: SampleSink>(
     if row_first > row_last {
         return;
     }
-    // At most two edges bound a row from the left and two from the right: the three
-    // edges' `step_x` sum to zero, so they do not all share a sign. Unused slots
-    // never bind (a lower bound of 0, an upper one beyond the box).
-    // Filled by shifting in, so every index is a constant and the bounds stay in
-    // registers rather than in an array on the stack.
+    // At most two edges bound a row from the left and two from the right, and three
+    // in all: the three edges' `step_x` sum to zero, so they do not all share a
+    // sign. The walk is compiled for one and one, two and one, one and two bounds,
+    // so only bounds that exist are stepped; a missing one is padded with a bound
+    // that never binds (a lower bound of 0, an upper one beyond the box).
     let mut lower = [ColumnBound::NONE_BELOW; 2];
     let mut upper = [ColumnBound::NONE_ABOVE; 2];
+    let (mut lowers, mut uppers) = (0, 0);
     for edge in &edges {
         let at_first_row = edge.origin + edge.step_y * row_first;
         if edge.step_x > 0 {
-            lower = [ColumnBound::new(at_first_row, edge.step_x, edge.step_y), lower[0]];
+            lower[lowers] = ColumnBound::new(at_first_row, edge.step_x, edge.step_y);
+            lowers += 1;
         } else if edge.step_x < 0 {
-            upper = [ColumnBound::new(at_first_row, edge.step_x, edge.step_y), upper[0]];
+            upper[uppers] = ColumnBound::new(at_first_row, edge.step_x, edge.step_y);
+            uppers += 1;
         }
     }
-    // The depth plane: moved to the box only once a row has a covered sample.
-    let mut depth: Option<DepthPlane> = None;
-    for row in row_first..=row_last {
-        // Covered columns lo..=hi: −floor for the lower bounds, floor for the upper.
-        let lo = 0.max(-lower[0].floor).max(-lower[1].floor);
-        let hi = w.min(upper[0].floor).min(upper[1].floor);
-        if lo <= hi {
-            let plane = *depth.get_or_insert_with(|| DepthPlane::new(triangle, x, y, step));
-            // row < 2^10: exact in f32, the same value as the old per-row conversion.
-            let row_depth = plane.origin + plane.per_row * row as f32;
-            let base = first + row as usize * tile.stride;
-            sink.cover_span(base, lo as usize, hi as usize + 1, row_depth, plane.per_column, id);
+    let walk = SpanWalk { triangle, x, y, step, first, stride: tile.stride, w, rows: row_first..=row_last };
+    match (lowers, uppers) {
+        (2, _) => walk.run([lower[0], lower[1]], [upper[0]], id, sink),
+        (_, 2) => walk.run([lower[0]], [upper[0], upper[1]], id, sink),
+        _ => walk.run([lower[0]], [upper[0]], id, sink),
+    }
+}
+
+/// What the row loop of a big box needs besides its column bounds.
+struct SpanWalk<'t> {
+    triangle: &'t SetupTriangle,
+    /// Fixed-point position of the box's first sample, and the sample step.
+    x: i64,
+    y: i64,
+    step: i64,
+    /// Buffer index of the box's first sample, and the buffer stride.
+    first: usize,
+    stride: usize,
+    /// The box's last column (its first is 0).
+    w: i64,
+    /// The box rows that may hold covered samples.
+    rows: std::ops::RangeInclusive<i64>,
+}
+
+impl SpanWalk<'_> {
+    /// Walks the rows: each row's covered columns are those every bound allows,
+    /// `lower` from the left and `upper` from the right (each at the first row of
+    /// `rows`), and they go to `sink` as one span.
+    #[inline(always)]
+    fn run<S: SampleSink, const L: usize, const U: usize>(
+        self,
+        mut lower: [ColumnBound; L],
+        mut upper: [ColumnBound; U],
+        id: u32,
+        sink: &mut S,
+    ) {
+        let SpanWalk { triangle, x, y, step, first, stride, w, rows } = self;
+        // The depth plane: moved to the box only once a row has a covered sample.
+        let mut depth: Option<DepthPlane> = None;
+        for row in rows {
+            // Covered columns lo..=hi: −floor for the lower bounds, floor for the upper.
+            let lo = lower.iter().fold(0, |lo, bound| lo.max(-bound.floor));
+            let hi = upper.iter().fold(w, |hi, bound| hi.min(bound.floor));
+            if lo <= hi {
+                let plane = *depth.get_or_insert_with(|| DepthPlane::new(triangle, x, y, step));
+                // row < 2^10: exact in f32, the same value as the old per-row conversion.
+                let row_depth = plane.origin + plane.per_row * row as f32;
+                let base = first + row as usize * stride;
+                sink.cover_span(base, lo as usize, hi as usize + 1, row_depth, plane.per_column, id);
+            }
+            for bound in lower.iter_mut().chain(upper.iter_mut()) {
+                bound.step();
+            }
         }
-        lower[0].step();
-        lower[1].step();
-        upper[0].step();
-        upper[1].step();
     }
 }
 
@@ -271,12 +311,15 @@ impl ColumnBound {
     /// The bound one row down.
     #[inline(always)]
     fn step(&mut self) {
-        // rest + remainder < 2d: one correction at most. Branch-free (selects): the
-        // carry of a sloped edge alternates in no pattern a predictor learns.
-        self.rest += self.remainder;
-        let carry = i64::from(self.rest >= self.divisor);
-        self.rest -= carry * self.divisor;
-        self.floor += self.quotient + carry;
+        // rest + remainder < 2d: one correction at most. Branch-free (a select): the
+        // carry of a sloped edge alternates in no pattern a predictor learns. A
+        // select rather than `rest -= carry · d`: the multiply was on the chain
+        // from one row's `rest` to the next.
+        let sum = self.rest + self.remainder;
+        let wrapped = sum - self.divisor;
+        let carry = wrapped >= 0;
+        self.rest = if carry { wrapped } else { sum };
+        self.floor += self.quotient + i64::from(carry);
     }
 }
 

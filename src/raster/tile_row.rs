@@ -43,10 +43,15 @@ impl TileScratch {
         self.ids.resize(samples, tile::EMPTY);
     }
 
-    /// Clears the buffers and runs the visibility pass of every triangle binned to
-    /// tile `index` (which has some: see [`binned`]).
+    /// Clears the buffers and runs the visibility pass of every binned triangle;
+    /// returns how many there were (0: the buffers were not touched).
     #[inline(always)]
-    pub(super) fn rasterize(&mut self, frame: &PreparedFrame, index: usize, rect: &TileRect) {
+    pub(super) fn rasterize(&mut self, frame: &PreparedFrame, rect: &TileRect) -> usize {
+        let index = (rect.y0 / frame.grid.tile * frame.grid.tiles_x + rect.x0 / frame.grid.tile) as usize;
+        let binned: usize = frame.chunks.iter().map(|chunk| chunk.bins.tile(index).len()).sum();
+        if binned == 0 {
+            return 0;
+        }
         self.depth.fill(f32::INFINITY);
         self.ids.fill(tile::EMPTY);
         let mut sink = tile::DepthSink { depth: &mut self.depth, ids: &mut self.ids };
@@ -57,6 +62,7 @@ impl TileScratch {
                 tile::rasterize(triangle, rect, &frame.grid, id, &mut sink);
             }
         }
+        binned
     }
 }
 
@@ -92,8 +98,7 @@ pub(super) fn render_tile_row(
         }
         empty_from = tile_column + 1;
         let rect = TileRect::new(grid, tile_column, tile_row);
-        let index = first_index + tile_column as usize;
-        simd::vectorized(OneTile { frame, index, rect: &rect, pass, background, scratch, shader, out });
+        simd::vectorized(OneTile { frame, rect: &rect, pass, background, scratch, shader, out });
     }
     if empty_from < grid.tiles_x {
         resolve::fill_tiles(grid, tile_row, empty_from..grid.tiles_x, background, out);
@@ -103,8 +108,6 @@ pub(super) fn render_tile_row(
 /// The arguments of one tile's work, as handed to [`simd::vectorized`].
 struct OneTile<'a, 'f, 's, 'o> {
     frame: &'a PreparedFrame<'f>,
-    /// The tile's index in the grid; some triangle is binned to it.
-    index: usize,
     rect: &'a TileRect,
     pass: Pass,
     background: Vec4,
@@ -118,13 +121,95 @@ impl pulp::WithSimd for OneTile<'_, '_, '_, '_> {
 
     #[inline(always)]
     fn with_simd<V: pulp::Simd>(self, _instruction_set: V) {
-        let OneTile { frame, index, rect, pass, background, scratch, shader, out } = self;
+        let OneTile { frame, rect, pass, background, scratch, shader, out } = self;
         let grid = &frame.grid;
-        scratch.rasterize(frame, index, rect);
+        // Some triangle is binned to the tile (the caller filled the empty ones).
+        scratch.rasterize(frame, rect);
         if pass == Pass::DepthOnly {
             resolve::resolve_depth_only(grid, rect, &scratch.depth, background, out);
         } else {
             resolve::resolve_tile(grid, rect, &scratch.depth, &scratch.ids, background, shader, out);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::{Mat4, Vec3};
+
+    use crate::color::LinearRgba;
+    use crate::mesh::{Mesh, MeshData};
+    use crate::raster::{Background, DrawItem, Frame, Rendered, Settings, Shading, Ssaa, render_into};
+    use tiny_skia::PremultipliedColorU8;
+
+    /// Triangles in clip space (orthographic, identity matrices) at the given
+    /// corners `(x0, y0, x1, y1)` in NDC, one right triangle per box.
+    fn boxes(corners: &[[f32; 4]]) -> Mesh {
+        let mut positions = Vec::new();
+        for &[x0, y0, x1, y1] in corners {
+            positions.extend([Vec3::new(x0, y0, 0.2), Vec3::new(x1, y0, 0.4), Vec3::new(x0, y1, 0.6)]);
+        }
+        let indices = (0..positions.len() as u32).collect();
+        let normals = vec![Vec3::Z; positions.len()];
+        Mesh::new(MeshData { positions, normals, indices, ..MeshData::default() }).unwrap()
+    }
+
+    /// Runs of empty tiles (at the left and right borders, between busy tiles, whole
+    /// tile rows, the last partial row and column) are filled with the background
+    /// and infinite depth over whatever the target held, and nothing else changes:
+    /// two targets starting from different garbage come out the same, and the same
+    /// as a fresh render.
+    #[test]
+    fn empty_tile_runs_overwrite_every_pixel() {
+        let layouts: [&[[f32; 4]]; 4] = [
+            &[],
+            &[[-0.1, -0.1, 0.1, 0.1]],
+            &[[-1.0, -0.2, -0.8, 0.0], [0.9, 0.5, 1.0, 0.6]],
+            &[[-0.5, 0.9, 0.4, 1.0], [0.2, -1.0, 0.3, -0.7], [-0.05, 0.0, 0.0, 0.05]],
+        ];
+        for (width, height) in [(64, 64), (200, 150), (321, 130), (130, 321)] {
+            for (layout, corners) in layouts.iter().enumerate() {
+                let mesh = boxes(corners);
+                for (background, ssaa) in [
+                    (Background::Transparent, Ssaa::X1),
+                    (Background::Color(LinearRgba { rgb: Vec3::new(0.2, 0.5, 0.9), alpha: 0.7 }), Ssaa::X1),
+                    (Background::Color(LinearRgba::opaque(Vec3::new(1.0, 0.0, 0.3))), Ssaa::X16),
+                ] {
+                    let settings = Settings { width, height, ssaa, background, ..Settings::default() };
+                    let frame = Frame {
+                        items: vec![DrawItem {
+                            mesh: &mesh,
+                            model: Mat4::IDENTITY,
+                            shading: Shading::Unlit,
+                            color: Some(Vec3::new(0.3, 0.6, 0.1)),
+                        }],
+                        view: Mat4::IDENTITY,
+                        projection: Mat4::IDENTITY,
+                        lighting: Default::default(),
+                        settings,
+                    };
+                    let rendered = |garbage: u8, depth: f32| {
+                        let mut target = Rendered::new(width, height).unwrap();
+                        let pixel =
+                            PremultipliedColorU8::from_rgba(garbage / 2, garbage / 3, garbage / 4, garbage);
+                        target.color.pixels_mut().fill(pixel.unwrap());
+                        target.depth.depth.fill(depth);
+                        render_into(&frame, &mut target).unwrap();
+                        target
+                    };
+                    let (a, b) = (rendered(200, 0.5), rendered(77, -3.0));
+                    let fresh = crate::raster::render(&frame).unwrap();
+                    let case = format!("{width}×{height}, layout {layout}, {background:?}, {ssaa:?}");
+                    assert_eq!(a.color, b.color, "{case}");
+                    assert_eq!(a.color, fresh.color, "{case}");
+                    let bits = |r: &Rendered| r.depth.depth.iter().map(|d| d.to_bits()).collect::<Vec<_>>();
+                    assert_eq!(bits(&a), bits(&b), "{case}");
+                    assert_eq!(bits(&a), bits(&fresh), "{case}");
+                    // Not vacuous: the triangles were drawn where there are some.
+                    let drawn = fresh.depth.depth.iter().filter(|d| d.is_finite()).count();
+                    assert_eq!(drawn > 0, !corners.is_empty(), "{case}");
+                }
+            }
         }
     }
 }
