@@ -158,7 +158,8 @@ mod tests {
     /// tile rows, the last partial row and column) are filled with the background
     /// and infinite depth over whatever the target held, and nothing else changes:
     /// two targets starting from different garbage come out the same, and the same
-    /// as a fresh render.
+    /// as a fresh render, and as one target rendered into case after case (the
+    /// fills store only the blocks that changed).
     #[test]
     fn empty_tile_runs_overwrite_every_pixel() {
         let layouts: [&[[f32; 4]]; 4] = [
@@ -168,6 +169,10 @@ mod tests {
             &[[-0.5, 0.9, 0.4, 1.0], [0.2, -1.0, 0.3, -0.7], [-0.05, 0.0, 0.0, 0.05]],
         ];
         for (width, height) in [(64, 64), (200, 150), (321, 130), (130, 321)] {
+            // One target reused by every case of this size: each frame's empty tiles
+            // overwrite the last one's triangles and background, which differ from
+            // the new background in some pixels of a block and not in others.
+            let mut reused = Rendered::new(width, height).unwrap();
             for (layout, corners) in layouts.iter().enumerate() {
                 let mesh = boxes(corners);
                 for (background, ssaa) in [
@@ -199,12 +204,15 @@ mod tests {
                     };
                     let (a, b) = (rendered(200, 0.5), rendered(77, -3.0));
                     let fresh = crate::raster::render(&frame).unwrap();
+                    render_into(&frame, &mut reused).unwrap();
                     let case = format!("{width}×{height}, layout {layout}, {background:?}, {ssaa:?}");
                     assert_eq!(a.color, b.color, "{case}");
                     assert_eq!(a.color, fresh.color, "{case}");
+                    assert_eq!(reused.color, fresh.color, "{case}");
                     let bits = |r: &Rendered| r.depth.depth.iter().map(|d| d.to_bits()).collect::<Vec<_>>();
                     assert_eq!(bits(&a), bits(&b), "{case}");
                     assert_eq!(bits(&a), bits(&fresh), "{case}");
+                    assert_eq!(bits(&reused), bits(&fresh), "{case}");
                     // Not vacuous: the triangles were drawn where there are some.
                     let drawn = fresh.depth.depth.iter().filter(|d| d.is_finite()).count();
                     assert_eq!(drawn > 0, !corners.is_empty(), "{case}");
