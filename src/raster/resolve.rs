@@ -113,32 +113,15 @@ pub(crate) fn fill_tiles(
     let rows = (grid.pixel_height - tile_row * TILE_PIXELS).min(TILE_PIXELS) as usize;
     if px0 == 0 && px1 == row_width {
         // The whole tile row: its pixel rows are contiguous.
-        fill_changed(&mut out.color[..rows * row_width], pixel);
-        fill_changed(&mut out.depth[..rows * row_width], f32::INFINITY);
+        out.color[..rows * row_width].fill(pixel);
+        out.depth[..rows * row_width].fill(f32::INFINITY);
         return;
     }
     for py in 0..rows {
         let row = py * row_width;
-        fill_changed(&mut out.color[row + px0..row + px1], pixel);
-        fill_changed(&mut out.depth[row + px0..row + px1], f32::INFINITY);
+        out.color[row + px0..row + px1].fill(pixel);
+        out.depth[row + px0..row + px1].fill(f32::INFINITY);
     }
-}
-
-/// Fills `slice` with `value`, storing only the blocks of sixteen that hold
-/// something else: what the slice holds afterwards is the same as `fill`, but a
-/// block already holding the value (a reused target's background from the frame
-/// before) is only read, so its cache lines stay clean and are not written back
-/// to memory. `value` must equal itself (not NaN), or every block is stored.
-#[inline]
-fn fill_changed<T: Copy + PartialEq>(slice: &mut [T], value: T) {
-    let mut blocks = slice.chunks_exact_mut(16);
-    for block in &mut blocks {
-        // An or of all sixteen compares, no early exit: one vector compare chain.
-        if block.iter().fold(false, |differs, &old| differs | (old != value)) {
-            block.fill(value);
-        }
-    }
-    blocks.into_remainder().fill(value);
 }
 
 /// Resolves only the depth of `tile`'s samples (each pixel's nearest, as
