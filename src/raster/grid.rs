@@ -75,14 +75,22 @@ impl SampleGrid {
 
     /// The sample indices whose positions lie in `min..=max` (fixed point), clamped
     /// to `0..limit`; `None` if there are none.
-    #[inline]
+    #[cfg(test)]
     pub fn sample_span(&self, min: i32, max: i32, limit: u32) -> Option<(u32, u32)> {
-        // step = 2^step_shift: floor division is an arithmetic shift, ceil(a) = −floor(−a).
-        let first = -((i64::from(self.half) - i64::from(min)) >> self.step_shift);
-        let last = (i64::from(max) - i64::from(self.half)) >> self.step_shift;
-        let first = first.max(0);
-        let last = last.min(i64::from(limit) - 1);
-        // Both fit u32: 0 ≤ first ≤ last < limit ≤ 65536.
-        (first <= last).then_some((first as u32, last as u32))
+        sample_span(self.half, self.step_shift, min, max, limit)
     }
+}
+
+/// [`SampleGrid::sample_span`] of a grid whose samples are `2^step_shift` apart, the
+/// first `half` from the pixel corner: for setup's copies per sample count, where
+/// both are constants.
+#[inline(always)]
+pub(crate) fn sample_span(half: i32, step_shift: u32, min: i32, max: i32, limit: u32) -> Option<(u32, u32)> {
+    // step = 2^step_shift: floor division is an arithmetic shift, ceil(a) = −floor(−a).
+    let first = -((i64::from(half) - i64::from(min)) >> step_shift);
+    let last = (i64::from(max) - i64::from(half)) >> step_shift;
+    let first = first.max(0);
+    let last = last.min(i64::from(limit) - 1);
+    // Both fit u32: 0 ≤ first ≤ last < limit ≤ 65536.
+    (first <= last).then_some((first as u32, last as u32))
 }

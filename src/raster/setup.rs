@@ -8,11 +8,11 @@
 //! are reordered so that `area2 > 0`; then a sample is inside when all three edge
 //! functions are `≥ 0` after the top-left bias (see `tile`).
 
-use glam::{IVec4, Vec3, Vec4};
+use glam::{IVec4, Vec3, Vec4, Vec4Swizzles};
 
 use super::Cull;
 use super::clip::{self, Outcode};
-use super::grid::SampleGrid;
+use super::grid::{SampleGrid, sample_span};
 use super::pool::Pool;
 use super::vertex::{ClipVertices, ScreenVertex, to_screen};
 use super::viewport::{GUARD_BAND_PX, SUBPIXEL_ONE, Viewport};
@@ -112,18 +112,51 @@ impl DepthSlopes {
 /// The top-left bits of a positive triangle's edges: bit k for edge k, which runs
 /// from corner k+1 to corner k+2. With y down, edge `a → b` is a top edge when it is
 /// horizontal with the interior below (`dy = 0, dx > 0`) and a left edge when `dy < 0`.
-#[inline]
+///
+/// Coordinates must be at most 2^24 in magnitude (the guard band keeps them below
+/// 2^23): then they are exact in f32, and so are the signs and zeros of their
+/// differences, which is all the test looks at.
+#[cfg(test)]
 pub(crate) fn top_left_bits(x: [i32; 3], y: [i32; 3]) -> u8 {
-    let mut bits = 0;
-    for k in 0..3 {
-        let (a, b) = ((k + 1) % 3, (k + 2) % 3);
-        let dx = i64::from(x[b]) - i64::from(x[a]);
-        let dy = i64::from(y[b]) - i64::from(y[a]);
-        if dy < 0 || (dy == 0 && dx > 0) {
-            bits |= 1 << k;
-        }
+    let edges = EdgeLanes::new(x, y);
+    edges.top_left()
+}
+
+/// A triangle's three edges in three f32 lanes: lane k is edge k, from corner
+/// a = k+1 to corner b = k+2 (lane 3 is unused). Set up once for the top-left test
+/// and the coverage mask, so that both cost a few vector instructions.
+#[derive(Clone, Copy)]
+struct EdgeLanes {
+    /// Corner a's fixed-point x and y.
+    xa: Vec4,
+    ya: Vec4,
+    /// `b − a`.
+    dx: Vec4,
+    dy: Vec4,
+}
+
+impl EdgeLanes {
+    /// The edges of corners `(x, y)`, each coordinate at most 2^24 in magnitude so
+    /// that it is exact in f32.
+    #[inline(always)]
+    fn new(x: [i32; 3], y: [i32; 3]) -> Self {
+        let px = IVec4::new(x[0], x[1], x[2], 0).as_vec4();
+        let py = IVec4::new(y[0], y[1], y[2], 0).as_vec4();
+        // Corners (1, 2, 0) and (2, 0, 1): two shuffles each.
+        let (xa, ya) = (px.yzxw(), py.yzxw());
+        Self { xa, ya, dx: px.zxyw() - xa, dy: py.zxyw() - ya }
     }
-    bits
+
+    /// [`top_left_bits`]: three compares in three lanes. A difference of two exact
+    /// integers rounds (when above 2^24) to a value of the same sign, and to zero
+    /// only when they are equal.
+    #[inline(always)]
+    fn top_left(&self) -> u8 {
+        let left = self.dy.cmplt(Vec4::ZERO);
+        let top = self.dy.cmpeq(Vec4::ZERO) & self.dx.cmpgt(Vec4::ZERO);
+        // Lane 3 is 0 − 0 in both: never left, never top.
+        (left | top).bitmask() as u8
+    }
 }
 
 /// Which samples of the box of `columns × rows` samples (each at most [`MASK_SIDE`])
@@ -135,23 +168,26 @@ pub(crate) fn top_left_bits(x: [i32; 3], y: [i32; 3]) -> u8 {
 /// Exactly the tiles' test (see `tile`): each edge function with the top-left bias
 /// of `top_left` must be `≥ 0`. The edge values are integers, computed exactly;
 /// stepping from the first sample gives the bits a tile gets from its own box origin.
+/// `spans` are the corners' extents in x and y (max − min), which the caller has.
 #[inline(always)]
-pub(crate) fn coverage_mask(
+#[allow(clippy::too_many_arguments)]
+fn coverage_mask(
     xs: [i32; 3],
     ys: [i32; 3],
+    edges: &EdgeLanes,
     top_left: u8,
     (x, y): (i64, i64),
     step: i64,
     (columns, rows): (u32, u32),
+    (x_span, y_span): (i64, i64),
 ) -> u16 {
-    let span = |v: [i32; 3]| i64::from(max3(v)) - i64::from(min3(v));
-    let mask = if span(xs) <= EXACT_SPAN && span(ys) <= EXACT_SPAN && step <= 256 {
-        mask_in_f32(xs, ys, top_left, (x, y), step)
+    let mask = if x_span <= EXACT_SPAN && y_span <= EXACT_SPAN && step <= 256 {
+        mask_in_f32(edges, top_left, (x, y), step, rows)
     } else {
         mask_in_i64(xs, ys, top_left, (x, y), step, rows)
     };
     // Invariant: columns ≤ MASK_SIDE, so the shift is at most 4. Rows past the box
-    // are cut off too (`mask_in_f32` computes all four).
+    // are cut off too (neither walk computes them, but the window says so).
     let window = ((1u32 << columns) - 1) * REPEAT_ROWS[rows as usize];
     (mask & window) as u16
 }
@@ -181,22 +217,18 @@ const TOP_LEFT_BIAS: [Vec4; 8] = {
     table
 };
 
-/// [`coverage_mask`] of a 4×4 box (before its window) for corners whose extent keeps
-/// every value exact in f32 (see [`EXACT_SPAN`]): the three edges set up in three
-/// lanes at once, then each row's four samples in four lanes (SSE2 through glam),
-/// so a one-pixel triangle costs a few dozen instructions here.
+/// [`coverage_mask`] of the first `rows` (≤ 4) rows of a 4×4 box (before its
+/// window) for corners whose extent keeps every value exact in f32 (see
+/// [`EXACT_SPAN`]): the three edges set up in three lanes at once, then each row's
+/// four samples in four lanes (SSE2 through glam), so a one-pixel triangle costs a
+/// few dozen instructions here. Rows past `rows` are not walked: their bits are 0.
 #[inline(always)]
-fn mask_in_f32(xs: [i32; 3], ys: [i32; 3], top_left: u8, (x, y): (i64, i64), step: i64) -> u32 {
-    // Corners relative to the first sample, which fit i32 (and f32, exactly) here.
-    let (x, y) = (x as i32, y as i32);
-    let [x0, x1, x2] = xs.map(|v| v - x);
-    let [y0, y1, y2] = ys.map(|v| v - y);
-    // Lane k: edge k, from corner a = k+1 to corner b = k+2.
-    let xa = IVec4::new(x1, x2, x0, 0).as_vec4();
-    let xb = IVec4::new(x2, x0, x1, 0).as_vec4();
-    let ya = IVec4::new(y1, y2, y0, 0).as_vec4();
-    let yb = IVec4::new(y2, y0, y1, 0).as_vec4();
-    let (dx, dy) = (xb - xa, yb - ya);
+fn mask_in_f32(edges: &EdgeLanes, top_left: u8, (x, y): (i64, i64), step: i64, rows: u32) -> u32 {
+    // Corner a relative to the first sample: exact integers below 2^24 here, as the
+    // corners and the sample are, so the f32 difference is the integer one.
+    let xa = edges.xa - Vec4::splat(x as f32);
+    let ya = edges.ya - Vec4::splat(y as f32);
+    let (dx, dy) = (edges.dx, edges.dy);
     // `dx (y − ya) − dy (x − xa) − bias` at the first sample, which is the origin here.
     let origin = dy * xa - dx * ya - TOP_LEFT_BIAS[usize::from(top_left & 7)];
     let step = step as f32;
@@ -207,7 +239,8 @@ fn mask_in_f32(xs: [i32; 3], ys: [i32; 3], top_left: u8, (x, y): (i64, i64), ste
     let mut e2 = Vec4::splat(origin.z) + columns * right.z;
     let (d0, d1, d2) = (Vec4::splat(down.x), Vec4::splat(down.y), Vec4::splat(down.z));
     let mut mask = 0;
-    for r in 0..MASK_SIDE {
+    // Invariant: rows ≤ MASK_SIDE, so the shifts stay below 16.
+    for r in 0..rows {
         // A sample is out when any edge is < 0 (a compare, not the sign bit: an exact
         // zero may come out as −0.0 in f32, and it is inside).
         let outside = e0.min(e1).min(e2).cmplt(Vec4::ZERO).bitmask();
@@ -301,41 +334,74 @@ impl Drop for SetupChunk {
 const CLAMP_PX: f32 = GUARD_BAND_PX + 16.0;
 
 /// Sets up triangles `range` of one mesh.
+///
+/// Walks runs of triangles of one material (a mesh of one part is one run), so the
+/// loop over a run's triangles has no material lookup; triangles whose corners are
+/// all inside (every one of a dense mesh seen whole) take [`setup_triangle`] inline,
+/// the rare clipped ones an out-of-line call, so the hot loop keeps its registers.
 pub(crate) fn setup_range(
     input: &SetupInput,
     range: std::ops::Range<usize>,
     grid: &SampleGrid,
     viewport: &Viewport,
 ) -> SetupChunk {
-    let mut chunk = SetupChunk { triangles: TRIANGLES.take(range.len()), weights: Vec::new() };
+    // One copy of the loop per sample count, whose sample step is then a constant.
+    match grid.per_axis {
+        1 => setup_range_at::<1>(input, range, grid, viewport),
+        2 => setup_range_at::<2>(input, range, grid, viewport),
+        _ => setup_range_at::<4>(input, range, grid, viewport),
+    }
+}
+
+/// [`setup_range`] for a grid of `PER_AXIS` samples per pixel axis.
+fn setup_range_at<const PER_AXIS: u32>(
+    input: &SetupInput,
+    range: std::ops::Range<usize>,
+    grid: &SampleGrid,
+    viewport: &Viewport,
+) -> SetupChunk {
+    // Owned here, not behind the chunk, so the push keeps length and pointer in registers.
+    let mut triangles = TRIANGLES.take(range.len());
+    let mut weights = Vec::new();
     let mut materials = MaterialCursor::new(input.parts, range.start, input.default_material);
     let clamp = clamp_range(viewport);
-    for triangle in range {
-        let material = materials.material_of(triangle);
-        // Invariant (Mesh guarantees): every index < vertex count.
-        let i = [
-            input.indices[3 * triangle] as usize,
-            input.indices[3 * triangle + 1] as usize,
-            input.indices[3 * triangle + 2] as usize,
-        ];
-        let codes =
-            [input.vertices.outcode[i[0]], input.vertices.outcode[i[1]], input.vertices.outcode[i[2]]];
-        let all = codes[0].union(codes[1]).union(codes[2]);
-        let source =
-            Source { item: input.item, triangle: triangle as u32, material, mirrored: input.mirrored };
-        if all.is_empty() {
-            let corners =
-                [input.vertices.screen[i[0]], input.vertices.screen[i[1]], input.vertices.screen[i[2]]];
-            if let Some(t) = setup_triangle(corners, source, input.cull, grid) {
-                chunk.triangles.push(t);
+    let vertices = input.vertices;
+    // The three per-vertex lists cut to one length, so one bounds check per index
+    // covers all three.
+    let count = vertices.outcode.len().min(vertices.screen.len()).min(vertices.clip.len());
+    let (outcodes, screens, clips) =
+        (&vertices.outcode[..count], &vertices.screen[..count], &vertices.clip[..count]);
+    let mut first = range.start;
+    while first < range.end {
+        let (material, end) = materials.run(first, range.end);
+        let source = |triangle: usize| Source {
+            item: input.item,
+            triangle: triangle as u32,
+            material,
+            mirrored: input.mirrored,
+        };
+        for (triangle, corners) in (first..end).zip(input.indices[3 * first..3 * end].chunks_exact(3)) {
+            // Invariant (Mesh guarantees): every index < vertex count.
+            let i = [corners[0] as usize, corners[1] as usize, corners[2] as usize];
+            let codes = [outcodes[i[0]], outcodes[i[1]], outcodes[i[2]]];
+            let all = codes[0].union(codes[1]).union(codes[2]);
+            if all.is_empty() {
+                let corners = [screens[i[0]], screens[i[1]], screens[i[2]]];
+                if let Some(t) = setup_triangle_at::<PER_AXIS>(corners, source(triangle), input.cull, grid) {
+                    triangles.push(t);
+                }
+            } else if !all.is_non_finite()
+                && codes[0].intersection(codes[1]).intersection(codes[2]).is_empty()
+            {
+                let clipped = [clips[i[0]], clips[i[1]], clips[i[2]]];
+                let out = (&mut triangles, &mut weights);
+                setup_clipped(out, clipped, codes, source(triangle), input.cull, grid, viewport, clamp);
             }
-        } else if !all.is_non_finite() && codes[0].intersection(codes[1]).intersection(codes[2]).is_empty() {
-            let clips = [input.vertices.clip[i[0]], input.vertices.clip[i[1]], input.vertices.clip[i[2]]];
-            setup_clipped(&mut chunk, clips, codes, source, input.cull, grid, viewport, clamp);
+            // Otherwise: a non-finite vertex, or all three outside one plane: culled.
         }
-        // Otherwise: a non-finite vertex, or all three outside one plane: culled.
+        first = end;
     }
-    chunk
+    SetupChunk { triangles, weights }
 }
 
 /// Identity of a source triangle.
@@ -360,10 +426,13 @@ fn clamp_range(viewport: &Viewport) -> ((i32, i32), (i32, i32)) {
     )
 }
 
-/// Clips, fans and sets up the pieces of a triangle that crosses a clip plane.
+/// Clips, fans and sets up the pieces of a triangle that crosses a clip plane,
+/// pushing them onto `triangles` and their corner weights onto `weights`. Out of
+/// line: rare, and inlined it made the hot loop of [`setup_range`] spill.
 #[allow(clippy::too_many_arguments)]
+#[inline(never)]
 fn setup_clipped(
-    chunk: &mut SetupChunk,
+    (triangles, weights_out): (&mut Vec<SetupTriangle>, &mut Vec<[Vec3; 3]>),
     clips: [Vec4; 3],
     codes: [Outcode; 3],
     source: Source,
@@ -388,18 +457,18 @@ fn setup_clipped(
             continue;
         };
         let weights = [fan[0].weights, fan[1].weights, fan[2].weights];
-        let slot = chunk.weights.len() as u32;
+        let slot = weights_out.len() as u32;
         if let Some(t) = setup_triangle([a, b, c], source, cull, grid) {
             let ordered = match t.corners {
                 Corners::Swapped => [weights[0], weights[2], weights[1]],
                 _ => weights,
             };
-            if chunk.weights.capacity() == 0 {
+            if weights_out.capacity() == 0 {
                 // Only chunks that clip take a recycled buffer.
-                chunk.weights = WEIGHTS.take(CHUNK_WEIGHTS);
+                *weights_out = WEIGHTS.take(CHUNK_WEIGHTS);
             }
-            chunk.weights.push(ordered);
-            chunk.triangles.push(SetupTriangle { corners: Corners::Clipped(slot), ..t });
+            weights_out.push(ordered);
+            triangles.push(SetupTriangle { corners: Corners::Clipped(slot), ..t });
         }
     }
 }
@@ -407,13 +476,39 @@ fn setup_clipped(
 /// Winding, culling and bounding box of one screen triangle; `None` when it is
 /// culled, degenerate (zero area) or covers no sample (for a box of more than
 /// [`MASK_SIDE`] samples a side: when the box holds none).
-#[inline(always)]
+#[inline]
 pub(crate) fn setup_triangle(
     corners: [ScreenVertex; 3],
     source: Source,
     cull: Cull,
     grid: &SampleGrid,
 ) -> Option<SetupTriangle> {
+    match grid.per_axis {
+        1 => setup_triangle_at::<1>(corners, source, cull, grid),
+        2 => setup_triangle_at::<2>(corners, source, cull, grid),
+        _ => setup_triangle_at::<4>(corners, source, cull, grid),
+    }
+}
+
+/// [`setup_triangle`] on a grid of `PER_AXIS` (1, 2 or 4) samples per pixel axis.
+///
+/// The hot path of a dense mesh: the sample step a constant (spans and positions
+/// are shifts by an immediate, which also frees the register a variable shift
+/// ties up), culling a select, the top-left bits and the coverage mask from one
+/// set of edge lanes, the depth slopes (an f64 division) only once the triangle is
+/// kept. `setup_equivalence.rs` holds it to the straightforward version it
+/// replaced, field for field and bit for bit.
+#[inline(always)]
+fn setup_triangle_at<const PER_AXIS: u32>(
+    corners: [ScreenVertex; 3],
+    source: Source,
+    cull: Cull,
+    grid: &SampleGrid,
+) -> Option<SetupTriangle> {
+    // Invariant: the grid is one of PER_AXIS samples per axis (the callers dispatch on it).
+    debug_assert_eq!(grid.per_axis, PER_AXIS);
+    let step = SUBPIXEL_ONE / PER_AXIS as i32;
+    let (half, step_shift) = (step / 2, step.trailing_zeros());
     let [a, b, c] = corners;
     let area2 = (i64::from(b.x) - i64::from(a.x)) * (i64::from(c.y) - i64::from(a.y))
         - (i64::from(b.y) - i64::from(a.y)) * (i64::from(c.x) - i64::from(a.x));
@@ -422,28 +517,32 @@ pub(crate) fn setup_triangle(
     }
     // Winding is defined in object space: a mirroring model reverses it on screen.
     let back_facing = (area2 > 0) != source.mirrored;
-    let culled = match cull {
-        Cull::Back => back_facing,
-        Cull::Front => !back_facing,
-        Cull::None => false,
-    };
-    if culled {
+    // Loop-invariant tests of the mode, which the caller's loop hoists.
+    let (cull_back, cull_front) = (cull == Cull::Back, cull == Cull::Front);
+    if (back_facing & cull_back) | (!back_facing & cull_front) {
         return None;
     }
     // Make every kept triangle positive by swapping corners 1 and 2 of negative ones.
+    // A branch: a mesh's windings come in long runs, and selects of whole corners
+    // cost more instructions than the rare mispredict.
     let (ordered, corners_map, area2) =
         if area2 > 0 { ([a, b, c], Corners::Same, area2) } else { ([a, c, b], Corners::Swapped, -area2) };
     let xs = [ordered[0].x, ordered[1].x, ordered[2].x];
     let ys = [ordered[0].y, ordered[1].y, ordered[2].y];
-    let (sx0, sx1) = grid.sample_span(min3(xs), max3(xs), grid.width)?;
-    let (sy0, sy1) = grid.sample_span(min3(ys), max3(ys), grid.height)?;
-    let top_left = top_left_bits(xs, ys);
+    let (x_min, x_max, y_min, y_max) = (min3(xs), max3(xs), min3(ys), max3(ys));
+    let (sx0, sx1) = sample_span(half, step_shift, x_min, x_max, grid.width)?;
+    let (sy0, sy1) = sample_span(half, step_shift, y_min, y_max, grid.height)?;
+    let edges = EdgeLanes::new(xs, ys);
+    let top_left = edges.top_left();
     let (columns, rows) = (sx1 - sx0 + 1, sy1 - sy0 + 1);
     let coverage = if columns <= MASK_SIDE && rows <= MASK_SIDE {
-        let first = (grid.sample_position(sx0), grid.sample_position(sy0));
-        let mask = coverage_mask(xs, ys, top_left, first, i64::from(grid.step), (columns, rows));
+        let position = |index: u32| i64::from(index) * i64::from(step) + i64::from(half);
+        let first = (position(sx0), position(sy0));
+        let spans = (i64::from(x_max) - i64::from(x_min), i64::from(y_max) - i64::from(y_min));
+        let size = (columns, rows);
+        let mask = coverage_mask(xs, ys, &edges, top_left, first, i64::from(step), size, spans);
         if mask == 0 {
-            // No sample inside: most one-pixel triangles of a dense mesh. Dropped
+            // No sample inside: many one-pixel triangles of a dense mesh. Dropped
             // here, they are never stored, binned or rasterized.
             return None;
         }
@@ -494,20 +593,26 @@ impl<'a> MaterialCursor<'a> {
         Self { parts, next, default_material }
     }
 
-    /// Material of `triangle`; calls come with increasing `triangle`.
-    #[inline]
-    fn material_of(&mut self, triangle: usize) -> u32 {
+    /// The material of `triangle` and the end of the run of triangles from it that
+    /// share it, at most `end` (> `triangle`): the rest of its part, or of the gap
+    /// before the next part. Calls come with increasing `triangle`.
+    fn run(&mut self, triangle: usize, end: usize) -> (u32, usize) {
         while let Some(part) = self.parts.get(self.next) {
-            let end = part.first_triangle as usize + part.triangle_count as usize;
-            if triangle < end {
-                return if triangle >= part.first_triangle as usize {
-                    part.material.map_or(self.default_material, |m| m as u32)
+            let (first, past) =
+                (part.first_triangle as usize, part.first_triangle as usize + part.triangle_count as usize);
+            if triangle < past {
+                return if triangle >= first {
+                    (part.material.map_or(self.default_material, |m| m as u32), past.min(end))
                 } else {
-                    self.default_material
+                    (self.default_material, first.min(end))
                 };
             }
             self.next += 1;
         }
-        self.default_material
+        (self.default_material, end)
     }
 }
+
+#[cfg(test)]
+#[path = "setup_equivalence.rs"]
+mod equivalence;
