@@ -91,19 +91,29 @@ impl Outcode {
 }
 
 /// Classifies a clip-space vertex against the planes (`guard` from `Viewport::guard_band`).
+///
+/// Every vertex of every mesh comes through here, so the seven distances are two
+/// four-lane vectors (planes 0–3 and 4–6, in [`PLANES`] order, so lane k of the
+/// first is bit k and lane k of the second bit 4 + k) and one compare each. Each
+/// lane is `u − v` with the very values [`Plane::distance`] has: `w − W_MIN` and
+/// `x + gx·w` as `w − W_MIN` and `gx·w − (−x)` (IEEE subtraction is addition of
+/// the negation, and addition commutes exactly), `z` as `z − 0` (exact, −0 and
+/// NaN included). A plane's bit is set when its distance is not `≥ 0` (NaN or
+/// negative), as the scalar test did. `clip_equivalence` in the tests holds it to
+/// the scalar loop.
 #[inline]
-pub(crate) fn outcode(clip: Vec4, guard: (f32, f32)) -> Outcode {
+pub(crate) fn outcode(clip: Vec4, (gx, gy): (f32, f32)) -> Outcode {
     if !clip.is_finite() {
         return Outcode::NON_FINITE;
     }
-    let mut bits = 0u8;
-    for plane in PLANES {
-        let distance = plane.distance(clip, guard);
-        if distance.is_nan() || distance < 0.0 {
-            bits |= plane.bit();
-        }
-    }
-    Outcode(bits)
+    let (x, y, z, w) = (clip.x, clip.y, clip.z, clip.w);
+    let (gxw, gyw) = (gx * w, gy * w);
+    // PositiveW, Near, Far, Left.
+    let low = Vec4::new(w, z, w, gxw) - Vec4::new(W_MIN, 0.0, z, -x);
+    // Right, Bottom, Top (lane 3 is 0 − 0: inside).
+    let high = Vec4::new(gxw, gyw, gyw, 0.0) - Vec4::new(x, -y, y, 0.0);
+    let outside = |d: Vec4| !d.cmpge(Vec4::ZERO).bitmask() & 0xF;
+    Outcode((outside(low) | (outside(high) << 4)) as u8)
 }
 
 /// A vertex of a clipped polygon: its clip position and its barycentric weights
@@ -201,8 +211,59 @@ pub(crate) fn clip_triangle(corners: [Vec4; 3], outcodes: [Outcode; 3], guard: (
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_random::Random;
 
     const GUARD: (f32, f32) = (2.0, 2.0);
+
+    /// The outcode as a loop over the planes' scalar distances (before).
+    fn old_outcode(clip: Vec4, guard: (f32, f32)) -> Outcode {
+        if !clip.is_finite() {
+            return Outcode::NON_FINITE;
+        }
+        let mut bits = 0u8;
+        for plane in PLANES {
+            let distance = plane.distance(clip, guard);
+            if distance.is_nan() || distance < 0.0 {
+                bits |= plane.bit();
+            }
+        }
+        Outcode(bits)
+    }
+
+    #[test]
+    fn outcode_lanes_match_the_plane_loop() {
+        let mut random = Random(0x0C0D_E5E7);
+        let guards = [GUARD, (1.0, 1.0), (9.533_334, 16.17), (3.0e-39, 7.0), (1.0e30, 1.0e-30)];
+        for case in 0..400_000 {
+            let guard = guards[case % guards.len()];
+            let w = match random.below(8) {
+                0 => 0.0,
+                1 => -0.0,
+                2 => 1e-30,
+                3 => f32::MIN_POSITIVE,
+                4 => random.float(-2.0, 0.0),
+                _ => random.float(0.0, 50.0) * [1.0, 1e-20, 1e20][random.below(3) as usize],
+            };
+            // Coordinates on a plane exactly, just past it, zeros of both signs,
+            // overflowing products, and anything in between.
+            let mut coordinate = |g: f32| match random.below(9) {
+                0 => g * w,
+                1 => -(g * w),
+                2 => 0.0,
+                3 => -0.0,
+                4 => f32::from_bits((g * w).to_bits().wrapping_add(1)),
+                5 => f32::from_bits((g * w).to_bits().wrapping_sub(1)),
+                6 => f32::MAX * [1.0, -1.0][random.below(2) as usize],
+                _ => random.float(-3.0, 3.0) * g * w.abs().max(1.0),
+            };
+            let (x, y, z) = (coordinate(guard.0), coordinate(guard.1), coordinate(1.0));
+            let mut clip = Vec4::new(x, y, z, w);
+            if case % 97 == 0 {
+                clip[random.below(4) as usize] = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY][case % 3];
+            }
+            assert_eq!(outcode(clip, guard), old_outcode(clip, guard), "{clip:?} {guard:?}");
+        }
+    }
 
     #[test]
     fn inside_vertex_has_empty_code() {

@@ -4,7 +4,8 @@
 //! fresh every frame made the kernel (page faults, zeroing) half of the setup time.
 //! Buffers are returned here when a frame is dropped and handed out again to the
 //! next one. The pool is process-wide, bounded ([`MAX_POOLED`] buffers per type), and
-//! never affects results: a buffer is always cleared before use.
+//! never affects results: a buffer is cleared before use ([`Pool::take`]), or its
+//! taker overwrites every element ([`Pool::take_overwritten`]).
 
 use std::sync::Mutex;
 
@@ -35,6 +36,25 @@ impl<T> Pool<T> {
         let mut buffer = recycled.unwrap_or_default();
         buffer.clear();
         buffer.reserve(capacity);
+        buffer
+    }
+
+    /// A vector of exactly `len` elements for a caller that overwrites every one
+    /// of them: recycled as [`Pool::take`] does, but its old elements are kept
+    /// rather than cleared and refilled with `fill` (only a part past the recycled
+    /// length is filled). A steady state then writes each element once, not twice:
+    /// the vertex stage of a mesh of 500k vertices cleared 16 MB per frame before.
+    pub fn take_overwritten(&self, len: usize, fill: T) -> Vec<T>
+    where
+        T: Clone,
+    {
+        let recycled = {
+            let mut free = self.free.lock().unwrap_or_else(|e| e.into_inner());
+            best_fit(&free, len).map(|at| free.swap_remove(at))
+        };
+        let mut buffer = recycled.unwrap_or_default();
+        buffer.truncate(len);
+        buffer.resize(len, fill);
         buffer
     }
 
@@ -74,5 +94,17 @@ mod tests {
         // None left that fits 2000: the largest grows.
         assert!(capacities(pool.take(2000)) >= 2000);
         assert_eq!(capacities(pool.take(0)), 0, "empty pool: a fresh vector");
+    }
+
+    #[test]
+    fn take_overwritten_has_the_length_asked_for_and_keeps_old_elements() {
+        let pool: Pool<u8> = Pool::new();
+        pool.give(vec![7; 10]);
+        // Shorter: cut, nothing rewritten.
+        assert_eq!(pool.take_overwritten(4, 0), [7; 4]);
+        pool.give(vec![7; 3]);
+        // Longer: the tail filled.
+        assert_eq!(pool.take_overwritten(5, 0), [7, 7, 7, 0, 0]);
+        assert_eq!(pool.take_overwritten(2, 1), [1, 1], "empty pool: a fresh vector");
     }
 }

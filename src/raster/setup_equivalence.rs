@@ -216,7 +216,7 @@ fn top_left_bits_match_the_loop() {
     for case in 0..200_000 {
         // Small coordinates make horizontal and vertical edges, and equal corners, common.
         let range = [4, 1 << 22, 1 << 24][case % 3];
-        let mut v = || (random.below(2 * range + 1) as i64 - range as i64) as i32;
+        let mut v = || (random.below(2 * range + 1) - range as i64) as i32;
         let (x, y) = ([v(), v(), v()], [v(), v(), v()]);
         assert_eq!(top_left_bits(x, y), old_top_left_bits(x, y), "{x:?} {y:?}");
     }

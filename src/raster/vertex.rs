@@ -30,7 +30,7 @@ pub(crate) struct ScreenVertex {
 pub(crate) struct ClipVertices {
     /// Clip-space positions.
     pub clip: Vec<Vec4>,
-    /// Screen positions; meaningful only where `outcode` is empty.
+    /// Screen positions; meaningful only where `outcode` is empty (the default elsewhere).
     pub screen: Vec<ScreenVertex>,
     /// Which clip planes each vertex is outside of.
     pub outcode: Vec<Outcode>,
@@ -69,11 +69,13 @@ pub(crate) fn transform(
     viewport: &Viewport,
 ) -> ClipVertices {
     let count = positions.len();
-    let mut out =
-        ClipVertices { clip: CLIPS.take(count), screen: SCREENS.take(count), outcode: OUTCODES.take(count) };
-    out.clip.resize(count, Vec4::ZERO);
-    out.screen.resize(count, ScreenVertex::default());
-    out.outcode.resize(count, Outcode::EMPTY);
+    // Every element of the three lists is written below, so recycled ones are not
+    // cleared first.
+    let mut out = ClipVertices {
+        clip: CLIPS.take_overwritten(count, Vec4::ZERO),
+        screen: SCREENS.take_overwritten(count, ScreenVertex::default()),
+        outcode: OUTCODES.take_overwritten(count, Outcode::EMPTY),
+    };
     let guard = viewport.guard_band();
     positions
         .par_chunks(VERTICES_PER_JOB)
@@ -91,10 +93,69 @@ pub(crate) fn transform(
                 let outcode = clip::outcode(clip, guard);
                 *clip_out = clip;
                 *outcode_out = outcode;
-                if outcode.is_empty() {
-                    *screen_out = to_screen(viewport, clip);
-                }
+                // The default where the vertex is outside, as a cleared list had it.
+                *screen_out =
+                    if outcode.is_empty() { to_screen(viewport, clip) } else { ScreenVertex::default() };
             }
         });
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_random::Random;
+
+    /// The vertex stage one vertex at a time into fresh lists (before).
+    fn old_transform(positions: &[Vec3], mvp: Mat4, viewport: &Viewport) -> ClipVertices {
+        let guard = viewport.guard_band();
+        let mut out = ClipVertices::default();
+        for position in positions {
+            let clip = mvp * position.extend(1.0);
+            let outcode = clip::outcode(clip, guard);
+            out.clip.push(clip);
+            out.outcode.push(outcode);
+            out.screen.push(if outcode.is_empty() {
+                to_screen(viewport, clip)
+            } else {
+                ScreenVertex::default()
+            });
+        }
+        out
+    }
+
+    #[test]
+    fn recycled_lists_give_the_vertices_fresh_ones_do() {
+        let mut random = Random(0x7E47_1CE5);
+        let viewport = Viewport::new(320, 200).unwrap();
+        let projection = glam::camera::rh::proj::directx::perspective(0.9, 1.6, 0.5, 4.0);
+        let mvp = projection * Mat4::from_translation(Vec3::new(0.0, 0.0, -2.0));
+        // Sizes up and down, so recycled lists are longer, shorter or as long, full
+        // of another mesh's vertices (inside ones where this one's are outside).
+        let (mut inside, mut outside) = (0, 0);
+        for count in [40_000, 1_000, 70_000, 70_000, 5, 33_333] {
+            let spread = [0.5, 3.0, 100.0][random.below(3) as usize];
+            let positions: Vec<Vec3> = (0..count)
+                .map(|_| {
+                    let mut c = || random.float(-spread, spread);
+                    Vec3::new(c(), c(), c())
+                })
+                .collect();
+            let new = transform(&positions, mvp, &viewport);
+            let old = old_transform(&positions, mvp, &viewport);
+            let clips =
+                |v: &ClipVertices| v.clip.iter().map(|c| c.to_array().map(f32::to_bits)).collect::<Vec<_>>();
+            assert!(clips(&new) == clips(&old));
+            assert!(new.outcode == old.outcode);
+            let screens = |v: &ClipVertices| {
+                v.screen.iter().map(|s| (s.x, s.y, s.z.to_bits(), s.inv_w.to_bits())).collect::<Vec<_>>()
+            };
+            assert!(screens(&new) == screens(&old));
+            inside += new.outcode.iter().filter(|o| o.is_empty()).count();
+            outside += new.outcode.iter().filter(|o| !o.is_empty()).count();
+        }
+        // Both kinds, many times: outside vertices are where a recycled list keeps
+        // another mesh's screen positions unless they are written.
+        assert!(inside > 10_000 && outside > 10_000, "{inside} {outside}");
+    }
 }
