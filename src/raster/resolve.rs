@@ -7,11 +7,15 @@
 //! (`round(c · a / 255)`), so an opaque pixel stores exactly the sRGB code of its
 //! color. Depth is the nearest of the pixel's samples.
 
-use glam::Vec4;
+use glam::{Vec3, Vec4};
 use tiny_skia::PremultipliedColorU8;
 
 use super::grid::{SampleGrid, TILE_PIXELS};
 use super::lanes::Vec3x4;
+use super::phong_run::{self, NoWide, PhongLanes, SampleRow};
+#[cfg(target_arch = "x86_64")]
+use super::resolve_multi::WideMulti;
+use super::resolve_multi::{TileSamples, resolve_multi};
 use super::shade::{Shader, SpanKind};
 use super::simd::Avx2;
 use super::srgb_encode::{SRGB8, Srgb8Encoder};
@@ -159,82 +163,55 @@ pub(crate) fn resolve_depth_only(
 
 /// Shades and resolves the samples of `tile` into `out`. Always inlined: called
 /// inside the tile row's [`super::simd::vectorized`] context (see `tile_row`), it compiles
-/// into each instruction set's copy.
+/// into each instruction set's copy. `linear` is room for the multi-sample
+/// resolve's shaded sample rows (see [`TileSamples`]).
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn resolve_tile(
     grid: &SampleGrid,
     tile: &TileRect,
     depth: &[f32],
     ids: &[u32],
+    linear: &mut [Vec3],
     background: Vec4,
     shader: &mut Shader,
     out: &mut TileOutput,
 ) {
-    resolve_tile_on(grid, tile, depth, ids, background, shader, out, super::simd::wide_shading());
+    let samples = TileSamples { depth, ids, linear };
+    resolve_tile_on(grid, tile, samples, background, shader, out, super::simd::wide_shading());
 }
 
 /// [`resolve_tile`] with the Phong runs' lanes given: eight (AVX2) with `Some`,
 /// four without (the tests run both).
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
 pub(crate) fn resolve_tile_on(
     grid: &SampleGrid,
     tile: &TileRect,
-    depth: &[f32],
-    ids: &[u32],
+    samples: TileSamples,
     background: Vec4,
     shader: &mut Shader,
     out: &mut TileOutput,
     wide: Option<Avx2>,
 ) {
-    let n = grid.per_axis;
-    if n == 1 {
+    if grid.per_axis > 1 {
         match wide {
             #[cfg(target_arch = "x86_64")]
             Some(simd) => {
-                // The AVX2 copy of the whole one-sample resolve, entered once per tile.
-                simd.vectorize(Wide { simd, grid, tile, depth, ids, background, shader, out });
+                // The AVX2 copy of the whole multi-sample resolve, entered once per tile.
+                simd.vectorize(WideMulti { simd, grid, tile, samples, background, shader, out });
             }
-            _ => resolve_single(grid, tile, depth, ids, background, shader, out, NoWide),
+            _ => resolve_multi(grid, tile, samples, background, shader, out, NoWide),
         }
         return;
     }
-    let weight = 1.0 / (n * n) as f32;
-    let (px0, px1) = (tile.x0 / n, tile.x1 / n);
-    let (py0, py1) = (tile.y0 / n, tile.y1 / n);
-    let row_width = grid.pixel_width as usize;
-    // Neighbouring pixels usually average to the same value (background, unlit or
-    // flat faces): encoding is skipped when the average repeats, bit for bit.
-    let mut last_average = Vec4::NAN;
-    let mut last_pixel = PremultipliedColorU8::TRANSPARENT;
-    for py in py0..py1 {
-        let out_row = (py - py0) as usize * row_width;
-        for px in px0..px1 {
-            let mut sum = Vec4::ZERO;
-            let mut nearest = f32::INFINITY;
-            for sy in py * n..py * n + n {
-                let row = (sy - tile.y0) as usize * tile.stride;
-                let y = grid.sample_position(sy);
-                for sx in px * n..px * n + n {
-                    let index = row + (sx - tile.x0) as usize;
-                    let id = ids[index];
-                    if id == EMPTY {
-                        sum += background;
-                    } else {
-                        sum += shader.shade(id, grid.sample_position(sx), y).extend(1.0);
-                        nearest = nearest.min(depth[index]);
-                    }
-                }
-            }
-            let average = sum * weight;
-            if average != last_average {
-                last_average = average;
-                last_pixel = encode_pixel(average);
-            }
-            let pixel = out_row + px as usize;
-            out.color[pixel] = last_pixel;
-            out.depth[pixel] = nearest; // sample depths are clamped to 0..=1 already
+    let TileSamples { depth, ids, .. } = samples;
+    match wide {
+        #[cfg(target_arch = "x86_64")]
+        Some(simd) => {
+            // The AVX2 copy of the whole one-sample resolve, entered once per tile.
+            simd.vectorize(Wide { simd, grid, tile, depth, ids, background, shader, out });
         }
+        _ => resolve_single(grid, tile, depth, ids, background, shader, out, NoWide),
     }
 }
 
@@ -260,34 +237,6 @@ impl pulp::NullaryFnOnce for Wide<'_, '_, '_> {
     fn call(self) {
         let Wide { simd, grid, tile, depth, ids, background, shader, out } = self;
         resolve_single(grid, tile, depth, ids, background, shader, out, simd);
-    }
-}
-
-/// How [`resolve_single`] shades Phong runs: four lanes (`NoWide`) or eight
-/// (`pulp::x86::V3`, inside its AVX2 copy).
-trait PhongLanes: Copy {
-    /// The AVX2 token, if this is the eight-lane copy.
-    #[cfg(target_arch = "x86_64")]
-    fn wide(self) -> Option<pulp::x86::V3>;
-}
-
-/// The baseline's four-lane Phong runs.
-#[derive(Clone, Copy)]
-struct NoWide;
-
-impl PhongLanes for NoWide {
-    #[cfg(target_arch = "x86_64")]
-    #[inline(always)]
-    fn wide(self) -> Option<pulp::x86::V3> {
-        None
-    }
-}
-
-#[cfg(target_arch = "x86_64")]
-impl PhongLanes for pulp::x86::V3 {
-    #[inline(always)]
-    fn wide(self) -> Option<pulp::x86::V3> {
-        Some(self)
     }
 }
 
@@ -387,10 +336,8 @@ fn fill_run(
 }
 
 /// Shades and encodes the run of Phong pixels of one material that starts at
-/// `column` (loaded by [`Shader::span_kind`]), over any number of triangles, four
-/// pixels at a time whichever triangle each lies on (see [`Shader::phong_group`]);
-/// returns the column after the run. `row` is the first sample's fixed-point x, the
-/// step between samples and the row's fixed-point y.
+/// `column` (see [`phong_run`]), four pixels at a time; returns the column after
+/// the run.
 #[inline(always)]
 fn shade_phong_run(
     shader: &mut Shader,
@@ -398,30 +345,20 @@ fn shade_phong_run(
     ids_row: &[u32],
     color_row: &mut [PremultipliedColorU8],
     column: usize,
-    (first_x, step, y): (i64, i64, i64),
+    row: SampleRow,
 ) -> usize {
-    let material = shader.phong_material(ids_row[column]);
-    let end = phong_run_end(shader, ids_row, column);
-    let last = end - 1;
-    let mut start = column;
-    while start < end {
-        // Lanes past the run repeat its last pixel and are dropped.
-        let columns = [0, 1, 2, 3].map(|i| (start + i).min(last));
-        let ids = columns.map(|column| ids_row[column]);
-        let x = columns.map(|column| first_x + column as i64 * step);
-        let pixels = encode_opaque4(encoder, shader.phong_group(&material, ids, x, y));
-        if end - start >= 4 {
+    phong_run::groups4(shader, ids_row, column, row, |start, count, rgb| {
+        let pixels = encode_opaque4(encoder, rgb);
+        if count == 4 {
             // A constant length: one 16-byte store, not a call to memcpy.
             color_row[start..start + 4].copy_from_slice(&pixels);
         } else {
-            color_row[start..end].copy_from_slice(&pixels[..end - start]);
+            color_row[start..start + count].copy_from_slice(&pixels[..count]);
         }
-        start += 4;
-    }
-    end
+    })
 }
 
-/// [`shade_phong_run`] eight pixels at a time (AVX2, [`Shader::phong_group8`]).
+/// [`shade_phong_run`] eight pixels at a time (AVX2).
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 fn shade_phong_run8(
@@ -431,32 +368,10 @@ fn shade_phong_run8(
     ids_row: &[u32],
     color_row: &mut [PremultipliedColorU8],
     column: usize,
-    (first_x, step, y): (i64, i64, i64),
+    row: SampleRow,
 ) -> usize {
     let (avx, avx2) = (simd.avx, simd.avx2);
-    // Before the scan, which may load another triangle into the first one's slot.
-    let material = shader.phong_material(ids_row[column]);
-    let end = phong_run_end8(simd, shader, ids_row, column);
-    let last = end - 1;
-    // Invariant: sample positions lie inside the image (< 2¹⁴·2⁸ fixed-point units
-    // plus a step), so they and their steps fit i32.
-    let lane_steps = avx2._mm256_mullo_epi32(
-        avx._mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7),
-        avx._mm256_set1_epi32(step as i32),
-    );
-    let mut start = column;
-    while start < end {
-        // Lanes past the run repeat its last triangle and are dropped; their x
-        // goes on past the run (any x gives some value, thrown away).
-        let ids: [u32; 8] = if start + 8 <= end {
-            // A whole group: one load, no clamps.
-            ids_row[start..start + 8].try_into().expect("eight ids")
-        } else {
-            std::array::from_fn(|i| ids_row[(start + i).min(last)])
-        };
-        let x =
-            avx2._mm256_add_epi32(avx._mm256_set1_epi32((first_x + start as i64 * step) as i32), lane_steps);
-        let rgb = shader.phong_group8(&material, simd, ids, x, y as i32);
+    phong_run::groups8(simd, shader, ids_row, column, row, |start, count, rgb| {
         let (r, g, b) = (encoder.encode8(rgb.x), encoder.encode8(rgb.y), encoder.encode8(rgb.z));
         // Bytes r, g, b, 255 in memory order: channels ≤ alpha, a valid premultiplied pixel.
         let words = avx2._mm256_or_si256(
@@ -467,90 +382,13 @@ fn shade_phong_run8(
             ),
         );
         let pixels: [PremultipliedColorU8; 8] = bytemuck::cast(words);
-        if end - start >= 8 {
+        if count == 8 {
             // A constant length: one 32-byte store, not a call to memcpy.
             color_row[start..start + 8].copy_from_slice(&pixels);
         } else {
-            color_row[start..end].copy_from_slice(&pixels[..end - start]);
+            color_row[start..start + count].copy_from_slice(&pixels[..count]);
         }
-        start += 8;
-    }
-    end
-}
-
-/// [`phong_run_end`] for the eight-lane path: the ids that equal the one before
-/// them (inside a triangle's span) are passed over eight at a time, each block
-/// compared with itself shifted by one, and the first that differs found from
-/// the compare's bits; only there is a new id looked at (loaded and its kind and
-/// material key checked).
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-fn phong_run_end8(simd: pulp::x86::V3, shader: &mut Shader, ids_row: &[u32], column: usize) -> usize {
-    let (avx, avx2) = (simd.avx, simd.avx2);
-    let len = ids_row.len();
-    // Bit i set where id `at + i` equals id `at + i − 1` (at ≥ 1, at + 8 ≤ len).
-    let same_as_before = |at: usize| {
-        let block: [u32; 8] = ids_row[at..at + 8].try_into().expect("eight ids");
-        let before: [u32; 8] = ids_row[at - 1..at + 7].try_into().expect("eight ids");
-        let equal = avx2._mm256_cmpeq_epi32(bytemuck::cast(block), bytemuck::cast(before));
-        avx._mm256_movemask_ps(avx._mm256_castsi256_ps(equal)) as u32
-    };
-    // The first index from `end` on (end ≥ 1) whose id differs from the one
-    // before it, or `len`.
-    let next_change = |mut end: usize| {
-        // A new id at once (every pixel or two on a dense mesh): no block.
-        match ids_row.get(end) {
-            None => return end,
-            Some(&id) if id != ids_row[end - 1] => return end,
-            Some(_) => end += 1,
-        }
-        while end + 8 <= len {
-            let same = same_as_before(end);
-            if same != 0xFF {
-                return end + (!same).trailing_zeros() as usize;
-            }
-            end += 8;
-        }
-        if end < len && len > 8 {
-            // The last eight ids, those before `end` masked off.
-            let at = len - 8;
-            let differs = !same_as_before(at) & (0xFF << (end - at)) & 0xFF;
-            return if differs == 0 { len } else { at + differs.trailing_zeros() as usize };
-        }
-        while end < len && ids_row[end] == ids_row[end - 1] {
-            end += 1;
-        }
-        end
-    };
-    let key = shader.material_key(ids_row[column]);
-    let mut end = column + 1;
-    loop {
-        end = next_change(end);
-        match ids_row.get(end) {
-            Some(&next) if next != EMPTY && shader.joins_phong_run(next, key) => end += 1,
-            _ => return end,
-        }
-    }
-}
-
-/// The end of the run of Phong pixels of one material that starts at `column`:
-/// the next id that is empty, not Phong or of another material key (loading each
-/// new id, see [`Shader::span_kind`]).
-#[inline(always)]
-fn phong_run_end(shader: &mut Shader, ids_row: &[u32], column: usize) -> usize {
-    let key = shader.material_key(ids_row[column]);
-    let mut end = column + 1;
-    while let Some(&next) = ids_row.get(end) {
-        let joins = next == ids_row[end - 1]
-            || (next != EMPTY
-                && shader.span_kind(next) == SpanKind::Phong
-                && shader.material_key(next) == key);
-        if !joins {
-            break;
-        }
-        end += 1;
-    }
-    end
+    })
 }
 
 /// Shades and encodes the span of normals-mode triangle `ids_row[column]` (loaded by
@@ -563,7 +401,7 @@ fn shade_normals_span(
     ids_row: &[u32],
     color_row: &mut [PremultipliedColorU8],
     column: usize,
-    (first_x, step, y): (i64, i64, i64),
+    (first_x, step, y): SampleRow,
 ) -> usize {
     let id = ids_row[column];
     let mut end = column + 1;

@@ -1,4 +1,4 @@
-//! The resolve's four-pixel paths against the one-sample shader, bit for bit.
+//! The resolve's lane paths against the one-sample shader, bit for bit.
 //!
 //! [`resolve_tile`] shades Phong pixels four at a time (eight with AVX2), in groups
 //! that may straddle several triangles (each lane with its own triangle's values),
@@ -6,7 +6,9 @@
 //! they must equal. Both lane widths are checked, whichever is the default.
 //! Seeded random dense meshes (rows cross a triangle every few pixels), with several
 //! materials, both kinds of camera and of light, go through the real setup and
-//! visibility pass; every resolved pixel must be the encoded `shade` of its sample.
+//! visibility pass; every resolved pixel must be the encoded `shade` of its sample,
+//! and with 2×2 or 4×4 samples the encoded average of its samples' `shade`, summed
+//! one sample at a time.
 
 use crate::test_random::Random;
 use glam::{Mat4, Vec3};
@@ -18,7 +20,7 @@ use super::super::simd::Avx2;
 use super::super::tile::{EMPTY, TileRect};
 use super::super::tile_row::TileScratch;
 use super::super::{Background, Cull, DrawItem, Frame, Settings, Shading, Ssaa, TILE_PIXELS};
-use super::{TileOutput, encode_opaque, encode_pixel, premultiplied, resolve_tile_on};
+use super::{TileOutput, TileSamples, encode_opaque, encode_pixel, premultiplied, resolve_tile_on};
 use crate::light::{Light, Lighting};
 use crate::mesh::{Material, Mesh, MeshData, Part};
 
@@ -111,8 +113,9 @@ fn check_frame(frame: &Frame, wide: Option<Avx2>) -> usize {
                 continue;
             }
             let mut out = TileOutput { color: &mut color, depth: &mut depth };
-            let (depth, ids) = (&scratch.depth, &scratch.ids);
-            resolve_tile_on(&grid, &rect, depth, ids, background, &mut shader, &mut out, wide);
+            let samples =
+                TileSamples { depth: &scratch.depth, ids: &scratch.ids, linear: &mut scratch.linear };
+            resolve_tile_on(&grid, &rect, samples, background, &mut shader, &mut out, wide);
             for sy in rect.y0..rect.y1 {
                 let row =
                     &scratch.ids[(sy - rect.y0) as usize * rect.stride..][..(rect.x1 - rect.x0) as usize];
@@ -232,4 +235,126 @@ fn unlit_pixels_memoised_by_material_match_the_one_sample_shader() {
             check_frame(&frame, Some(simd));
         }
     }
+}
+
+/// Every pixel of multi-sample `frame` through [`resolve_tile_on`] with `wide`
+/// lanes, compared with the average of [`Shader::shade`] of its samples taken one at
+/// a time, rows then columns (the resolve as it was before its samples were shaded
+/// in lanes), and its depth with the nearest sample's; returns how many covered
+/// pixels had samples of more than one triangle.
+fn check_multi_frame(frame: &Frame, wide: Option<Avx2>) -> usize {
+    let prepared: PreparedFrame = prepare::prepare(frame).unwrap();
+    let grid = prepared.grid;
+    let n = grid.per_axis;
+    assert!(n > 1, "a multi-sample frame");
+    let background = match frame.settings.background {
+        Background::Transparent => glam::Vec4::ZERO,
+        Background::Color(color) => premultiplied(color),
+    };
+    let width = grid.pixel_width as usize;
+    let mut scratch = TileScratch::new();
+    scratch.fit(&grid);
+    let mut shader = Shader::new(&prepared);
+    let mut oracle = Shader::new(&prepared);
+    let mut mixed = 0;
+    for ty in 0..grid.tiles_y {
+        let rows = (grid.pixel_height - ty * TILE_PIXELS).min(TILE_PIXELS) as usize;
+        let mut color = vec![PremultipliedColorU8::TRANSPARENT; rows * width];
+        let mut depth = vec![0.0; rows * width];
+        for tx in 0..grid.tiles_x {
+            let rect = TileRect::new(&grid, tx, ty);
+            if scratch.rasterize(&prepared, &rect) == 0 {
+                continue;
+            }
+            // Garbage where the resolve keeps its shaded rows: it must not read it.
+            scratch.linear.fill(Vec3::splat(f32::NAN));
+            let mut out = TileOutput { color: &mut color, depth: &mut depth };
+            let samples =
+                TileSamples { depth: &scratch.depth, ids: &scratch.ids, linear: &mut scratch.linear };
+            resolve_tile_on(&grid, &rect, samples, background, &mut shader, &mut out, wide);
+            for py in rect.y0 / n..rect.y1 / n {
+                for px in rect.x0 / n..rect.x1 / n {
+                    let mut sum = glam::Vec4::ZERO;
+                    let mut nearest = f32::INFINITY;
+                    let mut ids = Vec::new();
+                    for sy in py * n..py * n + n {
+                        for sx in px * n..px * n + n {
+                            let index = (sy - rect.y0) as usize * rect.stride + (sx - rect.x0) as usize;
+                            let id = scratch.ids[index];
+                            if id == EMPTY {
+                                sum += background;
+                            } else {
+                                let (x, y) = (grid.sample_position(sx), grid.sample_position(sy));
+                                sum += oracle.shade(id, x, y).extend(1.0);
+                                nearest = nearest.min(scratch.depth[index]);
+                                ids.push(id);
+                            }
+                        }
+                    }
+                    ids.dedup();
+                    mixed += usize::from(ids.len() > 1);
+                    let expected = encode_pixel(sum * (1.0 / (n * n) as f32));
+                    let at = (py - ty * TILE_PIXELS) as usize * width + px as usize;
+                    assert_eq!(color[at], expected, "pixel ({px}, {py}), {n}×{n} samples");
+                    assert_eq!(depth[at].to_bits(), nearest.to_bits(), "depth of pixel ({px}, {py})");
+                }
+            }
+        }
+    }
+    mixed
+}
+
+/// The multi-sample resolve shades each sample row's Phong runs in lanes before it
+/// averages: against the sample-by-sample average, 2×2 and 4×4 samples, dense Phong
+/// meshes of three materials beside normals, unlit and flat items, on a transparent
+/// and on a colored background, both lane widths.
+#[test]
+fn multi_sample_pixels_match_the_sample_by_sample_average() {
+    let mut random = Random(0x55AA_0123_4567_89AB);
+    let lighting = Lighting {
+        lights: vec![
+            Light::Directional { direction: Vec3::new(-0.5, -1.0, -0.7), color: Vec3::splat(0.85) },
+            Light::Point { position: Vec3::new(0.3, 0.8, 1.5), color: Vec3::new(0.4, 0.3, 0.2) },
+        ],
+        ..Lighting::default()
+    };
+    let projection = glam::camera::rh::proj::directx::perspective(0.9, 4.0 / 3.0, 0.1, 10.0);
+    let view = glam::camera::rh::view::look_at_mat4(Vec3::new(0.2, -0.4, 2.4), Vec3::ZERO, Vec3::Y);
+    let mesh = dense_mesh(&mut random, 40, 30);
+    let other = dense_mesh(&mut random, 11, 8);
+    let beside = Mat4::from_translation(Vec3::new(0.4, 0.2, 0.3)) * Mat4::from_scale(Vec3::splat(0.5));
+    let mut mixed = 0;
+    for (ssaa, second) in
+        [(Ssaa::X4, Shading::Normals), (Ssaa::X4, Shading::Unlit), (Ssaa::X16, Shading::Flat)]
+    {
+        for background in [
+            Background::Transparent,
+            Background::Color(crate::color::LinearRgba::opaque(Vec3::new(0.1, 0.3, 0.6))),
+        ] {
+            let items = vec![
+                DrawItem { mesh: &mesh, model: Mat4::IDENTITY, shading: Shading::Phong, color: None },
+                DrawItem {
+                    mesh: &other,
+                    model: beside,
+                    shading: second,
+                    color: Some(Vec3::new(0.2, 0.5, 0.9)),
+                },
+                DrawItem {
+                    mesh: &other,
+                    model: beside * Mat4::from_rotation_z(0.7),
+                    shading: Shading::Phong,
+                    color: None,
+                },
+            ];
+            let settings = Settings { width: 120, height: 90, ssaa, background, cull: Cull::None };
+            let frame = Frame { items, view, projection, lighting: lighting.clone(), settings };
+            mixed += check_multi_frame(&frame, None);
+            #[cfg(target_arch = "x86_64")]
+            if let Some(simd) = pulp::x86::V3::try_new() {
+                mixed += check_multi_frame(&frame, Some(simd));
+            }
+        }
+    }
+    // Not vacuous: many pixels' samples lay on several triangles (the runs crossed them).
+    assert!(mixed > 2000, "only {mixed} pixels of mixed samples");
 }

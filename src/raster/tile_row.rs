@@ -7,7 +7,7 @@
 //! that one entry. Once per tile row was measured too: the bigger function ran out
 //! of registers in the small-box loop (see [`super::simd`] for the numbers).
 
-use glam::Vec4;
+use glam::{Vec3, Vec4};
 
 use super::Pass;
 use super::grid::SampleGrid;
@@ -21,6 +21,8 @@ use super::tile::{self, TileRect};
 pub(super) struct TileScratch {
     pub(super) depth: Vec<f32>,
     pub(super) ids: Vec<u32>,
+    /// The multi-sample resolve's shaded sample rows (`per_axis` tile rows).
+    pub(super) linear: Vec<Vec3>,
 }
 
 thread_local! {
@@ -33,7 +35,7 @@ thread_local! {
 impl TileScratch {
     /// Empty buffers: [`fit`](Self::fit) sizes them.
     pub(super) const fn new() -> Self {
-        Self { depth: Vec::new(), ids: Vec::new() }
+        Self { depth: Vec::new(), ids: Vec::new(), linear: Vec::new() }
     }
 
     /// Sizes the buffers for `grid`'s tiles (allocating only to grow).
@@ -41,6 +43,7 @@ impl TileScratch {
         let samples = (grid.tile * grid.tile) as usize;
         self.depth.resize(samples, f32::INFINITY);
         self.ids.resize(samples, tile::EMPTY);
+        self.linear.resize((grid.per_axis * grid.tile) as usize, Vec3::ZERO);
     }
 
     /// Clears the buffers and runs the visibility pass of every binned triangle;
@@ -128,7 +131,8 @@ impl pulp::WithSimd for OneTile<'_, '_, '_, '_> {
         if pass == Pass::DepthOnly {
             resolve::resolve_depth_only(grid, rect, &scratch.depth, background, out);
         } else {
-            resolve::resolve_tile(grid, rect, &scratch.depth, &scratch.ids, background, shader, out);
+            let TileScratch { depth, ids, linear } = scratch;
+            resolve::resolve_tile(grid, rect, depth, ids, linear, background, shader, out);
         }
     }
 }
