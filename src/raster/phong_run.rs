@@ -121,51 +121,59 @@ pub(super) fn groups8(
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 fn run_end8(simd: pulp::x86::V3, shader: &mut Shader, ids_row: &[u32], column: usize) -> usize {
-    let (avx, avx2) = (simd.avx, simd.avx2);
-    let len = ids_row.len();
-    // Bit i set where id `at + i` equals id `at + i − 1` (at ≥ 1, at + 8 ≤ len).
-    let same_as_before = |at: usize| {
-        let block: [u32; 8] = ids_row[at..at + 8].try_into().expect("eight ids");
-        let before: [u32; 8] = ids_row[at - 1..at + 7].try_into().expect("eight ids");
-        let equal = avx2._mm256_cmpeq_epi32(bytemuck::cast(block), bytemuck::cast(before));
-        avx._mm256_movemask_ps(avx._mm256_castsi256_ps(equal)) as u32
-    };
-    // The first index from `end` on (end ≥ 1) whose id differs from the one
-    // before it, or `len`.
-    let next_change = |mut end: usize| {
-        // A new id at once (every pixel or two on a dense mesh): no block.
-        match ids_row.get(end) {
-            None => return end,
-            Some(&id) if id != ids_row[end - 1] => return end,
-            Some(_) => end += 1,
-        }
-        while end + 8 <= len {
-            let same = same_as_before(end);
-            if same != 0xFF {
-                return end + (!same).trailing_zeros() as usize;
-            }
-            end += 8;
-        }
-        if end < len && len > 8 {
-            // The last eight ids, those before `end` masked off.
-            let at = len - 8;
-            let differs = !same_as_before(at) & (0xFF << (end - at)) & 0xFF;
-            return if differs == 0 { len } else { at + differs.trailing_zeros() as usize };
-        }
-        while end < len && ids_row[end] == ids_row[end - 1] {
-            end += 1;
-        }
-        end
-    };
     let key = shader.material_key(ids_row[column]);
     let mut end = column + 1;
     loop {
-        end = next_change(end);
+        end = next_change8(simd, ids_row, end);
         match ids_row.get(end) {
             Some(&next) if next != EMPTY && shader.joins_phong_run(next, key) => end += 1,
             _ => return end,
         }
     }
+}
+
+/// The first index of `ids` from `end` on (`end ≥ 1`) whose id differs from the one
+/// before it, or `ids.len()`. A function, not a closure, so that `inline(always)`
+/// holds it in its caller's AVX2 copy: a closure left out of line (as one was in the
+/// multi-sample resolve) runs its intrinsics without AVX2, a call each.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn next_change8(simd: pulp::x86::V3, ids: &[u32], mut end: usize) -> usize {
+    let len = ids.len();
+    // A new id at once (every pixel or two on a dense mesh): no block.
+    match ids.get(end) {
+        None => return end,
+        Some(&id) if id != ids[end - 1] => return end,
+        Some(_) => end += 1,
+    }
+    while end + 8 <= len {
+        let same = same_as_before8(simd, ids, end);
+        if same != 0xFF {
+            return end + (!same).trailing_zeros() as usize;
+        }
+        end += 8;
+    }
+    if end < len && len > 8 {
+        // The last eight ids, those before `end` masked off.
+        let at = len - 8;
+        let differs = !same_as_before8(simd, ids, at) & (0xFF << (end - at)) & 0xFF;
+        return if differs == 0 { len } else { at + differs.trailing_zeros() as usize };
+    }
+    while end < len && ids[end] == ids[end - 1] {
+        end += 1;
+    }
+    end
+}
+
+/// Bit `i` set where id `at + i` equals id `at + i − 1` (`at ≥ 1`, `at + 8 ≤ len`).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn same_as_before8(simd: pulp::x86::V3, ids: &[u32], at: usize) -> u32 {
+    let (avx, avx2) = (simd.avx, simd.avx2);
+    let block: [u32; 8] = ids[at..at + 8].try_into().expect("eight ids");
+    let before: [u32; 8] = ids[at - 1..at + 7].try_into().expect("eight ids");
+    let equal = avx2._mm256_cmpeq_epi32(bytemuck::cast(block), bytemuck::cast(before));
+    avx._mm256_movemask_ps(avx._mm256_castsi256_ps(equal)) as u32
 }
 
 /// The end of the run of Phong pixels of one material that starts at `column`:
