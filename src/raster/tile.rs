@@ -244,6 +244,11 @@ impl SpanWalk<'_> {
     /// Walks the rows: each row's covered columns are those every bound allows,
     /// `lower` from the left and `upper` from the right (each at the first row of
     /// `rows`), and they go to `sink` as one span.
+    ///
+    /// The loop's shape is fixed by `L` and `U` (1 or 2 each): the bounds are
+    /// stepped one by one, not through an iterator over both arrays (a chained
+    /// iterator was compiled as a loop over stack memory, ~17 instructions a bound
+    /// and row), so they stay in registers.
     #[inline(always)]
     fn run<S: SampleSink, const L: usize, const U: usize>(
         self,
@@ -255,7 +260,9 @@ impl SpanWalk<'_> {
         let SpanWalk { triangle, x, y, step, first, stride, w, rows } = self;
         // The depth plane: moved to the box only once a row has a covered sample.
         let mut depth: Option<DepthPlane> = None;
-        for row in rows {
+        // Invariant: `base` is the buffer index of column 0 of box row `row`.
+        let mut base = first + *rows.start() as usize * stride;
+        for row in *rows.start()..*rows.end() + 1 {
             // Covered columns lo..=hi: −floor for the lower bounds, floor for the upper.
             let lo = lower.iter().fold(0, |lo, bound| lo.max(-bound.floor));
             let hi = upper.iter().fold(w, |hi, bound| hi.min(bound.floor));
@@ -263,12 +270,15 @@ impl SpanWalk<'_> {
                 let plane = *depth.get_or_insert_with(|| DepthPlane::new(triangle, x, y, step));
                 // row < 2^10: exact in f32, the same value as the old per-row conversion.
                 let row_depth = plane.origin + plane.per_row * row as f32;
-                let base = first + row as usize * stride;
                 sink.cover_span(base, lo as usize, hi as usize + 1, row_depth, plane.per_column, id);
             }
-            for bound in lower.iter_mut().chain(upper.iter_mut()) {
+            for bound in &mut lower {
                 bound.step();
             }
+            for bound in &mut upper {
+                bound.step();
+            }
+            base += stride;
         }
     }
 }
