@@ -17,6 +17,8 @@
 //! each row's covered span found from the edges in integer arithmetic (so no
 //! per-sample edge test and no uncovered sample reaches the depth test).
 
+use glam::Vec4;
+
 use super::grid::SampleGrid;
 use super::setup::{DepthSlopes, MASK_SIDE, REPEAT_ROWS, SetupTriangle};
 
@@ -436,6 +438,9 @@ fn rasterize_covered<S: SampleSink>(
 }
 
 /// The visibility pass: nearest depth and the id of the triangle that wrote it.
+///
+/// Both buffers hold a tile's samples and [`SPAN_PADDING`] more, whose values are
+/// never changed (the last chunk of a span at the tile's last sample reaches them).
 pub(crate) struct DepthSink<'a> {
     /// Per-sample depth, `INFINITY` where empty.
     pub depth: &'a mut [f32],
@@ -446,7 +451,19 @@ pub(crate) struct DepthSink<'a> {
 /// The id of no triangle.
 pub(crate) const EMPTY: u32 = u32::MAX;
 
+/// Samples per chunk of [`DepthSink::cover_span`]: SSE2's four f32 lanes.
+const SPAN_LANES: usize = 4;
+
+/// Samples a [`DepthSink`]'s buffers hold past the tile's last sample: the most a
+/// span's last chunk reaches past its end (its masked lanes, left unchanged).
+pub(crate) const SPAN_PADDING: usize = SPAN_LANES - 1;
+
 impl SampleSink for DepthSink<'_> {
+    /// In chunks of [`SPAN_LANES`] samples from `start`, the last one masked: a
+    /// lane past `end` keeps its sample's old depth and id, written back unchanged
+    /// (so the buffers need [`SPAN_PADDING`] samples past the tile's last one). No
+    /// scalar remainder loop: a span is 4–5 samples on average on a 4k-triangle
+    /// sphere, so the remainder was most of its samples.
     #[inline(always)]
     fn cover_span(
         &mut self,
@@ -457,25 +474,30 @@ impl SampleSink for DepthSink<'_> {
         per_column: f32,
         id: u32,
     ) {
-        let n = end - start;
-        let depths = &mut self.depth[base + start..base + start + n];
-        let ids = &mut self.ids[base + start..base + start + n];
-        // column 0 of the span is box column `start`: the depth's column index.
-        let first_column = start as i32;
-        // Selects written as bit masks (all ones where the sample passes): the same
-        // values as `if pass { z } else { old }`, and plain SSE2 and/andnot/or, so
-        // the loop vectorises with whole-vector stores instead of a store per lane.
-        for offset in 0..n {
-            // Clamped to the depth range here, so the resolve can copy depths as they
-            // are (rounding can put a sample at an edge a hair outside 0..=1).
-            // column < 2^10: through i32 the same exact f32, and a conversion SSE
-            // vectorises (usize → f32 is not a single instruction).
-            let column = first_column + offset as i32;
-            let z = (row_depth + per_column * column as f32).clamp(0.0, 1.0);
-            // Strictly nearer wins: on a tie the earlier triangle stays (submission order).
-            let keep = u32::from(z < depths[offset]).wrapping_sub(1); // 0 where it passes
-            depths[offset] = f32::from_bits((z.to_bits() & !keep) | (depths[offset].to_bits() & keep));
-            ids[offset] = (id & !keep) | (ids[offset] & keep);
+        let padded = (end - start).next_multiple_of(SPAN_LANES);
+        let depths = &mut self.depth[base + start..base + start + padded];
+        // The ids as f32 lanes: only loaded, selected bitwise and stored, so every
+        // bit pattern (EMPTY is a NaN's) goes through unchanged.
+        let ids: &mut [f32] = bytemuck::cast_slice_mut(&mut self.ids[base + start..base + start + padded]);
+        let id = Vec4::splat(f32::from_bits(id));
+        let (row_depth, per_column) = (Vec4::splat(row_depth), Vec4::splat(per_column));
+        // Box columns, as f32: integers below 2^11, so exactly the old `column as
+        // f32` of each lane, and the sums stepping them are exact.
+        let end_column = Vec4::splat(end as f32);
+        let mut columns = Vec4::splat(start as f32) + Vec4::new(0.0, 1.0, 2.0, 3.0);
+        for (depths, ids) in depths.chunks_exact_mut(SPAN_LANES).zip(ids.chunks_exact_mut(SPAN_LANES)) {
+            // `z.clamp(0.0, 1.0)` of each lane: `max(0, z)` then `min(1, ·)` in
+            // SSE's operand order keep a NaN as `clamp` does (and −0 as −0), so
+            // the resolve can copy depths as they are (rounding can put a sample
+            // at an edge a hair outside 0..=1).
+            let z = Vec4::ONE.min(Vec4::ZERO.max(row_depth + per_column * columns));
+            let old = Vec4::from_slice(depths);
+            // Strictly nearer wins: on a tie the earlier triangle stays (submission
+            // order). A lane past the span's end never passes.
+            let pass = z.cmplt(old) & columns.cmplt(end_column);
+            Vec4::select(pass, z, old).write_to_slice(depths);
+            Vec4::select(pass, id, Vec4::from_slice(ids)).write_to_slice(ids);
+            columns += Vec4::splat(SPAN_LANES as f32);
         }
     }
 

@@ -14,7 +14,7 @@ use super::super::setup::{DepthSlopes, SetupTriangle, Source, setup_triangle, to
 use super::super::vertex::ScreenVertex;
 use super::super::viewport::Viewport;
 use super::super::{Cull, Ssaa, TILE_PIXELS};
-use super::{DepthPlane, DepthSink, EMPTY, Edge, SampleSink, TileRect, rasterize};
+use super::{DepthPlane, DepthSink, EMPTY, Edge, SPAN_PADDING, SampleSink, TileRect, rasterize};
 use crate::test_random::Random;
 
 /// The depth plane as every tile computed it before the setup did: origin, per
@@ -115,7 +115,7 @@ fn random_triangle(random: &mut Random, grid: &SampleGrid, size: i64, extent: i6
 
 /// Checks one triangle in every tile its box touches; returns how many samples it covered.
 fn check(triangle: &SetupTriangle, z: [f32; 3], grid: &SampleGrid) -> usize {
-    let samples = (grid.tile * grid.tile) as usize;
+    let samples = (grid.tile * grid.tile) as usize + SPAN_PADDING;
     let (mut depth, mut ids) = (vec![f32::INFINITY; samples], vec![EMPTY; samples]);
     let mut covered = 0;
     let [bx0, by0, bx1, by1] = triangle.bbox.map(u32::from);
@@ -268,7 +268,9 @@ fn span_walk_matches_the_row_masks_over_many_overlapping_triangles() {
     let size = i64::from(2 * TILE_PIXELS + 21);
     for ssaa in Ssaa::ALL {
         let grid = SampleGrid::new(&Viewport::new(size as u32, size as u32).unwrap(), ssaa);
-        let samples = (grid.tile * grid.tile) as usize;
+        // The padding past the tile's last sample, which the spans' last chunks
+        // reach and must leave as they found it (the row masks never touch it).
+        let samples = (grid.tile * grid.tile) as usize + SPAN_PADDING;
         let mut span = (vec![f32::INFINITY; samples], vec![EMPTY; samples]);
         let mut masks = (vec![f32::INFINITY; samples], vec![EMPTY; samples]);
         // Huge extents reach far beyond i32 edge values; small ones are the boxes just

@@ -36,9 +36,10 @@ impl TileScratch {
         Self { depth: Vec::new(), ids: Vec::new() }
     }
 
-    /// Sizes the buffers for `grid`'s tiles (allocating only to grow).
+    /// Sizes the buffers for `grid`'s tiles, with the padding [`tile::DepthSink`]
+    /// needs past the last sample (allocating only to grow).
     pub(super) fn fit(&mut self, grid: &SampleGrid) {
-        let samples = (grid.tile * grid.tile) as usize;
+        let samples = (grid.tile * grid.tile) as usize + tile::SPAN_PADDING;
         self.depth.resize(samples, f32::INFINITY);
         self.ids.resize(samples, tile::EMPTY);
     }
