@@ -480,18 +480,22 @@ impl SampleSink for DepthSink<'_> {
         per_column: f32,
         id: u32,
     ) {
-        let padded = (end - start).next_multiple_of(SPAN_LANES);
-        let depths = &mut self.depth[base + start..base + start + padded];
+        // Whole chunks from `start`, the last one reaching at most SPAN_PADDING
+        // samples past `end`; at least one, as the span is not empty.
+        let chunks = (end - start - 1) / SPAN_LANES + 1;
+        let from = base + start;
+        let (depths, _) = self.depth[from..][..chunks * SPAN_LANES].as_chunks_mut::<SPAN_LANES>();
         // The ids as f32 lanes: only loaded, selected bitwise and stored, so every
         // bit pattern (EMPTY is a NaN's) goes through unchanged.
-        let ids: &mut [f32] = bytemuck::cast_slice_mut(&mut self.ids[base + start..base + start + padded]);
+        let ids: &mut [f32] = bytemuck::cast_slice_mut(&mut self.ids[from..][..chunks * SPAN_LANES]);
+        let (ids, _) = ids.as_chunks_mut::<SPAN_LANES>();
         let id = Vec4::splat(f32::from_bits(id));
         let (row_depth, per_column) = (Vec4::splat(row_depth), Vec4::splat(per_column));
         // Box columns, as f32: integers below 2^11, so exactly the old `column as
         // f32` of each lane, and the sums stepping them are exact.
         let end_column = Vec4::splat(end as f32);
         let mut columns = Vec4::splat(start as f32) + Vec4::new(0.0, 1.0, 2.0, 3.0);
-        for (depths, ids) in depths.chunks_exact_mut(SPAN_LANES).zip(ids.chunks_exact_mut(SPAN_LANES)) {
+        for (depths, ids) in depths.iter_mut().zip(ids.iter_mut()) {
             // `z.clamp(0.0, 1.0)` of each lane: `max(0, z)` then `min(1, ·)` in
             // SSE's operand order keep a NaN as `clamp` does (and −0 as −0), so
             // the resolve can copy depths as they are (rounding can put a sample
@@ -500,12 +504,12 @@ impl SampleSink for DepthSink<'_> {
             // A lane past the span's end gets a NaN (all bits set: an OR with the
             // compare's mask), which is nearer than nothing.
             let z = Vec4::select(columns.cmpge(end_column), NOT_A_DEPTH, z);
-            let old = Vec4::from_slice(depths);
+            let old = Vec4::from_array(*depths);
             // Strictly nearer wins: on a tie the earlier triangle stays (submission
             // order). `z.min(old)` is SSE's `z < old ? z : old`: the select itself.
             let pass = z.cmplt(old);
-            z.min(old).write_to_slice(depths);
-            Vec4::select(pass, id, Vec4::from_slice(ids)).write_to_slice(ids);
+            *depths = z.min(old).to_array();
+            *ids = Vec4::select(pass, id, Vec4::from_array(*ids)).to_array();
             columns += Vec4::splat(SPAN_LANES as f32);
         }
     }
