@@ -17,6 +17,8 @@
 //! each row's covered span found from the edges in integer arithmetic (so no
 //! per-sample edge test and no uncovered sample reaches the depth test).
 
+use glam::Vec4;
+
 use super::grid::SampleGrid;
 use super::setup::{DepthSlopes, MASK_SIDE, REPEAT_ROWS, SetupTriangle};
 
@@ -244,6 +246,11 @@ impl SpanWalk<'_> {
     /// Walks the rows: each row's covered columns are those every bound allows,
     /// `lower` from the left and `upper` from the right (each at the first row of
     /// `rows`), and they go to `sink` as one span.
+    ///
+    /// The loop's shape is fixed by `L` and `U` (1 or 2 each): the bounds are
+    /// stepped one by one, not through an iterator over both arrays (a chained
+    /// iterator was compiled as a loop over stack memory, ~17 instructions a bound
+    /// and row), so they stay in registers.
     #[inline(always)]
     fn run<S: SampleSink, const L: usize, const U: usize>(
         self,
@@ -253,22 +260,29 @@ impl SpanWalk<'_> {
         sink: &mut S,
     ) {
         let SpanWalk { triangle, x, y, step, first, stride, w, rows } = self;
-        // The depth plane: moved to the box only once a row has a covered sample.
-        let mut depth: Option<DepthPlane> = None;
-        for row in rows {
+        // The depth plane moved to the box, before the loop: almost every walk
+        // covers some sample (98 % on a 4k-triangle sphere), and a plane made
+        // on the first covered row cost a test per row and kept its slopes out
+        // of the registers.
+        let plane = DepthPlane::new(triangle, x, y, step);
+        // Invariant: `base` is the buffer index of column 0 of box row `row`.
+        let mut base = first + *rows.start() as usize * stride;
+        for row in *rows.start()..*rows.end() + 1 {
             // Covered columns lo..=hi: −floor for the lower bounds, floor for the upper.
             let lo = lower.iter().fold(0, |lo, bound| lo.max(-bound.floor));
             let hi = upper.iter().fold(w, |hi, bound| hi.min(bound.floor));
             if lo <= hi {
-                let plane = *depth.get_or_insert_with(|| DepthPlane::new(triangle, x, y, step));
                 // row < 2^10: exact in f32, the same value as the old per-row conversion.
                 let row_depth = plane.origin + plane.per_row * row as f32;
-                let base = first + row as usize * stride;
                 sink.cover_span(base, lo as usize, hi as usize + 1, row_depth, plane.per_column, id);
             }
-            for bound in lower.iter_mut().chain(upper.iter_mut()) {
+            for bound in &mut lower {
                 bound.step();
             }
+            for bound in &mut upper {
+                bound.step();
+            }
+            base += stride;
         }
     }
 }
@@ -426,6 +440,9 @@ fn rasterize_covered<S: SampleSink>(
 }
 
 /// The visibility pass: nearest depth and the id of the triangle that wrote it.
+///
+/// Both buffers hold a tile's samples and [`SPAN_PADDING`] more, whose values are
+/// never changed (the last chunk of a span at the tile's last sample reaches them).
 pub(crate) struct DepthSink<'a> {
     /// Per-sample depth, `INFINITY` where empty.
     pub depth: &'a mut [f32],
@@ -436,7 +453,23 @@ pub(crate) struct DepthSink<'a> {
 /// The id of no triangle.
 pub(crate) const EMPTY: u32 = u32::MAX;
 
+/// The depth of a lane past a span's end: a NaN, so never nearer than a sample's
+/// depth (never NaN, and ∞ when empty). All bits set: a select of it is an OR.
+const NOT_A_DEPTH: Vec4 = Vec4::splat(f32::from_bits(u32::MAX));
+
+/// Samples per chunk of [`DepthSink::cover_span`]: SSE2's four f32 lanes.
+const SPAN_LANES: usize = 4;
+
+/// Samples a [`DepthSink`]'s buffers hold past the tile's last sample: the most a
+/// span's last chunk reaches past its end (its masked lanes, left unchanged).
+pub(crate) const SPAN_PADDING: usize = SPAN_LANES - 1;
+
 impl SampleSink for DepthSink<'_> {
+    /// In chunks of [`SPAN_LANES`] samples from `start`, the last one masked: a
+    /// lane past `end` keeps its sample's old depth and id, written back unchanged
+    /// (so the buffers need [`SPAN_PADDING`] samples past the tile's last one). No
+    /// scalar remainder loop: a span is 4–5 samples on average on a 4k-triangle
+    /// sphere, so the remainder was most of its samples.
     #[inline(always)]
     fn cover_span(
         &mut self,
@@ -447,25 +480,37 @@ impl SampleSink for DepthSink<'_> {
         per_column: f32,
         id: u32,
     ) {
-        let n = end - start;
-        let depths = &mut self.depth[base + start..base + start + n];
-        let ids = &mut self.ids[base + start..base + start + n];
-        // column 0 of the span is box column `start`: the depth's column index.
-        let first_column = start as i32;
-        // Selects written as bit masks (all ones where the sample passes): the same
-        // values as `if pass { z } else { old }`, and plain SSE2 and/andnot/or, so
-        // the loop vectorises with whole-vector stores instead of a store per lane.
-        for offset in 0..n {
-            // Clamped to the depth range here, so the resolve can copy depths as they
-            // are (rounding can put a sample at an edge a hair outside 0..=1).
-            // column < 2^10: through i32 the same exact f32, and a conversion SSE
-            // vectorises (usize → f32 is not a single instruction).
-            let column = first_column + offset as i32;
-            let z = (row_depth + per_column * column as f32).clamp(0.0, 1.0);
-            // Strictly nearer wins: on a tie the earlier triangle stays (submission order).
-            let keep = u32::from(z < depths[offset]).wrapping_sub(1); // 0 where it passes
-            depths[offset] = f32::from_bits((z.to_bits() & !keep) | (depths[offset].to_bits() & keep));
-            ids[offset] = (id & !keep) | (ids[offset] & keep);
+        // Whole chunks from `start`, the last one reaching at most SPAN_PADDING
+        // samples past `end`; at least one, as the span is not empty.
+        let chunks = (end - start - 1) / SPAN_LANES + 1;
+        let from = base + start;
+        let (depths, _) = self.depth[from..][..chunks * SPAN_LANES].as_chunks_mut::<SPAN_LANES>();
+        // The ids as f32 lanes: only loaded, selected bitwise and stored, so every
+        // bit pattern (EMPTY is a NaN's) goes through unchanged.
+        let ids: &mut [f32] = bytemuck::cast_slice_mut(&mut self.ids[from..][..chunks * SPAN_LANES]);
+        let (ids, _) = ids.as_chunks_mut::<SPAN_LANES>();
+        let id = Vec4::splat(f32::from_bits(id));
+        let (row_depth, per_column) = (Vec4::splat(row_depth), Vec4::splat(per_column));
+        // Box columns, as f32: integers below 2^11, so exactly the old `column as
+        // f32` of each lane, and the sums stepping them are exact.
+        let end_column = Vec4::splat(end as f32);
+        let mut columns = Vec4::splat(start as f32) + Vec4::new(0.0, 1.0, 2.0, 3.0);
+        for (depths, ids) in depths.iter_mut().zip(ids.iter_mut()) {
+            // `z.clamp(0.0, 1.0)` of each lane: `max(0, z)` then `min(1, ·)` in
+            // SSE's operand order keep a NaN as `clamp` does (and −0 as −0), so
+            // the resolve can copy depths as they are (rounding can put a sample
+            // at an edge a hair outside 0..=1).
+            let z = Vec4::ONE.min(Vec4::ZERO.max(row_depth + per_column * columns));
+            // A lane past the span's end gets a NaN (all bits set: an OR with the
+            // compare's mask), which is nearer than nothing.
+            let z = Vec4::select(columns.cmpge(end_column), NOT_A_DEPTH, z);
+            let old = Vec4::from_array(*depths);
+            // Strictly nearer wins: on a tie the earlier triangle stays (submission
+            // order). `z.min(old)` is SSE's `z < old ? z : old`: the select itself.
+            let pass = z.cmplt(old);
+            *depths = z.min(old).to_array();
+            *ids = Vec4::select(pass, id, Vec4::from_array(*ids)).to_array();
+            columns += Vec4::splat(SPAN_LANES as f32);
         }
     }
 
