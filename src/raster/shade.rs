@@ -24,6 +24,10 @@ use super::prepare::{PreparedFrame, SurfaceMaterial};
 use super::setup::Corners;
 use super::texture_sample::sample_bilinear;
 
+#[cfg(test)]
+#[path = "shade_equivalence.rs"]
+mod equivalence;
+
 /// Per-triangle data, reloaded when the sample's triangle changes.
 #[derive(Debug, Clone, Copy)]
 struct TriangleCache<'a> {
