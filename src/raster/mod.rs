@@ -45,6 +45,7 @@
 
 mod bin;
 pub(crate) mod clip;
+mod corner_lanes;
 /// Test scaffolding: per-sample coverage counts through the real setup.
 #[doc(hidden)]
 pub mod coverage;

@@ -16,6 +16,7 @@ use glam::{Mat4, Vec2, Vec3, Vec4};
 use tiny_skia::PremultipliedColorU8;
 
 use super::Shading;
+use super::corner_lanes::{self, CornerWeights};
 #[cfg(target_arch = "x86_64")]
 use super::lanes::{F8, edge_difference8, transpose8};
 use super::lanes::{Lanes, Vec3s, Vec3x4};
@@ -28,35 +29,32 @@ use super::texture_sample::sample_bilinear;
 #[path = "shade_equivalence.rs"]
 mod equivalence;
 
-/// Per-triangle data, reloaded when the sample's triangle changes.
+/// Per-triangle data, reloaded when the sample's triangle changes. `load` writes
+/// only what the triangle's mode and diffuse source read; the other fields keep
+/// whatever the slot's previous triangle left (see `shade`).
 #[derive(Debug, Clone, Copy)]
 struct TriangleCache<'a> {
-    x: [i64; 3],
-    y: [i64; 3],
-    inv_area: f32,
-    inv_w: [f32; 3],
+    /// 1/area, 1/w, the corner normals and positions and the fixed-point edges,
+    /// in the layout the lane paths transpose (see [`LaneRecord`]). The weights and
+    /// edges are always written, the normals for Phong and normals mode, the
+    /// positions for Phong.
+    record: LaneRecord,
     shading: Shading,
-    /// The frame's ambient light.
-    ambient: Vec3,
     /// The final color when it is the same over the whole triangle.
     constant: Option<Vec3>,
-    material: SurfaceMaterial<'a>,
+    /// The material, in the draw item's list (not a copy: a dense mesh loads a
+    /// triangle every pixel or two).
+    material: &'a SurfaceMaterial<'a>,
     /// Where the diffuse color comes from, chosen once per triangle.
     diffuse: DiffuseSource,
-    textured: bool,
-    positions: [Vec3; 3],
-    /// Linear vertex colors at the corners, for [`DiffuseSource::Vertex`].
+    /// Linear vertex colors at the corners, for [`DiffuseSource::Vertex`] only.
     colors: [Vec3; 3],
-    normals: [Vec3; 3],
+    /// Texture coordinates at the corners, for [`DiffuseSource::Texture`] only.
     uvs: [Vec2; 3],
-    /// Flat: the face's terms; Gouraud: unused (see `corner_terms`).
+    /// Flat only: the face's terms.
     face_terms: LightTerms,
+    /// Gouraud only: the corners' terms.
     corner_terms: [LightTerms; 3],
-    /// Phong: what [`Shader::phong_group`] reads per lane, four floats a row so that
-    /// four triangles' records transpose into one vector per value (see [`LaneRecord`]).
-    record: LaneRecord,
-    /// Phong: what [`Shader::phong_group8`] reads per lane (see [`LaneRecord8`]).
-    record8: LaneRecord8,
     /// The draw item and material index: triangles with the same key have the same
     /// material, so they can share a four-pixel group.
     material_key: u64,
@@ -65,53 +63,100 @@ struct TriangleCache<'a> {
     phong_run_key: Option<u64>,
 }
 
-/// A triangle's per-lane Phong values in rows of four: `[1/area, 1/w₀, 1/w₁, 1/w₂]`,
-/// then the corner normals and the corner positions, x, y, z after one another.
-/// Row `k` of four triangles transposed is value `4k + j` of the four, one per lane.
+/// A triangle's per-sample values in four rows of eight: `1/area, 1/w₀, 1/w₁, 1/w₂`,
+/// the corner normals and positions (the three corners' x, then their y, then
+/// their z, as the load computes them in lanes; see [`super::corner_lanes`]), two
+/// unused, then
+/// the fixed-point edge data as `i32` bit patterns: `x₀, y₀, x₂, y₂, x₀ − x₂,
+/// y₀ − y₂, x₁ − x₀, y₁ − y₀` (from [`LaneRecord::EDGES`] on). One record serves
+/// every path: eight triangles' rows transpose (8×8) into one vector per value
+/// (AVX2); its first 24 values, read as six rows of four, transpose four triangles'
+/// (4×4) the same way (the baseline); the scalar paths read single values.
 #[derive(Debug, Clone, Copy, Default)]
-struct LaneRecord([Vec4; 6]);
+struct LaneRecord([[f32; 8]; 4]);
 
 impl LaneRecord {
-    fn new(inv_area: f32, inv_w: [f32; 3], normals: [Vec3; 3], positions: [Vec3; 3]) -> Self {
-        let [n0, n1, n2] = normals;
-        let [p0, p1, p2] = positions;
-        Self([
-            Vec4::new(inv_area, inv_w[0], inv_w[1], inv_w[2]),
-            Vec4::new(n0.x, n0.y, n0.z, n1.x),
-            Vec4::new(n1.y, n1.z, n2.x, n2.y),
-            Vec4::new(n2.z, p0.x, p0.y, p0.z),
-            Vec4::new(p1.x, p1.y, p1.z, p2.x),
-            Vec4::new(p2.y, p2.z, 0.0, 0.0),
-        ])
-    }
-}
-
-/// A triangle's per-lane Phong values for eight lanes, in four rows of eight so
-/// that eight triangles' records transpose (8×8) into one vector per value:
-/// `1/area, 1/w₀, 1/w₁, 1/w₂`, the corner normals and positions (x, y, z after one
-/// another), two unused, then the fixed-point edge data as `i32` bit patterns:
-/// `x₀, y₀, x₂, y₂, x₀ − x₂, y₀ − y₂, x₁ − x₀, y₁ − y₀` (see [`LaneRecord8::EDGES`]).
-#[derive(Debug, Clone, Copy, Default)]
-struct LaneRecord8([[f32; 8]; 4]);
-
-impl LaneRecord8 {
+    /// Index of the first corner normal's x.
+    const NORMALS: usize = 4;
+    /// Index of the first corner position's x.
+    const POSITIONS: usize = 13;
     /// Index of the first of the eight edge values (row 3).
     const EDGES: usize = 24;
 
-    fn new(c: &TriangleCache) -> Self {
-        let [n0, n1, n2] = c.normals;
-        let [p0, p1, p2] = c.positions;
-        let [x0, x1, x2] = c.x;
-        let [y0, y1, y2] = c.y;
+    /// The 32 values in order.
+    #[inline(always)]
+    fn values(&self) -> &[f32] {
+        self.0.as_flattened()
+    }
+
+    /// Values `4k .. 4k + 4`: row `k` of the four-lane layout.
+    #[inline(always)]
+    fn row4(&self, k: usize) -> Vec4 {
+        Vec4::from_slice(&self.values()[4 * k..4 * k + 4])
+    }
+
+    /// `1/area`.
+    #[inline(always)]
+    fn inv_area(&self) -> f32 {
+        self.0[0][0]
+    }
+
+    /// `1/w` of the corners.
+    #[inline(always)]
+    fn inv_w(&self) -> [f32; 3] {
+        [self.0[0][1], self.0[0][2], self.0[0][3]]
+    }
+
+    /// The three corner vectors from value `first` on (x of the three, y, z).
+    #[inline(always)]
+    fn corners(&self, first: usize) -> [Vec3; 3] {
+        let v = &self.values()[first..first + 9];
+        [Vec3::new(v[0], v[3], v[6]), Vec3::new(v[1], v[4], v[7]), Vec3::new(v[2], v[5], v[8])]
+    }
+
+    /// The unit corner normals (Phong and normals mode).
+    #[inline(always)]
+    fn normals(&self) -> [Vec3; 3] {
+        self.corners(Self::NORMALS)
+    }
+
+    /// The world corner positions (Phong).
+    #[inline(always)]
+    fn positions(&self) -> [Vec3; 3] {
+        self.corners(Self::POSITIONS)
+    }
+
+    /// Edge value `k` (see the layout) as the i64 the scalar edge functions take.
+    #[inline(always)]
+    fn edge(&self, k: usize) -> i64 {
+        i64::from(self.0[3][k].to_bits() as i32)
+    }
+
+    /// Writes 1/area and 1/w.
+    #[inline(always)]
+    fn set_weights(&mut self, inv_area: f32, inv_w: [f32; 3]) {
+        self.0[0][..4].copy_from_slice(&[inv_area, inv_w[0], inv_w[1], inv_w[2]]);
+    }
+
+    /// Writes three corner vectors, corner k in lane k, from value `first` on.
+    #[inline(always)]
+    fn set_corners(&mut self, first: usize, corners: Vec3x4) {
+        let values = &mut self.0.as_flattened_mut()[first..first + 10];
+        // Four at a time: lane 3 of x and of y lands where the next store writes.
+        values[0..4].copy_from_slice(&corners.x.to_array());
+        values[3..7].copy_from_slice(&corners.y.to_array());
+        values[6..9].copy_from_slice(&corners.z.to_array()[..3]);
+    }
+
+    /// Writes the fixed-point edge data of corners `(x, y)`.
+    #[inline(always)]
+    fn set_edges(&mut self, x: [i32; 3], y: [i32; 3]) {
+        let [x0, x1, x2] = x.map(i64::from);
+        let [y0, y1, y2] = y.map(i64::from);
         // Invariant: the guard band keeps fixed-point coordinates and their
         // differences within ±2²⁴, so they fit i32 exactly.
         let bits = |v: i64| f32::from_bits(v as i32 as u32);
-        Self([
-            [c.inv_area, c.inv_w[0], c.inv_w[1], c.inv_w[2], n0.x, n0.y, n0.z, n1.x],
-            [n1.y, n1.z, n2.x, n2.y, n2.z, p0.x, p0.y, p0.z],
-            [p1.x, p1.y, p1.z, p2.x, p2.y, p2.z, 0.0, 0.0],
-            [x0, y0, x2, y2, x0 - x2, y0 - y2, x1 - x0, y1 - y0].map(bits),
-        ])
+        self.0[3] = [x0, y0, x2, y2, x0 - x2, y0 - y2, x1 - x0, y1 - y0].map(bits);
     }
 }
 
@@ -213,7 +258,7 @@ where
 impl<'a> Shader<'a> {
     /// A shader for `frame`.
     pub fn new(frame: &'a PreparedFrame<'a>) -> Self {
-        let material = SurfaceMaterial {
+        const NO_MATERIAL: SurfaceMaterial<'static> = SurfaceMaterial {
             diffuse: Vec3::ZERO,
             ambient: Vec3::ZERO,
             specular: Vec3::ZERO,
@@ -221,24 +266,15 @@ impl<'a> Shader<'a> {
             texture: None,
         };
         let cache = TriangleCache {
-            x: [0; 3],
-            y: [0; 3],
-            inv_area: 0.0,
-            inv_w: [0.0; 3],
+            record: LaneRecord::default(),
             shading: Shading::Unlit,
-            ambient: frame.lights.ambient,
             constant: None,
-            material,
+            material: &NO_MATERIAL,
             diffuse: DiffuseSource::Material,
-            textured: false,
-            positions: [Vec3::ZERO; 3],
             colors: [Vec3::ZERO; 3],
-            normals: [Vec3::ZERO; 3],
             uvs: [Vec2::ZERO; 3],
             face_terms: LightTerms::default(),
             corner_terms: [LightTerms::default(); 3],
-            record: LaneRecord::default(),
-            record8: LaneRecord8::default(),
             material_key: u64::MAX,
             phong_run_key: None,
         };
@@ -300,8 +336,9 @@ impl<'a> Shader<'a> {
             self.load(id, s);
             self.cached[s] = id;
         }
-        // Everything `load` writes depends on `id` alone (fields a mode does not use
-        // may be stale), so a cached slot gives the same result as a fresh load.
+        // Everything `load` writes depends on `id` alone, and each branch below
+        // reads only fields `load` writes for its mode and diffuse source (the
+        // others may be stale), so a cached slot gives the same result as a fresh load.
         let c = &self.cache[s];
         if let Some(color) = c.constant {
             return color;
@@ -309,25 +346,26 @@ impl<'a> Shader<'a> {
         if c.shading == Shading::Normals {
             return (Self::normal_direction(c, x, y) + Vec3::ONE) * 0.5;
         }
+        let ambient = self.frame.lights.ambient;
         let w = c.perspective_weights(x, y);
         match c.shading {
             Shading::Unlit => c.diffuse_at(w),
-            Shading::Flat => c.lit(c.diffuse_at(w), c.face_terms),
+            Shading::Flat => c.lit(ambient, c.diffuse_at(w), c.face_terms),
             Shading::Gouraud => {
                 let [t0, t1, t2] = c.corner_terms;
                 let terms = LightTerms {
                     diffuse: mix(w, [t0.diffuse, t1.diffuse, t2.diffuse]),
                     specular: mix(w, [t0.specular, t1.specular, t2.specular]),
                 };
-                c.lit(c.diffuse_at(w), terms)
+                c.lit(ambient, c.diffuse_at(w), terms)
             }
             Shading::Phong => {
-                let normal = mix(w, c.normals).normalize_or_zero();
-                let position = mix(w, c.positions);
+                let normal = mix(w, c.record.normals()).normalize_or_zero();
+                let position = mix(w, c.record.positions());
                 let terms = self.frame.lights.terms(position, normal, &c.reflectance());
-                c.lit(c.diffuse_at(w), terms)
+                c.lit(ambient, c.diffuse_at(w), terms)
             }
-            Shading::Normals => (mix(w, c.normals).normalize_or_zero() + Vec3::ONE) * 0.5,
+            Shading::Normals => (mix(w, c.record.normals()).normalize_or_zero() + Vec3::ONE) * 0.5,
         }
     }
 
@@ -356,8 +394,8 @@ impl<'a> Shader<'a> {
     pub fn phong4(&self, m: &PhongMaterial, id: u32, x: [i64; 4], y: i64) -> Vec3x4 {
         let c = &self.cache[slot(id)];
         let p = c.screen_weights_over_w4(x, y);
-        let normals = c.normals.map(Vec3x4::splat);
-        let positions = c.positions.map(Vec3x4::splat);
+        let normals = c.record.normals().map(Vec3x4::splat);
+        let positions = c.record.positions().map(Vec3x4::splat);
         self.phong_at(m, p, normals, positions)
     }
 
@@ -381,7 +419,7 @@ impl<'a> Shader<'a> {
         let c = &self.cache[slot(id)];
         PhongMaterial {
             reflectance: LaneReflectance::new(&c.reflectance()),
-            ambient_term: c.ambient * c.material.ambient,
+            ambient_term: self.frame.lights.ambient * c.material.ambient,
             diffuse: c.material.diffuse,
         }
     }
@@ -423,26 +461,23 @@ impl<'a> Shader<'a> {
         // Written out, not mapped: an array map of these was an out-of-line call.
         let row = |k: usize| {
             let [a, b, c, d] = lanes;
-            Mat4::from_cols(a.record.0[k], b.record.0[k], c.record.0[k], d.record.0[k]).transpose()
+            Mat4::from_cols(a.record.row4(k), b.record.row4(k), c.record.row4(k), d.record.row4(k))
+                .transpose()
         };
-        let (r0, r1, r2, r3, r4, r5) = (row(0), row(1), row(2), row(3), row(4), row(5));
-        // r0: 1/area and 1/w per lane; r1..r5: normals, then positions (see LaneRecord).
-        let (inv_area, inv_w) = (r0.x_axis, [r0.y_axis, r0.z_axis, r0.w_axis]);
+        let rows = [row(0), row(1), row(2), row(3), row(4), row(5)];
+        // Value k of every lane's record (see LaneRecord): 1/area, 1/w, normals, positions.
+        let f = |k: usize| rows[k / 4].col(k % 4);
+        let (inv_area, inv_w) = (f(0), [f(1), f(2), f(3)]);
         let b1 = Vec4::from_array(e1) * inv_area;
         let b2 = Vec4::from_array(e2) * inv_area;
         let b0 = Vec4::ONE - b1 - b2;
         let p = [b0 * inv_w[0], b1 * inv_w[1], b2 * inv_w[2]];
-        let v3 = |x, y, z| Vec3x4 { x, y, z };
-        let normals = [
-            v3(r1.x_axis, r1.y_axis, r1.z_axis),
-            v3(r1.w_axis, r2.x_axis, r2.y_axis),
-            v3(r2.z_axis, r2.w_axis, r3.x_axis),
-        ];
-        let positions = [
-            v3(r3.y_axis, r3.z_axis, r3.w_axis),
-            v3(r4.x_axis, r4.y_axis, r4.z_axis),
-            v3(r4.w_axis, r5.x_axis, r5.y_axis),
-        ];
+        // Corner j of the vectors from value `first` on: x, y, z three values apart.
+        let v3 =
+            |first: usize, j: usize| Vec3x4 { x: f(first + j), y: f(first + 3 + j), z: f(first + 6 + j) };
+        let (n, q) = (LaneRecord::NORMALS, LaneRecord::POSITIONS);
+        let normals = [v3(n, 0), v3(n, 1), v3(n, 2)];
+        let positions = [v3(q, 0), v3(q, 1), v3(q, 2)];
         self.phong_at(m, p, normals, positions)
     }
 
@@ -509,14 +544,14 @@ impl<'a> Shader<'a> {
             // one's slot; on a dense mesh one group in five): each lane's triangle
             // loaded in turn, its record copied before the next load may take the
             // slot. Everything `load` writes depends on the id alone.
-            let mut records = [LaneRecord8::default(); 8];
+            let mut records = [LaneRecord::default(); 8];
             for (record, &id) in records.iter_mut().zip(&ids) {
                 let s = slot(id);
                 if self.cached[s] != id {
                     self.load(id, s);
                     self.cached[s] = id;
                 }
-                *record = self.cache[s].record8;
+                *record = self.cache[s].record;
             }
             let block =
                 |b: usize| transpose8(simd, records.map(|r| bytemuck::cast::<[f32; 8], __m256>(r.0[b])));
@@ -525,20 +560,20 @@ impl<'a> Shader<'a> {
         }
         let c = &self.cache[slot(ids[0])];
         if uniform {
-            let record = &c.record8.0;
+            let record = &c.record.0;
             let row = |k: usize| simd.avx._mm256_set1_ps(record[k / 8][k % 8]);
             self.phong8_from(m, simd, row, x, y)
         } else if pair {
             // Lane by lane the last lane's value where its id is the last lane's,
             // the first lane's elsewhere: the very values a transpose would give.
-            let (a, b) = (&c.record8.0, &self.cache[slot(ids[7])].record8.0);
+            let (a, b) = (&c.record.0, &self.cache[slot(ids[7])].record.0);
             let row = |k: usize| {
                 let (a, b) = (avx._mm256_set1_ps(a[k / 8][k % 8]), avx._mm256_set1_ps(b[k / 8][k % 8]));
                 avx._mm256_blendv_ps(a, b, in_last)
             };
             self.phong8_from(m, simd, row, x, y)
         } else {
-            let records: [&LaneRecord8; 8] = ids.map(|id| &self.cache[slot(id)].record8);
+            let records: [&LaneRecord; 8] = ids.map(|id| &self.cache[slot(id)].record);
             let block =
                 |b: usize| transpose8(simd, records.map(|r| bytemuck::cast::<[f32; 8], __m256>(r.0[b])));
             let blocks = [block(0), block(1), block(2), block(3)];
@@ -547,7 +582,7 @@ impl<'a> Shader<'a> {
     }
 
     /// [`Shader::phong_group8`] from the lanes' record values: `row(k)` is value `k`
-    /// of [`LaneRecord8`] of every lane's triangle, `c` the first lane's (whose
+    /// of [`LaneRecord`] of every lane's triangle, `c` the first lane's (whose
     /// material all share).
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
@@ -561,7 +596,7 @@ impl<'a> Shader<'a> {
     ) -> Vec3s<F8> {
         let (avx, avx2) = (simd.avx, simd.avx2);
         let f = |k: usize| F8 { simd, v: row(k) };
-        let int = |k: usize| avx._mm256_castps_si256(row(LaneRecord8::EDGES + k));
+        let int = |k: usize| avx._mm256_castps_si256(row(LaneRecord::EDGES + k));
         let (x0, y0, x2, y2) = (int(0), int(1), int(2), int(3));
         let (dx02, dy02, dx10, dy10) = (int(4), int(5), int(6), int(7));
         let y = avx._mm256_set1_epi32(y);
@@ -575,9 +610,11 @@ impl<'a> Shader<'a> {
         let b2 = e2 * inv_area;
         let b0 = F8::splat(simd, 1.0) - b1 - b2;
         let p = [b0 * f(1), b1 * f(2), b2 * f(3)];
-        let v3 = |k: usize| Vec3s { x: f(k), y: f(k + 1), z: f(k + 2) };
-        let normals = [v3(4), v3(7), v3(10)];
-        let positions = [v3(13), v3(16), v3(19)];
+        // Corner j of the vectors from value `first` on: x, y, z three values apart.
+        let v3 = |first: usize, j: usize| Vec3s { x: f(first + j), y: f(first + 3 + j), z: f(first + 6 + j) };
+        let (n, q) = (LaneRecord::NORMALS, LaneRecord::POSITIONS);
+        let normals = [v3(n, 0), v3(n, 1), v3(n, 2)];
+        let positions = [v3(q, 0), v3(q, 1), v3(q, 2)];
         self.phong_at(m, p, normals, positions)
     }
 
@@ -593,7 +630,7 @@ impl<'a> Shader<'a> {
     pub fn normals4(&self, id: u32, x: [i64; 4], y: i64) -> [Vec3; 4] {
         let c = &self.cache[slot(id)];
         let p = c.screen_weights_over_w4(x, y);
-        let [n0, n1, n2] = c.normals;
+        let [n0, n1, n2] = c.record.normals();
         let nx = p[0] * n0.x + p[1] * n1.x + p[2] * n2.x;
         let ny = p[0] * n0.y + p[1] * n1.y + p[2] * n2.y;
         let nz = p[0] * n0.z + p[1] * n1.z + p[2] * n2.z;
@@ -609,96 +646,113 @@ impl<'a> Shader<'a> {
     #[inline]
     fn normal_direction(c: &TriangleCache, x: i64, y: i64) -> Vec3 {
         let p = c.screen_weights_over_w(x, y);
-        mix(p, c.normals).normalize_or_zero()
+        mix(p, c.record.normals()).normalize_or_zero()
     }
 
-    /// Fills the cache for triangle `id`; kept out of line so the per-sample path stays small.
+    /// Fills the cache for triangle `id`: what its mode and diffuse source read,
+    /// nothing else (see [`TriangleCache`]); kept out of line so the per-sample path
+    /// stays small.
     #[inline(never)]
     fn load(&mut self, id: u32, s: usize) {
         let frame = self.frame;
         let (chunk, t) = frame.triangle(id);
         let item = &frame.items[t.item as usize];
         let mesh = item.mesh;
-        let material = item.materials.get(t.material as usize).or(item.materials.last()).copied();
+        let c = &mut self.cache[s];
         // Invariant: `materials` always ends with the default material, so it is never empty.
-        let material = material.unwrap_or(self.cache[s].material);
+        let material =
+            item.materials.get(t.material as usize).or(item.materials.last()).unwrap_or(c.material);
         let base = 3 * t.triangle as usize;
         let source = [
             mesh.indices()[base] as usize,
             mesh.indices()[base + 1] as usize,
             mesh.indices()[base + 2] as usize,
         ];
-        let weights = match t.corners {
+        // The corners' weights of the source corners, for the lanes and (rarely:
+        // textured or vertex-colored) as vectors.
+        let weights = || match t.corners {
             Corners::Same => [Vec3::X, Vec3::Y, Vec3::Z],
             Corners::Swapped => [Vec3::X, Vec3::Z, Vec3::Y],
             Corners::Clipped(slot) => chunk.setup.weights[slot as usize],
         };
-        let corner = |values: [Vec3; 3]| weights.map(|w| mix(w.to_array(), values));
-        let c = &mut self.cache[s];
-        c.x = t.x.map(i64::from);
-        c.y = t.y.map(i64::from);
-        c.inv_area = 1.0 / t.area2 as f32;
-        c.inv_w = t.inv_w;
+        let lane_weights = match t.corners {
+            Corners::Same => CornerWeights::SAME,
+            Corners::Swapped => CornerWeights::SWAPPED,
+            Corners::Clipped(slot) => CornerWeights::of_corners(chunk.setup.weights[slot as usize]),
+        };
+        c.record.set_weights(1.0 / t.area2 as f32, t.inv_w);
+        c.record.set_edges(t.x, t.y);
         c.shading = item.shading;
         c.material = material;
-        c.textured = material.texture.is_some() && !mesh.uvs().is_empty();
+        c.material_key = material_key(t);
+        let textured = material.texture.is_some() && !mesh.uvs().is_empty();
         // Vertex colors are the diffuse color where nothing overrides them: no draw
         // color and no material of its own (the default one, last in the list).
         let vertex_colored = item.vertex_colored && t.material as usize + 1 >= item.materials.len();
         c.diffuse = match () {
-            _ if c.textured => DiffuseSource::Texture,
+            _ if textured => DiffuseSource::Texture,
             _ if vertex_colored => DiffuseSource::Vertex,
             _ => DiffuseSource::Material,
         };
         c.constant = None;
-        if c.textured {
+        if textured {
             let uv = source.map(|i| mesh.uvs()[i]);
-            c.uvs = weights.map(|w| mix(w.to_array(), uv));
+            c.uvs = weights().map(|w| mix(w.to_array(), uv));
         }
         if c.diffuse == DiffuseSource::Vertex {
-            c.colors = corner(source.map(|i| mesh.colors()[i]));
+            let colors = source.map(|i| mesh.colors()[i]);
+            c.colors = weights().map(|w| mix(w.to_array(), colors));
         }
         let constant_color = c.diffuse == DiffuseSource::Material;
         let needs_positions = matches!(item.shading, Shading::Flat | Shading::Gouraud | Shading::Phong);
         let needs_normals = matches!(item.shading, Shading::Gouraud | Shading::Phong | Shading::Normals);
+        // World corners, each the glam `project_point3` of its vertex.
         let world = if needs_positions {
-            source.map(|i| item.model.project_point3(mesh.positions()[i]))
+            source.map(|i| corner_lanes::project(&item.model, mesh.positions()[i]))
         } else {
-            [Vec3::ZERO; 3]
+            [Vec4::ZERO; 3]
         };
-        if needs_positions {
-            c.positions = corner(world);
-        }
+        // The set-up corners' positions, one corner per lane: the corners' `mix`.
+        let positions = lane_weights.mix(corner_lanes::from_points(world));
         // Two-sided lighting: seen from behind, light the other side.
         let side = if t.back_facing && item.shading != Shading::Normals { -1.0 } else { 1.0 };
-        if needs_normals {
-            let normals = source.map(|i| (item.normal_matrix * mesh.normals()[i]).normalize_or_zero());
-            c.normals = corner(normals).map(|n| n.normalize_or_zero() * side);
-        }
-        c.material_key = material_key(t);
-        if item.shading == Shading::Phong {
-            c.record = LaneRecord::new(c.inv_area, c.inv_w, c.normals, c.positions);
-            c.record8 = LaneRecord8::new(c);
-        }
+        // The set-up corners' unit normals: each vertex normal transformed and
+        // normalised, mixed, normalised again and flipped to the side seen.
+        let normals = if needs_normals {
+            let normals = corner_lanes::from_vectors(source.map(|i| mesh.normals()[i]));
+            let normals = corner_lanes::transform(&item.normal_matrix, normals).normalize_or_zero();
+            lane_weights.mix(normals).normalize_or_zero().scale(Vec4::splat(side))
+        } else {
+            Vec3x4::splat(Vec3::ZERO)
+        };
         let reflectance = c.reflectance();
         match item.shading {
             Shading::Unlit if constant_color => c.constant = Some(material.diffuse),
             Shading::Flat => {
                 let mirror = if item.mirrored { -1.0 } else { 1.0 };
+                let world = world.map(Vec4::truncate);
                 let face =
                     (world[1] - world[0]).cross(world[2] - world[0]).normalize_or_zero() * (mirror * side);
-                let centroid = (c.positions[0] + c.positions[1] + c.positions[2]) * (1.0 / 3.0);
+                let corner = |k| corner_lanes::corner(positions, k);
+                let centroid = (corner(0) + corner(1) + corner(2)) * (1.0 / 3.0);
                 c.face_terms = frame.lights.terms(centroid, face, &reflectance);
                 if constant_color {
-                    c.constant = Some(c.lit(material.diffuse, c.face_terms));
+                    c.constant = Some(c.lit(frame.lights.ambient, material.diffuse, c.face_terms));
                 }
             }
             Shading::Gouraud => {
                 for k in 0..3 {
-                    c.corner_terms[k] = frame.lights.terms(c.positions[k], c.normals[k], &reflectance);
+                    let (position, normal) =
+                        (corner_lanes::corner(positions, k), corner_lanes::corner(normals, k));
+                    c.corner_terms[k] = frame.lights.terms(position, normal, &reflectance);
                 }
             }
-            _ => {}
+            Shading::Phong => {
+                c.record.set_corners(LaneRecord::NORMALS, normals);
+                c.record.set_corners(LaneRecord::POSITIONS, positions);
+            }
+            Shading::Normals => c.record.set_corners(LaneRecord::NORMALS, normals),
+            Shading::Unlit => {}
         }
         // Exactly span_kind's test for SpanKind::Phong.
         let phong_lanes =
@@ -721,22 +775,27 @@ impl TriangleCache<'_> {
     fn screen_weights_over_w4(&self, x: [i64; 4], y: i64) -> [Vec4; 3] {
         let e1 = x.map(|x| self.edge_over_corners(1, x, y));
         let e2 = x.map(|x| self.edge_over_corners(2, x, y));
-        let b1 = Vec4::from_array(e1) * self.inv_area;
-        let b2 = Vec4::from_array(e2) * self.inv_area;
+        let inv_area = self.record.inv_area();
+        let inv_w = self.record.inv_w();
+        let b1 = Vec4::from_array(e1) * inv_area;
+        let b2 = Vec4::from_array(e2) * inv_area;
         let b0 = Vec4::ONE - b1 - b2;
-        [b0 * self.inv_w[0], b1 * self.inv_w[1], b2 * self.inv_w[2]]
+        [b0 * inv_w[0], b1 * inv_w[1], b2 * inv_w[2]]
     }
 
     /// The (unbiased) edge function opposite corner `k` (1 or 2) at `(x, y)`, as f32:
-    /// the numerator of screen barycentric `k`, exactly as `screen_weights_over_w` has it.
+    /// the numerator of screen barycentric `k`. From the record's corner and
+    /// difference values, the very integers `(x₀ − x₂)(y − y₂) − (y₀ − y₂)(x − x₂)`
+    /// and `(x₁ − x₀)(y − y₀) − (y₁ − y₀)(x − x₀)` of the corners.
     #[inline(always)]
     fn edge_over_corners(&self, k: usize, x: i64, y: i64) -> f32 {
-        let [x0, x1, x2] = self.x;
-        let [y0, y1, y2] = self.y;
+        let r = &self.record;
         if k == 1 {
-            ((x0 - x2) * (y - y2) - (y0 - y2) * (x - x2)) as f32
+            let (x2, y2, dx02, dy02) = (r.edge(2), r.edge(3), r.edge(4), r.edge(5));
+            (dx02 * (y - y2) - dy02 * (x - x2)) as f32
         } else {
-            ((x1 - x0) * (y - y0) - (y1 - y0) * (x - x0)) as f32
+            let (x0, y0, dx10, dy10) = (r.edge(0), r.edge(1), r.edge(6), r.edge(7));
+            (dx10 * (y - y0) - dy10 * (x - x0)) as f32
         }
     }
 
@@ -744,14 +803,14 @@ impl TriangleCache<'_> {
     /// perspective-correct weights (all w > 0).
     #[inline]
     fn screen_weights_over_w(&self, x: i64, y: i64) -> [f32; 3] {
-        let [x0, x1, x2] = self.x;
-        let [y0, y1, y2] = self.y;
+        let inv_area = self.record.inv_area();
+        let inv_w = self.record.inv_w();
         // Screen-space barycentrics from the (unbiased) edge functions opposite corners 1 and 2.
-        let b1 = ((x0 - x2) * (y - y2) - (y0 - y2) * (x - x2)) as f32 * self.inv_area;
-        let b2 = ((x1 - x0) * (y - y0) - (y1 - y0) * (x - x0)) as f32 * self.inv_area;
+        let b1 = self.edge_over_corners(1, x, y) * inv_area;
+        let b2 = self.edge_over_corners(2, x, y) * inv_area;
         let b0 = 1.0 - b1 - b2;
         // b/w is linear on screen; dividing by the interpolated 1/w makes it perspective-correct.
-        [b0 * self.inv_w[0], b1 * self.inv_w[1], b2 * self.inv_w[2]]
+        [b0 * inv_w[0], b1 * inv_w[1], b2 * inv_w[2]]
     }
 
     #[inline]
@@ -770,9 +829,9 @@ impl TriangleCache<'_> {
         Reflectance { specular: self.material.specular, shininess: self.material.shininess }
     }
 
-    /// `ambient·Ka + Kd·diffuse + specular`.
+    /// `ambient·Ka + Kd·diffuse + specular`, `ambient` the frame's ambient light.
     #[inline]
-    fn lit(&self, diffuse_color: Vec3, terms: LightTerms) -> Vec3 {
-        self.ambient * self.material.ambient + diffuse_color * terms.diffuse + terms.specular
+    fn lit(&self, ambient: Vec3, diffuse_color: Vec3, terms: LightTerms) -> Vec3 {
+        ambient * self.material.ambient + diffuse_color * terms.diffuse + terms.specular
     }
 }
