@@ -19,6 +19,7 @@ use tiny_skia::PremultipliedColorU8;
 use super::super::lights::{LightTerms, Reflectance};
 use super::super::prepare::{self, PreparedFrame, SurfaceMaterial};
 use super::super::resolve::{TileOutput, encode_opaque, encode_pixel, resolve_tile_on};
+use super::super::resolve_multi::TileSamples;
 use super::super::setup::Corners;
 use super::super::simd::Avx2;
 use super::super::texture_sample::sample_bilinear;
@@ -337,8 +338,9 @@ fn check_frame(frame: &Frame, wide: Option<Avx2>) -> (Vec<Shading>, bool) {
                 continue;
             }
             let mut out = TileOutput { color: &mut color, depth: &mut depth };
-            let (depth, ids) = (&scratch.depth, &scratch.ids);
-            resolve_tile_on(&grid, &rect, depth, ids, Vec4::ZERO, &mut resolver, &mut out, wide);
+            let samples =
+                TileSamples { depth: &scratch.depth, ids: &scratch.ids, linear: &mut scratch.linear };
+            resolve_tile_on(&grid, &rect, samples, Vec4::ZERO, &mut resolver, &mut out, wide);
             for sy in rect.y0..rect.y1 {
                 let row =
                     &scratch.ids[(sy - rect.y0) as usize * rect.stride..][..(rect.x1 - rect.x0) as usize];
