@@ -372,7 +372,7 @@ fn shade_phong_run8(
 ) -> usize {
     let (avx, avx2) = (simd.avx, simd.avx2);
     phong_run::groups8(simd, shader, ids_row, column, row, |start, count, rgb| {
-        let (r, g, b) = (encoder.encode8(rgb.x), encoder.encode8(rgb.y), encoder.encode8(rgb.z));
+        let [r, g, b] = encoder.encode8_rgb([rgb.x, rgb.y, rgb.z]);
         // Bytes r, g, b, 255 in memory order: channels ≤ alpha, a valid premultiplied pixel.
         let words = avx2._mm256_or_si256(
             avx2._mm256_or_si256(r, avx2._mm256_slli_epi32::<8>(g)),

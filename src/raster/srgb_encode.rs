@@ -201,6 +201,26 @@ impl Srgb8Encoder {
         let base_plus_one = avx2._mm256_srli_epi32::<23>(words);
         avx2._mm256_add_epi32(base_plus_one, avx2._mm256_cmpgt_epi32(offset, low))
     }
+
+    /// [`Srgb8Encoder::encode8`] of three channels. Where every lane's three
+    /// channels are the same bits (a grey material under white lights: the default
+    /// look, and every lane of a clay render), they are one input and so one code,
+    /// encoded once: three table reads a lane instead of nine, for two compares.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub fn encode8_rgb(&self, [r, g, b]: [F8; 3]) -> [std::arch::x86_64::__m256i; 3] {
+        let (avx, avx2) = (r.simd.avx, r.simd.avx2);
+        let same = avx2._mm256_and_si256(
+            avx2._mm256_cmpeq_epi32(r.to_bits(), g.to_bits()),
+            avx2._mm256_cmpeq_epi32(g.to_bits(), b.to_bits()),
+        );
+        if avx._mm256_movemask_ps(avx._mm256_castsi256_ps(same)) == 0xFF {
+            let grey = self.encode8(r);
+            [grey; 3]
+        } else {
+            [self.encode8(r), self.encode8(g), self.encode8(b)]
+        }
+    }
 }
 
 #[cfg(test)]
@@ -327,6 +347,41 @@ mod tests {
             let eight: [u32; 8] = bytemuck::cast(encoder.encode8(F8::from_array(simd, lanes)));
             for i in 0..8 {
                 assert_eq!(eight[i], u32::from(encoder.encode(lanes[i])), "lane {i}: {:e}", lanes[i]);
+            }
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn three_channels_encode_as_each_alone_grey_or_not() {
+        use super::super::lanes::F8;
+        let Some(simd) = pulp::x86::V3::try_new() else { return };
+        let encoder = &*SRGB8;
+        let threshold =
+            encoder.buckets[..BUCKETS].iter().find(|b| b.threshold.is_finite()).unwrap().threshold;
+        let below = f32::from_bits(threshold.to_bits() - 1);
+        let grey = [0.0, 0.5, 1.0, threshold, below, f32::NAN, -1.0, 2.0];
+        // Equal but for one lane's one channel; a NaN of other bits; colors.
+        let mut one_off = grey;
+        one_off[3] = below;
+        let other_nan = grey.map(|v| if v.is_nan() { -f32::NAN } else { v });
+        let colour = [0.25, 0.75, 0.001, 0.9, 0.3, 0.6, 0.0031, 0.04];
+        let cases = [
+            [grey, grey, grey],
+            [one_off, grey, grey],
+            [grey, one_off, grey],
+            [grey, grey, one_off],
+            [grey, grey, other_nan],
+            [colour, grey, one_off],
+        ];
+        for channels in cases {
+            let lanes = channels.map(|c| F8::from_array(simd, c));
+            let together: [[u32; 8]; 3] = encoder.encode8_rgb(lanes).map(bytemuck::cast);
+            for (k, channel) in channels.iter().enumerate() {
+                for i in 0..8 {
+                    let alone = u32::from(encoder.encode(channel[i]));
+                    assert_eq!(together[k][i], alone, "channel {k} lane {i}: {:e}", channel[i]);
+                }
             }
         }
     }
