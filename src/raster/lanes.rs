@@ -111,6 +111,100 @@ pub(crate) struct Vec3s<L> {
     pub z: L,
 }
 
+/// The color channels lighting accumulates, lane by lane: three ([`Vec3s`]), or
+/// one ([`Grey`]) standing for three equal ones when every color that enters is
+/// grey. The same operations on the same bits give the same bits, so a grey
+/// pixel's one channel is bit for bit each of its three.
+pub(crate) trait Channels<L: Lanes>: Copy {
+    /// `color` in every lane; for [`Grey`], whose colors are grey, its red.
+    fn color(set: L::Set, color: Vec3) -> Self;
+    /// Channel-wise sum.
+    fn add(self, b: Self) -> Self;
+    /// Channel-wise product.
+    fn mul(self, b: Self) -> Self;
+    /// Every channel times `s`.
+    fn scale(self, s: L) -> Self;
+    /// Lane by lane `a` where `mask`, else `b` (skipped when every lane takes `a`).
+    fn select_unless_all(mask: L::Mask, a: Self, b: Self) -> Self;
+    /// The three channels.
+    fn rgb(self) -> Vec3s<L>;
+}
+
+impl<L: Lanes> Channels<L> for Vec3s<L> {
+    #[inline(always)]
+    fn color(set: L::Set, color: Vec3) -> Self {
+        Vec3s::splat_in(set, color)
+    }
+
+    #[inline(always)]
+    fn add(self, b: Self) -> Self {
+        Vec3s::add(self, b)
+    }
+
+    #[inline(always)]
+    fn mul(self, b: Self) -> Self {
+        Vec3s::mul(self, b)
+    }
+
+    #[inline(always)]
+    fn scale(self, s: L) -> Self {
+        Vec3s::scale(self, s)
+    }
+
+    #[inline(always)]
+    fn select_unless_all(mask: L::Mask, a: Self, b: Self) -> Self {
+        Vec3s::select_unless_all(mask, a, b)
+    }
+
+    #[inline(always)]
+    fn rgb(self) -> Vec3s<L> {
+        self
+    }
+}
+
+/// One channel for three equal ones: see [`Channels`].
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Grey<L>(pub L);
+
+impl<L: Lanes> Channels<L> for Grey<L> {
+    #[inline(always)]
+    fn color(set: L::Set, color: Vec3) -> Self {
+        Grey(L::splat(set, color.x))
+    }
+
+    #[inline(always)]
+    fn add(self, b: Self) -> Self {
+        Grey(self.0 + b.0)
+    }
+
+    #[inline(always)]
+    fn mul(self, b: Self) -> Self {
+        Grey(self.0 * b.0)
+    }
+
+    #[inline(always)]
+    fn scale(self, s: L) -> Self {
+        Grey(self.0 * s)
+    }
+
+    #[inline(always)]
+    fn select_unless_all(mask: L::Mask, a: Self, b: Self) -> Self {
+        if L::all(mask) { a } else { Grey(L::select(mask, a.0, b.0)) }
+    }
+
+    #[inline(always)]
+    fn rgb(self) -> Vec3s<L> {
+        Vec3s { x: self.0, y: self.0, z: self.0 }
+    }
+}
+
+/// Whether `color`'s three components are the same bits: a grey that [`Grey`]
+/// may stand for.
+#[inline]
+pub(crate) fn is_grey(color: Vec3) -> bool {
+    color.x.to_bits() == color.y.to_bits() && color.y.to_bits() == color.z.to_bits()
+}
+
 /// Four `Vec3`s, the baseline's lanes.
 pub(crate) type Vec3x4 = Vec3s<Vec4>;
 

@@ -9,7 +9,7 @@
 
 use glam::{Mat4, Vec3, Vec4};
 
-use super::lanes::{Lanes, Vec3s};
+use super::lanes::{Channels, Lanes, Vec3s, is_grey};
 use crate::light::{Light, Lighting};
 
 /// Where the viewer is, for the half vector.
@@ -141,33 +141,54 @@ impl LightSet {
     }
 }
 
-/// [`LightTerms`] of several pixels, one per lane.
+/// [`LightTerms`] of several pixels, one per lane, in channels `C` ([`Channels`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct LightTermsN<L> {
+pub(crate) struct LightTermsN<C> {
     /// Σ light · max(n·l, 0).
-    pub diffuse: Vec3s<L>,
+    pub diffuse: C,
     /// Σ light · Ks · max(n·h, 0)^Ns.
-    pub specular: Vec3s<L>,
+    pub specular: C,
 }
 
 impl LightSet {
     /// [`LightSet::terms`] of a lane vector's pixels, lane by lane bit-identical:
     /// the same operations in the same order, a light's contribution added only in
     /// the lanes where `n·l > 0` (computed in all, kept by a select).
-    #[inline(always)]
+    #[cfg(test)]
     pub fn terms_lanes<L: Lanes>(
         &self,
         position: Vec3s<L>,
         normal: Vec3s<L>,
         reflectance: &LaneReflectance,
-    ) -> LightTermsN<L> {
+    ) -> LightTermsN<Vec3s<L>> {
+        self.terms_channels(position, normal, reflectance)
+    }
+
+    /// Whether every light's color is grey ([`is_grey`]): with a grey material,
+    /// [`LightSet::terms_channels`] may then light one channel for all three.
+    pub fn grey(&self) -> bool {
+        self.lights.iter().all(|light| match *light {
+            PreparedLight::Directional { color, .. } | PreparedLight::Point { color, .. } => is_grey(color),
+        })
+    }
+
+    /// [`LightSet::terms_lanes`] in channels `C`: [`Grey`](super::lanes::Grey)
+    /// only where [`LightSet::grey`] and the reflectance's `Ks` is grey, so that
+    /// every color entering its sums is.
+    #[inline(always)]
+    pub fn terms_channels<L: Lanes, C: Channels<L>>(
+        &self,
+        position: Vec3s<L>,
+        normal: Vec3s<L>,
+        reflectance: &LaneReflectance,
+    ) -> LightTermsN<C> {
         let set = position.x.set();
         let splat = |v: Vec3| Vec3s::<L>::splat_in(set, v);
         let to_viewer = match self.viewer {
             Viewer::Point(eye) => splat(eye).sub(position).normalize_or_zero(),
             Viewer::Direction(direction) => splat(direction),
         };
-        let zero = splat(Vec3::ZERO);
+        let zero = C::color(set, Vec3::ZERO);
         let mut terms = LightTermsN { diffuse: zero, specular: zero };
         let whole = reflectance.whole;
         for light in &self.lights {
@@ -185,7 +206,7 @@ impl LightSet {
                 // no bit (on the Phong sphere the fill light misses most groups).
                 continue;
             }
-            let diffuse = terms.diffuse.add(splat(color).scale(n_dot_l));
+            let diffuse = terms.diffuse.add(C::color(set, color).scale(n_dot_l));
             let half = to_light.add(to_viewer).normalize_or_zero();
             // `f32::max(x, 0)` and `maxps(x, 0)` agree, NaN included (both give 0);
             // they may differ only in the sign of a zero, which `power` keeps and
@@ -193,9 +214,9 @@ impl LightSet {
             let n_dot_h = normal.dot(half).max(L::splat(set, 0.0));
             let lobe = power_lanes(n_dot_h, whole, reflectance.shininess);
             // `color * Ks * p` is `(color * Ks) * p`.
-            let specular = terms.specular.add(splat(color * reflectance.specular).scale(lobe));
-            terms.diffuse = Vec3s::select_unless_all(lit, diffuse, terms.diffuse);
-            terms.specular = Vec3s::select_unless_all(lit, specular, terms.specular);
+            let specular = terms.specular.add(C::color(set, color * reflectance.specular).scale(lobe));
+            terms.diffuse = C::select_unless_all(lit, diffuse, terms.diffuse);
+            terms.specular = C::select_unless_all(lit, specular, terms.specular);
         }
         terms
     }
@@ -519,5 +540,51 @@ mod tests {
         // Lit from behind: nothing.
         let behind = set.terms(Vec3::ZERO, -Vec3::Z, &reflectance);
         assert_eq!(behind, LightTerms::default());
+    }
+
+    #[test]
+    fn grey_lights_one_channel_for_three_bit_for_bit() {
+        use super::super::lanes::Grey;
+        let white = Lighting {
+            ambient: Vec3::splat(0.1),
+            lights: vec![
+                Light::Directional { direction: Vec3::new(-0.5, -1.0, -0.7), color: Vec3::splat(0.85) },
+                Light::Point { position: Vec3::new(1.0, 2.0, 3.0), color: Vec3::splat(0.3) },
+            ],
+        };
+        let viewer = Viewer::Point(Vec3::new(0.0, 1.0, 3.0));
+        let set = LightSet::new(&white, viewer);
+        assert!(set.grey());
+        let positions = [Vec3::new(-1.0, 0.3, 0.7), Vec3::ZERO, Vec3::new(3.0, 3.0, -3.0), Vec3::X];
+        let normals = [Vec3::new(0.6, 0.0, -0.8), Vec3::Z, Vec3::new(-0.48, 0.6, 0.64), -Vec3::Z];
+        let pack = |a: [Vec3; 4]| Vec3x4 {
+            x: Vec4::new(a[0].x, a[1].x, a[2].x, a[3].x),
+            y: Vec4::new(a[0].y, a[1].y, a[2].y, a[3].y),
+            z: Vec4::new(a[0].z, a[1].z, a[2].z, a[3].z),
+        };
+        for shininess in [0.0, 1.0, 32.0, 7.5] {
+            let reflectance = LaneReflectance::new(&Reflectance { specular: Vec3::splat(0.25), shininess });
+            let three = set.terms_lanes(pack(positions), pack(normals), &reflectance);
+            let one: LightTermsN<Grey<Vec4>> =
+                set.terms_channels(pack(positions), pack(normals), &reflectance);
+            let bits = |v: Vec4| v.to_array().map(f32::to_bits);
+            for (channel, lanes) in
+                [three.diffuse.x, three.diffuse.y, three.diffuse.z].into_iter().enumerate()
+            {
+                assert_eq!(bits(lanes), bits(one.diffuse.0), "diffuse channel {channel}, Ns {shininess}");
+            }
+            for (channel, lanes) in
+                [three.specular.x, three.specular.y, three.specular.z].into_iter().enumerate()
+            {
+                assert_eq!(bits(lanes), bits(one.specular.0), "specular channel {channel}, Ns {shininess}");
+            }
+        }
+        // One colored light, or one grey but for a component's sign of zero: not grey.
+        let mut tinted = white.clone();
+        tinted.lights.push(Light::Directional { direction: Vec3::Y, color: Vec3::new(0.3, 0.3, 0.31) });
+        assert!(!LightSet::new(&tinted, viewer).grey());
+        let mut signed = white;
+        signed.lights[0] = Light::Directional { direction: Vec3::Y, color: Vec3::new(0.0, -0.0, 0.0) };
+        assert!(!LightSet::new(&signed, viewer).grey());
     }
 }

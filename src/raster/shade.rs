@@ -17,9 +17,9 @@ use tiny_skia::PremultipliedColorU8;
 
 use super::Shading;
 use super::corner_lanes::{self, CornerWeights};
+use super::lanes::{Channels, Grey, Lanes, Vec3s, Vec3x4, is_grey};
 #[cfg(target_arch = "x86_64")]
 use super::lanes::{F8, edge_difference8, transpose8};
-use super::lanes::{Lanes, Vec3s, Vec3x4};
 use super::lights::{LaneReflectance, LightTerms, Reflectance};
 use super::prepare::{PreparedFrame, SurfaceMaterial};
 use super::setup::Corners;
@@ -171,6 +171,9 @@ pub(crate) struct PhongMaterial {
     ambient_term: Vec3,
     /// `Kd` (untextured).
     diffuse: Vec3,
+    /// Every color that enters the lit color is grey (`ambient·Ka`, `Kd`, `Ks`
+    /// and the lights'), so one channel is lit for all three ([`Grey`]).
+    grey: bool,
 }
 
 /// The diffuse color of a triangle's samples.
@@ -417,11 +420,11 @@ impl<'a> Shader<'a> {
     #[inline(always)]
     pub fn phong_material(&self, id: u32) -> PhongMaterial {
         let c = &self.cache[slot(id)];
-        PhongMaterial {
-            reflectance: LaneReflectance::new(&c.reflectance()),
-            ambient_term: self.frame.lights.ambient * c.material.ambient,
-            diffuse: c.material.diffuse,
-        }
+        let (reflectance, lights) = (c.reflectance(), &self.frame.lights);
+        let ambient_term = lights.ambient * c.material.ambient;
+        let diffuse = c.material.diffuse;
+        let grey = lights.grey() && [reflectance.specular, ambient_term, diffuse].into_iter().all(is_grey);
+        PhongMaterial { reflectance: LaneReflectance::new(&reflectance), ambient_term, diffuse, grey }
     }
 
     /// The material key of triangle `id`, loaded by [`Shader::span_kind`] just before:
@@ -499,10 +502,26 @@ impl<'a> Shader<'a> {
         let w = [p0 * inv_sum, p1 * inv_sum, p2 * inv_sum];
         let normal = Vec3s::mix(w, normals).normalize_or_zero();
         let position = Vec3s::mix(w, positions);
-        let terms = self.frame.lights.terms_lanes(position, normal, &m.reflectance);
+        if m.grey {
+            self.phong_lit::<L, Grey<L>>(m, position, normal).rgb()
+        } else {
+            self.phong_lit::<L, Vec3s<L>>(m, position, normal)
+        }
+    }
+
+    /// The lit color of [`Shader::phong_at`]'s samples, in channels `C`.
+    #[inline(always)]
+    fn phong_lit<L: Lanes, C: Channels<L>>(
+        &self,
+        m: &PhongMaterial,
+        position: Vec3s<L>,
+        normal: Vec3s<L>,
+    ) -> C {
+        let set = position.x.set();
+        let terms = self.frame.lights.terms_channels::<L, C>(position, normal, &m.reflectance);
         // lit: ambient·Ka + Kd·diffuse + specular, Kd the material's (untextured).
-        let ambient = Vec3s::splat_in(set, m.ambient_term);
-        let diffuse = Vec3s::splat_in(set, m.diffuse).mul(terms.diffuse);
+        let ambient = C::color(set, m.ambient_term);
+        let diffuse = C::color(set, m.diffuse).mul(terms.diffuse);
         ambient.add(diffuse).add(terms.specular)
     }
 

@@ -276,6 +276,15 @@ fn frames<'a>(meshes: &'a [Mesh], random: &mut Random) -> Vec<Frame<'a>> {
         ],
         ambient: Vec3::new(0.1, 0.12, 0.08),
     };
+    // White lights and a grey ambient: with the grey materials, Phong runs light
+    // one channel for three (`Grey`), held to the same oracle.
+    let white = Lighting {
+        lights: vec![
+            Light::Directional { direction: Vec3::new(-0.5, -1.0, -0.7), color: Vec3::splat(0.85) },
+            Light::Point { position: Vec3::new(0.3, 0.8, 1.5), color: Vec3::splat(0.3) },
+        ],
+        ambient: Vec3::splat(0.1),
+    };
     let modes = [Shading::Unlit, Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::Normals];
     let perspective = glam::camera::rh::proj::directx::perspective(0.9, 4.0 / 3.0, 0.1, 10.0);
     let orthographic = glam::camera::rh::proj::directx::orthographic(-1.4, 1.4, -1.05, 1.05, 0.1, 10.0);
@@ -299,7 +308,7 @@ fn frames<'a>(meshes: &'a [Mesh], random: &mut Random) -> Vec<Frame<'a>> {
             items,
             view,
             projection,
-            lighting: lighting.clone(),
+            lighting: if round == 0 { lighting.clone() } else { white.clone() },
             settings: Settings {
                 width: 200,
                 height: 150,
