@@ -18,7 +18,7 @@ pub struct BenchArgs {
     /// The OBJ mesh to render.
     pub mesh: PathBuf,
 
-    /// Frames to render (each is a clear and a full draw).
+    /// Frames to render (each is a clear and a full draw of the colour; no depth image is kept).
     #[arg(long, default_value_t = 21, value_parser = clap::value_parser!(u32).range(1..=100_000))]
     pub frames: u32,
 
@@ -53,7 +53,8 @@ pub fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
     pool.install(|| -> anyhow::Result<()> {
         for _ in 0..args.frames {
             let start = Instant::now();
-            renderer.render_into(&frame, &mut target).context("rendering")?;
+            // The picture only: nothing here reads a depth image, so none is kept.
+            renderer.render_color_into(&frame, &mut target).context("rendering")?;
             times_ms.push(start.elapsed().as_secs_f64() * 1e3);
             std::hint::black_box(&target);
         }

@@ -84,7 +84,7 @@ pub use viewport::{GUARD_BAND_PX, MAX_SIDE, SUBPIXEL_BITS, SUBPIXEL_ONE, ScreenP
 
 use glam::{Mat4, Vec3, Vec4};
 use rayon::prelude::*;
-use tiny_skia::Pixmap;
+use tiny_skia::{Pixmap, PremultipliedColorU8};
 
 use crate::light::Lighting;
 use crate::mesh::Mesh;
@@ -260,6 +260,7 @@ fn render_pass(
     frame: &Frame,
     target: &mut Rendered,
     pass: Pass,
+    keep_depth: bool,
     spare: &mut prepare::Spare,
 ) -> Result<(), RenderError> {
     let prepared = prepare::prepare_reusing(frame, spare)?;
@@ -267,41 +268,52 @@ fn render_pass(
     if target.color.width() != width || target.color.height() != height {
         *target = Rendered::new(width, height)?;
     }
-    target.depth.width = width;
-    target.depth.height = height;
-    target.depth.depth.resize(width as usize * height as usize, f32::INFINITY);
+    let has_elements = |item: &DrawItem| !item.mesh.lines().is_empty() || !item.mesh.points().is_empty();
+    let draws_elements = pass == Pass::Shaded && frame.items.iter().any(has_elements);
+    // The meshes' lines and points are depth-tested against the frame's depth.
+    let keep_depth = keep_depth || draws_elements;
+    let (depth_width, depth_height) = if keep_depth { (width, height) } else { (0, 0) };
+    target.depth.width = depth_width;
+    target.depth.height = depth_height;
+    // Emptied, not freed: a later frame that keeps its depth reuses the buffer.
+    target.depth.depth.resize(depth_width as usize * depth_height as usize, f32::INFINITY);
     let background = match frame.settings.background {
         Background::Transparent => Vec4::ZERO,
         Background::Color(color) => resolve::premultiplied(color),
     };
     let grid = prepared.grid;
     let rows_per_task = (TILE_PIXELS * width) as usize;
-    target
-        .color
-        .pixels_mut()
-        .par_chunks_mut(rows_per_task)
-        .zip(target.depth.depth.par_chunks_mut(rows_per_task))
-        .enumerate()
-        // One tile row per task: rows cost very unequally (a mesh in the middle of
-        // the frame), and rayon otherwise runs a few neighbouring rows as one
-        // unsplittable run, leaving the other threads idle at the end of a frame.
-        .with_max_len(1)
-        .for_each(|(row_index, (color, depth))| {
-            // One scratch per worker thread, kept across frames: rayon's splits vary
-            // from frame to frame, so per-split buffers would make a steady frame
-            // allocate whenever the splitting reached a new high-water mark. A tile
-            // row runs no rayon work, so the borrow is never re-entered.
-            tile_row::SCRATCH.with_borrow_mut(|scratch| {
-                scratch.fit(&grid);
-                let shader = &mut shade::Shader::new(&prepared);
-                let mut out = resolve::TileOutput { color, depth };
-                let row = row_index as u32;
-                tile_row::render_tile_row(&prepared, row, pass, background, scratch, shader, &mut out);
-            })
-        });
+    let render_row = |row_index: usize, color: &mut [PremultipliedColorU8], depth: Option<&mut [f32]>| {
+        // One scratch per worker thread, kept across frames: rayon's splits vary
+        // from frame to frame, so per-split buffers would make a steady frame
+        // allocate whenever the splitting reached a new high-water mark. A tile
+        // row runs no rayon work, so the borrow is never re-entered.
+        tile_row::SCRATCH.with_borrow_mut(|scratch| {
+            scratch.fit(&grid);
+            let shader = &mut shade::Shader::new(&prepared);
+            let mut out = resolve::TileOutput { color, depth };
+            let row = row_index as u32;
+            tile_row::render_tile_row(&prepared, row, pass, background, scratch, shader, &mut out);
+        })
+    };
+    // One tile row per task: rows cost very unequally (a mesh in the middle of the
+    // frame), and rayon otherwise runs a few neighbouring rows as one unsplittable
+    // run, leaving the other threads idle at the end of a frame.
+    let color_rows = target.color.pixels_mut().par_chunks_mut(rows_per_task);
+    if keep_depth {
+        color_rows
+            .zip(target.depth.depth.par_chunks_mut(rows_per_task))
+            .enumerate()
+            .with_max_len(1)
+            .for_each(|(row_index, (color, depth))| render_row(row_index, color, Some(depth)));
+    } else {
+        color_rows
+            .enumerate()
+            .with_max_len(1)
+            .for_each(|(row_index, color)| render_row(row_index, color, None));
+    }
     spare.keep(prepared);
-    let has_elements = |item: &DrawItem| !item.mesh.lines().is_empty() || !item.mesh.points().is_empty();
-    if pass == Pass::Shaded && frame.items.iter().any(has_elements) {
+    if draws_elements {
         draw_lines_and_points(frame, target)?;
     }
     Ok(())

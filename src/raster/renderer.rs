@@ -64,7 +64,38 @@ impl Renderer {
     /// # Errors
     /// As [`render`](super::render).
     pub fn render_into(&mut self, frame: &Frame, target: &mut Rendered) -> Result<(), RenderError> {
-        render_pass(frame, target, Pass::Shaded, &mut self.spare)
+        render_pass(frame, target, Pass::Shaded, true, &mut self.spare)
+    }
+
+    /// Renders `frame`'s colour into `target` as [`Renderer::render_into`] does,
+    /// byte for byte, but keeps no depth image: `target.depth` is left empty
+    /// (0×0, its buffer kept for a later frame), and the tiles' depth never leaves
+    /// them. For frames whose depth nobody reads (a benchmark, a viewer, a plain
+    /// picture): at 1920×1080 that is 8 MiB a frame less written to memory, the
+    /// colour's own size. A frame with meshes' lines or points keeps its depth
+    /// (they are depth-tested against it), as `render_into` does.
+    ///
+    /// ```
+    /// use gimbal::mesh::primitives::cube;
+    /// use gimbal::raster::{DrawItem, Frame, Rendered, Renderer, Settings, Shading, render};
+    /// let cube = cube();
+    /// let frame = Frame {
+    ///     items: vec![DrawItem { mesh: &cube, model: glam::Mat4::IDENTITY, shading: Shading::Phong, color: None }],
+    ///     view: glam::Mat4::from_translation(glam::Vec3::new(0.0, 0.0, -5.0)),
+    ///     projection: glam::camera::rh::proj::directx::perspective(0.8, 1.0, 0.1, 20.0),
+    ///     lighting: Default::default(),
+    ///     settings: Settings { width: 32, height: 32, ..Settings::default() },
+    /// };
+    /// let mut target = Rendered::new(32, 32).unwrap();
+    /// Renderer::new().render_color_into(&frame, &mut target).unwrap();
+    /// assert_eq!(target.color, render(&frame).unwrap().color);
+    /// assert_eq!((target.depth.width, target.depth.height, target.depth.depth.len()), (0, 0, 0));
+    /// ```
+    ///
+    /// # Errors
+    /// As [`render`](super::render).
+    pub fn render_color_into(&mut self, frame: &Frame, target: &mut Rendered) -> Result<(), RenderError> {
+        render_pass(frame, target, Pass::Shaded, false, &mut self.spare)
     }
 
     /// Renders only `frame`'s depth into a new image, as [`render_depth`](super::render_depth).
@@ -73,7 +104,7 @@ impl Renderer {
     /// As [`render`](super::render).
     pub fn render_depth(&mut self, frame: &Frame) -> Result<Rendered, RenderError> {
         let mut rendered = Rendered::new(frame.settings.width, frame.settings.height)?;
-        render_pass(frame, &mut rendered, Pass::DepthOnly, &mut self.spare)?;
+        render_pass(frame, &mut rendered, Pass::DepthOnly, true, &mut self.spare)?;
         Ok(rendered)
     }
 }

@@ -95,8 +95,9 @@ fn encode_opaque4(encoder: &Srgb8Encoder, rgb: Vec3x4) -> [PremultipliedColorU8;
 pub(crate) struct TileOutput<'a> {
     /// Pixels of the tile row, `width` per row, starting at the tile row's top.
     pub color: &'a mut [PremultipliedColorU8],
-    /// Depth of the same pixels.
-    pub depth: &'a mut [f32],
+    /// Depth of the same pixels, or `None` when the frame keeps no depth image
+    /// ([`super::Renderer::render_color_into`]): then no depth leaves the tile.
+    pub depth: Option<&'a mut [f32]>,
 }
 
 /// Fills the pixels of tiles `columns` of tile row `tile_row` with the background:
@@ -118,13 +119,17 @@ pub(crate) fn fill_tiles(
     if px0 == 0 && px1 == row_width {
         // The whole tile row: its pixel rows are contiguous.
         out.color[..rows * row_width].fill(pixel);
-        out.depth[..rows * row_width].fill(f32::INFINITY);
+        if let Some(depth) = out.depth.as_deref_mut() {
+            depth[..rows * row_width].fill(f32::INFINITY);
+        }
         return;
     }
     for py in 0..rows {
         let row = py * row_width;
         out.color[row + px0..row + px1].fill(pixel);
-        out.depth[row + px0..row + px1].fill(f32::INFINITY);
+        if let Some(depth) = out.depth.as_deref_mut() {
+            depth[row + px0..row + px1].fill(f32::INFINITY);
+        }
     }
 }
 
@@ -146,7 +151,9 @@ pub(crate) fn resolve_depth_only(
     for py in 0..((tile.y1 - tile.y0) / n) as usize {
         let row = py * row_width;
         out.color[row + px0..row + px1].fill(pixel);
-        for (column, out_depth) in out.depth[row + px0..row + px1].iter_mut().enumerate() {
+        // The depth pass always keeps its depth: it is what the pass is for.
+        let Some(out_depth) = out.depth.as_deref_mut() else { continue };
+        for (column, out_depth) in out_depth[row + px0..row + px1].iter_mut().enumerate() {
             // Empty samples hold ∞, covered ones their clamped depth: the minimum
             // is the nearest covered sample, exactly as the shading resolve finds it.
             let (sx, sy) = (column * n as usize, py * n as usize);
@@ -268,7 +275,9 @@ fn resolve_single(
         let samples = (sy - tile.y0) as usize * tile.stride;
         let pixels = (sy - tile.y0) as usize * row_width + tile.x0 as usize;
         // Depths are already clamped to 0..=1 (or ∞ where empty): copy the row.
-        out.depth[pixels..pixels + columns].copy_from_slice(&depth[samples..samples + columns]);
+        if let Some(out_depth) = out.depth.as_deref_mut() {
+            out_depth[pixels..pixels + columns].copy_from_slice(&depth[samples..samples + columns]);
+        }
         let y = grid.sample_position(sy);
         let first_x = grid.sample_position(tile.x0);
         let ids_row = &ids[samples..samples + columns];

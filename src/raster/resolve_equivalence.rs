@@ -112,7 +112,7 @@ fn check_frame(frame: &Frame, wide: Option<Avx2>) -> usize {
             if scratch.rasterize(&prepared, &rect) == 0 {
                 continue;
             }
-            let mut out = TileOutput { color: &mut color, depth: &mut depth };
+            let mut out = TileOutput { color: &mut color, depth: Some(&mut depth) };
             let samples =
                 TileSamples { depth: &scratch.depth, ids: &scratch.ids, linear: &mut scratch.linear };
             resolve_tile_on(&grid, &rect, samples, background, &mut shader, &mut out, wide);
@@ -268,7 +268,7 @@ fn check_multi_frame(frame: &Frame, wide: Option<Avx2>) -> usize {
             }
             // Garbage where the resolve keeps its shaded rows: it must not read it.
             scratch.linear.fill(Vec3::splat(f32::NAN));
-            let mut out = TileOutput { color: &mut color, depth: &mut depth };
+            let mut out = TileOutput { color: &mut color, depth: Some(&mut depth) };
             let samples =
                 TileSamples { depth: &scratch.depth, ids: &scratch.ids, linear: &mut scratch.linear };
             resolve_tile_on(&grid, &rect, samples, background, &mut shader, &mut out, wide);

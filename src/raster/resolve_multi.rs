@@ -92,7 +92,9 @@ pub(super) fn resolve_multi(
             }
             let pixel = out_row + px as usize;
             out.color[pixel] = last_pixel;
-            out.depth[pixel] = nearest; // sample depths are clamped to 0..=1 already
+            if let Some(depth) = out.depth.as_deref_mut() {
+                depth[pixel] = nearest; // sample depths are clamped to 0..=1 already
+            }
         }
     }
 }

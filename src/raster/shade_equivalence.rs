@@ -346,7 +346,7 @@ fn check_frame(frame: &Frame, wide: Option<Avx2>) -> (Vec<Shading>, bool) {
             if scratch.rasterize(&prepared, &rect) == 0 {
                 continue;
             }
-            let mut out = TileOutput { color: &mut color, depth: &mut depth };
+            let mut out = TileOutput { color: &mut color, depth: Some(&mut depth) };
             let samples =
                 TileSamples { depth: &scratch.depth, ids: &scratch.ids, linear: &mut scratch.linear };
             resolve_tile_on(&grid, &rect, samples, Vec4::ZERO, &mut resolver, &mut out, wide);

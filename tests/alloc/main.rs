@@ -64,6 +64,15 @@ fn steady_allocations_per_frame(frame: &Frame, threads: usize) -> usize {
     })
 }
 
+/// [`steady_allocations_per_frame`] of frames that keep no depth image
+/// (`Renderer::render_color_into`).
+fn steady_color_only_allocations_per_frame(frame: &Frame, threads: usize) -> usize {
+    let mut renderer = Renderer::new();
+    steady_allocations_per_frame_of(frame, threads, |frame, target| {
+        renderer.render_color_into(frame, target).unwrap()
+    })
+}
+
 /// [`steady_allocations_per_frame`] of the one-shot `render_into`, which keeps a
 /// renderer per thread.
 fn steady_one_shot_allocations_per_frame(frame: &Frame, threads: usize) -> usize {
@@ -163,6 +172,7 @@ fn a_steady_frame_allocates_nothing_with_one_or_many_items_on_one_or_two_threads
         let two = frame(vec![phong(&large), clipped.clone()]);
         assert_eq!(steady_allocations_per_frame(&two, threads), 0);
         assert_eq!(steady_allocations_per_frame(&frame(many.clone()), threads), 0);
+        assert_eq!(steady_color_only_allocations_per_frame(&frame(many.clone()), threads), 0);
         // The one-shot function reuses its thread's renderer alike.
         assert_eq!(steady_one_shot_allocations_per_frame(&frame(many.clone()), threads), 0);
     }

@@ -157,3 +157,46 @@ fn the_depth_only_pass_resolves_exactly_the_shaded_pass_depth_and_paints_only_th
         }
     }
 }
+
+/// A frame that keeps no depth image (`Renderer::render_color_into`) has the
+/// colour bytes of one that does, in every shading mode, with and without
+/// supersampling, on one thread and two; its depth is left empty, and the same
+/// target then takes a full frame with its depth again. A mesh with lines keeps
+/// its depth even so: its lines are depth-tested against it.
+#[test]
+fn frames_without_depth_have_the_same_colour_and_an_empty_depth() {
+    use gimbal::raster::{Rendered, Renderer};
+    let ball = sphere(0.8, 24, 12);
+    let (view, projection) = camera();
+    for shading in [Shading::Unlit, Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::Normals] {
+        for ssaa in [Ssaa::X1, Ssaa::X4] {
+            let mut frame = colored(&[(&ball, RED)], view, projection, ssaa);
+            frame.items[0].shading = shading;
+            frame.items[0].color = None;
+            let full = render(&frame).unwrap();
+            for threads in [1, 2] {
+                let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+                let mut renderer = Renderer::new();
+                let mut target = Rendered::new(1, 1).unwrap();
+                pool.install(|| renderer.render_color_into(&frame, &mut target)).unwrap();
+                let what = format!("{shading:?} {ssaa:?} {threads} threads");
+                assert_eq!(target.color.data(), full.color.data(), "{what}");
+                assert_eq!((target.depth.width, target.depth.height, target.depth.depth.len()), (0, 0, 0));
+                pool.install(|| renderer.render_into(&frame, &mut target)).unwrap();
+                assert_eq!(target.depth, full.depth, "{what}: the depth comes back");
+                assert_eq!(target.color.data(), full.color.data(), "{what}");
+            }
+        }
+    }
+    let mut data = sphere(0.8, 24, 12).into_data();
+    // A line across the front of the ball, from pole to pole.
+    data.lines = vec![[0, data.positions.len() as u32 - 1]];
+    let wired = Mesh::new(data).unwrap();
+    let frame = colored(&[(&wired, RED)], view, projection, Ssaa::X1);
+    let full = render(&frame).unwrap();
+    let mut target = Rendered::new(1, 1).unwrap();
+    Renderer::new().render_color_into(&frame, &mut target).unwrap();
+    assert_eq!(target.color.data(), full.color.data());
+    assert_eq!(target.depth, full.depth, "lines need the depth");
+    assert!(target.depth.depth.iter().any(|d| d.is_finite()));
+}
