@@ -29,6 +29,11 @@
 //! 217.2M → 184.9M, bumpy_1m one frame 307.5M → 303.6M. Hoisting the material's
 //! constants per triangle (in `load`) instead was a loss on bumpy_1m (328.4M):
 //! a dense mesh loads a triangle every pixel or two.
+//! Later still (a second session that day, on a Zen 1 EPYC, whose AVX2 splits
+//! every 256-bit operation in two, so what counts is the number of vector
+//! operations): grey runs (material and lights all grey) light one channel for
+//! three and encode it once, same bits; callgrind of a whole one-thread Phong
+//! sphere frame, three frames, 244.6M → 222.9M.
 //! An earlier eight-lane path, `[f32; 8]` arrays written as loops for the compiler
 //! to vectorise, was retired: callgrind of its AVX2 resolve showed 332 of its 341
 //! `vmulps` on 128-bit registers and the lanes kept in stack memory between
