@@ -94,13 +94,15 @@ pub(crate) struct LightSet {
     /// Ambient radiance.
     pub ambient: Vec3,
     lights: Vec<PreparedLight>,
+    /// Every light's color is grey ([`is_grey`]), found once per frame.
+    grey: bool,
     viewer: Viewer,
 }
 
 impl LightSet {
     /// Prepares `lighting` for a camera.
     pub fn new(lighting: &Lighting, viewer: Viewer) -> Self {
-        let mut set = Self { ambient: Vec3::ZERO, lights: Vec::new(), viewer };
+        let mut set = Self { ambient: Vec3::ZERO, lights: Vec::new(), grey: true, viewer };
         set.prepare(lighting, viewer);
         set
     }
@@ -117,6 +119,9 @@ impl LightSet {
             }
             Light::Point { position, color } => PreparedLight::Point { position, color },
         }));
+        self.grey = self.lights.iter().all(|light| match *light {
+            PreparedLight::Directional { color, .. } | PreparedLight::Point { color, .. } => is_grey(color),
+        });
     }
 
     /// Diffuse and specular light at `position` with unit `normal`.
@@ -167,9 +172,7 @@ impl LightSet {
     /// Whether every light's color is grey ([`is_grey`]): with a grey material,
     /// [`LightSet::terms_channels`] may then light one channel for all three.
     pub fn grey(&self) -> bool {
-        self.lights.iter().all(|light| match *light {
-            PreparedLight::Directional { color, .. } | PreparedLight::Point { color, .. } => is_grey(color),
-        })
+        self.grey
     }
 
     /// [`LightSet::terms_lanes`] in channels `C`: [`Grey`](super::lanes::Grey)
