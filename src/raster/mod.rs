@@ -82,7 +82,7 @@ pub use renderer::Renderer;
 pub use settings::{Background, Cull, Settings, Shading, Ssaa};
 pub use viewport::{GUARD_BAND_PX, MAX_SIDE, SUBPIXEL_BITS, SUBPIXEL_ONE, ScreenPoint, Viewport};
 
-use glam::{Mat4, Vec3, Vec4};
+use glam::{Mat4, Vec3};
 use rayon::prelude::*;
 use tiny_skia::{Pixmap, PremultipliedColorU8};
 
@@ -277,10 +277,7 @@ fn render_pass(
     target.depth.height = depth_height;
     // Emptied, not freed: a later frame that keeps its depth reuses the buffer.
     target.depth.depth.resize(depth_width as usize * depth_height as usize, f32::INFINITY);
-    let background = match frame.settings.background {
-        Background::Transparent => Vec4::ZERO,
-        Background::Color(color) => resolve::premultiplied(color),
-    };
+    let background = resolve::background_premultiplied(frame.settings.background);
     let grid = prepared.grid;
     let rows_per_task = (TILE_PIXELS * width) as usize;
     let render_row = |row_index: usize, color: &mut [PremultipliedColorU8], depth: Option<&mut [f32]>| {

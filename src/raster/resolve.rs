@@ -10,6 +10,7 @@
 use glam::{Vec3, Vec4};
 use tiny_skia::PremultipliedColorU8;
 
+use super::Background;
 use super::grid::{SampleGrid, TILE_PIXELS};
 use super::lanes::Vec3x4;
 use super::phong_run::{self, NoWide, PhongLanes, SampleRow};
@@ -26,11 +27,20 @@ use crate::color::LinearRgba;
 #[path = "resolve_equivalence.rs"]
 mod equivalence;
 
-/// The background as premultiplied linear RGBA.
+/// A background color as premultiplied linear RGBA.
 #[inline]
 pub(crate) fn premultiplied(background: LinearRgba) -> Vec4 {
     let alpha = background.alpha.clamp(0.0, 1.0);
     (background.rgb * alpha).extend(alpha)
+}
+
+/// The frame's background as premultiplied linear RGBA: zero when transparent.
+#[inline]
+pub(crate) fn background_premultiplied(background: Background) -> Vec4 {
+    match background {
+        Background::Transparent => Vec4::ZERO,
+        Background::Color(color) => premultiplied(color),
+    }
 }
 
 /// Averaged premultiplied linear RGBA to a tiny-skia pixel.

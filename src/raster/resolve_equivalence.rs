@@ -20,7 +20,9 @@ use super::super::simd::Avx2;
 use super::super::tile::{EMPTY, TileRect};
 use super::super::tile_row::TileScratch;
 use super::super::{Background, Cull, DrawItem, Frame, Settings, Shading, Ssaa, TILE_PIXELS};
-use super::{TileOutput, TileSamples, encode_opaque, encode_pixel, premultiplied, resolve_tile_on};
+use super::{
+    TileOutput, TileSamples, background_premultiplied, encode_opaque, encode_pixel, resolve_tile_on,
+};
 use crate::light::{Light, Lighting};
 use crate::mesh::{Material, Mesh, MeshData, Part};
 
@@ -93,10 +95,7 @@ fn check_frame(frame: &Frame, wide: Option<Avx2>) -> usize {
     let prepared: PreparedFrame = prepare::prepare(frame).unwrap();
     let grid = prepared.grid;
     assert_eq!(grid.per_axis, 1, "the one-sample resolve is the one with four-pixel paths");
-    let background = match frame.settings.background {
-        Background::Transparent => glam::Vec4::ZERO,
-        Background::Color(color) => premultiplied(color),
-    };
+    let background = background_premultiplied(frame.settings.background);
     let width = grid.pixel_width as usize;
     let mut scratch = TileScratch::new();
     scratch.fit(&grid);
@@ -247,10 +246,7 @@ fn check_multi_frame(frame: &Frame, wide: Option<Avx2>) -> usize {
     let grid = prepared.grid;
     let n = grid.per_axis;
     assert!(n > 1, "a multi-sample frame");
-    let background = match frame.settings.background {
-        Background::Transparent => glam::Vec4::ZERO,
-        Background::Color(color) => premultiplied(color),
-    };
+    let background = background_premultiplied(frame.settings.background);
     let width = grid.pixel_width as usize;
     let mut scratch = TileScratch::new();
     scratch.fit(&grid);
