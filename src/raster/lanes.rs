@@ -304,7 +304,7 @@ impl<L: Lanes> Vec3s<L> {
 }
 
 #[cfg(target_arch = "x86_64")]
-pub(crate) use eight::{F8, edge_difference8, transpose8};
+pub(crate) use eight::{F8, edge_difference8, edge_difference8_i32, transpose8};
 
 /// Eight lanes with AVX (`pulp`'s safe intrinsics; the token proves the CPU has them).
 #[cfg(target_arch = "x86_64")]
@@ -471,6 +471,19 @@ mod eight {
         F8 { simd, v: avx._mm256_setr_m128(low, high) }
     }
 
+    /// [`edge_difference8`] where the exact `a·b − c·d` of every lane the caller
+    /// keeps fits i32 (`|a·b − c·d| < 2³¹`), whatever the size of the products.
+    /// i32 lanes wrap modulo 2³², so the wrapped products' difference is that exact
+    /// value; `vcvtdq2ps` rounds it to nearest even, as `i64 as f32` rounds it. The
+    /// same f32 as [`edge_difference8`] in every such lane, with a third of the work:
+    /// no i64 lanes, no trip through f64.
+    #[inline(always)]
+    pub(crate) fn edge_difference8_i32(simd: V3, a: __m256i, b: __m256i, c: __m256i, d: __m256i) -> F8 {
+        let (avx, avx2) = (simd.avx, simd.avx2);
+        let exact = avx2._mm256_sub_epi32(avx2._mm256_mullo_epi32(a, b), avx2._mm256_mullo_epi32(c, d));
+        F8 { simd, v: avx._mm256_cvtepi32_ps(exact) }
+    }
+
     /// Transposes eight rows of eight lanes: lane `j` of result `i` is lane `i` of row `j`.
     #[inline(always)]
     pub(crate) fn transpose8(simd: V3, rows: [__m256; 8]) -> [__m256; 8] {
@@ -547,7 +560,7 @@ mod tests {
     mod eight_lanes {
         use std::arch::x86_64::__m256;
 
-        use super::super::{F8, Lanes, Vec3s, edge_difference8, transpose8};
+        use super::super::{F8, Lanes, Vec3s, edge_difference8, edge_difference8_i32, transpose8};
         use crate::test_random::Random;
         use glam::Vec3;
 
@@ -575,6 +588,44 @@ mod tests {
                 });
                 assert_eq!(bits8(got), want, "{a:?} {b:?} {c:?} {d:?}");
             }
+        }
+
+        /// The i32 edge differences where the exact value fits i32: the same f32 as
+        /// the exact i64 one's, lane by lane, also when each product overflows i32.
+        #[test]
+        fn edge_differences_that_fit_i32_round_like_i64_as_f32() {
+            let Some(simd) = pulp::x86::V3::try_new() else { return };
+            let mut random = Random(0x1632_0000_7FFF_FFFF);
+            let limit = (16384 + 8192 + 16) * 256;
+            let (mut overflowing, mut rounded) = (0, 0);
+            for round in 0..20_000 {
+                let range = if round % 2 == 0 { 2 * limit } else { 1 << (round % 24 + 1) };
+                let mut draw = |range: i64| (random.below(range as u64) - range / 2) as i32;
+                // Lanes whose exact value fits i32 (as every kept lane's does): d
+                // chosen so that a·b − c·d lands near a value drawn from all of i32.
+                let lanes: [[i32; 4]; 8] = std::array::from_fn(|_| {
+                    loop {
+                        let (a, b, c) = (draw(range), draw(range), draw(range).max(1));
+                        let value = i64::from(draw(1 << 32));
+                        let product = i64::from(a) * i64::from(b);
+                        let Ok(d) = i32::try_from((product - value) / i64::from(c)) else { continue };
+                        if i32::try_from(product - i64::from(c) * i64::from(d)).is_ok() {
+                            break [a, b, c, d];
+                        }
+                    }
+                });
+                let column = |k: usize| bytemuck::cast(lanes.map(|lane| lane[k]));
+                let got = edge_difference8_i32(simd, column(0), column(1), column(2), column(3));
+                let want = lanes.map(|[a, b, c, d]| {
+                    let exact = i64::from(a) * i64::from(b) - i64::from(c) * i64::from(d);
+                    overflowing += usize::from(i32::try_from(i64::from(a) * i64::from(b)).is_err());
+                    rounded += usize::from(exact.unsigned_abs() > 1 << 24);
+                    (exact as f32).to_bits()
+                });
+                assert_eq!(bits8(got), want, "{lanes:?}");
+            }
+            // Not vacuous: products past i32, and values f32 must round.
+            assert!(overflowing > 10_000 && rounded > 10_000, "{overflowing} overflowing, {rounded} rounded");
         }
 
         #[test]

@@ -195,6 +195,71 @@ fn four_pixel_groups_match_the_one_sample_shader_bit_for_bit() {
     assert!(straddling > 2000, "only {straddling} straddling groups");
 }
 
+/// A quad over `[-half, half]²` at depth `z`, its corner normals tilted apart so
+/// that the light changes over it.
+fn quad(half: f32, z: f32) -> Mesh {
+    let corners = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)];
+    let data = MeshData {
+        positions: corners.map(|(x, y)| Vec3::new(half * x, half * y, z)).to_vec(),
+        normals: corners.map(|(x, y)| Vec3::new(0.6 * x, 0.4 * y, 1.0).normalize()).to_vec(),
+        indices: vec![0, 1, 2, 0, 2, 3],
+        ..MeshData::default()
+    };
+    Mesh::new(data).unwrap()
+}
+
+/// The eight-lane Phong computes a group's edge functions in i32 lanes when every
+/// lane's triangle has a doubled area that fits i32, in i64 lanes otherwise: Phong
+/// triangles on both sides of that bound (a quad reaching far past the image
+/// behind, a small quad and a dense mesh before it) against the one-sample shader,
+/// in groups on one triangle, on two and on more.
+#[test]
+fn phong_edges_in_i32_and_i64_lanes_match_the_one_sample_shader() {
+    let mut random = Random(0x1632_1664_0B16_A7EA);
+    let mesh = dense_mesh(&mut random, 24, 18);
+    let (behind, small) = (quad(6.0, -0.6), quad(0.3, 0.25));
+    let projection = glam::camera::rh::proj::directx::perspective(0.9, 4.0 / 3.0, 0.1, 10.0);
+    let view = glam::camera::rh::view::look_at_mat4(Vec3::new(0.2, -0.4, 2.4), Vec3::ZERO, Vec3::Y);
+    let item = |mesh, model| DrawItem { mesh, model, shading: Shading::Phong, color: None };
+    let items = vec![
+        item(&behind, Mat4::from_rotation_z(0.3)),
+        item(&small, Mat4::from_translation(Vec3::new(-0.5, 0.3, 0.0)) * Mat4::from_rotation_z(0.6)),
+        item(&mesh, Mat4::from_translation(Vec3::new(0.5, -0.2, 0.0)) * Mat4::from_scale(Vec3::splat(0.5))),
+    ];
+    let settings = Settings {
+        width: 200,
+        height: 150,
+        ssaa: Ssaa::X1,
+        background: Background::Transparent,
+        cull: Cull::None,
+    };
+    let frame = Frame { items, view, projection, lighting: Lighting::default(), settings };
+    check_frame(&frame, None);
+    #[cfg(target_arch = "x86_64")]
+    if let Some(simd) = pulp::x86::V3::try_new() {
+        check_frame(&frame, Some(simd));
+    }
+    // Not vacuous: many pixels on each side of the bound.
+    let prepared: PreparedFrame = prepare::prepare(&frame).unwrap();
+    let mut scratch = TileScratch::new();
+    scratch.fit(&prepared.grid);
+    let (mut fits, mut wider) = (0, 0);
+    for ty in 0..prepared.grid.tiles_y {
+        for tx in 0..prepared.grid.tiles_x {
+            let rect = TileRect::new(&prepared.grid, tx, ty);
+            scratch.rasterize(&prepared, &rect);
+            for &id in scratch.ids.iter().filter(|&&id| id != EMPTY) {
+                if prepared.triangle(id).1.area2 <= i64::from(i32::MAX) {
+                    fits += 1;
+                } else {
+                    wider += 1;
+                }
+            }
+        }
+    }
+    assert!(fits > 2000 && wider > 2000, "{fits} samples on triangles that fit i32, {wider} on wider ones");
+}
+
 /// The unlit memo keyed by draw item and material (a triangle's pixel found without
 /// loading it, from another triangle of its key) against the one-sample shader:
 /// dense meshes of three materials, one item with a draw color, one with vertex

@@ -19,7 +19,7 @@ use super::Shading;
 use super::corner_lanes::{self, CornerWeights};
 use super::lanes::{Channels, Grey, Lanes, Vec3s, Vec3x4, is_grey};
 #[cfg(target_arch = "x86_64")]
-use super::lanes::{F8, edge_difference8, transpose8};
+use super::lanes::{F8, edge_difference8, edge_difference8_i32, transpose8};
 use super::lights::{LaneReflectance, LightTerms, Reflectance};
 use super::prepare::{PreparedFrame, SurfaceMaterial};
 use super::setup::Corners;
@@ -61,6 +61,11 @@ struct TriangleCache<'a> {
     /// `Some(material_key)` when [`Shader::span_kind`] says [`SpanKind::Phong`]:
     /// what a Phong run's end checks of each new id, in one compare.
     phong_run_key: Option<u64>,
+    /// The doubled area fits i32, and so do the edge functions at the samples the
+    /// triangle covers: each is `≥ 0` there (the tiles' exact test) and the three
+    /// sum to the doubled area. The eight-lane Phong computes them in i32 then
+    /// ([`edge_difference8_i32`]).
+    edges_fit_i32: bool,
 }
 
 /// A triangle's per-sample values in four rows of eight: `1/area, 1/w₀, 1/w₁, 1/w₂`,
@@ -280,6 +285,7 @@ impl<'a> Shader<'a> {
             corner_terms: [LightTerms::default(); 3],
             material_key: u64::MAX,
             phong_run_key: None,
+            edges_fit_i32: false,
         };
         let constant_pixels = [(super::tile::EMPTY, PremultipliedColorU8::TRANSPARENT); CONSTANT_SLOTS];
         Self {
@@ -575,34 +581,36 @@ impl<'a> Shader<'a> {
             let block =
                 |b: usize| transpose8(simd, records.map(|r| bytemuck::cast::<[f32; 8], __m256>(r.0[b])));
             let blocks = [block(0), block(1), block(2), block(3)];
-            return self.phong8_from(m, simd, |k| blocks[k / 8][k % 8], x, y);
+            return self.phong8_from(m, simd, |k| blocks[k / 8][k % 8], x, y, false);
         }
         let c = &self.cache[slot(ids[0])];
         if uniform {
             let record = &c.record.0;
             let row = |k: usize| simd.avx._mm256_set1_ps(record[k / 8][k % 8]);
-            self.phong8_from(m, simd, row, x, y)
+            self.phong8_from(m, simd, row, x, y, c.edges_fit_i32)
         } else if pair {
             // Lane by lane the last lane's value where its id is the last lane's,
             // the first lane's elsewhere: the very values a transpose would give.
-            let (a, b) = (&c.record.0, &self.cache[slot(ids[7])].record.0);
+            let last = &self.cache[slot(ids[7])];
+            let (a, b) = (&c.record.0, &last.record.0);
             let row = |k: usize| {
                 let (a, b) = (avx._mm256_set1_ps(a[k / 8][k % 8]), avx._mm256_set1_ps(b[k / 8][k % 8]));
                 avx._mm256_blendv_ps(a, b, in_last)
             };
-            self.phong8_from(m, simd, row, x, y)
+            self.phong8_from(m, simd, row, x, y, c.edges_fit_i32 && last.edges_fit_i32)
         } else {
             let records: [&LaneRecord; 8] = ids.map(|id| &self.cache[slot(id)].record);
             let block =
                 |b: usize| transpose8(simd, records.map(|r| bytemuck::cast::<[f32; 8], __m256>(r.0[b])));
             let blocks = [block(0), block(1), block(2), block(3)];
-            self.phong8_from(m, simd, |k| blocks[k / 8][k % 8], x, y)
+            self.phong8_from(m, simd, |k| blocks[k / 8][k % 8], x, y, false)
         }
     }
 
     /// [`Shader::phong_group8`] from the lanes' record values: `row(k)` is value `k`
     /// of [`LaneRecord`] of every lane's triangle, `c` the first lane's (whose
-    /// material all share).
+    /// material all share). `edges_fit_i32`: every lane's triangle's
+    /// [`TriangleCache::edges_fit_i32`].
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
     fn phong8_from(
@@ -612,6 +620,7 @@ impl<'a> Shader<'a> {
         row: impl Fn(usize) -> std::arch::x86_64::__m256,
         x: std::arch::x86_64::__m256i,
         y: i32,
+        edges_fit_i32: bool,
     ) -> Vec3s<F8> {
         let (avx, avx2) = (simd.avx, simd.avx2);
         let f = |k: usize| F8 { simd, v: row(k) };
@@ -619,11 +628,20 @@ impl<'a> Shader<'a> {
         let (x0, y0, x2, y2) = (int(0), int(1), int(2), int(3));
         let (dx02, dy02, dx10, dy10) = (int(4), int(5), int(6), int(7));
         let y = avx._mm256_set1_epi32(y);
-        // The edge functions of screen_weights_over_w, exactly, in i64 lanes.
-        let e1 =
-            edge_difference8(simd, dx02, avx2._mm256_sub_epi32(y, y2), dy02, avx2._mm256_sub_epi32(x, x2));
-        let e2 =
-            edge_difference8(simd, dx10, avx2._mm256_sub_epi32(y, y0), dy10, avx2._mm256_sub_epi32(x, x0));
+        // The edge functions of screen_weights_over_w, exactly: in i32 lanes when
+        // they fit (lanes past the run wrap to some value, thrown away), in i64 lanes
+        // otherwise.
+        // (A branch, not a function pointer: both stay inlined in the AVX2 copy.)
+        let (y_y2, x_x2) = (avx2._mm256_sub_epi32(y, y2), avx2._mm256_sub_epi32(x, x2));
+        let (y_y0, x_x0) = (avx2._mm256_sub_epi32(y, y0), avx2._mm256_sub_epi32(x, x0));
+        let (e1, e2) = if edges_fit_i32 {
+            (
+                edge_difference8_i32(simd, dx02, y_y2, dy02, x_x2),
+                edge_difference8_i32(simd, dx10, y_y0, dy10, x_x0),
+            )
+        } else {
+            (edge_difference8(simd, dx02, y_y2, dy02, x_x2), edge_difference8(simd, dx10, y_y0, dy10, x_x0))
+        };
         let inv_area = f(0);
         let b1 = e1 * inv_area;
         let b2 = e2 * inv_area;
@@ -701,6 +719,7 @@ impl<'a> Shader<'a> {
         };
         c.record.set_weights(1.0 / t.area2 as f32, t.inv_w);
         c.record.set_edges(t.x, t.y);
+        c.edges_fit_i32 = t.area2 <= i64::from(i32::MAX);
         c.shading = item.shading;
         c.material = material;
         c.material_key = material_key(t);
