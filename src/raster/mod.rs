@@ -72,6 +72,8 @@ pub mod stats;
 pub mod texture_sample;
 mod tile;
 mod tile_row;
+#[cfg(test)]
+mod tile_walk;
 pub mod translucent;
 mod vertex;
 mod viewport;

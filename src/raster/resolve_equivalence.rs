@@ -12,17 +12,14 @@
 
 use crate::test_random::Random;
 use glam::{Mat4, Vec3};
-use tiny_skia::PremultipliedColorU8;
 
 use super::super::prepare::{self, PreparedFrame};
 use super::super::shade::Shader;
 use super::super::simd::Avx2;
-use super::super::tile::{EMPTY, TileRect};
-use super::super::tile_row::TileScratch;
-use super::super::{Background, Cull, DrawItem, Frame, Settings, Shading, Ssaa, TILE_PIXELS};
-use super::{
-    TileOutput, TileSamples, background_premultiplied, encode_opaque, encode_pixel, resolve_tile_on,
-};
+use super::super::tile::EMPTY;
+use super::super::tile_walk::{for_each_rasterized_tile, for_each_resolved_tile, lane_widths};
+use super::super::{Background, Cull, DrawItem, Frame, Settings, Shading, Ssaa};
+use super::{background_premultiplied, encode_opaque, encode_pixel};
 use crate::light::{Light, Lighting};
 use crate::mesh::{Material, Mesh, MeshData, Part};
 
@@ -97,46 +94,48 @@ fn check_frame(frame: &Frame, wide: Option<Avx2>) -> usize {
     assert_eq!(grid.per_axis, 1, "the one-sample resolve is the one with four-pixel paths");
     let background = background_premultiplied(frame.settings.background);
     let width = grid.pixel_width as usize;
-    let mut scratch = TileScratch::new();
-    scratch.fit(&grid);
     let mut shader = Shader::new(&prepared);
     let mut oracle = Shader::new(&prepared);
     let mut straddling = 0;
-    for ty in 0..grid.tiles_y {
-        let rows = (grid.pixel_height - ty * TILE_PIXELS).min(TILE_PIXELS) as usize;
-        let mut color = vec![PremultipliedColorU8::TRANSPARENT; rows * width];
-        let mut depth = vec![0.0; rows * width];
-        for tx in 0..grid.tiles_x {
-            let rect = TileRect::new(&grid, tx, ty);
-            if scratch.rasterize(&prepared, &rect) == 0 {
-                continue;
-            }
-            let mut out = TileOutput { color: &mut color, depth: Some(&mut depth) };
-            let samples =
-                TileSamples { depth: &scratch.depth, ids: &scratch.ids, linear: &mut scratch.linear };
-            resolve_tile_on(&grid, &rect, samples, background, &mut shader, &mut out, wide);
-            for sy in rect.y0..rect.y1 {
-                let row =
-                    &scratch.ids[(sy - rect.y0) as usize * rect.stride..][..(rect.x1 - rect.x0) as usize];
-                straddling += row
-                    .chunks_exact(4)
-                    .filter(|group| !group.contains(&EMPTY) && group.iter().any(|&id| id != group[0]))
-                    .count();
-                for (column, &id) in row.iter().enumerate() {
-                    let sx = rect.x0 + column as u32;
-                    let expected = if id == EMPTY {
-                        encode_pixel(background)
-                    } else {
-                        let (x, y) = (grid.sample_position(sx), grid.sample_position(sy));
-                        encode_opaque(oracle.shade(id, x, y))
-                    };
-                    let pixel = color[(sy - rect.y0) as usize * width + sx as usize];
-                    assert_eq!(pixel, expected, "pixel ({sx}, {sy}), triangle {id:#x}");
-                }
+    for_each_resolved_tile(&prepared, wide, background, &mut shader, |tile| {
+        let rect = tile.rect;
+        for sy in rect.y0..rect.y1 {
+            let row =
+                &tile.scratch.ids[(sy - rect.y0) as usize * rect.stride..][..(rect.x1 - rect.x0) as usize];
+            straddling += row
+                .chunks_exact(4)
+                .filter(|group| !group.contains(&EMPTY) && group.iter().any(|&id| id != group[0]))
+                .count();
+            for (column, &id) in row.iter().enumerate() {
+                let sx = rect.x0 + column as u32;
+                let expected = if id == EMPTY {
+                    encode_pixel(background)
+                } else {
+                    let (x, y) = (grid.sample_position(sx), grid.sample_position(sy));
+                    encode_opaque(oracle.shade(id, x, y))
+                };
+                let pixel = tile.color[(sy - rect.y0) as usize * width + sx as usize];
+                assert_eq!(pixel, expected, "pixel ({sx}, {sy}), triangle {id:#x}");
             }
         }
-    }
+    });
     straddling
+}
+
+/// [`check_frame`] in every lane width; returns the straddling groups of all.
+fn check_frame_in_every_width(frame: &Frame) -> usize {
+    lane_widths().into_iter().map(|wide| check_frame(frame, wide)).sum()
+}
+
+/// 200 × 150 pixels, one sample each, on a transparent background, nothing culled.
+fn one_sample_settings() -> Settings {
+    Settings {
+        width: 200,
+        height: 150,
+        ssaa: Ssaa::X1,
+        background: Background::Transparent,
+        cull: Cull::None,
+    }
 }
 
 #[test]
@@ -182,12 +181,8 @@ fn four_pixel_groups_match_the_one_sample_shader_bit_for_bit() {
                         cull: Cull::None,
                     },
                 };
-                straddling += check_frame(&frame, None);
-                // The eight-lane path, where the CPU has AVX2.
-                #[cfg(target_arch = "x86_64")]
-                if let Some(simd) = pulp::x86::V3::try_new() {
-                    straddling += check_frame(&frame, Some(simd));
-                }
+                // The eight-lane path too, where the CPU has AVX2.
+                straddling += check_frame_in_every_width(&frame);
             }
         }
     }
@@ -226,37 +221,21 @@ fn phong_edges_in_i32_and_i64_lanes_match_the_one_sample_shader() {
         item(&small, Mat4::from_translation(Vec3::new(-0.5, 0.3, 0.0)) * Mat4::from_rotation_z(0.6)),
         item(&mesh, Mat4::from_translation(Vec3::new(0.5, -0.2, 0.0)) * Mat4::from_scale(Vec3::splat(0.5))),
     ];
-    let settings = Settings {
-        width: 200,
-        height: 150,
-        ssaa: Ssaa::X1,
-        background: Background::Transparent,
-        cull: Cull::None,
-    };
-    let frame = Frame { items, view, projection, lighting: Lighting::default(), settings };
-    check_frame(&frame, None);
-    #[cfg(target_arch = "x86_64")]
-    if let Some(simd) = pulp::x86::V3::try_new() {
-        check_frame(&frame, Some(simd));
-    }
+    let frame =
+        Frame { items, view, projection, lighting: Lighting::default(), settings: one_sample_settings() };
+    check_frame_in_every_width(&frame);
     // Not vacuous: many pixels on each side of the bound.
     let prepared: PreparedFrame = prepare::prepare(&frame).unwrap();
-    let mut scratch = TileScratch::new();
-    scratch.fit(&prepared.grid);
     let (mut fits, mut wider) = (0, 0);
-    for ty in 0..prepared.grid.tiles_y {
-        for tx in 0..prepared.grid.tiles_x {
-            let rect = TileRect::new(&prepared.grid, tx, ty);
-            scratch.rasterize(&prepared, &rect);
-            for &id in scratch.ids.iter().filter(|&&id| id != EMPTY) {
-                if prepared.triangle(id).1.area2 <= i64::from(i32::MAX) {
-                    fits += 1;
-                } else {
-                    wider += 1;
-                }
+    for_each_rasterized_tile(&prepared, |_, scratch| {
+        for &id in scratch.ids.iter().filter(|&&id| id != EMPTY) {
+            if prepared.triangle(id).1.area2 <= i64::from(i32::MAX) {
+                fits += 1;
+            } else {
+                wider += 1;
             }
         }
-    }
+    });
     assert!(fits > 2000 && wider > 2000, "{fits} samples on triangles that fit i32, {wider} on wider ones");
 }
 
@@ -284,20 +263,10 @@ fn unlit_pixels_memoised_by_material_match_the_one_sample_shader() {
             DrawItem { mesh: &colored, model: beside, shading: Shading::Unlit, color: None },
             DrawItem { mesh: &mesh, model: beside * Mat4::from_rotation_z(0.5), shading: second, color },
         ];
-        let settings = Settings {
-            width: 200,
-            height: 150,
-            ssaa: Ssaa::X1,
-            background: Background::Transparent,
-            cull: Cull::None,
-        };
-        let frame = Frame { items, view, projection, lighting: Lighting::default(), settings };
-        check_frame(&frame, None);
-        // The eight-lane resolve, where the CPU has AVX2: its memo branch too.
-        #[cfg(target_arch = "x86_64")]
-        if let Some(simd) = pulp::x86::V3::try_new() {
-            check_frame(&frame, Some(simd));
-        }
+        let frame =
+            Frame { items, view, projection, lighting: Lighting::default(), settings: one_sample_settings() };
+        // The eight-lane resolve too, where the CPU has AVX2: its memo branch.
+        check_frame_in_every_width(&frame);
     }
 }
 
@@ -313,55 +282,41 @@ fn check_multi_frame(frame: &Frame, wide: Option<Avx2>) -> usize {
     assert!(n > 1, "a multi-sample frame");
     let background = background_premultiplied(frame.settings.background);
     let width = grid.pixel_width as usize;
-    let mut scratch = TileScratch::new();
-    scratch.fit(&grid);
     let mut shader = Shader::new(&prepared);
     let mut oracle = Shader::new(&prepared);
     let mut mixed = 0;
-    for ty in 0..grid.tiles_y {
-        let rows = (grid.pixel_height - ty * TILE_PIXELS).min(TILE_PIXELS) as usize;
-        let mut color = vec![PremultipliedColorU8::TRANSPARENT; rows * width];
-        let mut depth = vec![0.0; rows * width];
-        for tx in 0..grid.tiles_x {
-            let rect = TileRect::new(&grid, tx, ty);
-            if scratch.rasterize(&prepared, &rect) == 0 {
-                continue;
-            }
-            // Garbage where the resolve keeps its shaded rows: it must not read it.
-            scratch.linear.fill(Vec3::splat(f32::NAN));
-            let mut out = TileOutput { color: &mut color, depth: Some(&mut depth) };
-            let samples =
-                TileSamples { depth: &scratch.depth, ids: &scratch.ids, linear: &mut scratch.linear };
-            resolve_tile_on(&grid, &rect, samples, background, &mut shader, &mut out, wide);
-            for py in rect.y0 / n..rect.y1 / n {
-                for px in rect.x0 / n..rect.x1 / n {
-                    let mut sum = glam::Vec4::ZERO;
-                    let mut nearest = f32::INFINITY;
-                    let mut ids = Vec::new();
-                    for sy in py * n..py * n + n {
-                        for sx in px * n..px * n + n {
-                            let index = (sy - rect.y0) as usize * rect.stride + (sx - rect.x0) as usize;
-                            let id = scratch.ids[index];
-                            if id == EMPTY {
-                                sum += background;
-                            } else {
-                                let (x, y) = (grid.sample_position(sx), grid.sample_position(sy));
-                                sum += oracle.shade(id, x, y).extend(1.0);
-                                nearest = nearest.min(scratch.depth[index]);
-                                ids.push(id);
-                            }
+    for_each_resolved_tile(&prepared, wide, background, &mut shader, |tile| {
+        let (rect, scratch) = (tile.rect, tile.scratch);
+        // A tile's first pixel row is its tile row's, where `tile.color` starts.
+        let first_row = rect.y0 / n;
+        for py in rect.y0 / n..rect.y1 / n {
+            for px in rect.x0 / n..rect.x1 / n {
+                let mut sum = glam::Vec4::ZERO;
+                let mut nearest = f32::INFINITY;
+                let mut ids = Vec::new();
+                for sy in py * n..py * n + n {
+                    for sx in px * n..px * n + n {
+                        let index = (sy - rect.y0) as usize * rect.stride + (sx - rect.x0) as usize;
+                        let id = scratch.ids[index];
+                        if id == EMPTY {
+                            sum += background;
+                        } else {
+                            let (x, y) = (grid.sample_position(sx), grid.sample_position(sy));
+                            sum += oracle.shade(id, x, y).extend(1.0);
+                            nearest = nearest.min(scratch.depth[index]);
+                            ids.push(id);
                         }
                     }
-                    ids.dedup();
-                    mixed += usize::from(ids.len() > 1);
-                    let expected = encode_pixel(sum * (1.0 / (n * n) as f32));
-                    let at = (py - ty * TILE_PIXELS) as usize * width + px as usize;
-                    assert_eq!(color[at], expected, "pixel ({px}, {py}), {n}×{n} samples");
-                    assert_eq!(depth[at].to_bits(), nearest.to_bits(), "depth of pixel ({px}, {py})");
                 }
+                ids.dedup();
+                mixed += usize::from(ids.len() > 1);
+                let expected = encode_pixel(sum * (1.0 / (n * n) as f32));
+                let at = (py - first_row) as usize * width + px as usize;
+                assert_eq!(tile.color[at], expected, "pixel ({px}, {py}), {n}×{n} samples");
+                assert_eq!(tile.depth[at].to_bits(), nearest.to_bits(), "depth of pixel ({px}, {py})");
             }
         }
-    }
+    });
     mixed
 }
 
@@ -409,11 +364,7 @@ fn multi_sample_pixels_match_the_sample_by_sample_average() {
             ];
             let settings = Settings { width: 120, height: 90, ssaa, background, cull: Cull::None };
             let frame = Frame { items, view, projection, lighting: lighting.clone(), settings };
-            mixed += check_multi_frame(&frame, None);
-            #[cfg(target_arch = "x86_64")]
-            if let Some(simd) = pulp::x86::V3::try_new() {
-                mixed += check_multi_frame(&frame, Some(simd));
-            }
+            mixed += lane_widths().into_iter().map(|wide| check_multi_frame(&frame, wide)).sum::<usize>();
         }
     }
     // Not vacuous: many pixels' samples lay on several triangles (the runs crossed them).

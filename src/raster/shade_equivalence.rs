@@ -14,18 +14,16 @@
 //! triangles in a shuffled order, so that slots pass from one mode to another.
 
 use glam::{Mat4, Vec2, Vec3, Vec4};
-use tiny_skia::PremultipliedColorU8;
 
 use super::super::lights::{LightTerms, Reflectance};
 use super::super::prepare::{self, PreparedFrame, SurfaceMaterial};
-use super::super::resolve::{TileOutput, encode_opaque, encode_pixel, resolve_tile_on};
-use super::super::resolve_multi::TileSamples;
+use super::super::resolve::{encode_opaque, encode_pixel};
 use super::super::setup::Corners;
 use super::super::simd::Avx2;
 use super::super::texture_sample::sample_bilinear;
-use super::super::tile::{EMPTY, TileRect};
-use super::super::tile_row::TileScratch;
-use super::super::{Background, Cull, DrawItem, Frame, Settings, Shading, Ssaa, TILE_PIXELS};
+use super::super::tile::EMPTY;
+use super::super::tile_walk::{for_each_rasterized_tile, for_each_resolved_tile, lane_widths};
+use super::super::{Background, Cull, DrawItem, Frame, Settings, Shading, Ssaa};
 use super::{DiffuseSource, Shader, mix};
 use crate::light::{Light, Lighting};
 use crate::mesh::{Material, Mesh, MeshData, Part};
@@ -332,53 +330,39 @@ fn check_frame(frame: &Frame, wide: Option<Avx2>) -> (Vec<Shading>, bool) {
     let prepared: PreparedFrame = prepare::prepare(frame).unwrap();
     let grid = prepared.grid;
     let width = grid.pixel_width as usize;
-    let mut scratch = TileScratch::new();
-    scratch.fit(&grid);
     let mut shader = Shader::new(&prepared);
     let mut resolver = Shader::new(&prepared);
     let (mut modes, mut clipped) = (Vec::new(), false);
-    for ty in 0..grid.tiles_y {
-        let rows = (grid.pixel_height - ty * TILE_PIXELS).min(TILE_PIXELS) as usize;
-        let mut color = vec![PremultipliedColorU8::TRANSPARENT; rows * width];
-        let mut depth = vec![0.0; rows * width];
-        for tx in 0..grid.tiles_x {
-            let rect = TileRect::new(&grid, tx, ty);
-            if scratch.rasterize(&prepared, &rect) == 0 {
-                continue;
-            }
-            let mut out = TileOutput { color: &mut color, depth: Some(&mut depth) };
-            let samples =
-                TileSamples { depth: &scratch.depth, ids: &scratch.ids, linear: &mut scratch.linear };
-            resolve_tile_on(&grid, &rect, samples, Vec4::ZERO, &mut resolver, &mut out, wide);
-            for sy in rect.y0..rect.y1 {
-                let row =
-                    &scratch.ids[(sy - rect.y0) as usize * rect.stride..][..(rect.x1 - rect.x0) as usize];
-                for (column, &id) in row.iter().enumerate() {
-                    let sx = rect.x0 + column as u32;
-                    let pixel = color[(sy - rect.y0) as usize * width + sx as usize];
-                    if id == EMPTY {
-                        assert_eq!(pixel, encode_pixel(Vec4::ZERO));
-                        continue;
-                    }
-                    let (x, y) = (grid.sample_position(sx), grid.sample_position(sy));
-                    let want = old_shade(&prepared, id, x, y);
-                    let got = shader.shade(id, x, y);
-                    let t = prepared.triangle(id).1;
-                    let shading = prepared.items[t.item as usize].shading;
-                    assert_eq!(bits(got), bits(want), "shade, {shading:?} triangle {id:#x} at ({sx}, {sy})");
-                    assert_eq!(
-                        pixel,
-                        encode_opaque(want),
-                        "resolve, {shading:?} triangle {id:#x} at ({sx}, {sy})"
-                    );
-                    if !modes.contains(&shading) {
-                        modes.push(shading);
-                    }
-                    clipped |= matches!(t.corners, Corners::Clipped(_));
+    for_each_resolved_tile(&prepared, wide, Vec4::ZERO, &mut resolver, |tile| {
+        let rect = tile.rect;
+        for sy in rect.y0..rect.y1 {
+            let row =
+                &tile.scratch.ids[(sy - rect.y0) as usize * rect.stride..][..(rect.x1 - rect.x0) as usize];
+            for (column, &id) in row.iter().enumerate() {
+                let sx = rect.x0 + column as u32;
+                let pixel = tile.color[(sy - rect.y0) as usize * width + sx as usize];
+                if id == EMPTY {
+                    assert_eq!(pixel, encode_pixel(Vec4::ZERO));
+                    continue;
                 }
+                let (x, y) = (grid.sample_position(sx), grid.sample_position(sy));
+                let want = old_shade(&prepared, id, x, y);
+                let got = shader.shade(id, x, y);
+                let t = prepared.triangle(id).1;
+                let shading = prepared.items[t.item as usize].shading;
+                assert_eq!(bits(got), bits(want), "shade, {shading:?} triangle {id:#x} at ({sx}, {sy})");
+                assert_eq!(
+                    pixel,
+                    encode_opaque(want),
+                    "resolve, {shading:?} triangle {id:#x} at ({sx}, {sy})"
+                );
+                if !modes.contains(&shading) {
+                    modes.push(shading);
+                }
+                clipped |= matches!(t.corners, Corners::Clipped(_));
             }
         }
-    }
+    });
     (modes, clipped)
 }
 
@@ -393,10 +377,7 @@ fn every_mode_shades_as_the_full_load_did() {
     ];
     let (mut seen, mut clipped) = (Vec::new(), false);
     for frame in frames(&meshes, &mut random) {
-        let mut widths = vec![None];
-        #[cfg(target_arch = "x86_64")]
-        widths.extend(pulp::x86::V3::try_new().map(Some));
-        for wide in widths {
+        for wide in lane_widths() {
             let (modes, any_clipped) = check_frame(&frame, wide);
             seen.extend(modes.into_iter().filter(|mode| !seen.contains(mode)).collect::<Vec<_>>());
             clipped |= any_clipped;
@@ -416,18 +397,10 @@ fn reused_slots_shade_as_fresh_loads() {
     let meshes = [dense_mesh(&mut random, 30, 24, &texture), dense_mesh(&mut random, 17, 11, &texture)];
     for frame in frames(&meshes, &mut random) {
         let prepared: PreparedFrame = prepare::prepare(&frame).unwrap();
-        let grid = prepared.grid;
-        let mut scratch = TileScratch::new();
-        scratch.fit(&grid);
         let mut visible = Vec::new();
-        for ty in 0..grid.tiles_y {
-            for tx in 0..grid.tiles_x {
-                let rect = TileRect::new(&grid, tx, ty);
-                if scratch.rasterize(&prepared, &rect) > 0 {
-                    visible.extend(scratch.ids.iter().copied().filter(|&id| id != EMPTY));
-                }
-            }
-        }
+        for_each_rasterized_tile(&prepared, |_, scratch| {
+            visible.extend(scratch.ids.iter().copied().filter(|&id| id != EMPTY));
+        });
         visible.sort_unstable();
         visible.dedup();
         let mut shader = Shader::new(&prepared);
