@@ -296,6 +296,15 @@ mod tests {
     use super::super::lanes::Vec3x4;
     use super::*;
 
+    /// Four vectors as lanes, vector `i` in lane `i`.
+    fn pack(a: [Vec3; 4]) -> Vec3x4 {
+        Vec3x4 {
+            x: Vec4::new(a[0].x, a[1].x, a[2].x, a[3].x),
+            y: Vec4::new(a[0].y, a[1].y, a[2].y, a[3].y),
+            z: Vec4::new(a[0].z, a[1].z, a[2].z, a[3].z),
+        }
+    }
+
     #[test]
     fn integer_powers_match_libm_closely() {
         for exponent in [0.0f32, 1.0, 2.0, 5.0, 32.0, 100.0] {
@@ -324,11 +333,6 @@ mod tests {
         let positions =
             [Vec3::new(0.25, -0.5, 0.0), Vec3::new(-1.0, 0.3, 0.7), Vec3::ZERO, Vec3::new(3.0, 3.0, -3.0)];
         let normals = [Vec3::Z, Vec3::new(0.6, 0.0, -0.8), Vec3::ZERO, Vec3::new(-0.48, 0.6, 0.64)];
-        let pack = |a: [Vec3; 4]| Vec3x4 {
-            x: Vec4::new(a[0].x, a[1].x, a[2].x, a[3].x),
-            y: Vec4::new(a[0].y, a[1].y, a[2].y, a[3].y),
-            z: Vec4::new(a[0].z, a[1].z, a[2].z, a[3].z),
-        };
         let bits = |v: Vec3| v.to_array().map(f32::to_bits);
         for viewer in [Viewer::Point(Vec3::new(0.0, 1.0, 3.0)), Viewer::Direction(Vec3::Y)] {
             let set = LightSet::new(&lighting, viewer);
@@ -560,11 +564,6 @@ mod tests {
         assert!(set.grey());
         let positions = [Vec3::new(-1.0, 0.3, 0.7), Vec3::ZERO, Vec3::new(3.0, 3.0, -3.0), Vec3::X];
         let normals = [Vec3::new(0.6, 0.0, -0.8), Vec3::Z, Vec3::new(-0.48, 0.6, 0.64), -Vec3::Z];
-        let pack = |a: [Vec3; 4]| Vec3x4 {
-            x: Vec4::new(a[0].x, a[1].x, a[2].x, a[3].x),
-            y: Vec4::new(a[0].y, a[1].y, a[2].y, a[3].y),
-            z: Vec4::new(a[0].z, a[1].z, a[2].z, a[3].z),
-        };
         for shininess in [0.0, 1.0, 32.0, 7.5] {
             let reflectance = LaneReflectance::new(&Reflectance { specular: Vec3::splat(0.25), shininess });
             let three = set.terms_lanes(pack(positions), pack(normals), &reflectance);
