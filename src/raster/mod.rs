@@ -63,6 +63,8 @@ mod resolve;
 mod resolve_multi;
 mod settings;
 mod setup;
+#[cfg(target_arch = "x86_64")]
+mod setup_lanes;
 mod shade;
 mod simd;
 mod srgb_encode;

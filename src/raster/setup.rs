@@ -14,6 +14,7 @@ use super::Cull;
 use super::clip::{self, Outcode};
 use super::grid::{SampleGrid, sample_span};
 use super::pool::Pool;
+use super::simd::Avx2;
 use super::vertex::{ClipVertices, ScreenVertex, to_screen};
 use super::viewport::{GUARD_BAND_PX, SUBPIXEL_ONE, Viewport};
 use crate::mesh::Part;
@@ -200,7 +201,7 @@ fn coverage_mask(
 /// (each is the edge value at some sample of the box), is an integer f32
 /// represents exactly, and f32 add, subtract, multiply and compare on such integers
 /// are the integer ones.
-const EXACT_SPAN: i64 = 2048;
+pub(crate) const EXACT_SPAN: i64 = 2048;
 
 /// `TOP_LEFT_BIAS[bits]`: the fill-rule bias of edges 0, 1, 2 in lanes 0, 1, 2 for
 /// [`SetupTriangle::top_left`] bits `bits`: 1 for an edge that is neither top nor left.
@@ -333,7 +334,8 @@ impl Drop for SetupChunk {
 /// Extra fixed-point range tolerated for rounding in clipped vertices.
 const CLAMP_PX: f32 = GUARD_BAND_PX + 16.0;
 
-/// Sets up triangles `range` of one mesh.
+/// Sets up triangles `range` of one mesh, eight at a time in AVX2 lanes where the
+/// CPU has them (see [`super::simd::wide_setup`]).
 ///
 /// Walks runs of triangles of one material (a mesh of one part is one run), so the
 /// loop over a run's triangles has no material lookup; triangles whose corners are
@@ -345,21 +347,65 @@ pub(crate) fn setup_range(
     grid: &SampleGrid,
     viewport: &Viewport,
 ) -> SetupChunk {
-    // One copy of the loop per sample count, whose sample step is then a constant.
-    match grid.per_axis {
-        1 => setup_range_at::<1>(input, range, grid, viewport),
-        2 => setup_range_at::<2>(input, range, grid, viewport),
-        _ => setup_range_at::<4>(input, range, grid, viewport),
-    }
+    setup_range_on(input, range, grid, viewport, super::simd::wide_setup())
 }
 
-/// [`setup_range`] for a grid of `PER_AXIS` samples per pixel axis.
-fn setup_range_at<const PER_AXIS: u32>(
+/// [`setup_range`] with the lanes given: eight triangles at a time (AVX2) with
+/// `Some`, one at a time without (the tests run both).
+pub(crate) fn setup_range_on(
     input: &SetupInput,
     range: std::ops::Range<usize>,
     grid: &SampleGrid,
     viewport: &Viewport,
+    wide: Option<Avx2>,
 ) -> SetupChunk {
+    // One copy of the loop per sample count, whose sample step is then a constant,
+    // and per instruction set, entered once per chunk.
+    let run = RangeSetup { input, range, grid, viewport };
+    match (wide, grid.per_axis) {
+        #[cfg(target_arch = "x86_64")]
+        (Some(simd), 1) => simd.vectorize(WideSetup::<1> { run, simd }),
+        #[cfg(target_arch = "x86_64")]
+        (Some(simd), 2) => simd.vectorize(WideSetup::<2> { run, simd }),
+        #[cfg(target_arch = "x86_64")]
+        (Some(simd), _) => simd.vectorize(WideSetup::<4> { run, simd }),
+        (_, 1) => setup_range_at::<1>(run, None),
+        (_, 2) => setup_range_at::<2>(run, None),
+        _ => setup_range_at::<4>(run, None),
+    }
+}
+
+/// The arguments of [`setup_range_at`].
+#[derive(Clone)]
+struct RangeSetup<'a, 'i> {
+    input: &'a SetupInput<'i>,
+    range: std::ops::Range<usize>,
+    grid: &'a SampleGrid,
+    viewport: &'a Viewport,
+}
+
+/// [`setup_range_at`] for [`pulp::x86::V3::vectorize`]: its `call` is the AVX2 copy.
+#[cfg(target_arch = "x86_64")]
+struct WideSetup<'a, 'i, const PER_AXIS: u32> {
+    run: RangeSetup<'a, 'i>,
+    simd: Avx2,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl<const PER_AXIS: u32> pulp::NullaryFnOnce for WideSetup<'_, '_, PER_AXIS> {
+    type Output = SetupChunk;
+
+    #[inline(always)]
+    fn call(self) -> SetupChunk {
+        setup_range_at::<PER_AXIS>(self.run, Some(self.simd))
+    }
+}
+
+/// [`setup_range`] for a grid of `PER_AXIS` samples per pixel axis, batches of
+/// eight inside-triangles in lanes with `wide`.
+#[inline(always)]
+fn setup_range_at<const PER_AXIS: u32>(run: RangeSetup, wide: Option<Avx2>) -> SetupChunk {
+    let RangeSetup { input, range, grid, viewport } = run;
     // Owned here, not behind the chunk, so the push keeps length and pointer in registers.
     let mut triangles = TRIANGLES.take(range.len());
     let mut weights = Vec::new();
@@ -369,8 +415,8 @@ fn setup_range_at<const PER_AXIS: u32>(
     // The three per-vertex lists cut to one length, so one bounds check per index
     // covers all three.
     let count = vertices.outcode.len().min(vertices.screen.len()).min(vertices.clip.len());
-    let (outcodes, screens, clips) =
-        (&vertices.outcode[..count], &vertices.screen[..count], &vertices.clip[..count]);
+    let lists = (&vertices.outcode[..count], &vertices.screen[..count], &vertices.clip[..count]);
+    let (outcodes, screens, _) = lists;
     let mut first = range.start;
     while first < range.end {
         let (material, end) = materials.run(first, range.end);
@@ -380,28 +426,74 @@ fn setup_range_at<const PER_AXIS: u32>(
             material,
             mirrored: input.mirrored,
         };
-        for (triangle, corners) in (first..end).zip(input.indices[3 * first..3 * end].chunks_exact(3)) {
-            // Invariant (Mesh guarantees): every index < vertex count.
-            let i = [corners[0] as usize, corners[1] as usize, corners[2] as usize];
-            let codes = [outcodes[i[0]], outcodes[i[1]], outcodes[i[2]]];
-            let all = codes[0].union(codes[1]).union(codes[2]);
-            if all.is_empty() {
-                let corners = [screens[i[0]], screens[i[1]], screens[i[2]]];
-                if let Some(t) = setup_triangle_at::<PER_AXIS>(corners, source(triangle), input.cull, grid) {
-                    triangles.push(t);
+        let one = |triangle: usize, out: (&mut Vec<SetupTriangle>, &mut Vec<[Vec3; 3]>)| {
+            let corners = &input.indices[3 * triangle..3 * triangle + 3];
+            setup_one::<PER_AXIS>(corners, lists, source(triangle), input.cull, grid, viewport, clamp, out);
+        };
+        let mut triangle = first;
+        #[cfg(target_arch = "x86_64")]
+        if let Some(simd) = wide {
+            use super::setup_lanes::{BATCH, setup8};
+            let size = (grid.width, grid.height);
+            while end - triangle >= BATCH {
+                // Invariant: the mesh has three indices per triangle, so this is never None.
+                let Some(corners) = input.indices[3 * triangle..].first_chunk::<{ 3 * BATCH }>() else {
+                    break;
+                };
+                let codes = corners.iter().fold(Outcode::EMPTY, |all, &i| all.union(outcodes[i as usize]));
+                // Not a closure: it would be compiled without AVX2 (see `setup_lanes::Ops`).
+                let batch = if codes.is_empty() {
+                    setup8::<PER_AXIS>(simd, screens, corners, input.cull, input.mirrored, size)
+                } else {
+                    None
+                };
+                match batch {
+                    Some(batch) => batch.push_kept(&mut triangles, |j| source(triangle + j)),
+                    // Some corner outside, or a small box of far corners: one by one.
+                    None => (triangle..triangle + BATCH).for_each(|t| one(t, (&mut triangles, &mut weights))),
                 }
-            } else if !all.is_non_finite()
-                && codes[0].intersection(codes[1]).intersection(codes[2]).is_empty()
-            {
-                let clipped = [clips[i[0]], clips[i[1]], clips[i[2]]];
-                let out = (&mut triangles, &mut weights);
-                setup_clipped(out, clipped, codes, source(triangle), input.cull, grid, viewport, clamp);
+                triangle += BATCH;
             }
-            // Otherwise: a non-finite vertex, or all three outside one plane: culled.
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        let _ = wide;
+        for triangle in triangle..end {
+            one(triangle, (&mut triangles, &mut weights));
         }
         first = end;
     }
     SetupChunk { triangles, weights }
+}
+
+/// One source triangle, its corner indices `corners`, into `out`: set up inline
+/// when its corners are all inside, clipped out of line when it crosses a plane,
+/// dropped when it is outside one plane or has a non-finite corner.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn setup_one<const PER_AXIS: u32>(
+    corners: &[u32],
+    (outcodes, screens, clips): (&[Outcode], &[ScreenVertex], &[Vec4]),
+    source: Source,
+    cull: Cull,
+    grid: &SampleGrid,
+    viewport: &Viewport,
+    clamp: ((i32, i32), (i32, i32)),
+    (triangles, weights): (&mut Vec<SetupTriangle>, &mut Vec<[Vec3; 3]>),
+) {
+    // Invariant (Mesh guarantees): every index < vertex count.
+    let i = [corners[0] as usize, corners[1] as usize, corners[2] as usize];
+    let codes = [outcodes[i[0]], outcodes[i[1]], outcodes[i[2]]];
+    let all = codes[0].union(codes[1]).union(codes[2]);
+    if all.is_empty() {
+        let corners = [screens[i[0]], screens[i[1]], screens[i[2]]];
+        if let Some(t) = setup_triangle_at::<PER_AXIS>(corners, source, cull, grid) {
+            triangles.push(t);
+        }
+    } else if !all.is_non_finite() && codes[0].intersection(codes[1]).intersection(codes[2]).is_empty() {
+        let clipped = [clips[i[0]], clips[i[1]], clips[i[2]]];
+        setup_clipped((triangles, weights), clipped, codes, source, cull, grid, viewport, clamp);
+    }
+    // Otherwise: a non-finite vertex, or all three outside one plane: culled.
 }
 
 /// Identity of a source triangle.

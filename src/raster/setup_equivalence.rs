@@ -15,6 +15,7 @@ use glam::{Vec3, Vec4};
 use super::super::Cull;
 use super::super::Ssaa;
 use super::super::grid::SampleGrid;
+use super::super::tile_walk::lane_widths;
 use super::super::vertex::{self, ScreenVertex};
 use super::super::viewport::Viewport;
 use super::*;
@@ -401,20 +402,117 @@ fn setup_range_matches_the_old_loop_bit_for_bit() {
             let start = random.below(triangle_count as u64 / 2) as usize;
             let end = (start + random.below(triangle_count as u64) as usize).min(triangle_count);
             for range in [start..end, 0..triangle_count] {
-                let new = setup_range(&input, range.clone(), &grid, &viewport);
-                let (old_triangles, old_weights) = old_setup_range(&input, range, &grid, &viewport);
-                assert_eq!(new.triangles.len(), old_triangles.len());
-                for (new, old) in new.triangles.iter().zip(&old_triangles) {
-                    assert_eq!(bits(new), bits(old));
+                let (old_triangles, old_weights) = old_setup_range(&input, range.clone(), &grid, &viewport);
+                for wide in lane_widths() {
+                    let new = setup_range_on(&input, range.clone(), &grid, &viewport, wide);
+                    assert_eq!(new.triangles.len(), old_triangles.len(), "{}", wide.is_some());
+                    for (new, old) in new.triangles.iter().zip(&old_triangles) {
+                        assert_eq!(bits(new), bits(old), "{}", wide.is_some());
+                    }
+                    let weight_bits = |w: &[[Vec3; 3]]| {
+                        w.iter().map(|c| c.map(|v| v.to_array().map(f32::to_bits))).collect::<Vec<_>>()
+                    };
+                    assert_eq!(weight_bits(&new.weights), weight_bits(&old_weights));
                 }
-                let weight_bits = |w: &[[Vec3; 3]]| {
-                    w.iter().map(|c| c.map(|v| v.to_array().map(f32::to_bits))).collect::<Vec<_>>()
-                };
-                assert_eq!(weight_bits(&new.weights), weight_bits(&old_weights));
                 total += old_triangles.len();
                 clipped += old_weights.len();
             }
         }
     }
     assert!(total > 50_000 && clipped > 500, "{total} {clipped}");
+}
+
+/// Eight triangles at a time in AVX2 lanes (`setup_lanes`) against one at a time,
+/// on triangle soups of every size class: one-pixel ones (the batches' main
+/// case), degenerate ones, slivers with a small box but corners too far apart
+/// for the lanes' exact mask (whose batch goes one by one), large ones across
+/// the image border, in runs of one material of every length mod 8.
+#[test]
+fn setup_in_lanes_matches_one_triangle_at_a_time() {
+    let mut random = Random(0x1A4E_5E70);
+    let Some(wide) = lane_widths().into_iter().flatten().next() else {
+        return; // No AVX2 here: only the one-at-a-time setup runs.
+    };
+    let (mut kept, mut masked, mut far_small) = (0, 0, 0);
+    for (case, (width, height)) in [(37, 23), (200, 130), (640, 360)].into_iter().cycle().take(18).enumerate()
+    {
+        let viewport = Viewport::new(width, height).unwrap();
+        let grid = SampleGrid::new(&viewport, Ssaa::ALL[case % 3]);
+        let mut vertices = vertex::ClipVertices::default();
+        let mut indices = Vec::new();
+        for triangle in 0..6_000u32 {
+            let extent = [64, 64, 64, 200, 600, 3_000, 40_000][random.below(7) as usize];
+            let mut corners = random_corners(&mut random, &grid, extent);
+            match random.below(40) {
+                0 => corners[2] = corners[random.below(2) as usize],
+                // A sliver from far past the left edge to the image's first pixels:
+                // its box is cut to a few samples.
+                1..=4 => {
+                    let y = random.below(u64::from(height) * 256) as i32;
+                    corners[0] = ScreenVertex { x: -2_100 - random.below(20_000) as i32, y, ..corners[0] };
+                    for corner in &mut corners[1..] {
+                        corner.x = random.below(3 * 256) as i32;
+                        corner.y = y + random.below(2 * 256 + 1) as i32 - 256;
+                    }
+                }
+                // A wedge from near the guard band up and left of the image's
+                // corner to a few samples' width there: its long edges' values at
+                // the samples across the wedge exceed i32 (length · width > 2^31).
+                5 => {
+                    let far = 1_500_000 + random.below(500_000) as i32;
+                    corners[0] = ScreenVertex { x: -far, y: -far - random.below(9_000) as i32, ..corners[0] };
+                    let spread = 1024 / u64::from(grid.per_axis);
+                    for corner in &mut corners[1..] {
+                        (corner.x, corner.y) = (random.below(spread) as i32, random.below(spread) as i32);
+                    }
+                }
+                _ => {}
+            }
+            for corner in corners {
+                vertices.screen.push(corner);
+                vertices.clip.push(Vec4::ONE);
+                vertices.outcode.push(clip::Outcode::EMPTY);
+            }
+            indices.extend([3 * triangle, 3 * triangle + 1, 3 * triangle + 2]);
+        }
+        let mut parts = Vec::new();
+        let mut at = 0;
+        while at < 6_000 {
+            let count = 1 + random.below(60) as u32;
+            parts.push(Part {
+                name: String::new(),
+                first_triangle: at,
+                triangle_count: count,
+                material: Some(1),
+            });
+            at += count + random.below(3) as u32;
+        }
+        let input = SetupInput {
+            item: 2,
+            indices: &indices,
+            vertices: &vertices,
+            parts: &parts,
+            default_material: 0,
+            cull: CULLS[case / 3 % 3],
+            mirrored: case / 9 == 1,
+        };
+        let one = setup_range_on(&input, 0..6_000, &grid, &viewport, None);
+        let lanes = setup_range_on(&input, 0..6_000, &grid, &viewport, Some(wide));
+        assert_eq!(lanes.triangles.len(), one.triangles.len(), "case {case}");
+        for (lanes, one) in lanes.triangles.iter().zip(&one.triangles) {
+            assert_eq!(bits(lanes), bits(one), "case {case}");
+        }
+        kept += one.triangles.len();
+        masked += one.triangles.iter().filter(|t| t.coverage != 0).count();
+        far_small += one
+            .triangles
+            .iter()
+            .filter(|t| {
+                t.coverage != 0 && (max3(t.x) - min3(t.x)).max(max3(t.y) - min3(t.y)) > EXACT_SPAN as i32
+            })
+            .count();
+    }
+    // Every kind, many times: kept big and masked small triangles, and small boxes
+    // of far corners (each sends its batch one by one).
+    assert!(kept > 20_000 && masked > 5_000 && far_small > 500, "{kept} {masked} {far_small}");
 }

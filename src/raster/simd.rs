@@ -45,6 +45,19 @@
 //! against 2.1–2.5 s for one group at a time (60 frames, three alternating rounds
 //! on a loaded machine).
 //!
+//! Setup takes eight triangles at a time in AVX2 lanes ([`super::setup_lanes`])
+//! under the same switch as the eight-lane shading ([`wide_setup`]): AVX2 by
+//! default where the CPU has it, one triangle at a time with `GIMBAL_SIMD=baseline`
+//! (or `scalar`). Same bits either way (`setup_equivalence.rs` runs both). On
+//! `bumpy_1m` (one thread, 1920×1080, unlit, one frame, callgrind) a whole frame
+//! went from 692.8M to 525.8M instructions, setup's ~360 per triangle to ~190;
+//! the vertex stage, setup and binning alone (the front end, `setup_stats`) from
+//! 73–75 ms to 63–66 ms a frame. Whole frames gained only 2 % (alternating bench
+//! runs, 0.979 on one thread and 0.980 on two): what is left of setup's time is
+//! writing the 96-byte set-up triangles, 73 MB a frame on that mesh, past every
+//! cache (pushing nothing, the front end took 35 ms), and the tiles read them
+//! back.
+//!
 //! The instruction set is entered once per tile (`tile_row`): one call runs every
 //! binned triangle's coverage and depth test and then the resolve, all inlined,
 //! with no dispatch per triangle. Entering it per triangle and tile, as before,
@@ -113,6 +126,14 @@ static WIDE_SHADING: LazyLock<Option<Avx2>> = LazyLock::new(|| {
 /// [`WIDE_SHADING`]).
 #[inline(always)]
 pub(crate) fn wide_shading() -> Option<Avx2> {
+    *WIDE_SHADING
+}
+
+/// The AVX2 token when setup takes eight triangles at a time
+/// ([`super::setup_lanes`]): the same choice as [`wide_shading`], AVX2 by default
+/// where the CPU has it, one at a time with `GIMBAL_SIMD=baseline` (or `scalar`).
+#[inline(always)]
+pub(crate) fn wide_setup() -> Option<Avx2> {
     *WIDE_SHADING
 }
 
