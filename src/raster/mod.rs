@@ -66,6 +66,7 @@ mod setup;
 #[cfg(target_arch = "x86_64")]
 mod setup_lanes;
 mod shade;
+mod shading_vertices;
 mod simd;
 mod srgb_encode;
 /// Benchmark scaffolding: what setup and binning made of a frame.

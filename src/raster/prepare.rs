@@ -14,6 +14,7 @@ use super::grid::SampleGrid;
 use super::lights::{LightSet, Viewer};
 use super::pool::Pool;
 use super::setup::{self, SetupChunk, SetupInput, SetupTriangle};
+use super::shading_vertices::ShadingVertices;
 use super::vertex;
 use super::viewport::Viewport;
 use super::{Frame, RenderError, Shading};
@@ -84,6 +85,9 @@ pub(crate) struct PreparedItem<'a> {
     pub materials: Vec<SurfaceMaterial<'a>>,
     /// The mesh has vertex colors and no draw color overrides them.
     pub vertex_colored: bool,
+    /// World positions and unit normals of the vertices, as far as the shading uses
+    /// them, when they were worth computing for every vertex ([`precompute_vertices`]).
+    pub vertices: ShadingVertices,
 }
 
 /// A frame ready for the tiles.
@@ -117,6 +121,7 @@ pub(crate) fn pack_id(chunk: usize, local: u32) -> u32 {
 /// `item` ready for the tiles, its materials written into `materials` (emptied first).
 fn prepare_item<'a>(item: &super::DrawItem<'a>, mut materials: Vec<SurfaceMaterial<'a>>) -> PreparedItem<'a> {
     let linear = Mat3::from_mat4(item.model);
+    let normal_matrix = linear.inverse().transpose();
     let surface = |m: &'a crate::mesh::Material| SurfaceMaterial {
         diffuse: item.color.unwrap_or(m.diffuse),
         ambient: m.ambient,
@@ -130,11 +135,12 @@ fn prepare_item<'a>(item: &super::DrawItem<'a>, mut materials: Vec<SurfaceMateri
     PreparedItem {
         mesh: item.mesh,
         model: item.model,
-        normal_matrix: linear.inverse().transpose(),
+        normal_matrix,
         mirrored: linear.determinant() < 0.0,
         shading: item.shading,
         materials,
         vertex_colored: item.color.is_none() && !item.mesh.colors().is_empty(),
+        vertices: ShadingVertices::default(),
     }
 }
 
@@ -151,6 +157,36 @@ fn item_of_chunk(items: &[PreparedItem], chunk: usize) -> (usize, usize) {
     }
     // Invariant: chunk < draw_chunks(items), so the loop returned.
     (items.len() - 1, first)
+}
+
+/// Gives each item its vertices' world positions and unit normals (as far as its
+/// shading uses them) when its set-up triangles are at least a third as many as
+/// its vertices. Each loaded triangle would otherwise transform its three corners,
+/// and most are loaded more than once; a mesh seen small on screen keeps few
+/// triangles, and transforming all its vertices would cost more than the loads.
+/// (Stanford bunny, 35k vertices, Phong: 7–8 % faster frames filling a 960×720
+/// image; 12 % more instructions seen small, before this test.) Either way the
+/// shader gets the same bits.
+fn precompute_vertices(items: &mut [PreparedItem], chunks: &[Chunk]) {
+    let mut first = 0;
+    for item in items {
+        let mesh = item.mesh;
+        let count = mesh.triangle_count().div_ceil(CHUNK_TRIANGLES);
+        let kept: usize = chunks[first..first + count].iter().map(|c| c.setup.triangles.len()).sum();
+        first += count;
+        if 3 * kept >= mesh.positions().len() {
+            item.vertices = shading_vertices(item);
+        }
+    }
+}
+
+/// The world positions and unit normals of `item`'s vertices that its shading uses.
+pub(crate) fn shading_vertices(item: &PreparedItem) -> ShadingVertices {
+    let mesh = item.mesh;
+    ShadingVertices::new(
+        (mesh.positions(), &item.model, item.shading.uses_positions()),
+        (mesh.normals(), &item.normal_matrix, item.shading.uses_normals()),
+    )
 }
 
 /// A vector from a pool that goes back to it when dropped.
@@ -285,6 +321,7 @@ pub(crate) fn prepare_reusing<'a>(
         Chunk { setup, bins }
     }));
     drop(vertices);
+    precompute_vertices(&mut items, &chunks);
     let viewer = Viewer::of_camera(frame.view, frame.projection);
     let lights = match spare.lights.take() {
         Some(mut lights) => {

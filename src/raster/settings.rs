@@ -18,6 +18,18 @@ pub enum Shading {
     Normals,
 }
 
+impl Shading {
+    /// The shading needs the surface's world positions (to light it).
+    pub(crate) fn uses_positions(self) -> bool {
+        matches!(self, Shading::Flat | Shading::Gouraud | Shading::Phong)
+    }
+
+    /// The shading needs the vertex normals.
+    pub(crate) fn uses_normals(self) -> bool {
+        matches!(self, Shading::Gouraud | Shading::Phong | Shading::Normals)
+    }
+}
+
 /// Which triangles are discarded by winding.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Cull {

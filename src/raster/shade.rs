@@ -742,11 +742,9 @@ impl<'a> Shader<'a> {
             c.colors = weights().map(|w| mix(w.to_array(), colors));
         }
         let constant_color = c.diffuse == DiffuseSource::Material;
-        let needs_positions = matches!(item.shading, Shading::Flat | Shading::Gouraud | Shading::Phong);
-        let needs_normals = matches!(item.shading, Shading::Gouraud | Shading::Phong | Shading::Normals);
         // World corners, each the glam `project_point3` of its vertex.
-        let world = if needs_positions {
-            source.map(|i| corner_lanes::project(&item.model, mesh.positions()[i]))
+        let world = if item.shading.uses_positions() {
+            item.vertices.world(source, mesh.positions(), &item.model)
         } else {
             [Vec4::ZERO; 3]
         };
@@ -756,9 +754,8 @@ impl<'a> Shader<'a> {
         let side = if t.back_facing && item.shading != Shading::Normals { -1.0 } else { 1.0 };
         // The set-up corners' unit normals: each vertex normal transformed and
         // normalised, mixed, normalised again and flipped to the side seen.
-        let normals = if needs_normals {
-            let normals = corner_lanes::from_vectors(source.map(|i| mesh.normals()[i]));
-            let normals = corner_lanes::transform(&item.normal_matrix, normals).normalize_or_zero();
+        let normals = if item.shading.uses_normals() {
+            let normals = item.vertices.unit_normals(source, mesh.normals(), &item.normal_matrix);
             lane_weights.mix(normals).normalize_or_zero().scale(Vec4::splat(side))
         } else {
             Vec3x4::splat(Vec3::ZERO)

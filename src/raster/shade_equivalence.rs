@@ -324,10 +324,16 @@ fn bits(v: Vec3) -> [u32; 3] {
 }
 
 /// Every sample of `frame`: the new `shade` (one shader for the frame, its slots
-/// reused as the tiles go) and the resolve with `wide` lanes, against the oracle.
-/// Returns which shading modes were seen and whether a clipped triangle was.
-fn check_frame(frame: &Frame, wide: Option<Avx2>) -> (Vec<Shading>, bool) {
-    let prepared: PreparedFrame = prepare::prepare(frame).unwrap();
+/// reused as the tiles go) and the resolve with `wide` lanes, against the oracle,
+/// with the vertices' world positions and normals computed once for the frame
+/// (`precomputed`) or by each load. Returns which shading modes were seen and
+/// whether a clipped triangle was.
+fn check_frame(frame: &Frame, wide: Option<Avx2>, precomputed: bool) -> (Vec<Shading>, bool) {
+    let mut prepared: PreparedFrame = prepare::prepare(frame).unwrap();
+    for item in &mut prepared.items {
+        item.vertices = if precomputed { prepare::shading_vertices(item) } else { Default::default() };
+    }
+    let prepared = prepared;
     let grid = prepared.grid;
     let width = grid.pixel_width as usize;
     let mut shader = Shader::new(&prepared);
@@ -377,8 +383,8 @@ fn every_mode_shades_as_the_full_load_did() {
     ];
     let (mut seen, mut clipped) = (Vec::new(), false);
     for frame in frames(&meshes, &mut random) {
-        for wide in lane_widths() {
-            let (modes, any_clipped) = check_frame(&frame, wide);
+        for (wide, precomputed) in lane_widths().into_iter().flat_map(|w| [(w, false), (w, true)]) {
+            let (modes, any_clipped) = check_frame(&frame, wide, precomputed);
             seen.extend(modes.into_iter().filter(|mode| !seen.contains(mode)).collect::<Vec<_>>());
             clipped |= any_clipped;
         }
