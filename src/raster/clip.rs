@@ -13,7 +13,7 @@
 use glam::{Vec3, Vec4};
 
 /// The smallest clip w kept: below it, 1/w would overflow the interpolation weights.
-const W_MIN: f32 = 1e-30;
+pub(crate) const W_MIN: f32 = 1e-30;
 
 /// A set of clip planes a vertex is outside of, one bit per plane.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -60,6 +60,19 @@ impl Outcode {
     pub const EMPTY: Self = Self(0);
     /// A coordinate is NaN or infinite: the triangle is culled, never clipped.
     pub const NON_FINITE: Self = Self(1 << 7);
+
+    /// The code of bits `bits` (bit k for plane k, bit 7 for non-finite), as
+    /// [`Outcode::bits`] gives them.
+    #[inline]
+    pub fn from_bits(bits: u8) -> Self {
+        Self(bits)
+    }
+
+    /// The code's bits.
+    #[inline]
+    pub const fn bits(self) -> u8 {
+        self.0
+    }
 
     /// True when inside every plane.
     #[inline]

@@ -79,6 +79,8 @@ mod tile_row;
 mod tile_walk;
 pub mod translucent;
 mod vertex;
+#[cfg(target_arch = "x86_64")]
+mod vertex_lanes;
 mod viewport;
 
 pub use grid::TILE_PIXELS;

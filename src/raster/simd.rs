@@ -58,6 +58,12 @@
 //! cache (pushing nothing, the front end took 35 ms), and the tiles read them
 //! back.
 //!
+//! The vertex stage takes eight vertices at a time the same way
+//! ([`super::vertex_lanes`], same switch, same bits): bumpy_1m's 500k vertices
+//! took 7.4–8.1 ms one at a time and take 3.7–3.8 ms (one thread, the stage
+//! alone); whole bumpy_1m frames 0.966× (unlit, one thread) and 0.959× (Phong,
+//! two threads) in alternating runs.
+//!
 //! The instruction set is entered once per tile (`tile_row`): one call runs every
 //! binned triangle's coverage and depth test and then the resolve, all inlined,
 //! with no dispatch per triangle. Entering it per triangle and tile, as before,

@@ -68,6 +68,17 @@ pub(crate) fn transform(
     model_view_projection: Mat4,
     viewport: &Viewport,
 ) -> ClipVertices {
+    transform_on(positions, model_view_projection, viewport, super::simd::wide_setup())
+}
+
+/// [`transform`] eight vertices at a time in AVX2 lanes with `wide`
+/// ([`super::vertex_lanes`]), one at a time without (the tests run both).
+pub(crate) fn transform_on(
+    positions: &[Vec3],
+    model_view_projection: Mat4,
+    viewport: &Viewport,
+    wide: Option<super::simd::Avx2>,
+) -> ClipVertices {
     let count = positions.len();
     // Every element of the three lists is written below, so recycled ones are not
     // cleared first.
@@ -85,20 +96,64 @@ pub(crate) fn transform(
         // One run of vertices per task, so no thread waits for a long unsplit run.
         .with_max_len(1)
         .for_each(|(((positions, clips), screens), outcodes)| {
-            // Invariant: the four slices have the same length (same chunking of equal lengths).
-            for (((position, clip_out), screen_out), outcode_out) in
-                positions.iter().zip(clips).zip(screens).zip(outcodes)
-            {
+            let one = |position: Vec3| {
                 let clip = model_view_projection * position.extend(1.0);
                 let outcode = clip::outcode(clip, guard);
-                *clip_out = clip;
-                *outcode_out = outcode;
                 // The default where the vertex is outside, as a cleared list had it.
-                *screen_out =
+                let screen =
                     if outcode.is_empty() { to_screen(viewport, clip) } else { ScreenVertex::default() };
+                (clip, screen, outcode)
+            };
+            match wide {
+                // Eight at a time in AVX2 lanes, entered once per job.
+                #[cfg(target_arch = "x86_64")]
+                Some(simd) => simd.vectorize(WideRun {
+                    simd,
+                    positions,
+                    mvp: &model_view_projection,
+                    viewport,
+                    out: (clips, screens, outcodes),
+                    one,
+                }),
+                _ => {
+                    // Invariant: the four slices have the same length (same chunking of equal lengths).
+                    for (((position, clip), screen), outcode) in
+                        positions.iter().zip(clips).zip(screens).zip(outcodes)
+                    {
+                        (*clip, *screen, *outcode) = one(*position);
+                    }
+                }
             }
         });
     out
+}
+
+/// [`super::vertex_lanes::transform_run`]'s arguments, for [`pulp::x86::V3::vectorize`].
+#[cfg(target_arch = "x86_64")]
+struct WideRun<'a, F> {
+    simd: super::simd::Avx2,
+    positions: &'a [Vec3],
+    mvp: &'a Mat4,
+    viewport: &'a Viewport,
+    out: (&'a mut [Vec4], &'a mut [ScreenVertex], &'a mut [Outcode]),
+    one: F,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl<F: Fn(Vec3) -> (Vec4, ScreenVertex, Outcode)> pulp::NullaryFnOnce for WideRun<'_, F> {
+    type Output = ();
+
+    #[inline(always)]
+    fn call(self) {
+        super::vertex_lanes::transform_run(
+            self.simd,
+            self.positions,
+            self.mvp,
+            self.viewport,
+            self.out,
+            self.one,
+        );
+    }
 }
 
 #[cfg(test)]
@@ -124,6 +179,20 @@ mod tests {
         out
     }
 
+    /// The same vertices, bit for bit.
+    fn check_same(new: &ClipVertices, old: &ClipVertices) {
+        let clips =
+            |v: &ClipVertices| v.clip.iter().map(|c| c.to_array().map(f32::to_bits)).collect::<Vec<_>>();
+        assert!(clips(new) == clips(old));
+        assert!(new.outcode == old.outcode);
+        let screens = |v: &ClipVertices| {
+            v.screen.iter().map(|s| (s.x, s.y, s.z.to_bits(), s.inv_w.to_bits())).collect::<Vec<_>>()
+        };
+        assert!(screens(new) == screens(old));
+    }
+
+    /// Recycled lists and both lane widths (eight vertices at a time with AVX2,
+    /// one at a time) against the old loop into fresh lists.
     #[test]
     fn recycled_lists_give_the_vertices_fresh_ones_do() {
         let mut random = Random(0x7E47_1CE5);
@@ -135,22 +204,24 @@ mod tests {
         let (mut inside, mut outside) = (0, 0);
         for count in [40_000, 1_000, 70_000, 70_000, 5, 33_333] {
             let spread = [0.5, 3.0, 100.0][random.below(3) as usize];
+            // Now and then a non-finite coordinate, or one whose clip position overflows.
+            let specials = [f32::NAN, f32::INFINITY, -f32::INFINITY, 1e38, -3e37, 0.0, -0.0];
             let positions: Vec<Vec3> = (0..count)
-                .map(|_| {
+                .map(|i| {
                     let mut c = || random.float(-spread, spread);
-                    Vec3::new(c(), c(), c())
+                    let mut p = Vec3::new(c(), c(), c());
+                    if i % 97 == 0 {
+                        p[i % 3] = specials[i / 97 % specials.len()];
+                    }
+                    p
                 })
                 .collect();
-            let new = transform(&positions, mvp, &viewport);
             let old = old_transform(&positions, mvp, &viewport);
-            let clips =
-                |v: &ClipVertices| v.clip.iter().map(|c| c.to_array().map(f32::to_bits)).collect::<Vec<_>>();
-            assert!(clips(&new) == clips(&old));
-            assert!(new.outcode == old.outcode);
-            let screens = |v: &ClipVertices| {
-                v.screen.iter().map(|s| (s.x, s.y, s.z.to_bits(), s.inv_w.to_bits())).collect::<Vec<_>>()
-            };
-            assert!(screens(&new) == screens(&old));
+            for wide in super::super::tile_walk::lane_widths() {
+                check_same(&transform_on(&positions, mvp, &viewport, wide), &old);
+            }
+            let new = transform(&positions, mvp, &viewport);
+            check_same(&new, &old);
             inside += new.outcode.iter().filter(|o| o.is_empty()).count();
             outside += new.outcode.iter().filter(|o| !o.is_empty()).count();
         }

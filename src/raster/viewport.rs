@@ -111,6 +111,13 @@ impl Viewport {
         (x, y, clip.z * inv_w)
     }
 
+    /// Half the width and half the height in pixels, the factors of
+    /// [`Viewport::divide_and_map`].
+    #[inline]
+    pub(crate) fn half_extents(&self) -> (f32, f32) {
+        (self.half_width, self.half_height)
+    }
+
     /// The guard-band half extents in clip units of w: a vertex is inside the guard
     /// band when `|x| ≤ gx·w` and `|y| ≤ gy·w`.
     pub(crate) fn guard_band(&self) -> (f32, f32) {
