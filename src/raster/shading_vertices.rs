@@ -51,26 +51,18 @@ impl ShadingVertices {
         (normals, normal_matrix, with_normals): (&[Vec3], &Mat3, bool),
     ) -> Self {
         let mut out = Self::default();
+        // Every element is written below, so recycled lists are not cleared first.
         if with_positions {
-            // Every element is written below, so a recycled list is not cleared first.
             out.world = WORLDS.take_overwritten(positions.len(), Vec4::ZERO);
-            positions
-                .par_chunks(VERTICES_PER_JOB)
-                .zip(out.world.par_chunks_mut(VERTICES_PER_JOB))
-                .with_max_len(1)
-                .for_each(|(positions, world)| {
-                    for (position, world) in positions.iter().zip(world) {
-                        *world = corner_lanes::project(model, *position);
-                    }
-                });
+            in_jobs(positions, &mut out.world, |positions, world| {
+                for (position, world) in positions.iter().zip(world) {
+                    *world = corner_lanes::project(model, *position);
+                }
+            });
         }
         if with_normals {
             out.normals = NORMALS.take_overwritten(normals.len(), Vec3::ZERO);
-            normals
-                .par_chunks(VERTICES_PER_JOB)
-                .zip(out.normals.par_chunks_mut(VERTICES_PER_JOB))
-                .with_max_len(1)
-                .for_each(|(normals, units)| world_units(normal_matrix, normals, units));
+            in_jobs(normals, &mut out.normals, |normals, units| world_units(normal_matrix, normals, units));
         }
         out
     }
@@ -99,6 +91,16 @@ impl ShadingVertices {
             corner_lanes::from_vectors(source.map(|i| self.normals[i]))
         }
     }
+}
+
+/// `work` on runs of [`VERTICES_PER_JOB`] inputs and the outputs beside them, one
+/// run per parallel task (so no thread waits for a long unsplit run).
+fn in_jobs<In: Sync, Out: Send>(inputs: &[In], outputs: &mut [Out], work: impl Fn(&[In], &mut [Out]) + Sync) {
+    inputs
+        .par_chunks(VERTICES_PER_JOB)
+        .zip(outputs.par_chunks_mut(VERTICES_PER_JOB))
+        .with_max_len(1)
+        .for_each(|(inputs, outputs)| work(inputs, outputs));
 }
 
 /// `units[i] = (m · normals[i]).normalize_or_zero()`, four vertices to the lanes.
