@@ -13,6 +13,7 @@ use super::Pass;
 use super::grid::SampleGrid;
 use super::prepare::{self, PreparedFrame};
 use super::resolve::{self, TileOutput};
+use super::setup::SetupTriangle;
 use super::shade::Shader;
 use super::simd;
 use super::tile::{self, TileRect};
@@ -59,14 +60,61 @@ impl TileScratch {
         self.depth.fill(f32::INFINITY);
         self.ids.fill(tile::EMPTY);
         let mut sink = tile::DepthSink { depth: &mut self.depth, ids: &mut self.ids };
+        let prefetcher = Prefetcher::new();
         for (chunk_index, chunk) in frame.chunks.iter().enumerate() {
-            for &local in chunk.bins.tile(index) {
+            let bin = chunk.bins.tile(index);
+            for (i, &local) in bin.iter().enumerate() {
+                let ahead = bin.get(i + PREFETCH_AHEAD).and_then(|&t| chunk.setup.triangles.get(t as usize));
+                prefetcher.fetch(ahead);
                 let triangle = &chunk.setup.triangles[local as usize];
                 let id = prepare::pack_id(chunk_index, local);
                 tile::rasterize(triangle, rect, &frame.grid, id, &mut sink);
             }
         }
         binned
+    }
+}
+
+/// How many binned triangles ahead the visibility pass asks for a set-up
+/// triangle's memory. A dense mesh's tile reads hundreds of triangles written
+/// long before, out of cache: the first read of each was 15 % of the tile loop's
+/// time (perf, `bumpy_1m`), and asked for six ahead the frame took 0.96 of the
+/// time (one thread, alternating runs).
+const PREFETCH_AHEAD: usize = 6;
+
+/// Software prefetch of set-up triangles: the CPU's SSE `prefetcht0` (every
+/// x86-64 has it), nothing elsewhere. A hint that changes no result.
+#[derive(Clone, Copy)]
+struct Prefetcher {
+    #[cfg(target_arch = "x86_64")]
+    sse: Option<pulp::core_arch::x86::Sse>,
+}
+
+impl Prefetcher {
+    #[inline(always)]
+    fn new() -> Self {
+        Self {
+            #[cfg(target_arch = "x86_64")]
+            sse: pulp::core_arch::x86::Sse::try_new(),
+        }
+    }
+
+    /// Asks for the cache lines of `triangle`, if any.
+    #[inline(always)]
+    fn fetch(self, triangle: Option<&SetupTriangle>) {
+        #[cfg(target_arch = "x86_64")]
+        if let (Some(sse), Some(triangle)) = (self.sse, triangle) {
+            use std::arch::x86_64::_MM_HINT_T0;
+            // A record 8-byte aligned spans two or three 64-byte lines; its first,
+            // middle and last bytes touch each of them.
+            let first = std::ptr::from_ref(triangle).cast::<i8>();
+            let size = std::mem::size_of::<SetupTriangle>();
+            sse._mm_prefetch::<_MM_HINT_T0>(first);
+            sse._mm_prefetch::<_MM_HINT_T0>(first.wrapping_add(size / 2));
+            sse._mm_prefetch::<_MM_HINT_T0>(first.wrapping_add(size - 1));
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        let _ = triangle;
     }
 }
 
