@@ -52,6 +52,7 @@ pub mod coverage;
 pub mod depth_image;
 mod elements;
 mod grid;
+mod lane_pair;
 mod lanes;
 pub(crate) mod lights;
 pub mod painter;

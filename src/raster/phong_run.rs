@@ -12,7 +12,7 @@
 use super::lanes::Vec3x4;
 #[cfg(target_arch = "x86_64")]
 use super::lanes::{F8, Vec3s};
-use super::shade::{Shader, SpanKind};
+use super::shade::{PhongSamples, Shader, SpanKind};
 use super::tile::EMPTY;
 
 /// A sample row as the runs read it: the fixed-point x of its first sample, the step
@@ -73,7 +73,8 @@ pub(super) fn groups4(
     end
 }
 
-/// [`groups4`] eight samples at a time (AVX2, [`Shader::phong_group8`]).
+/// [`groups4`] eight samples at a time (AVX2, [`Shader::phong_samples8`]), two
+/// groups shaded as one [`Pair`](super::lane_pair::Pair) while the run has more than eight left.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 pub(super) fn groups8(
@@ -88,7 +89,6 @@ pub(super) fn groups8(
     // Before the scan, which may load another triangle into the first one's slot.
     let material = shader.phong_material(ids_row[column]);
     let end = run_end8(simd, shader, ids_row, column);
-    let last = end - 1;
     // Invariant: sample positions lie inside the image (< 2¹⁴·2⁸ fixed-point units
     // plus a step), so they and their steps fit i32.
     let lane_steps = avx2._mm256_mullo_epi32(
@@ -97,20 +97,51 @@ pub(super) fn groups8(
     );
     let mut start = column;
     while start < end {
-        // Lanes past the run repeat its last triangle; their x goes on past the run
-        // (any x gives some value, thrown away).
-        let ids: [u32; 8] = if start + 8 <= end {
-            // A whole group: one load, no clamps.
-            ids_row[start..start + 8].try_into().expect("eight ids")
+        // Two groups at a time while the run has more than eight samples left,
+        // shaded as one pair: two independent dependency chains interleaved (see
+        // `lane_pair`).
+        let first = group8(simd, shader, ids_row, (start, end), (first_x, step, y), lane_steps);
+        let (shaded, groups) = if start + 8 < end {
+            let second = group8(simd, shader, ids_row, (start + 8, end), (first_x, step, y), lane_steps);
+            (shader.phong_shade(&material, PhongSamples::pair(first, second)).halves(), 2)
         } else {
-            std::array::from_fn(|i| ids_row[(start + i).min(last)])
+            let alone = shader.phong_shade(&material, first);
+            ([alone, alone], 1)
         };
-        let x =
-            avx2._mm256_add_epi32(avx._mm256_set1_epi32((first_x + start as i64 * step) as i32), lane_steps);
-        emit(start, (end - start).min(8), shader.phong_group8(&material, simd, ids, x, y as i32));
-        start += 8;
+        // One call of `emit`, which then inlines into this AVX2 copy (called twice,
+        // it was left out of line, its intrinsics each a call).
+        for (k, rgb) in shaded.into_iter().take(groups).enumerate() {
+            let at = start + 8 * k;
+            emit(at, (end - at).min(8), rgb);
+        }
+        start += 8 * groups;
     }
     end
+}
+
+/// The samples of the group of eight from `start` on of a run that ends at `end`.
+/// Lanes past the run repeat its last triangle; their x goes on past the run (any x
+/// gives some value, thrown away). A function, not a closure, for the AVX2 copy
+/// (see [`next_change8`]).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn group8(
+    simd: pulp::x86::V3,
+    shader: &mut Shader,
+    ids_row: &[u32],
+    (start, end): (usize, usize),
+    (first_x, step, y): SampleRow,
+    lane_steps: std::arch::x86_64::__m256i,
+) -> PhongSamples<F8> {
+    let (avx, avx2) = (simd.avx, simd.avx2);
+    let ids: [u32; 8] = if start + 8 <= end {
+        // A whole group: one load, no clamps.
+        ids_row[start..start + 8].try_into().expect("eight ids")
+    } else {
+        std::array::from_fn(|i| ids_row[(start + i).min(end - 1)])
+    };
+    let x = avx2._mm256_add_epi32(avx._mm256_set1_epi32((first_x + start as i64 * step) as i32), lane_steps);
+    shader.phong_samples8(simd, ids, x, y as i32)
 }
 
 /// [`run_end`] for the eight-lane path: the ids that equal the one before them

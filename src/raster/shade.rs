@@ -17,6 +17,7 @@ use tiny_skia::PremultipliedColorU8;
 
 use super::Shading;
 use super::corner_lanes::{self, CornerWeights};
+use super::lane_pair::Pair;
 use super::lanes::{Channels, Grey, Lanes, Vec3s, Vec3x4, is_grey};
 #[cfg(target_arch = "x86_64")]
 use super::lanes::{F8, edge_difference8, edge_difference8_i32, transpose8};
@@ -179,6 +180,42 @@ pub(crate) struct PhongMaterial {
     /// Every color that enters the lit color is grey (`ambient·Ka`, `Kd`, `Ks`
     /// and the lights'), so one channel is lit for all three ([`Grey`]).
     grey: bool,
+}
+
+/// What [`Shader::phong_shade`] needs of a lane vector's samples, gathered from
+/// their triangles: the screen weights over w, and the corners' unit normals and
+/// world positions, each lane its own triangle's.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct PhongSamples<L> {
+    p: [L; 3],
+    normals: [Vec3s<L>; 3],
+    positions: [Vec3s<L>; 3],
+}
+
+impl<L: Lanes> PhongSamples<L> {
+    /// Two groups' samples shaded side by side (see [`Pair`]), `a` in the first half.
+    #[inline(always)]
+    pub fn pair(a: Self, b: Self) -> PhongSamples<Pair<L>> {
+        // Written out, not mapped: an array map here was an out-of-line call.
+        let ([p0, p1, p2], [q0, q1, q2]) = (a.p, b.p);
+        let ([n0, n1, n2], [m0, m1, m2]) = (a.normals, b.normals);
+        let ([x0, x1, x2], [y0, y1, y2]) = (a.positions, b.positions);
+        PhongSamples {
+            p: [Pair { a: p0, b: q0 }, Pair { a: p1, b: q1 }, Pair { a: p2, b: q2 }],
+            normals: [Vec3s::pair(n0, m0), Vec3s::pair(n1, m1), Vec3s::pair(n2, m2)],
+            positions: [Vec3s::pair(x0, y0), Vec3s::pair(x1, y1), Vec3s::pair(x2, y2)],
+        }
+    }
+}
+
+/// Block `b` of eight lanes' records, lane `j`'s in row `j`. Written out, not
+/// mapped: an array map of these was an out-of-line call.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn record_block(records: [&LaneRecord; 8], b: usize) -> [std::arch::x86_64::__m256; 8] {
+    let [r0, r1, r2, r3, r4, r5, r6, r7] = records;
+    let row = |r: &LaneRecord| bytemuck::cast::<[f32; 8], std::arch::x86_64::__m256>(r.0[b]);
+    [row(r0), row(r1), row(r2), row(r3), row(r4), row(r5), row(r6), row(r7)]
 }
 
 /// The diffuse color of a triangle's samples.
@@ -515,6 +552,14 @@ impl<'a> Shader<'a> {
         }
     }
 
+    /// [`Shader::phong_at`] of the samples [`Shader::phong_samples8`] gathered, or of
+    /// two groups of them paired ([`PhongSamples::pair`]).
+    #[inline(always)]
+    pub fn phong_shade<L: Lanes>(&self, m: &PhongMaterial, samples: PhongSamples<L>) -> Vec3s<L> {
+        let PhongSamples { p, normals, positions } = samples;
+        self.phong_at(m, p, normals, positions)
+    }
+
     /// The lit color of [`Shader::phong_at`]'s samples, in channels `C`.
     #[inline(always)]
     fn phong_lit<L: Lanes, C: Channels<L>>(
@@ -531,23 +576,23 @@ impl<'a> Shader<'a> {
         ambient.add(diffuse).add(terms.specular)
     }
 
-    /// [`Shader::phong_group`] with eight lanes (AVX2): lane `i` is bit for bit
-    /// `shade(ids[i], x[i], y)`, `x` the samples' fixed-point x as i32 lanes and `y`
-    /// the row's. One triangle in every lane (the usual case on a coarse mesh)
+    /// What [`Shader::phong_group`] shades, with eight lanes (AVX2): lane `i`
+    /// shaded by [`Shader::phong_shade`] is bit for bit `shade(ids[i], x[i], y)`, `x`
+    /// the samples' fixed-point x as i32 lanes and `y` the row's. The samples hold
+    /// values, not references into the triangle cache, so the next group's loads
+    /// may take any slot before these are shaded. One triangle in every lane (the usual case on a coarse mesh)
     /// broadcasts its record; two (the first lane's and the last lane's, a group
     /// that crosses one edge) blend their two broadcast records by lane; more
     /// transpose theirs, eight values at a time.
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
-    pub fn phong_group8(
+    pub fn phong_samples8(
         &mut self,
-        m: &PhongMaterial,
         simd: pulp::x86::V3,
         ids: [u32; 8],
         x: std::arch::x86_64::__m256i,
         y: i32,
-    ) -> Vec3s<F8> {
-        use std::arch::x86_64::__m256;
+    ) -> PhongSamples<F8> {
         let (avx, avx2) = (simd.avx, simd.avx2);
         let lanes: std::arch::x86_64::__m256i = bytemuck::cast(ids);
         let first = avx2._mm256_cmpeq_epi32(lanes, avx._mm256_set1_epi32(ids[0] as i32));
@@ -578,16 +623,17 @@ impl<'a> Shader<'a> {
                 }
                 *record = self.cache[s].record;
             }
-            let block =
-                |b: usize| transpose8(simd, records.map(|r| bytemuck::cast::<[f32; 8], __m256>(r.0[b])));
+            let [r0, r1, r2, r3, r4, r5, r6, r7] = &records;
+            let records = [r0, r1, r2, r3, r4, r5, r6, r7];
+            let block = |b: usize| transpose8(simd, record_block(records, b));
             let blocks = [block(0), block(1), block(2), block(3)];
-            return self.phong8_from(m, simd, |k| blocks[k / 8][k % 8], x, y, false);
+            return Self::samples8_from(simd, |k| blocks[k / 8][k % 8], x, y, false);
         }
         let c = &self.cache[slot(ids[0])];
         if uniform {
             let record = &c.record.0;
             let row = |k: usize| simd.avx._mm256_set1_ps(record[k / 8][k % 8]);
-            self.phong8_from(m, simd, row, x, y, c.edges_fit_i32)
+            Self::samples8_from(simd, row, x, y, c.edges_fit_i32)
         } else if pair {
             // Lane by lane the last lane's value where its id is the last lane's,
             // the first lane's elsewhere: the very values a transpose would give.
@@ -597,31 +643,27 @@ impl<'a> Shader<'a> {
                 let (a, b) = (avx._mm256_set1_ps(a[k / 8][k % 8]), avx._mm256_set1_ps(b[k / 8][k % 8]));
                 avx._mm256_blendv_ps(a, b, in_last)
             };
-            self.phong8_from(m, simd, row, x, y, c.edges_fit_i32 && last.edges_fit_i32)
+            Self::samples8_from(simd, row, x, y, c.edges_fit_i32 && last.edges_fit_i32)
         } else {
             let records: [&LaneRecord; 8] = ids.map(|id| &self.cache[slot(id)].record);
-            let block =
-                |b: usize| transpose8(simd, records.map(|r| bytemuck::cast::<[f32; 8], __m256>(r.0[b])));
+            let block = |b: usize| transpose8(simd, record_block(records, b));
             let blocks = [block(0), block(1), block(2), block(3)];
-            self.phong8_from(m, simd, |k| blocks[k / 8][k % 8], x, y, false)
+            Self::samples8_from(simd, |k| blocks[k / 8][k % 8], x, y, false)
         }
     }
 
-    /// [`Shader::phong_group8`] from the lanes' record values: `row(k)` is value `k`
-    /// of [`LaneRecord`] of every lane's triangle, `c` the first lane's (whose
-    /// material all share). `edges_fit_i32`: every lane's triangle's
-    /// [`TriangleCache::edges_fit_i32`].
+    /// [`Shader::phong_samples8`] from the lanes' record values: `row(k)` is value `k`
+    /// of [`LaneRecord`] of every lane's triangle. `edges_fit_i32`: every lane's
+    /// triangle's [`TriangleCache::edges_fit_i32`].
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
-    fn phong8_from(
-        &self,
-        m: &PhongMaterial,
+    fn samples8_from(
         simd: pulp::x86::V3,
         row: impl Fn(usize) -> std::arch::x86_64::__m256,
         x: std::arch::x86_64::__m256i,
         y: i32,
         edges_fit_i32: bool,
-    ) -> Vec3s<F8> {
+    ) -> PhongSamples<F8> {
         let (avx, avx2) = (simd.avx, simd.avx2);
         let f = |k: usize| F8 { simd, v: row(k) };
         let int = |k: usize| avx._mm256_castps_si256(row(LaneRecord::EDGES + k));
@@ -652,7 +694,7 @@ impl<'a> Shader<'a> {
         let (n, q) = (LaneRecord::NORMALS, LaneRecord::POSITIONS);
         let normals = [v3(n, 0), v3(n, 1), v3(n, 2)];
         let positions = [v3(q, 0), v3(q, 1), v3(q, 2)];
-        self.phong_at(m, p, normals, positions)
+        PhongSamples { p, normals, positions }
     }
 
     /// [`Shader::shade`] of normals-mode triangle `id` (loaded by
