@@ -8,7 +8,8 @@
 //!
 //! [`Vec3s`] is generic over the lane type ([`Lanes`]): glam's `Vec4` (four lanes,
 //! SSE2, the baseline) or [`F8`] (eight lanes, AVX, only inside the AVX2 copy of
-//! the resolve; see [`super::simd`]). The shading code is written once for both.
+//! the resolve; see [`super::simd`]). The shading code is written once for both,
+//! and for [`Pair`](super::lane_pair::Pair)s of them, two groups side by side.
 
 use std::ops::{Add, Div, Mul, Sub};
 
